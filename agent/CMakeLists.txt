@@ -1,0 +1,1 @@
+# agent/ targets (filled by its issue).

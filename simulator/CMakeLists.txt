@@ -1,0 +1,1 @@
+# simulator/ targets (filled by its issue).

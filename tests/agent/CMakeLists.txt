@@ -1,0 +1,1 @@
+# Tests for agent/ (filled by its issue).

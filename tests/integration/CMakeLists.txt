@@ -1,0 +1,1 @@
+# Tests for integration/ (filled by its issue).

@@ -1,0 +1,1 @@
+# Tests for planner/ (filled by its issue).

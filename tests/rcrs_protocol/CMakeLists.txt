@@ -1,0 +1,1 @@
+# Tests for rcrs_protocol/ (filled by its issue).

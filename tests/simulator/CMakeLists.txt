@@ -1,0 +1,1 @@
+# Tests for simulator/ (filled by its issue).
