@@ -1,1 +1,26 @@
-# agent/ targets (filled by its issue).
+# agent/: the agent core library (world model from GML or KAConnectOK, planning graph, behaviour) and its tools.
+# Add new sources to the list of agent_core below (one per line, alphabetical within each group).
+
+rcrs_add_library(agent_core
+  SOURCES
+    # maps: GML and scenario import, planning graph, generator
+    gml_map.cpp
+    polygon.cpp
+    scenario.cpp
+    xml_support.cpp
+    # fire team: config, radio, world model, behaviour, agents, launcher (issue 6)
+    agent_config.cpp
+    area_router.cpp
+    fire_executor.cpp
+    radio_codec.cpp
+    search_planner.cpp
+    world_model.cpp
+  PUBLIC_LINKS
+    rcrs::rcrs_protocol
+    rcrs::planner
+  PRIVATE_LINKS
+    pugixml::pugixml)
+
+
+# ---- fire team (issue 6): extra links of the agent sources, and the launcher ---------------------------------
+target_link_libraries(agent_core PUBLIC spdlog::spdlog PRIVATE nlohmann_json::nlohmann_json)
