@@ -1,0 +1,65 @@
+#pragma once
+/// @file Name -> factory registry of planners, and the names and parameters of the built-in ones.
+///
+/// Contract: `PlannerRegistry::builtin()` knows "random", "greedy", "sa", "spatap", "spatap_ext", "optimal".
+/// `create(name, world, overrides)` builds one and applies `name -> value` parameter strings; an unknown
+/// planner or parameter, or an out-of-range value, throws std::invalid_argument naming it. New planners
+/// register with `add` (see README "how to add a planner").
+///
+/// Parameters of the built-ins (defaults; "(ours)" = project choice, paper.md):
+///  all:         seed (1), multi_agent_targets (false), water_per_agent_step (3000, RCRS
+///  fire.extinguish.max-sum) sa, spatap:  gamma (0.95), horizon (20)                       spatap adds tau
+///  (0.1) spatap_ext:  k (3), d_c (30 m), gamma (0.95), tau (0.1), horizon (20, used when dynamic_horizon is
+///  off),
+///               horizon_cap (100), switches clustering, pruning, dynamic_horizon, presence_mass,
+///               priority_order (all true), multi_agent_targets (true)
+///  optimal:     d (50 m), p (0.05), gamma (1.0), horizon (20), max_joint_states (4,000,000),
+///  max_fire_buildings (16)
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/planner.h"
+#include "planner/world.h"
+
+namespace rcrs::planner {
+
+/// Builds a planner for a world.
+using PlannerFactory = std::function<std::unique_ptr<Planner>(std::shared_ptr<const World>)>;
+
+/// Name -> factory.
+class PlannerRegistry {
+ public:
+  /// The registry with the six built-in planners.
+  static const PlannerRegistry& builtin();
+  /// Registers a planner (throws std::logic_error on a duplicate name).
+  void add(std::string name, std::string description, PlannerFactory factory);
+  /// Builds planner `name` and applies the overrides; throws std::invalid_argument naming what is wrong.
+  std::unique_ptr<Planner> create(std::string_view name, std::shared_ptr<const World> world,
+                                  const std::map<std::string, std::string>& overrides = {}) const;
+  /// Registered names, in registration order.
+  std::vector<std::string> names() const;
+  /// One-line description of a planner (throws when unknown).
+  const std::string& description(std::string_view name) const;
+  /// True when registered.
+  bool contains(std::string_view name) const;
+
+ private:
+  struct Entry {
+    std::string name;
+    std::string description;
+    PlannerFactory factory;
+  };
+  const Entry& entry(std::string_view name) const;
+  std::vector<Entry> entries_;
+};
+
+/// Shorthand for PlannerRegistry::builtin().create(...).
+std::unique_ptr<Planner> make_planner(std::string_view name, std::shared_ptr<const World> world,
+                                      const std::map<std::string, std::string>& overrides = {});
+
+}  // namespace rcrs::planner
