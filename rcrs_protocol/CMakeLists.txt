@@ -1,5 +1,33 @@
 # rcrs_protocol: the wire. Knows nothing of planning (architecture.md).
+
+# The project's own wire-compatible schema (rcrs.proto), compiled by protoc. The generated code is private to
+# this library: no public header includes it.
+set(_rcrs_proto_src ${CMAKE_CURRENT_SOURCE_DIR}/rcrs.proto)
+set(_rcrs_proto_out ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${_rcrs_proto_out})
+add_custom_command(
+  OUTPUT ${_rcrs_proto_out}/rcrs.pb.cc ${_rcrs_proto_out}/rcrs.pb.h
+  COMMAND protobuf::protoc --cpp_out=${_rcrs_proto_out} -I ${CMAKE_CURRENT_SOURCE_DIR} ${_rcrs_proto_src}
+  DEPENDS ${_rcrs_proto_src} protobuf::protoc
+  COMMENT "protoc rcrs.proto"
+  VERBATIM)
+set_source_files_properties(${_rcrs_proto_out}/rcrs.pb.cc PROPERTIES COMPILE_OPTIONS "-w")
+
 rcrs_add_library(rcrs_protocol
-  SOURCES entity.cpp
+  SOURCES
+    urn.cpp
+    entity.cpp
+    config.cpp
+    messages.cpp
+    frame_decoder.cpp
+    logging.cpp
+    kernel_link.cpp
+    framed_socket.cpp
+    connection.cpp
+    kernel_session.cpp
+    ${_rcrs_proto_out}/rcrs.pb.cc
   PUBLIC_LINKS
-  PRIVATE_LINKS)
+    Boost::headers Boost::system spdlog::spdlog Threads::Threads
+  PRIVATE_LINKS
+    protobuf::libprotobuf)
+target_include_directories(rcrs_protocol SYSTEM PRIVATE ${_rcrs_proto_out})

@@ -1,0 +1,88 @@
+#pragma once
+/// @file A TCP socket carrying RCRS frames (rcrs-protocol.md §1): an async read loop through a FrameDecoder
+/// and one write queue with one async_write in flight, each frame (header and body) written as a single
+/// buffer. The building block of rcrs::Connection (agent side) and rcrs::KernelSession (kernel side).
+///
+/// Threading: use from the io_context's thread only. Handlers run on it; on_close is posted, never called
+/// from inside a method.
+
+#include <spdlog/logger.h>
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/system/error_code.hpp>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rcrs_protocol/frame_decoder.h"
+
+namespace rcrs {
+
+/// An open TCP socket speaking length-prefixed frames.
+class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
+ public:
+  /// The callbacks.
+  struct Handlers {
+    /// One complete frame body; the callee may move from it.
+    std::function<void(std::vector<std::uint8_t>& body)> on_frame;
+    /// A fatal error (socket error, bad frame length); the socket is closed and on_close follows. EOF and
+    /// operation_aborted are not errors.
+    std::function<void(boost::system::error_code, const std::string& what)> on_error;
+    /// Closed (EOF, error, close() or close_after_writes()); exactly once.
+    std::function<void()> on_close;
+  };
+
+  /// Wraps a connected socket; `label` prefixes log lines.
+  static std::shared_ptr<FramedSocket> create(boost::asio::ip::tcp::socket socket, std::size_t max_frame,
+                                              std::shared_ptr<spdlog::logger> logger, std::string label);
+
+  /// Sets TCP_NODELAY and starts the read loop. `owner` (optional) is kept alive by the pending operations
+  /// only (never by the socket itself), so an owner whose handlers capture a raw `this` lives exactly as long
+  /// as the connection has work, and destroying the io_context frees everything without reference cycles.
+  void start(Handlers handlers, std::weak_ptr<void> owner = {});
+  /// Queues one whole frame (header + body); ignored once closing.
+  void send_frame(std::vector<std::uint8_t> frame);
+  /// Stops reading and closes once every queued frame is written (graceful end, e.g. after Shutdown).
+  void close_after_writes();
+  /// Closes now, dropping queued frames.
+  void close();
+  /// True until closed (or closing).
+  bool is_open() const { return !closing_ && !closed_; }
+  /// Frames queued or in flight.
+  std::size_t queued() const { return queue_.size(); }
+  /// "address:port" of the peer, or "?" when unknown.
+  const std::string& remote() const { return remote_; }
+  /// Frames received so far.
+  std::uint64_t frames_received() const { return decoder_.frames(); }
+  /// Frames fully written so far.
+  std::uint64_t frames_sent() const { return frames_sent_; }
+
+ private:
+  FramedSocket(boost::asio::ip::tcp::socket socket, std::size_t max_frame,
+               std::shared_ptr<spdlog::logger> logger, std::string label);
+  void read_some();
+  void write_next();
+  void fail(boost::system::error_code ec, const std::string& what);
+  void finish();
+
+  boost::asio::ip::tcp::socket socket_;
+  FrameDecoder decoder_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::string label_;
+  std::string remote_ = "?";
+  Handlers handlers_;
+  std::weak_ptr<void> owner_;
+  std::vector<std::uint8_t> read_buf_;
+  std::vector<std::uint8_t> body_;
+  std::deque<std::vector<std::uint8_t>> queue_;
+  bool writing_ = false;
+  bool closing_ = false;
+  bool closed_ = false;
+  std::uint64_t frames_sent_ = 0;
+};
+
+}  // namespace rcrs

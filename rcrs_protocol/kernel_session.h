@@ -1,0 +1,174 @@
+#pragma once
+/// @file The kernel side of RCRS agent sessions, for test kernels (rcrs-protocol.md §5, §6): a loopback
+/// listener and one KernelSession per accepted connection.
+///
+/// A session reads AKConnect and holds it for the owner, who answers with accept() (KAConnectOK) or reject()
+/// (KAConnectError; the agent may then try again). It then waits for the matching AKAcknowledge, after which
+/// the owner sends KASense with send_sense() and the session collects every command received, stamped with
+/// its arrival order (a sequence number over all sessions of the listener) and time. shutdown() sends
+/// Shutdown and closes once it is written.
+///
+/// The owner may use the callbacks, or poll (state(), pending_connect(), take_commands()) between
+/// io_context runs. Malformed input on one connection (a bad frame, an undecodable message, a missing
+/// component, a message out of protocol order) is reported through on_error with a reason, and that session
+/// alone is closed. Commands whose AgentID is not the session's agent are dropped and counted (the real
+/// kernel drops them too). No threads: everything runs on the io_context given at creation.
+
+#include <spdlog/logger.h>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/system/error_code.hpp>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rcrs_protocol/framed_socket.h"
+#include "rcrs_protocol/messages.h"
+
+namespace rcrs {
+
+/// One command received by a session.
+struct ReceivedCommand {
+  std::uint64_t seq = 0;                            ///< Arrival order, over all sessions of one listener.
+  std::chrono::steady_clock::time_point arrival{};  ///< When the frame was decoded.
+  Message command;                                  ///< The command (an AK… command).
+};
+
+/// Settings shared by a listener and its sessions.
+struct KernelSessionOptions {
+  std::size_t max_frame = FrameDecoder::kDefaultMaxFrame;  ///< Largest accepted frame body.
+  DecodeOptions decode;                                    ///< Message decoder options.
+  std::shared_ptr<spdlog::logger> logger;                  ///< Defaults to the null logger.
+};
+
+/// The kernel's end of one agent connection.
+class KernelSession : public std::enable_shared_from_this<KernelSession> {
+ public:
+  /// Where the session is in §6.
+  enum class State {
+    kAwaitingConnect,      ///< Waiting for AKConnect.
+    kConnectPending,       ///< AKConnect received; the owner must accept() or reject().
+    kAwaitingAcknowledge,  ///< KAConnectOK sent; waiting for AKAcknowledge.
+    kRunning,              ///< Acknowledged: senses go out, commands are collected.
+    kClosing,              ///< Shutdown (or a close) is being written.
+    kClosed,               ///< Closed.
+  };
+
+  /// Optional callbacks (each gets the session).
+  struct Handlers {
+    std::function<void(KernelSession&, const AKConnect&)> on_connect;  ///< Answer with accept()/reject().
+    std::function<void(KernelSession&)> on_acknowledge;                ///< The agent is now running.
+    std::function<void(KernelSession&, const ReceivedCommand&)> on_command;  ///< Also kept in commands().
+    /// Malformed input or a protocol violation; the session is closed after this.
+    std::function<void(KernelSession&, boost::system::error_code, const std::string& reason)> on_error;
+    std::function<void(KernelSession&)> on_close;  ///< Closed, once.
+  };
+
+  /// Installs the callbacks (call from the listener's on_session, before any input is read).
+  void set_handlers(Handlers handlers) { handlers_ = std::move(handlers); }
+
+  /// The current state.
+  State state() const { return state_; }
+  /// The AKConnect awaiting an answer (kConnectPending), or the last one answered.
+  const std::optional<AKConnect>& pending_connect() const { return connect_; }
+  /// Accepts the pending AKConnect: sends KAConnectOK(request id, agent id, entities, config).
+  void accept(EntityId agent_id, std::vector<Entity> entities, Config config);
+  /// Rejects the pending AKConnect: sends KAConnectError(request id, reason); back to kAwaitingConnect.
+  void reject(std::string reason);
+  /// Sends one KASense (kRunning only; ignored otherwise, with a log line).
+  void send_sense(KASense sense);
+  /// Sends any message as is (for tests of odd kernels).
+  void send(const Message& message);
+  /// Sends Shutdown and closes once it is written.
+  void shutdown();
+  /// Closes now.
+  void close();
+
+  /// Commands received so far and not yet taken, in arrival order.
+  const std::vector<ReceivedCommand>& commands() const { return commands_; }
+  /// Takes (and clears) the collected commands.
+  std::vector<ReceivedCommand> take_commands();
+  /// Takes the collected commands stamped `time`; others stay (use to collect "the commands of a step").
+  std::vector<ReceivedCommand> take_commands(std::int32_t time);
+  /// Commands dropped because their AgentID was not this session's agent.
+  std::uint64_t foreign_commands() const { return foreign_commands_; }
+  /// The accepted agent id (after accept()).
+  std::optional<EntityId> agent_id() const { return agent_id_; }
+  /// The session number within its listener (1, 2, … in accept order).
+  std::uint64_t number() const { return number_; }
+  /// "address:port" of the agent.
+  const std::string& remote() const { return socket_->remote(); }
+  /// Why the session was closed by the session itself ("" if closed normally or still open).
+  const std::string& error() const { return error_; }
+
+  /// Wraps an accepted socket (normally done by KernelListener).
+  static std::shared_ptr<KernelSession> create(boost::asio::ip::tcp::socket socket, std::uint64_t number,
+                                               std::shared_ptr<std::uint64_t> sequence,
+                                               const KernelSessionOptions& options);
+  /// Starts reading (normally done by KernelListener after its on_session callback).
+  void start();
+
+ private:
+  KernelSession(boost::asio::ip::tcp::socket socket, std::uint64_t number,
+                std::shared_ptr<std::uint64_t> sequence, const KernelSessionOptions& options);
+  void on_frame(std::vector<std::uint8_t>& body);
+  void on_message(Message message);
+  void violation(boost::system::error_code ec, const std::string& reason);
+  void finish();
+
+  std::shared_ptr<FramedSocket> socket_;
+  std::uint64_t number_;
+  std::shared_ptr<std::uint64_t> sequence_;
+  KernelSessionOptions options_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::string label_;
+  Handlers handlers_;
+  State state_ = State::kAwaitingConnect;
+  std::optional<AKConnect> connect_;
+  std::optional<EntityId> agent_id_;
+  std::vector<ReceivedCommand> commands_;
+  std::uint64_t foreign_commands_ = 0;
+  std::string error_;
+};
+
+/// Accepts agent connections on a (loopback) address.
+class KernelListener : public std::enable_shared_from_this<KernelListener> {
+ public:
+  /// Listener options.
+  struct Options {
+    std::string address = "127.0.0.1";  ///< Address to bind.
+    std::uint16_t port = 0;             ///< Port; 0 = an ephemeral port (see port()).
+    KernelSessionOptions session;       ///< Options of every session.
+  };
+
+  /// Binds and listens now; throws boost::system::system_error (naming address and port) on failure.
+  static std::shared_ptr<KernelListener> create(boost::asio::io_context& io, Options options);
+  /// The bound port.
+  std::uint16_t port() const { return port_; }
+  /// Starts accepting; `on_session` gets each new session before it reads anything (set its handlers there).
+  void start(std::function<void(std::shared_ptr<KernelSession>)> on_session);
+  /// Stops accepting (open sessions stay open).
+  void close();
+  /// Sessions accepted so far.
+  std::uint64_t accepted() const { return accepted_; }
+
+ private:
+  KernelListener(boost::asio::io_context& io, Options options);
+  void accept_next();
+
+  boost::asio::io_context& io_;
+  Options options_;
+  std::shared_ptr<spdlog::logger> log_;
+  boost::asio::ip::tcp::acceptor acceptor_;
+  std::uint16_t port_ = 0;
+  std::function<void(std::shared_ptr<KernelSession>)> on_session_;
+  std::shared_ptr<std::uint64_t> sequence_ = std::make_shared<std::uint64_t>(0);
+  std::uint64_t accepted_ = 0;
+};
+
+}  // namespace rcrs
