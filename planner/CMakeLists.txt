@@ -8,4 +8,13 @@ rcrs_add_library(planner
     shortest_paths.cpp
     planner.cpp
     greedy_planner.cpp
+    random_planner.cpp
+    task_clustering.cpp
+    static_task_model.cpp
+    spatap_planner.cpp
+    spatap_ext_planner.cpp
+    optimal_planner.cpp
+    registry.cpp
+    grid_world.cpp
+    policy_evaluation.cpp
   PUBLIC_LINKS Eigen3::Eigen)

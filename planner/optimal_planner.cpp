@@ -1,0 +1,379 @@
+#include "planner/optimal_planner.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "planner/shortest_paths.h"
+
+namespace rcrs::planner {
+
+struct OptimalPlanner::Model {
+  int agents = 0;
+  std::uint64_t params_version = 0;
+  int vertices = 0;
+  int bits = 0;
+  double gamma = 1.0;
+  std::vector<int> fire_vertex;      // bit -> vertex
+  std::vector<int> bit_of_vertex;    // vertex -> bit or -1
+  std::int64_t positions = 0;        // |V|^n
+  std::vector<int> col_of;           // joint position -> column
+  std::vector<int> position_of_col;  // column -> joint position
+  std::vector<int> group_of_col;     // column -> mask group
+  struct Group {
+    std::uint32_t mask = 0;
+    int start = 0;
+    int count = 0;
+    Eigen::SparseMatrix<double, Eigen::RowMajor> t;
+  };
+  std::vector<Group> groups;
+  std::vector<int> action_offset;  // per column, CSR into action_col
+  std::vector<int> action_col;
+  Eigen::VectorXd reward;          // per fire state
+  std::vector<Eigen::MatrixXd> v;  // v[k], k = 0..sweeps done
+  std::int64_t states() const { return positions << bits; }
+};
+
+OptimalPlanner::OptimalPlanner(std::shared_ptr<const World> world) : Planner(std::move(world)) {
+  auto& p = params();
+  p.declare_int("seed", 1, 0, std::numeric_limits<std::int32_t>::max(),
+                "random seed (unused: deterministic)");
+  p.declare_double("d", 50.0, 0.0, 10000.0, "fire spread distance of the model, m (paper: 50)");
+  p.declare_double("p", 0.05, 0.0, 1.0, "ignition probability per burning neighbour (paper: 0.05)");
+  p.declare_double("gamma", 1.0, 0.0, 1.0, "discount (1: total reward over the horizon, the paper's metric)");
+  p.declare_int("horizon", 20, 1, 1000, "planning horizon, steps (paper: 20)");
+  p.declare_int("max_joint_states", 1000000, 1, 1000000000, "largest |V|^n x 2^B solved");
+  p.declare_int("max_fire_buildings", 16, 0, 24, "largest number of flammable buildings B");
+  p.declare_int("max_memory_mb", 1024, 1, 65536, "largest memory for the kept value functions, MB");
+  p.declare_bool("multi_agent_targets", false, "fallback: several agents per target up to the water need");
+  p.declare_double("water_per_agent_step", 3000.0, 1.0, 1e9, "fallback: water per agent and step");
+}
+
+OptimalPlanner::~OptimalPlanner() = default;
+
+std::string OptimalPlanner::prepare(int agents) {
+  if (model_ && model_->agents == agents && model_->params_version == params().version()) return {};
+  model_.reset();
+  const World& w = world();
+  const double d = params().get_double("d");
+  const double p = params().get_double("p");
+  const int horizon = static_cast<int>(params().get_int("horizon"));
+  auto m = std::make_unique<Model>();
+  m->agents = agents;
+  m->params_version = params().version();
+  m->vertices = w.size();
+  m->gamma = params().get_double("gamma");
+  m->bit_of_vertex.assign(static_cast<std::size_t>(w.size()), -1);
+  for (int b : w.buildings()) {
+    if (w.vertex(b).flammable) {
+      m->bit_of_vertex[static_cast<std::size_t>(b)] = static_cast<int>(m->fire_vertex.size());
+      m->fire_vertex.push_back(b);
+    }
+  }
+  m->bits = static_cast<int>(m->fire_vertex.size());
+  if (m->bits > params().get_int("max_fire_buildings")) {
+    return "optimal: " + std::to_string(m->bits) +
+           " flammable buildings exceed max_fire_buildings = " + params().get_string("max_fire_buildings");
+  }
+  if (d > w.near_radius_m() && p > 0 && m->bits > 1) {
+    return "optimal: d = " + params().get_string("d") + " m exceeds the world's near radius";
+  }
+  const double positions = std::pow(static_cast<double>(w.size()), agents);
+  const double states = positions * std::ldexp(1.0, m->bits);
+  const double limit = static_cast<double>(params().get_int("max_joint_states"));
+  if (states > limit) {
+    std::ostringstream os;
+    os << "optimal: joint state space " << w.size() << "^" << agents << " positions x 2^" << m->bits
+       << " fire states = " << states
+       << " states exceeds max_joint_states = " << params().get_int("max_joint_states");
+    return os.str();
+  }
+  const double memory_mb = states * 8.0 * (horizon + 3) / (1024.0 * 1024.0);
+  if (memory_mb > static_cast<double>(params().get_int("max_memory_mb"))) {
+    std::ostringstream os;
+    os << "optimal: " << states << " states x " << horizon + 1 << " value functions need " << memory_mb
+       << " MB, more than max_memory_mb = " << params().get_int("max_memory_mb");
+    return os.str();
+  }
+  m->positions = static_cast<std::int64_t>(positions);
+  const auto fire_states = static_cast<std::uint32_t>(1U << m->bits);
+  // Occupancy mask per joint position; columns sorted by mask so each group is a contiguous block.
+  std::vector<std::uint32_t> mask_of(static_cast<std::size_t>(m->positions), 0);
+  std::vector<int> digits(static_cast<std::size_t>(agents));
+  for (std::int64_t jp = 0; jp < m->positions; ++jp) {
+    std::int64_t x = jp;
+    std::uint32_t mask = 0;
+    for (int i = 0; i < agents; ++i) {
+      const int v = static_cast<int>(x % w.size());
+      x /= w.size();
+      const int bit = m->bit_of_vertex[static_cast<std::size_t>(v)];
+      if (bit >= 0) mask |= 1U << bit;
+    }
+    mask_of[static_cast<std::size_t>(jp)] = mask;
+  }
+  m->position_of_col.resize(static_cast<std::size_t>(m->positions));
+  for (std::int64_t jp = 0; jp < m->positions; ++jp)
+    m->position_of_col[static_cast<std::size_t>(jp)] = static_cast<int>(jp);
+  std::stable_sort(m->position_of_col.begin(), m->position_of_col.end(), [&](int a, int b) {
+    return mask_of[static_cast<std::size_t>(a)] < mask_of[static_cast<std::size_t>(b)];
+  });
+  m->col_of.resize(static_cast<std::size_t>(m->positions));
+  m->group_of_col.resize(static_cast<std::size_t>(m->positions));
+  for (int c = 0; c < static_cast<int>(m->positions); ++c) {
+    const int jp = m->position_of_col[static_cast<std::size_t>(c)];
+    m->col_of[static_cast<std::size_t>(jp)] = c;
+    const std::uint32_t mask = mask_of[static_cast<std::size_t>(jp)];
+    if (m->groups.empty() || m->groups.back().mask != mask) m->groups.push_back({mask, c, 0, {}});
+    ++m->groups.back().count;
+    m->group_of_col[static_cast<std::size_t>(c)] = static_cast<int>(m->groups.size()) - 1;
+  }
+  // Fire neighbours as bit masks, ignition probabilities per fire state.
+  std::vector<std::uint32_t> near_mask(static_cast<std::size_t>(m->bits), 0);
+  for (int bit = 0; bit < m->bits; ++bit) {
+    for (const NearBuilding& nb : w.near_buildings(m->fire_vertex[static_cast<std::size_t>(bit)])) {
+      if (nb.distance_m > d) break;
+      const int other = m->bit_of_vertex[static_cast<std::size_t>(nb.vertex)];
+      if (other >= 0) near_mask[static_cast<std::size_t>(bit)] |= 1U << other;
+    }
+  }
+  std::vector<double> q(
+      static_cast<std::size_t>(fire_states) * static_cast<std::size_t>(std::max(1, m->bits)), 0.0);
+  for (std::uint32_t f = 0; f < fire_states; ++f) {
+    for (int bit = 0; bit < m->bits; ++bit) {
+      if (f >> bit & 1U) continue;
+      const int burning_near = std::popcount(f & near_mask[static_cast<std::size_t>(bit)]);
+      q[f * static_cast<std::size_t>(m->bits) + static_cast<std::size_t>(bit)] =
+          std::min(1.0, p * burning_near);
+    }
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::vector<int> random_bits;
+  for (Model::Group& g : m->groups) {
+    triplets.clear();
+    for (std::uint32_t f = 0; f < fire_states; ++f) {
+      std::uint32_t base = f & ~g.mask;
+      random_bits.clear();
+      for (int bit = 0; bit < m->bits; ++bit) {
+        if ((f >> bit & 1U) || (g.mask >> bit & 1U)) continue;
+        const double qb = q[f * static_cast<std::size_t>(m->bits) + static_cast<std::size_t>(bit)];
+        if (qb >= 1.0) {
+          base |= 1U << bit;
+        } else if (qb > 0) {
+          random_bits.push_back(bit);
+        }
+      }
+      const std::uint32_t outcomes = 1U << random_bits.size();
+      for (std::uint32_t s = 0; s < outcomes; ++s) {
+        std::uint32_t next = base;
+        double prob = 1.0;
+        for (std::size_t k = 0; k < random_bits.size(); ++k) {
+          const int bit = random_bits[k];
+          const double qb = q[f * static_cast<std::size_t>(m->bits) + static_cast<std::size_t>(bit)];
+          if (s >> k & 1U) {
+            next |= 1U << bit;
+            prob *= qb;
+          } else {
+            prob *= 1.0 - qb;
+          }
+        }
+        triplets.emplace_back(static_cast<int>(f), static_cast<int>(next), prob);
+      }
+    }
+    g.t.resize(static_cast<Eigen::Index>(fire_states), static_cast<Eigen::Index>(fire_states));
+    g.t.setFromTriplets(triplets.begin(), triplets.end());
+    g.t.makeCompressed();
+  }
+  // Joint actions per column: every agent stays or moves to a neighbour.
+  m->action_offset.assign(static_cast<std::size_t>(m->positions) + 1, 0);
+  for (int c = 0; c < static_cast<int>(m->positions); ++c) {
+    std::int64_t x = m->position_of_col[static_cast<std::size_t>(c)];
+    for (int i = 0; i < agents; ++i) {
+      digits[static_cast<std::size_t>(i)] = static_cast<int>(x % w.size());
+      x /= w.size();
+    }
+    std::vector<std::int64_t> partial{0};
+    std::int64_t scale = 1;
+    for (int i = 0; i < agents; ++i) {
+      std::vector<int> moves{digits[static_cast<std::size_t>(i)]};
+      for (const Neighbour& nb : w.neighbours(digits[static_cast<std::size_t>(i)]))
+        moves.push_back(nb.vertex);
+      std::vector<std::int64_t> grown;
+      grown.reserve(partial.size() * moves.size());
+      for (std::int64_t base : partial) {
+        for (int mv : moves) grown.push_back(base + scale * mv);
+      }
+      partial = std::move(grown);
+      scale *= w.size();
+    }
+    for (std::int64_t jp : partial) m->action_col.push_back(m->col_of[static_cast<std::size_t>(jp)]);
+    m->action_offset[static_cast<std::size_t>(c) + 1] = static_cast<int>(m->action_col.size());
+  }
+  // Reward of each fire state: 1 - burning area / total area.
+  m->reward.resize(static_cast<Eigen::Index>(fire_states));
+  const double total = w.total_building_area_m2();
+  for (std::uint32_t f = 0; f < fire_states; ++f) {
+    double area = 0;
+    for (int bit = 0; bit < m->bits; ++bit) {
+      if (f >> bit & 1U) area += w.vertex(m->fire_vertex[static_cast<std::size_t>(bit)]).area_m2;
+    }
+    m->reward[static_cast<Eigen::Index>(f)] = total > 0 ? 1.0 - area / total : 1.0;
+  }
+  m->v.push_back(
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(fire_states), static_cast<Eigen::Index>(m->positions)));
+  model_ = std::move(m);
+  return {};
+}
+
+int OptimalPlanner::sweep_to(int k, const Deadline& deadline) {
+  Model& m = *model_;
+  const auto cols = static_cast<Eigen::Index>(m.positions);
+  Eigen::MatrixXd u(m.reward.size(), cols);
+  while (static_cast<int>(m.v.size()) - 1 < k) {
+    if (deadline.is_expired()) break;
+    Eigen::MatrixXd w = m.gamma * m.v.back();
+    w.colwise() += m.reward;
+    for (const Model::Group& g : m.groups)
+      u.middleCols(g.start, g.count).noalias() = g.t * w.middleCols(g.start, g.count);
+    Eigen::MatrixXd next(m.reward.size(), cols);
+    for (Eigen::Index c = 0; c < cols; ++c) {
+      const int begin = m.action_offset[static_cast<std::size_t>(c)];
+      const int end = m.action_offset[static_cast<std::size_t>(c) + 1];
+      next.col(c) = u.col(m.action_col[static_cast<std::size_t>(begin)]);
+      for (int a = begin + 1; a < end; ++a)
+        next.col(c) = next.col(c).cwiseMax(u.col(m.action_col[static_cast<std::size_t>(a)]));
+    }
+    m.v.push_back(std::move(next));
+  }
+  return static_cast<int>(m.v.size()) - 1;
+}
+
+double OptimalPlanner::optimal_value(const State& state, int horizon, std::string* error) {
+  const std::string why = prepare(state.agent_count());
+  if (!why.empty()) {
+    if (error) *error = why;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  sweep_to(horizon, Deadline::never());
+  const Model& m = *model_;
+  std::int64_t jp = 0;
+  std::int64_t scale = 1;
+  for (int v : state.agent_vertex) {
+    jp += scale * v;
+    scale *= m.vertices;
+  }
+  std::uint32_t f = 0;
+  for (int bit = 0; bit < m.bits; ++bit) {
+    if (state.is_burning(m.fire_vertex[static_cast<std::size_t>(bit)])) f |= 1U << bit;
+  }
+  return m.v[static_cast<std::size_t>(horizon)](static_cast<Eigen::Index>(f),
+                                                m.col_of[static_cast<std::size_t>(jp)]);
+}
+
+Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
+  Plan plan;
+  plan.agents.resize(state.agent_vertex.size());
+  const std::string why = prepare(state.agent_count());
+  if (!why.empty()) {
+    plan.status = PlannerStatus::kInvalidInput;
+    plan.message = why;
+    return plan;  // greedy fallback
+  }
+  const int horizon = static_cast<int>(params().get_int("horizon"));
+  const int wanted = state.steps_left > 0 ? std::min(state.steps_left, horizon) : horizon;
+  const int had = static_cast<int>(model_->v.size()) - 1;
+  const int available = sweep_to(wanted, deadline);
+  const Model& m = *model_;
+  plan.model_size.states = m.states();
+  plan.model_size.sweeps = available;  // sweeps of the model used (this call ran available - had of them)
+  (void)had;
+  plan.model_size.models = 1;
+  if (available < 1) {
+    plan.status = PlannerStatus::kTimeout;
+    plan.message = "optimal: no sweep finished before the deadline";
+    return plan;
+  }
+  const int k = std::min(wanted, available);
+  plan.status = k == wanted ? PlannerStatus::kExact : PlannerStatus::kTimeout;
+  if (k < wanted)
+    plan.message = "optimal: acted on a " + std::to_string(k) + "-step horizon, deadline passed";
+  auto position_col = [&](const std::vector<int>& pos) {
+    std::int64_t jp = 0;
+    std::int64_t scale = 1;
+    for (int v : pos) {
+      jp += scale * v;
+      scale *= m.vertices;
+    }
+    return m.col_of[static_cast<std::size_t>(jp)];
+  };
+  auto fire_of = [&](const State& s) {
+    std::uint32_t f = 0;
+    for (int bit = 0; bit < m.bits; ++bit) {
+      if (s.is_burning(m.fire_vertex[static_cast<std::size_t>(bit)])) f |= 1U << bit;
+    }
+    return f;
+  };
+  // Q(f, c') of a joint action with k steps to go, straight from the sparse row.
+  auto q_value = [&](std::uint32_t f, int next_col, int steps) {
+    const Model::Group& g =
+        m.groups[static_cast<std::size_t>(m.group_of_col[static_cast<std::size_t>(next_col)])];
+    double q = 0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(g.t, static_cast<Eigen::Index>(f));
+         it; ++it) {
+      q += it.value() *
+           (m.reward[it.col()] + m.gamma * m.v[static_cast<std::size_t>(steps - 1)](it.col(), next_col));
+    }
+    return q;
+  };
+  auto best_action = [&](int col, std::uint32_t f, int steps, double* value) {
+    int best = -1;
+    double best_q = -std::numeric_limits<double>::infinity();
+    for (int a = m.action_offset[static_cast<std::size_t>(col)];
+         a < m.action_offset[static_cast<std::size_t>(col) + 1]; ++a) {
+      const int next = m.action_col[static_cast<std::size_t>(a)];
+      const double q = q_value(f, next, steps);
+      if (q > best_q + 1e-12) {
+        best_q = q;
+        best = next;
+      }
+    }
+    if (value) *value = best_q;
+    return best;
+  };
+  auto decode = [&](int col) {
+    std::vector<int> pos(static_cast<std::size_t>(m.agents));
+    std::int64_t x = m.position_of_col[static_cast<std::size_t>(col)];
+    for (int i = 0; i < m.agents; ++i) {
+      pos[static_cast<std::size_t>(i)] = static_cast<int>(x % m.vertices);
+      x /= m.vertices;
+    }
+    return pos;
+  };
+  int col = position_col(state.agent_vertex);
+  std::uint32_t f = fire_of(state);
+  const int first = best_action(col, f, k, &plan.expected_value);
+  const std::vector<int> next = decode(first);
+  for (std::size_t i = 0; i < next.size(); ++i) plan.agents[i].next_vertex = next[i];
+  // Targets: roll the policy out on the most likely fire course (no new ignitions).
+  for (int step = k; step >= 1; --step) {
+    const int chosen = best_action(col, f, step, nullptr);
+    const std::vector<int> pos = decode(chosen);
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+      const int bit = m.bit_of_vertex[static_cast<std::size_t>(pos[i])];
+      if (bit >= 0 && (f >> bit & 1U)) {
+        auto& t = plan.agents[i].targets;
+        if (std::find(t.begin(), t.end(), pos[i]) == t.end()) t.push_back(pos[i]);
+      }
+    }
+    std::uint32_t mask =
+        m.groups[static_cast<std::size_t>(m.group_of_col[static_cast<std::size_t>(chosen)])].mask;
+    f &= ~mask;
+    col = chosen;
+    if (f == 0) break;
+  }
+  return plan;
+}
+
+}  // namespace rcrs::planner

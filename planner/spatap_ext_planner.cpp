@@ -1,0 +1,284 @@
+#include "planner/spatap_ext_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "planner/greedy_planner.h"
+#include "planner/shortest_paths.h"
+#include "planner/spatap_planner.h"
+#include "planner/task_clustering.h"
+
+namespace rcrs::planner {
+
+struct SpatapExtPlanner::Config {
+  LocalModelOptions local;
+  double gamma = 0.95;
+  double tau = 0.1;
+  double d_c = 30;
+  bool clustering = true;
+  bool presence_mass = true;
+  bool priority_order = true;
+  bool multi = true;
+  double water = 3000;
+};
+
+struct SpatapExtPlanner::AgentModel {
+  LocalModel model;
+  StaticTaskValues values;
+  Eigen::MatrixXd factor;
+  bool has_factor = false;
+  Eigen::VectorXd w;                           // value of each first move
+  std::vector<std::pair<int, double>> ranked;  // (node, score) in priority order
+};
+
+std::vector<int> coordinate_targets(const std::vector<std::vector<std::pair<int, double>>>& lists,
+                                    const std::vector<int>& capacity, std::vector<int>& load) {
+  const std::size_t n = lists.size();
+  std::vector<int> assigned(n, -1);
+  std::size_t longest = 0;
+  for (const auto& l : lists) longest = std::max(longest, l.size());
+  for (std::size_t round = 0; round < longest; ++round) {
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (assigned[i] == -1 && round < lists[i].size()) order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return lists[a][round].second > lists[b][round].second;
+    });
+    for (std::size_t i : order) {
+      const int task = lists[i][round].first;
+      if (load[static_cast<std::size_t>(task)] < capacity[static_cast<std::size_t>(task)]) {
+        ++load[static_cast<std::size_t>(task)];
+        assigned[i] = task;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (assigned[i] == -1 && !lists[i].empty()) {
+      assigned[i] = lists[i].front().first;
+      ++load[static_cast<std::size_t>(assigned[i])];
+    }
+  }
+  return assigned;
+}
+
+SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
+    : Planner(std::move(world)), graph_(this->world()) {
+  auto& p = params();
+  p.declare_int("seed", 1, 0, std::numeric_limits<std::int32_t>::max(),
+                "random seed (unused: deterministic)");
+  p.declare_int("k", 3, 1, 1000, "dynamic horizon: burning vertices the BFS looks for (paper: 3)");
+  p.declare_double("d_c", 30.0, 0.0, 10000.0, "clustering distance, m (ours: 30)");
+  p.declare_double("gamma", 0.95, 0.0, 1.0, "discount of the static-task value iteration (ours: 0.95)");
+  p.declare_double("tau", 0.1, 1e-6, 100.0,
+                   "Boltzmann temperature as a fraction of (max Q - min Q) (ours: 0.1)");
+  p.declare_int("horizon", 20, 1, 1000, "fixed horizon when dynamic_horizon is off (paper: 20)");
+  p.declare_int("horizon_cap", 100, 1, 10000, "upper bound on every horizon (ours: 100)");
+  p.declare_bool("clustering", true, "step 1-2: task clustering and cluster assignment");
+  p.declare_bool("pruning", true, "step 3: shortest-path pruning");
+  p.declare_bool("dynamic_horizon", true, "step 3: horizon from a BFS until k burning vertices");
+  p.declare_bool("presence_mass", true, "step 4: presence mass of the other agents");
+  p.declare_bool("priority_order", true,
+                 "step 5: act on a DFS priority order of targets (off: on the values)");
+  p.declare_bool(
+      "multi_agent_targets", true,
+      "several agents per target up to need / water_per_agent_step (beyond the paper; off: one each)");
+  p.declare_double("water_per_agent_step", 3000.0, 1.0, 1e9,
+                   "water one agent delivers per step (RCRS fire.extinguish.max-sum)");
+}
+
+bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& agents,
+                                   const std::vector<double>& reward, const Config& c,
+                                   const Deadline& deadline, std::vector<AgentModel>& out, ModelSize& size) {
+  out.clear();
+  out.resize(agents.size());
+  int max_h = 0;
+  for (std::size_t j = 0; j < agents.size(); ++j) {
+    if (deadline.is_expired()) return false;
+    AgentModel& a = out[j];
+    const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(agents[j])]);
+    a.model = build_local_model(graph_, start, reward, c.local, scratch_);
+    a.values = solve_static_tasks(a.model, c.gamma, nullptr);
+    size.states += a.model.size();
+    size.sweeps += a.model.horizon;
+    ++size.models;
+    max_h = std::max(max_h, a.model.horizon);
+  }
+  if (c.presence_mass && agents.size() > 1) {
+    field_.reset(graph_.node_count(), max_h);
+    std::vector<Eigen::MatrixXd> occupancy(agents.size());
+    for (std::size_t j = 0; j < agents.size(); ++j) {
+      if (deadline.is_expired()) return false;
+      occupancy[j] = boltzmann_occupancy(out[j].model, out[j].values, c.gamma, c.tau);
+      field_.add(out[j].model, occupancy[j]);
+    }
+    for (std::size_t j = 0; j < agents.size(); ++j) {
+      if (deadline.is_expired()) return false;
+      AgentModel& a = out[j];
+      const double f = presence_scale(a.model, a.values);
+      a.factor = presence_factor(a.model, occupancy[j], field_, f);
+      a.has_factor = true;
+      a.values = solve_static_tasks(a.model, c.gamma, &a.factor);
+      size.sweeps += a.model.horizon;
+    }
+  }
+  for (AgentModel& a : out) {
+    const LocalModel& m = a.model;
+    a.w = m.horizon > 0 ? move_values(m, a.values, m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
+                        : m.reward;
+    const std::vector<int> hops = hop_distances(m);
+    std::vector<int> order;
+    if (c.priority_order) {
+      order = priority_order(m, a.w);
+    } else {
+      // Acting on the values: tasks ranked by the value of reaching them (discounted reward).
+      order = m.tasks;
+    }
+    a.ranked.clear();
+    for (int t : order) {
+      const int h = hops[static_cast<std::size_t>(t)];
+      if (h < 0) continue;
+      a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.gamma, h));
+    }
+    if (!c.priority_order) {
+      std::stable_sort(a.ranked.begin(), a.ranked.end(),
+                       [](const auto& x, const auto& y) { return x.second > y.second; });
+    }
+  }
+  return true;
+}
+
+Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
+  const auto& p = params();
+  Config c;
+  c.local.k = static_cast<int>(p.get_int("k"));
+  c.local.dynamic_horizon = p.get_bool("dynamic_horizon");
+  c.local.horizon = static_cast<int>(p.get_int("horizon"));
+  c.local.horizon_cap = static_cast<int>(p.get_int("horizon_cap"));
+  c.local.pruning = p.get_bool("pruning");
+  c.gamma = p.get_double("gamma");
+  c.tau = p.get_double("tau");
+  c.d_c = p.get_double("d_c");
+  c.clustering = p.get_bool("clustering");
+  c.presence_mass = p.get_bool("presence_mass");
+  c.priority_order = p.get_bool("priority_order");
+  c.multi = p.get_bool("multi_agent_targets");
+  c.water = p.get_double("water_per_agent_step");
+
+  const int n = state.agent_count();
+  Plan plan;
+  plan.status = PlannerStatus::kApproximate;
+  plan.agents.resize(static_cast<std::size_t>(n));
+  std::vector<int> tasks;
+  for (int b : world().buildings()) {
+    if (state.is_burning(b) && state.weight(b) > 0) tasks.push_back(b);
+  }
+  if (tasks.empty()) {
+    for (int i = 0; i < n; ++i)
+      plan.agents[static_cast<std::size_t>(i)].next_vertex = state.agent_vertex[static_cast<std::size_t>(i)];
+    return plan;
+  }
+  if (deadline.is_expired()) return plan;  // every agent gets the greedy fallback
+
+  // Steps 1-2: clusters and cluster assignment.
+  std::vector<std::vector<int>> clusters;
+  std::vector<int> group_of_agent(static_cast<std::size_t>(n), 0);
+  if (c.clustering) {
+    clusters = cluster_tasks(world(), tasks, c.d_c);
+    graph_.set_clusters(clusters);
+    const int base = world().size();
+    std::vector<double> reward(static_cast<std::size_t>(graph_.node_count()), 0.0);
+    std::vector<int> capacity(static_cast<std::size_t>(graph_.node_count()), 0);
+    for (std::size_t ci = 0; ci < clusters.size(); ++ci) {
+      const auto node = static_cast<std::size_t>(base) + ci;
+      for (int b : clusters[ci]) {
+        reward[node] += task_reward(world(), state, b);
+        capacity[node] += target_capacity(state, b, c.multi, c.water);
+      }
+    }
+    std::vector<int> all(static_cast<std::size_t>(n));
+    std::iota(all.begin(), all.end(), 0);
+    std::vector<AgentModel> level1;
+    const bool done = solve_level(state, all, reward, c, deadline, level1, plan.model_size);
+    graph_.set_clusters({});
+    if (!done) return plan;
+    std::vector<std::vector<std::pair<int, double>>> lists;
+    for (const AgentModel& a : level1) lists.push_back(a.ranked);
+    std::vector<int> load(capacity.size(), 0);
+    const std::vector<int> assigned = coordinate_targets(lists, capacity, load);
+    for (int i = 0; i < n; ++i) {
+      const int node = assigned[static_cast<std::size_t>(i)];
+      group_of_agent[static_cast<std::size_t>(i)] = node >= base ? node - base : -1;
+      plan.agents[static_cast<std::size_t>(i)].cluster = group_of_agent[static_cast<std::size_t>(i)];
+    }
+  } else {
+    clusters = {tasks};
+  }
+
+  // Step 3-5 inside each cluster.
+  std::vector<int> capacity(static_cast<std::size_t>(world().size()), 0);
+  for (int b : tasks) capacity[static_cast<std::size_t>(b)] = target_capacity(state, b, c.multi, c.water);
+  std::vector<int> load(capacity.size(), 0);
+  std::vector<double> reward(static_cast<std::size_t>(world().size()), 0.0);
+  std::vector<AgentModel> level2;
+  for (std::size_t g = 0; g < clusters.size(); ++g) {
+    std::vector<int> members;
+    for (int i = 0; i < n; ++i) {
+      if (group_of_agent[static_cast<std::size_t>(i)] == static_cast<int>(g)) members.push_back(i);
+    }
+    if (members.empty()) continue;
+    for (int b : clusters[g]) reward[static_cast<std::size_t>(b)] = task_reward(world(), state, b);
+    const bool done = solve_level(state, members, reward, c, deadline, level2, plan.model_size);
+    for (int b : clusters[g]) reward[static_cast<std::size_t>(b)] = 0.0;
+    if (!done) return plan;
+    std::vector<std::vector<std::pair<int, double>>> lists;
+    for (const AgentModel& a : level2) lists.push_back(a.ranked);
+    const std::vector<int> assigned = coordinate_targets(lists, capacity, load);
+    for (std::size_t j = 0; j < members.size(); ++j) {
+      const auto i = static_cast<std::size_t>(members[j]);
+      AgentPlan& out = plan.agents[i];
+      const AgentModel& a = level2[j];
+      const LocalModel& m = a.model;
+      const int target = assigned[j];
+      if (target < 0) {
+        // The cluster lies beyond the horizon cap: head for its nearest member (shortest path).
+        IncrementalDijkstra search(world());
+        search.reset(state.agent_vertex[i]);
+        for (int v = search.next(); v != -1; v = search.next()) {
+          if (std::find(clusters[g].begin(), clusters[g].end(), v) != clusters[g].end()) {
+            out.targets = {v};
+            out.next_vertex = search.first_step_to(v);
+            break;
+          }
+        }
+        continue;  // unreachable cluster: next_vertex stays -1 -> greedy fallback
+      }
+      out.targets.push_back(target);
+      for (const auto& [node, score] : a.ranked) {
+        if (node != target) out.targets.push_back(node);
+      }
+      const auto local_target =
+          static_cast<int>(std::find(m.node.begin(), m.node.end(), target) - m.node.begin());
+      int step = -1;
+      if (!c.priority_order) {
+        // Act on the value function; ties towards the target.
+        std::vector<int> options{m.start};
+        for (const auto& [s, len] : m.adj[static_cast<std::size_t>(m.start)]) options.push_back(s);
+        const int toward = first_step_towards(m, local_target, a.w);
+        step = options.front();
+        for (int o : options) {
+          if (a.w[o] > a.w[step] || (a.w[o] == a.w[step] && o == toward)) step = o;
+        }
+        if (a.w[step] <= 0) step = toward;
+      } else {
+        step = first_step_towards(m, local_target, a.w);
+      }
+      if (step >= 0) out.next_vertex = m.node[static_cast<std::size_t>(step)];
+    }
+  }
+  return plan;
+}
+
+}  // namespace rcrs::planner

@@ -1,0 +1,55 @@
+#pragma once
+/// @file SPATAP-Ext (Aşık & Akın 2016), per decision step, each approximation a switchable parameter:
+///  1. `clustering`: burning buildings closer than `d_c` join one task cluster (contracted into one node
+///  whose
+///     reward is the members' summed weighted area);
+///  2. cluster assignment: every agent solves the static-task model over the clustered graph and lists the
+///     clusters by priority; agents are matched to clusters (capacity = members' summed target capacity);
+///  3. inside its cluster: `pruning` (shortest-path vertices only), `dynamic_horizon` (BFS until `k` burning
+///     vertices; else fixed `horizon`), value iteration with `gamma`, capped by `horizon_cap`;
+///  4. `presence_mass`: Boltzmann policies (`tau`) of the other agents of the same level / cluster discount
+///  values;
+///  5. `priority_order`: a depth-first walk of the value function orders the agent's targets and it walks
+///  towards
+///     the first one (off: it acts on the value function directly, like SPATAP).
+/// Coordination: two agents never share a target unless `multi_agent_targets` is on and the building's water
+/// need calls for more (capacity ceil(need / water_per_agent_step)); beyond the paper. When all capacity is
+/// taken, a spare agent joins its first choice. With clustering off, step 2 is skipped and all agents plan
+/// over all burning buildings at once. Model size = all local models' states and sweeps (both levels).
+
+#include <memory>
+#include <vector>
+
+#include "planner/planner.h"
+#include "planner/static_task_model.h"
+
+namespace rcrs::planner {
+
+/// The SPATAP-Ext planner "spatap_ext".
+class SpatapExtPlanner final : public Planner {
+ public:
+  /// Declares the parameters listed in registry.h.
+  explicit SpatapExtPlanner(std::shared_ptr<const World> world);
+  std::string_view name() const override { return "spatap_ext"; }
+
+ protected:
+  Plan solve(const State& state, const Deadline& deadline) override;
+
+ private:
+  struct Config;
+  struct AgentModel;
+  bool solve_level(const State& state, const std::vector<int>& agents, const std::vector<double>& reward,
+                   const Config& config, const Deadline& deadline, std::vector<AgentModel>& out,
+                   ModelSize& size);
+  NodeGraph graph_;
+  LocalModelScratch scratch_;
+  PresenceField field_;
+};
+
+/// Matches agents to tasks: round r gives every unassigned agent its r-th listed task if it has capacity
+/// left, higher scores first; agents left over join their first choice. lists[i] = (task, score) in priority
+/// order. Returns the task per agent (-1 for an empty list); `load` (per task id) is updated.
+std::vector<int> coordinate_targets(const std::vector<std::vector<std::pair<int, double>>>& lists,
+                                    const std::vector<int>& capacity, std::vector<int>& load);
+
+}  // namespace rcrs::planner

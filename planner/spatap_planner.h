@@ -1,0 +1,53 @@
+#pragma once
+/// @file SA and SPATAP baselines (paper Table 1).
+///
+/// SA ("sa"): every agent solves the static-task model over the whole graph within `horizon` hops, as if
+/// alone, and acts on its value function; agents on the same vertex do not pick the same best move. SPATAP
+/// ("spatap", Claes et al. 2015): SA plus presence mass (Boltzmann policies of the others discount the value
+/// of the states they will occupy), same coordination. Both report the ball sizes and sweeps solved. An agent
+/// with no task inside its horizon gets the greedy fallback.
+
+#include <memory>
+
+#include "planner/planner.h"
+#include "planner/static_task_model.h"
+
+namespace rcrs::planner {
+
+/// Shared implementation of SA and SPATAP.
+class ValueFunctionPlanner : public Planner {
+ public:
+  /// `presence_mass` selects SPATAP (true) or SA (false).
+  ValueFunctionPlanner(std::shared_ptr<const World> world, bool presence_mass);
+
+ protected:
+  Plan solve(const State& state, const Deadline& deadline) override;
+
+ private:
+  bool presence_mass_;
+  NodeGraph graph_;
+  LocalModelScratch scratch_;
+  PresenceField field_;
+};
+
+/// The single-agent baseline "sa".
+class SingleAgentPlanner final : public ValueFunctionPlanner {
+ public:
+  /// Declares seed, gamma, horizon, multi_agent_targets, water_per_agent_step.
+  explicit SingleAgentPlanner(std::shared_ptr<const World> world)
+      : ValueFunctionPlanner(std::move(world), false) {}
+  std::string_view name() const override { return "sa"; }
+};
+
+/// The SPATAP baseline "spatap" (single agent + presence mass + static tasks, fixed horizon).
+class SpatapPlanner final : public ValueFunctionPlanner {
+ public:
+  /// Declares seed, gamma, horizon, tau, multi_agent_targets, water_per_agent_step.
+  explicit SpatapPlanner(std::shared_ptr<const World> world) : ValueFunctionPlanner(std::move(world), true) {}
+  std::string_view name() const override { return "spatap"; }
+};
+
+/// Reward of putting out building v in the static-task models: weighted area / total area (tiny when area 0).
+double task_reward(const World& world, const State& state, int v);
+
+}  // namespace rcrs::planner

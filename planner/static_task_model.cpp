@@ -1,0 +1,376 @@
+#include "planner/static_task_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+
+namespace rcrs::planner {
+
+NodeGraph::NodeGraph(const World& world) : world_(&world), node_of_(static_cast<std::size_t>(world.size())) {
+  for (int v = 0; v < world.size(); ++v) node_of_[static_cast<std::size_t>(v)] = v;
+}
+
+void NodeGraph::set_clusters(const std::vector<std::vector<int>>& clusters) {
+  for (int v : contracted_) node_of_[static_cast<std::size_t>(v)] = v;
+  contracted_.clear();
+  cluster_adjacency_.assign(clusters.size(), {});
+  const int base = world_->size();
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    for (int v : clusters[c]) {
+      node_of_[static_cast<std::size_t>(v)] = base + static_cast<int>(c);
+      contracted_.push_back(v);
+    }
+  }
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    std::vector<Neighbour>& adj = cluster_adjacency_[c];
+    const int self = base + static_cast<int>(c);
+    for (int v : clusters[c]) {
+      for (const Neighbour& n : world_->neighbours(v)) {
+        const int other = node_of(n.vertex);
+        if (other == self) continue;
+        auto it =
+            std::find_if(adj.begin(), adj.end(), [other](const Neighbour& x) { return x.vertex == other; });
+        if (it == adj.end()) {
+          adj.push_back({other, n.length_mm});
+        } else {
+          it->length_mm = std::min(it->length_mm, n.length_mm);
+        }
+      }
+    }
+    std::sort(adj.begin(), adj.end(),
+              [](const Neighbour& a, const Neighbour& b) { return a.vertex < b.vertex; });
+  }
+}
+
+namespace {
+
+std::vector<double> local_dijkstra(const LocalModel& m, int source) {
+  std::vector<double> dist(static_cast<std::size_t>(m.size()), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  dist[static_cast<std::size_t>(source)] = 0;
+  heap.emplace(0.0, source);
+  while (!heap.empty()) {
+    auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist[static_cast<std::size_t>(u)]) continue;
+    for (const auto& [w, len] : m.adj[static_cast<std::size_t>(u)]) {
+      const double nd = d + len;
+      if (nd < dist[static_cast<std::size_t>(w)]) {
+        dist[static_cast<std::size_t>(w)] = nd;
+        heap.emplace(nd, w);
+      }
+    }
+  }
+  return dist;
+}
+
+// Keeps only local states with keep[i]; re-indexes everything.
+LocalModel compact(const LocalModel& m, const std::vector<std::uint8_t>& keep) {
+  std::vector<int> new_index(static_cast<std::size_t>(m.size()), -1);
+  LocalModel out;
+  for (int i = 0; i < m.size(); ++i) {
+    if (keep[static_cast<std::size_t>(i)]) {
+      new_index[static_cast<std::size_t>(i)] = static_cast<int>(out.node.size());
+      out.node.push_back(m.node[static_cast<std::size_t>(i)]);
+    }
+  }
+  out.adj.resize(out.node.size());
+  out.reward.resize(static_cast<Eigen::Index>(out.node.size()));
+  for (int i = 0; i < m.size(); ++i) {
+    const int ni = new_index[static_cast<std::size_t>(i)];
+    if (ni < 0) continue;
+    out.reward[ni] = m.reward[i];
+    for (const auto& [w, len] : m.adj[static_cast<std::size_t>(i)]) {
+      const int nw = new_index[static_cast<std::size_t>(w)];
+      if (nw >= 0) out.adj[static_cast<std::size_t>(ni)].emplace_back(nw, len);
+    }
+  }
+  for (int t : m.tasks) {
+    if (new_index[static_cast<std::size_t>(t)] >= 0)
+      out.tasks.push_back(new_index[static_cast<std::size_t>(t)]);
+  }
+  out.start = new_index[static_cast<std::size_t>(m.start)];
+  out.horizon = m.horizon;
+  return out;
+}
+
+}  // namespace
+
+LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<const double> task_reward,
+                             const LocalModelOptions& options, LocalModelScratch& scratch) {
+  const auto n_nodes = static_cast<std::size_t>(graph.node_count());
+  if (scratch.local_of.size() < n_nodes) {
+    scratch.local_of.assign(n_nodes, -1);
+    scratch.depth.assign(n_nodes, -1);
+  }
+  const int cap = std::max(0, options.horizon_cap);
+  const int limit = options.dynamic_horizon ? cap : std::min(std::max(0, options.horizon), cap);
+  LocalModel m;
+  // Breadth-first search by hops (the static-task model moves one edge per step).
+  std::vector<int> depth_of_local;
+  auto discover = [&](int node, int depth) {
+    scratch.local_of[static_cast<std::size_t>(node)] = static_cast<int>(m.node.size());
+    scratch.depth[static_cast<std::size_t>(node)] = depth;
+    m.node.push_back(node);
+    depth_of_local.push_back(depth);
+    if (task_reward[static_cast<std::size_t>(node)] > 0)
+      m.tasks.push_back(static_cast<int>(m.node.size()) - 1);
+  };
+  discover(start_node, 0);
+  int deepest_task = m.tasks.empty() ? -1 : 0;
+  bool stop = options.dynamic_horizon && static_cast<int>(m.tasks.size()) >= options.k;
+  for (std::size_t head = 0; head < m.node.size() && !stop; ++head) {
+    const int u = m.node[head];
+    const int du = depth_of_local[head];
+    if (du >= limit) break;
+    graph.for_each_neighbour(u, [&](int w, double) {
+      if (stop || scratch.local_of[static_cast<std::size_t>(w)] != -1) return;
+      discover(w, du + 1);
+      if (task_reward[static_cast<std::size_t>(w)] > 0) {
+        deepest_task = du + 1;
+        if (options.dynamic_horizon && static_cast<int>(m.tasks.size()) >= options.k) stop = true;
+      }
+    });
+  }
+  m.horizon = options.dynamic_horizon ? std::max(0, deepest_task) : limit;
+  // Local adjacency among the visited nodes (shortest parallel edge kept).
+  m.adj.resize(m.node.size());
+  m.reward.resize(static_cast<Eigen::Index>(m.node.size()));
+  for (std::size_t i = 0; i < m.node.size(); ++i) {
+    m.reward[static_cast<Eigen::Index>(i)] = task_reward[static_cast<std::size_t>(m.node[i])];
+    auto& adj = m.adj[i];
+    graph.for_each_neighbour(m.node[i], [&](int w, double len) {
+      const int lw = scratch.local_of[static_cast<std::size_t>(w)];
+      if (lw < 0 || lw == static_cast<int>(i)) return;
+      auto it = std::find_if(adj.begin(), adj.end(), [lw](const auto& p) { return p.first == lw; });
+      if (it == adj.end()) {
+        adj.emplace_back(lw, len);
+      } else {
+        it->second = std::min(it->second, len);
+      }
+    });
+  }
+  for (int node : m.node) {
+    scratch.local_of[static_cast<std::size_t>(node)] = -1;
+    scratch.depth[static_cast<std::size_t>(node)] = -1;
+  }
+  m.start = 0;
+  if (options.pruning && !m.tasks.empty()) {
+    constexpr double kEps = 1e-6;
+    std::vector<std::uint8_t> keep(static_cast<std::size_t>(m.size()), 0);
+    keep[static_cast<std::size_t>(m.start)] = 1;
+    const std::vector<double> from_start = local_dijkstra(m, m.start);
+    std::vector<std::vector<double>> from_task;
+    from_task.reserve(m.tasks.size());
+    for (int t : m.tasks) {
+      from_task.push_back(local_dijkstra(m, t));
+      keep[static_cast<std::size_t>(t)] = 1;
+    }
+    for (int v = 0; v < m.size(); ++v) {
+      if (keep[static_cast<std::size_t>(v)]) continue;
+      const auto vi = static_cast<std::size_t>(v);
+      for (std::size_t a = 0; a < m.tasks.size() && !keep[vi]; ++a) {
+        const double total = from_start[static_cast<std::size_t>(m.tasks[a])];
+        if (std::isfinite(total) && from_start[vi] + from_task[a][vi] <= total + kEps) keep[vi] = 1;
+        for (std::size_t b = a + 1; b < m.tasks.size() && !keep[vi]; ++b) {
+          const double between = from_task[a][static_cast<std::size_t>(m.tasks[b])];
+          if (std::isfinite(between) && from_task[a][vi] + from_task[b][vi] <= between + kEps) keep[vi] = 1;
+        }
+      }
+    }
+    m = compact(m, keep);
+    // The pruned graph may need more hops than the BFS depth to reach a kept task.
+    const std::vector<int> hops = hop_distances(m);
+    int needed = 0;
+    for (int t : m.tasks) needed = std::max(needed, hops[static_cast<std::size_t>(t)]);
+    m.horizon = std::min(cap, std::max(m.horizon, needed));
+  }
+  return m;
+}
+
+Eigen::VectorXd move_values(const LocalModel& model, const StaticTaskValues& values, int k, double gamma,
+                            const Eigen::MatrixXd* presence_factor) {
+  const int t = values.horizon - k + 1;
+  if (presence_factor != nullptr && t >= 1 && t < presence_factor->cols()) {
+    return model.reward + gamma * presence_factor->col(t).cwiseProduct(values.v.col(k - 1));
+  }
+  return model.reward + gamma * values.v.col(k - 1);
+}
+
+StaticTaskValues solve_static_tasks(const LocalModel& model, double gamma,
+                                    const Eigen::MatrixXd* presence_factor) {
+  StaticTaskValues out;
+  out.horizon = model.horizon;
+  const auto n = static_cast<Eigen::Index>(model.size());
+  out.v = Eigen::MatrixXd::Zero(n, model.horizon + 1);
+  for (int k = 1; k <= model.horizon; ++k) {
+    const Eigen::VectorXd w = move_values(model, out, k, gamma, presence_factor);
+    for (Eigen::Index s = 0; s < n; ++s) {
+      double best = w[s];  // stay
+      for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) best = std::max(best, w[a]);
+      out.v(s, k) = best;
+    }
+  }
+  return out;
+}
+
+Eigen::MatrixXd boltzmann_occupancy(const LocalModel& model, const StaticTaskValues& values, double gamma,
+                                    double tau) {
+  const int h = values.horizon;
+  const auto n = static_cast<Eigen::Index>(model.size());
+  Eigen::MatrixXd occ = Eigen::MatrixXd::Zero(n, h + 1);
+  occ(model.start, 0) = 1.0;
+  std::vector<double> q;
+  for (int t = 0; t < h; ++t) {
+    const Eigen::VectorXd w = move_values(model, values, h - t, gamma, nullptr);
+    for (Eigen::Index s = 0; s < n; ++s) {
+      const double mass = occ(s, t);
+      if (mass <= 0) continue;
+      const auto& adj = model.adj[static_cast<std::size_t>(s)];
+      q.assign(1, w[s]);
+      for (const auto& [a, len] : adj) q.push_back(w[a]);
+      const double qmax = *std::max_element(q.begin(), q.end());
+      const double qmin = *std::min_element(q.begin(), q.end());
+      const double temperature = tau * (qmax - qmin);
+      double z = 0;
+      for (double& x : q) {
+        x = temperature > 1e-12 ? std::exp((x - qmax) / temperature) : 1.0;
+        z += x;
+      }
+      occ(s, t + 1) += mass * q[0] / z;
+      for (std::size_t j = 0; j < adj.size(); ++j) occ(adj[j].first, t + 1) += mass * q[j + 1] / z;
+    }
+  }
+  return occ;
+}
+
+void PresenceField::reset(int node_count, int max_time) {
+  for (int node : touched_) slot_of_[static_cast<std::size_t>(node)] = -1;
+  touched_.clear();
+  data_.clear();
+  if (slot_of_.size() < static_cast<std::size_t>(node_count))
+    slot_of_.resize(static_cast<std::size_t>(node_count), -1);
+  max_time_ = std::max(0, max_time);
+}
+
+void PresenceField::add(const LocalModel& model, const Eigen::MatrixXd& occupancy) {
+  const auto width = static_cast<std::size_t>(max_time_ + 1);
+  const auto last = static_cast<int>(occupancy.cols()) - 1;
+  for (int s = 0; s < model.size(); ++s) {
+    if (occupancy.row(s).maxCoeff() <= 0) continue;
+    const int node = model.node[static_cast<std::size_t>(s)];
+    int& slot = slot_of_[static_cast<std::size_t>(node)];
+    if (slot < 0) {
+      slot = static_cast<int>(data_.size() / width);
+      touched_.push_back(node);
+      data_.resize(data_.size() + width, 0.0);
+    }
+    double* row = data_.data() + static_cast<std::size_t>(slot) * width;
+    for (int t = 0; t <= max_time_; ++t) row[t] += occupancy(s, std::min(t, last));
+  }
+}
+
+double PresenceField::get(int node, int t) const {
+  if (node < 0 || static_cast<std::size_t>(node) >= slot_of_.size()) return 0;
+  const int slot = slot_of_[static_cast<std::size_t>(node)];
+  if (slot < 0) return 0;
+  t = std::clamp(t, 0, max_time_);
+  return data_[static_cast<std::size_t>(slot) * static_cast<std::size_t>(max_time_ + 1) +
+               static_cast<std::size_t>(t)];
+}
+
+Eigen::MatrixXd presence_factor(const LocalModel& model, const Eigen::MatrixXd& own_occupancy,
+                                const PresenceField& field, double f) {
+  const int h = model.horizon;
+  Eigen::MatrixXd c = Eigen::MatrixXd::Ones(model.size(), h + 1);
+  const auto last = static_cast<int>(own_occupancy.cols()) - 1;
+  for (int s = 0; s < model.size(); ++s) {
+    const int node = model.node[static_cast<std::size_t>(s)];
+    for (int t = 1; t <= h; ++t) {
+      const double others = field.get(node, t) - own_occupancy(s, std::min(t, last));
+      c(s, t) = std::clamp(1.0 - f * std::max(0.0, others), 0.0, 1.0);
+    }
+  }
+  return c;
+}
+
+double presence_scale(const LocalModel& model, const StaticTaskValues& values) {
+  const double max_value = values.v.size() == 0 ? 0.0 : values.v.maxCoeff();
+  const double max_reward = model.reward.size() == 0 ? 0.0 : model.reward.maxCoeff();
+  return max_value > 0 ? max_reward / max_value : 0.0;
+}
+
+std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& key) {
+  std::vector<int> order;
+  std::vector<std::uint8_t> visited(static_cast<std::size_t>(model.size()), 0);
+  std::vector<std::uint8_t> is_task(static_cast<std::size_t>(model.size()), 0);
+  for (int t : model.tasks) is_task[static_cast<std::size_t>(t)] = 1;
+  auto children = [&](int s) {
+    std::vector<int> c;
+    for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) c.push_back(a);
+    std::sort(c.begin(), c.end(),
+              [&](int x, int y) { return key[x] > key[y] || (key[x] == key[y] && x < y); });
+    return c;
+  };
+  struct Frame {
+    std::vector<int> children;
+    std::size_t next = 0;
+  };
+  std::vector<Frame> stack;
+  visited[static_cast<std::size_t>(model.start)] = 1;
+  if (is_task[static_cast<std::size_t>(model.start)]) order.push_back(model.start);
+  stack.push_back({children(model.start), 0});
+  while (!stack.empty()) {
+    Frame& f = stack.back();
+    if (f.next >= f.children.size()) {
+      stack.pop_back();
+      continue;
+    }
+    const int c = f.children[f.next++];
+    if (visited[static_cast<std::size_t>(c)]) continue;
+    visited[static_cast<std::size_t>(c)] = 1;
+    if (is_task[static_cast<std::size_t>(c)]) order.push_back(c);
+    stack.push_back({children(c), 0});
+  }
+  return order;
+}
+
+std::vector<int> hop_distances(const LocalModel& model) {
+  std::vector<int> hops(static_cast<std::size_t>(model.size()), -1);
+  if (model.size() == 0) return hops;
+  std::vector<int> queue{model.start};
+  hops[static_cast<std::size_t>(model.start)] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int u = queue[head];
+    for (const auto& [w, len] : model.adj[static_cast<std::size_t>(u)]) {
+      if (hops[static_cast<std::size_t>(w)] == -1) {
+        hops[static_cast<std::size_t>(w)] = hops[static_cast<std::size_t>(u)] + 1;
+        queue.push_back(w);
+      }
+    }
+  }
+  return hops;
+}
+
+int first_step_towards(const LocalModel& model, int target, const Eigen::VectorXd& key) {
+  if (target == model.start) return model.start;
+  const std::vector<double> dist = local_dijkstra(model, target);
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const auto& [a, len] : model.adj[static_cast<std::size_t>(model.start)]) {
+    const double d = len + dist[static_cast<std::size_t>(a)];
+    if (!std::isfinite(d)) continue;
+    const bool better = d < best_d - 1e-9 || (std::abs(d - best_d) <= 1e-9 &&
+                                              (key[a] > key[best] || (key[a] == key[best] && a < best)));
+    if (best == -1 || better) {
+      best = a;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+}  // namespace rcrs::planner
