@@ -6,3 +6,12 @@ rcrs_add_test(agent_map_test
     gml_map_test.cpp
     scenario_test.cpp
   LINKS rcrs::agent_core)
+
+# ---- fire team (issue 6): config, radio codec, world model, execution, agents -------------------------------
+rcrs_add_test(agent_fire_test
+  SOURCES
+    agent_config_test.cpp
+    fire_executor_test.cpp
+    radio_codec_test.cpp
+    world_model_test.cpp
+  LINKS rcrs::agent_core)

@@ -1,0 +1,102 @@
+#pragma once
+/// @file The fire team's configuration: one table of keys (type, default, range, help) that drives both the
+/// `key: value` config file (config/agent.cfg, RCRS .cfg style, `#` comments) and `--set key=value` on the
+/// command line; a typed `AgentSettings` struct goes down to the agents.
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rcrs::agent {
+
+/// Raised for a bad key, value or file; the message names the key and, when there is one, the file and line.
+class ConfigFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The value kind of one config key.
+enum class ConfigType { kInt, kDouble, kBool, kString };
+
+/// One row of the config table.
+struct ConfigKey {
+  std::string name;                  ///< Key, e.g. "agent.think-share".
+  ConfigType type;                   ///< Value kind.
+  std::string default_value;         ///< Default, as text.
+  double min = 0;                    ///< Smallest allowed value (numbers only).
+  double max = 0;                    ///< Largest allowed value (numbers only).
+  std::vector<std::string> choices;  ///< Allowed values (strings only; empty = any).
+  std::string help;                  ///< One line of help.
+};
+
+/// The one table of every key the team understands.
+const std::vector<ConfigKey>& config_keys();
+
+/// The typed settings the agents use (filled from a ConfigTable).
+struct AgentSettings {
+  std::string host = "localhost";        ///< kernel.host.
+  int port = 27931;                      ///< kernel.port.
+  int timesteps = 300;                   ///< kernel.timesteps (not sent by the kernel, §9).
+  std::string mode = "centre";           ///< team.mode: centre | decentralised.
+  std::string planner = "spatap_ext";    ///< team.planner: a registered planner name.
+  std::string planner_params;            ///< team.planner-params: "name=value,name=value".
+  int start_time = 0;                    ///< team.start-time: brigades stay idle before this step.
+  double think_share = 0.5;              ///< team.think-share: share of think-time given to the planner.
+  int think_time_ms = 1000;              ///< team.think-time: used when the kernel sends no think-time.
+  int assignment_timeout = 5;            ///< centre.assignment-timeout: cycles before a brigade falls back.
+  int radio_channel = 0;                 ///< radio.channel: 0 = first radio channel in the kernel config.
+  double station_bandwidth_share = 0.4;  ///< radio.station-share: bandwidth reserved for the station.
+  int report_max_age = 40;               ///< world.report-max-age: older fire information is dropped.
+  double confidence_half_life = 12.0;    ///< world.confidence-half-life: cycles for confidence to halve.
+  double confidence_min = 0.15;          ///< world.confidence-min: fires below it are not planned.
+  double refill_low = 0.25;              ///< water.refill-low: go refill below this share of the tank.
+  double refill_full = 0.95;             ///< water.refill-full: rest in the refuge until this share.
+  double water_per_m2 = 12.0;            ///< water.per-m2: water a fresh fire needs per m² of total area.
+  double water_growth = 0.12;            ///< water.growth: extra need per cycle a fire has burnt.
+  double los_range_mm = 30000;           ///< search.view-range: assumed line-of-sight range (mm).
+  double search_spread_mm = 60000;       ///< search.spread: brigades' search goals at least this apart.
+  double range_margin = 0.9;             ///< move.range-margin: approach to this share of max-distance.
+  double building_path_penalty = 3.0;    ///< move.building-penalty: path cost factor inside buildings.
+  int seed = 1;                          ///< team.seed: tie-breaking seed.
+};
+
+/// Config values by key, validated against the table; loaded from files and `--set` overrides.
+class ConfigTable {
+ public:
+  /// A table holding every key's default.
+  ConfigTable();
+
+  /// Reads a `key: value` file (`#` comments, blank lines); throws ConfigFileError naming file, line and key.
+  void load_file(const std::string& path);
+  /// Reads `key: value` text; `source` names it in errors.
+  void load_text(const std::string& text, const std::string& source);
+  /// Sets one key from text; throws ConfigFileError naming the key and `source` when unknown or out of range.
+  void set(const std::string& key, const std::string& value, const std::string& source = "--set");
+  /// Applies a `key=value` override (the --set flag).
+  void apply_override(const std::string& key_equals_value);
+
+  /// The raw text of a key (throws for unknown keys).
+  const std::string& get(const std::string& key) const;
+  /// An int key.
+  int get_int(const std::string& key) const;
+  /// A double key.
+  double get_double(const std::string& key) const;
+  /// A bool key.
+  bool get_bool(const std::string& key) const;
+
+  /// The typed settings.
+  AgentSettings settings() const;
+  /// The default config file text, generated from the table (help as comments).
+  static std::string render_default_file();
+  /// A help text listing every key with its type, default, range and help.
+  static std::string help_text();
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+/// Splits "a=1,b=2" into pairs; throws ConfigFileError on an entry without '='.
+std::map<std::string, std::string> parse_param_list(const std::string& text, const std::string& key);
+
+}  // namespace rcrs::agent

@@ -1,0 +1,60 @@
+#pragma once
+/// @file Paths over the map's passable areas for AKMove (§5.7): a graph of areas joined by passable edges,
+/// weighted by centroid distance (buildings cost more, so brigades keep to roads), and Dijkstra searches that
+/// stop at the first area satisfying a goal (in range of a target, a water source, ...).
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "rcrs_protocol/entity.h"
+
+namespace rcrs::agent {
+
+/// A path of area ids from the start area (included) to the goal area, and its cost in mm.
+struct AreaPath {
+  std::vector<EntityId> areas;  ///< Start first; each adjacent to the previous over a passable edge.
+  double cost = 0;              ///< Weighted length, mm.
+};
+
+/// The passable-area graph of a map, built once at connect.
+class AreaRouter {
+ public:
+  /// An empty router.
+  AreaRouter() = default;
+  /// Builds the graph; an edge is used only when both areas exist and list each other (§5.7 rejects others).
+  explicit AreaRouter(const EntityTable& world, double building_penalty = 3.0);
+
+  /// The cheapest path from `from` to the first area for which `goal(area)` holds; nullopt when none is
+  /// reachable. `goal(from)` gives the one-area path.
+  std::optional<AreaPath> path_to(EntityId from, const std::function<bool(EntityId)>& goal) const;
+  /// The cheapest path to an area whose centroid is within `range_mm` of (x, y); roads are preferred as the
+  /// end (buildings only when no road qualifies).
+  std::optional<AreaPath> path_to_range(EntityId from, std::int64_t x, std::int64_t y, double range_mm) const;
+  /// The cheapest path to one of the `targets`.
+  std::optional<AreaPath> path_to_any(EntityId from, const std::vector<EntityId>& targets) const;
+
+  /// Number of areas.
+  std::size_t size() const { return ids_.size(); }
+  /// True when the id is an area of the graph.
+  bool contains(EntityId id) const { return index_.count(id) != 0; }
+  /// True when the area is a road or hydrant.
+  bool is_road(EntityId id) const;
+  /// Ids of the passable neighbours of an area.
+  std::vector<EntityId> neighbours(EntityId id) const;
+
+ private:
+  struct Arc {
+    std::uint32_t to;
+    double cost;
+  };
+  std::vector<EntityId> ids_;
+  std::vector<std::int64_t> x_, y_;
+  std::vector<bool> road_;
+  std::vector<std::vector<Arc>> arcs_;
+  std::unordered_map<EntityId, std::uint32_t> index_;
+};
+
+}  // namespace rcrs::agent

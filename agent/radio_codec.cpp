@@ -1,0 +1,229 @@
+#include "agent/radio_codec.h"
+
+#include <algorithm>
+
+#include "rcrs_protocol/urn.h"
+
+namespace rcrs::agent {
+
+namespace {
+
+constexpr int kTypeReport = 1;
+constexpr int kTypeAssignment = 2;
+
+void put_varint(Bytes& out, std::uint32_t v) {
+  while (v >= 0x80) {
+    out.push_back(static_cast<std::uint8_t>(v | 0x80));
+    v >>= 7;
+  }
+  out.push_back(static_cast<std::uint8_t>(v));
+}
+
+std::size_t varint_size(std::uint32_t v) {
+  std::size_t n = 1;
+  while (v >= 0x80) {
+    v >>= 7;
+    ++n;
+  }
+  return n;
+}
+
+/// Bounds-checked reader over the payload (between header and CRC).
+class Reader {
+ public:
+  explicit Reader(std::span<const std::uint8_t> b) : b_(b) {}
+  bool varint(std::uint32_t& v) {
+    v = 0;
+    for (int shift = 0; shift < 35; shift += 7) {
+      if (pos_ >= b_.size()) return false;
+      const std::uint8_t byte = b_[pos_++];
+      if (shift == 28 && (byte & 0xF0) != 0) return false;  // more than 32 bits
+      v |= static_cast<std::uint32_t>(byte & 0x7F) << shift;
+      if ((byte & 0x80) == 0) return true;
+    }
+    return false;
+  }
+  bool byte(std::uint8_t& v) {
+    if (pos_ >= b_.size()) return false;
+    v = b_[pos_++];
+    return true;
+  }
+  bool done() const { return pos_ == b_.size(); }
+
+ private:
+  std::span<const std::uint8_t> b_;
+  std::size_t pos_ = 0;
+};
+
+std::vector<EntityId> sorted_ids(const EntityTable& world, bool (*pred)(std::int32_t)) {
+  std::vector<EntityId> ids;
+  for (const auto& [id, e] : world.entities()) {
+    if (pred(e.urn())) ids.push_back(id);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+std::unordered_map<EntityId, std::uint32_t> index_of(const std::vector<EntityId>& ids) {
+  std::unordered_map<EntityId, std::uint32_t> m;
+  m.reserve(ids.size());
+  for (std::uint32_t i = 0; i < ids.size(); ++i) m.emplace(ids[i], i);
+  return m;
+}
+
+bool is_brigade(std::int32_t t) {
+  return t == urn::entity::kFireBrigade;
+}
+bool is_area(std::int32_t t) {
+  return urn::is_area_type(t);
+}
+bool is_building(std::int32_t t) {
+  return urn::is_building_type(t);
+}
+
+}  // namespace
+
+std::uint8_t crc8(std::span<const std::uint8_t> bytes) {
+  std::uint8_t crc = 0;
+  for (const std::uint8_t b : bytes) {
+    crc ^= b;
+    for (int i = 0; i < 8; ++i) crc = static_cast<std::uint8_t>((crc & 0x80) ? (crc << 1) ^ 0x07 : crc << 1);
+  }
+  return crc;
+}
+
+RadioCodec::RadioCodec(const EntityTable& world)
+    : areas_(sorted_ids(world, is_area)),
+      buildings_(sorted_ids(world, is_building)),
+      brigades_(sorted_ids(world, is_brigade)),
+      area_index_(index_of(areas_)),
+      building_index_(index_of(buildings_)),
+      brigade_index_(index_of(brigades_)) {
+  // The fingerprint mixes the list sizes and the id sums, so two different maps rarely agree.
+  std::uint32_t h = 2166136261u;
+  auto mix = [&h](std::uint32_t v) {
+    h ^= v;
+    h *= 16777619u;
+  };
+  mix(static_cast<std::uint32_t>(areas_.size()));
+  mix(static_cast<std::uint32_t>(buildings_.size()));
+  mix(static_cast<std::uint32_t>(brigades_.size()));
+  for (const EntityId id : buildings_) mix(static_cast<std::uint32_t>(id));
+  for (const EntityId id : brigades_) mix(static_cast<std::uint32_t>(id));
+  fingerprint_ = static_cast<std::uint8_t>(h ^ (h >> 8) ^ (h >> 16) ^ (h >> 24));
+}
+
+Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const {
+  const auto pos = area_index_.find(msg.position);
+  if (pos == area_index_.end() || msg.time < 0) return {};
+  Bytes out;
+  out.push_back(static_cast<std::uint8_t>((kVersion << 4) | kTypeReport));
+  out.push_back(fingerprint_);
+  put_varint(out, static_cast<std::uint32_t>(msg.time));
+  put_varint(out, pos->second);
+  put_varint(out, static_cast<std::uint32_t>(std::max(0, msg.water) / 100));
+  // Count first: decide how many entries fit (count varint is ≤ 2 bytes for any sane list).
+  std::vector<std::pair<std::uint32_t, std::uint8_t>> entries;
+  std::size_t size = out.size() + 1 /*crc*/;
+  for (const auto& f : msg.fires) {
+    const auto b = building_index_.find(f.building);
+    if (b == building_index_.end() || f.fieryness < 0 || f.fieryness > 8) continue;
+    const std::size_t need = varint_size(b->second) + 1;
+    if (size + need + varint_size(static_cast<std::uint32_t>(entries.size() + 1)) > max_bytes) break;
+    const int age = std::clamp(f.age, 0, kMaxAge);
+    entries.emplace_back(b->second, static_cast<std::uint8_t>((age << 4) | f.fieryness));
+    size += need;
+  }
+  put_varint(out, static_cast<std::uint32_t>(entries.size()));
+  for (const auto& [idx, state] : entries) {
+    put_varint(out, idx);
+    out.push_back(state);
+  }
+  out.push_back(crc8(out));
+  if (out.size() > max_bytes) return {};
+  return out;
+}
+
+Bytes RadioCodec::encode(const AssignmentMessage& msg, std::size_t max_bytes) const {
+  if (msg.time < 0) return {};
+  Bytes out;
+  out.push_back(static_cast<std::uint8_t>((kVersion << 4) | kTypeAssignment));
+  out.push_back(fingerprint_);
+  put_varint(out, static_cast<std::uint32_t>(msg.time));
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;
+  std::size_t size = out.size() + 1;
+  for (const auto& a : msg.assignments) {
+    const auto b = brigade_index_.find(a.brigade);
+    if (b == brigade_index_.end()) continue;
+    std::uint32_t target = 0;
+    if (a.target != 0) {
+      const auto t = building_index_.find(a.target);
+      if (t == building_index_.end()) continue;
+      target = t->second + 1;
+    }
+    const std::size_t need = varint_size(b->second) + varint_size(target);
+    if (size + need + varint_size(static_cast<std::uint32_t>(entries.size() + 1)) > max_bytes) break;
+    entries.emplace_back(b->second, target);
+    size += need;
+  }
+  if (entries.empty()) return {};
+  put_varint(out, static_cast<std::uint32_t>(entries.size()));
+  for (const auto& [b, t] : entries) {
+    put_varint(out, b);
+    put_varint(out, t);
+  }
+  out.push_back(crc8(out));
+  if (out.size() > max_bytes) return {};
+  return out;
+}
+
+std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> bytes) const {
+  if (bytes.size() < kOverhead + 1) return std::nullopt;
+  const std::span<const std::uint8_t> body = bytes.first(bytes.size() - 1);
+  if (crc8(body) != bytes.back()) return std::nullopt;
+  const int version = bytes[0] >> 4;
+  const int type = bytes[0] & 0x0F;
+  if (version != kVersion || bytes[1] != fingerprint_) return std::nullopt;
+  Reader r(body.subspan(2));
+  std::uint32_t time = 0;
+  if (!r.varint(time) || time > 1000000) return std::nullopt;
+  if (type == kTypeReport) {
+    ReportMessage m;
+    m.time = static_cast<int>(time);
+    std::uint32_t pos = 0, water = 0, n = 0;
+    if (!r.varint(pos) || pos >= areas_.size() || !r.varint(water) || water > 10000000 || !r.varint(n)) {
+      return std::nullopt;
+    }
+    if (n > buildings_.size()) return std::nullopt;
+    m.position = areas_[pos];
+    m.water = static_cast<int>(water) * 100;
+    m.fires.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      std::uint32_t b = 0;
+      std::uint8_t state = 0;
+      if (!r.varint(b) || b >= buildings_.size() || !r.byte(state)) return std::nullopt;
+      const int fieryness = state & 0x0F;
+      if (fieryness > 8) return std::nullopt;
+      m.fires.push_back({buildings_[b], fieryness, state >> 4});
+    }
+    if (!r.done()) return std::nullopt;
+    return RadioMessage{std::move(m)};
+  }
+  if (type == kTypeAssignment) {
+    AssignmentMessage m;
+    m.time = static_cast<int>(time);
+    std::uint32_t n = 0;
+    if (!r.varint(n) || n == 0 || n > brigades_.size()) return std::nullopt;
+    m.assignments.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      std::uint32_t b = 0, t = 0;
+      if (!r.varint(b) || b >= brigades_.size() || !r.varint(t) || t > buildings_.size()) return std::nullopt;
+      m.assignments.push_back({brigades_[b], t == 0 ? 0 : buildings_[t - 1]});
+    }
+    if (!r.done()) return std::nullopt;
+    return RadioMessage{std::move(m)};
+  }
+  return std::nullopt;
+}
+
+}  // namespace rcrs::agent

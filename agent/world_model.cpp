@@ -1,0 +1,212 @@
+#include "agent/world_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rcrs_protocol/urn.h"
+
+namespace rcrs::agent {
+
+namespace {
+std::int64_t cell_key(std::int64_t cx, std::int64_t cy) {
+  return (cx << 32) ^ (cy & 0xFFFFFFFF);
+}
+}  // namespace
+
+double distance_mm(std::pair<std::int64_t, std::int64_t> a, std::pair<std::int64_t, std::int64_t> b) {
+  const double dx = static_cast<double>(a.first - b.first);
+  const double dy = static_cast<double>(a.second - b.second);
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+WorldModel::WorldModel(EntityId self, const std::vector<Entity>& entities, WorldModelSettings settings)
+    : self_(self), settings_(settings) {
+  for (const auto& e : entities) table_.insert(e);
+  cell_ = std::max<std::int64_t>(1000, static_cast<std::int64_t>(settings_.view_range_mm));
+  for (const auto& [id, e] : table_.entities()) {
+    const int t = e.urn();
+    if (urn::is_building_type(t)) {
+      buildings_.push_back(id);
+      known_.emplace(id, BuildingKnowledge{});
+    }
+    if (t == urn::entity::kRefuge || t == urn::entity::kHydrant) water_sources_.push_back(id);
+    if (t == urn::entity::kFireBrigade) brigades_.push_back(id);
+    if (t == urn::entity::kFireStation) stations_.push_back(id);
+  }
+  std::sort(buildings_.begin(), buildings_.end());
+  std::sort(water_sources_.begin(), water_sources_.end());
+  std::sort(brigades_.begin(), brigades_.end());
+  std::sort(stations_.begin(), stations_.end());
+  for (const EntityId b : buildings_) {
+    if (auto p = xy(b)) grid_[cell_key(p->first / cell_, p->second / cell_)].push_back(b);
+  }
+  for (const EntityId fb : brigades_) {
+    const Entity* e = table_.find(fb);
+    BrigadeKnowledge k;
+    k.position = e->position().value_or(0);
+    k.water = e->water().value_or(0);
+    k.observed_at = 0;
+    brigade_known_[fb] = k;
+  }
+}
+
+std::optional<std::pair<std::int64_t, std::int64_t>> WorldModel::xy(EntityId id) const {
+  const Entity* e = table_.find(id);
+  if (e == nullptr) return std::nullopt;
+  const auto x = e->x();
+  const auto y = e->y();
+  if (x && y) return std::make_pair<std::int64_t, std::int64_t>(*x, *y);
+  // Humans without X/Y: fall back to their area's centroid.
+  if (const auto pos = e->position(); pos && *pos != id) {
+    const Entity* a = table_.find(*pos);
+    if (a != nullptr && a->x() && a->y()) return std::make_pair<std::int64_t, std::int64_t>(*a->x(), *a->y());
+  }
+  return std::nullopt;
+}
+
+const BuildingKnowledge* WorldModel::building(EntityId id) const {
+  const auto it = known_.find(id);
+  return it == known_.end() ? nullptr : &it->second;
+}
+
+const BrigadeKnowledge* WorldModel::brigade(EntityId id) const {
+  const auto it = brigade_known_.find(id);
+  return it == brigade_known_.end() ? nullptr : &it->second;
+}
+
+void WorldModel::observe(EntityId b, int fieryness, int time, bool own) {
+  auto it = known_.find(b);
+  if (it == known_.end()) return;
+  BuildingKnowledge& k = it->second;
+  const bool was_burning = k.burning() && k.observed_at >= 0;
+  const bool changed = k.fieryness != fieryness || k.observed_at < 0;
+  k.fieryness = fieryness;
+  k.observed_at = std::max(k.observed_at, time);
+  if (k.burning()) {
+    if (!was_burning || k.burning_since < 0) k.burning_since = time;
+  } else {
+    k.burning_since = -1;
+  }
+  if (own) {
+    k.self_seen_at = time;
+    k.covered_at = std::max(k.covered_at, time);
+    if (changed) k.changed_at = time;
+  }
+}
+
+void WorldModel::mark_covered(std::int64_t x, std::int64_t y, int time) {
+  const double r = settings_.view_range_mm;
+  const std::int64_t cx = x / cell_, cy = y / cell_;
+  for (std::int64_t i = cx - 1; i <= cx + 1; ++i) {
+    for (std::int64_t j = cy - 1; j <= cy + 1; ++j) {
+      const auto it = grid_.find(cell_key(i, j));
+      if (it == grid_.end()) continue;
+      for (const EntityId b : it->second) {
+        const auto p = xy(b);
+        if (p && distance_mm(*p, {x, y}) <= r) {
+          auto& k = known_[b];
+          k.covered_at = std::max(k.covered_at, time);
+        }
+      }
+    }
+  }
+}
+
+void WorldModel::apply_sense(int time, const ChangeSet& changes) {
+  now_ = time;
+  table_.apply(changes);
+  seen_now_.clear();
+  for (const auto& c : changes.changes) {
+    const Entity* e = table_.find(c.id);
+    if (e == nullptr) continue;
+    if (urn::is_building_type(e->urn())) {
+      bool has_fieryness = false;
+      for (const auto& p : c.properties) has_fieryness |= p.urn == urn::prop::kFieryness;
+      if (has_fieryness) {
+        observe(c.id, e->fieryness().value_or(0), time, true);
+        seen_now_.push_back(c.id);
+      }
+    } else if (e->urn() == urn::entity::kFireBrigade) {
+      auto& k = brigade_known_[c.id];
+      if (std::find(brigades_.begin(), brigades_.end(), c.id) == brigades_.end()) {
+        brigades_.insert(std::upper_bound(brigades_.begin(), brigades_.end(), c.id), c.id);
+      }
+      k.position = e->position().value_or(k.position);
+      if (const auto w = e->water()) k.water = *w;
+      k.observed_at = time;
+    }
+  }
+  if (const auto me = xy(self_)) mark_covered(me->first, me->second, time);
+}
+
+void WorldModel::apply_report(EntityId sender, const ReportMessage& report, int now) {
+  if (report.time > now || report.time < 0) return;  // from the future: not trusted
+  const Entity* s = table_.find(sender);
+  if (s == nullptr || s->urn() != urn::entity::kFireBrigade || sender == self_) return;
+  auto& bk = brigade_known_[sender];
+  if (report.time >= bk.observed_at) {
+    bk.position = report.position;
+    bk.water = report.water;
+    bk.observed_at = report.time;
+    if (const auto p = xy(report.position)) mark_covered(p->first, p->second, report.time);
+  }
+  for (const auto& f : report.fires) {
+    const int when = report.time - f.age;
+    const auto it = known_.find(f.building);
+    if (it == known_.end() || when <= it->second.observed_at) continue;
+    observe(f.building, f.fieryness, when, false);
+  }
+}
+
+double WorldModel::confidence(EntityId building) const {
+  const BuildingKnowledge* k = this->building(building);
+  if (k == nullptr || k->observed_at < 0) return 0.0;
+  const double age = std::max(0, now_ - k->observed_at);
+  return std::pow(0.5, age / settings_.confidence_half_life);
+}
+
+std::vector<KnownFire> WorldModel::fires(double min_confidence) const {
+  std::vector<KnownFire> out;
+  for (const EntityId b : buildings_) {
+    const BuildingKnowledge& k = known_.at(b);
+    if (!k.burning() || k.observed_at < 0) continue;
+    const int age = now_ - k.observed_at;
+    if (age > settings_.report_max_age) continue;
+    const double c = confidence(b);
+    if (c < min_confidence) continue;
+    out.push_back({b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c});
+  }
+  return out;
+}
+
+std::vector<FireReportEntry> WorldModel::report_entries() const {
+  struct Item {
+    FireReportEntry e;
+    int area;
+    bool burning;
+  };
+  std::vector<Item> items;
+  for (const EntityId b : buildings_) {
+    const BuildingKnowledge& k = known_.at(b);
+    if (k.self_seen_at < 0 || k.self_seen_at != k.observed_at) continue;  // someone knows newer
+    const int age = now_ - k.self_seen_at;
+    if (age > RadioCodec::kMaxAge) continue;
+    if (k.burning()) {
+      const Entity* e = table_.find(b);
+      items.push_back({{b, k.fieryness, age}, e ? e->total_area().value_or(0) : 0, true});
+    } else if (k.changed_at >= 0 && now_ - k.changed_at <= 3 && k.fieryness != 0) {
+      items.push_back({{b, k.fieryness, age}, 0, false});
+    }
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    if (a.burning != b.burning) return a.burning;
+    if (a.e.age != b.e.age) return a.e.age < b.e.age;
+    return a.area > b.area;
+  });
+  std::vector<FireReportEntry> out;
+  out.reserve(items.size());
+  for (const auto& i : items) out.push_back(i.e);
+  return out;
+}
+
+}  // namespace rcrs::agent

@@ -1,0 +1,122 @@
+#pragma once
+/// @file One agent's world model: the entity table of KAConnectOK merged with every KASense (§7.4), plus what
+/// the agent knows beyond its own eyes: per building the last observed fieryness and when it was observed (by
+/// itself or a reporting team mate), the brigades' last known positions and water, and a confidence in each
+/// fire that decays with the age of the information.
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "agent/radio_codec.h"
+#include "rcrs_protocol/entity.h"
+
+namespace rcrs::agent {
+
+/// What the agent knows about one building.
+struct BuildingKnowledge {
+  int fieryness = 0;       ///< Last known fieryness (0 when never observed).
+  int observed_at = -1;    ///< Cycle of the observation this knowledge comes from; −1 never.
+  int self_seen_at = -1;   ///< Last cycle this agent saw it itself; −1 never.
+  int covered_at = -1;     ///< Last cycle some team mate was close enough to see it (search coverage).
+  int burning_since = -1;  ///< First cycle of the current burning spell, −1 when not burning.
+  int changed_at = -1;     ///< Cycle of the last own observation that changed the fieryness.
+  /// True when the last known fieryness is 1..3.
+  bool burning() const { return fieryness >= 1 && fieryness <= 3; }
+};
+
+/// What the agent knows about one fire brigade.
+struct BrigadeKnowledge {
+  EntityId position = 0;  ///< Area.
+  int water = 0;          ///< Tank.
+  int observed_at = -1;   ///< Cycle of the information.
+};
+
+/// A burning building as the planner should see it.
+struct KnownFire {
+  EntityId building = 0;  ///< Building id.
+  int fieryness = 1;      ///< 1..3.
+  int age = 0;            ///< Cycles since the observation.
+  int burning_for = 0;    ///< Cycles it is known to have burnt.
+  double confidence = 1;  ///< 0..1, decaying with age.
+};
+
+/// Settings of the knowledge bookkeeping.
+struct WorldModelSettings {
+  int report_max_age = 40;             ///< Fire knowledge older than this is dropped.
+  double confidence_half_life = 12.0;  ///< Cycles for the confidence to halve.
+  double view_range_mm = 30000;        ///< Range used to mark buildings around a reporter as covered.
+};
+
+/// The world as one agent knows it.
+class WorldModel {
+ public:
+  /// An empty model.
+  WorldModel() = default;
+  /// Builds the model from KAConnectOK's entities for agent `self`.
+  WorldModel(EntityId self, const std::vector<Entity>& entities, WorldModelSettings settings = {});
+
+  /// Merges a KASense change set of cycle `time`: the entity table (§7.4), then the observations.
+  void apply_sense(int time, const ChangeSet& changes);
+  /// Merges a team mate's report heard at cycle `now`; older information than the model's is ignored.
+  void apply_report(EntityId sender, const ReportMessage& report, int now);
+
+  /// The agent's own id.
+  EntityId self() const { return self_; }
+  /// The current cycle (of the last sense).
+  int now() const { return now_; }
+  /// The entity table.
+  const EntityTable& table() const { return table_; }
+  /// The entity, or nullptr.
+  const Entity* entity(EntityId id) const { return table_.find(id); }
+  /// An entity's (x, y) in mm, when defined.
+  std::optional<std::pair<std::int64_t, std::int64_t>> xy(EntityId id) const;
+
+  /// Every building id (the building family), ascending.
+  const std::vector<EntityId>& buildings() const { return buildings_; }
+  /// Refuges and hydrants (where a tank refills), ascending.
+  const std::vector<EntityId>& water_sources() const { return water_sources_; }
+  /// Fire brigade ids, ascending.
+  const std::vector<EntityId>& brigades() const { return brigades_; }
+  /// Fire station ids, ascending.
+  const std::vector<EntityId>& stations() const { return stations_; }
+  /// Knowledge of one building, or nullptr for non-buildings.
+  const BuildingKnowledge* building(EntityId id) const;
+  /// Knowledge of one brigade, or nullptr.
+  const BrigadeKnowledge* brigade(EntityId id) const;
+
+  /// Confidence (0..1) in the building's last known state, by its age.
+  double confidence(EntityId building) const;
+  /// The burning buildings with confidence ≥ `min_confidence`, by id.
+  std::vector<KnownFire> fires(double min_confidence) const;
+  /// Entries for this agent's next radio report: own fresh observations of burning buildings first (newest,
+  /// then largest), then buildings seen no longer burning in the last few cycles.
+  std::vector<FireReportEntry> report_entries() const;
+  /// Building ids whose fieryness this agent observed itself at cycle `time`.
+  const std::vector<EntityId>& seen_this_cycle() const { return seen_now_; }
+
+ private:
+  void mark_covered(std::int64_t x, std::int64_t y, int time);
+  void observe(EntityId b, int fieryness, int time, bool own);
+
+  EntityId self_ = 0;
+  int now_ = 0;
+  WorldModelSettings settings_;
+  EntityTable table_;
+  std::vector<EntityId> buildings_;
+  std::vector<EntityId> water_sources_;
+  std::vector<EntityId> brigades_;
+  std::vector<EntityId> stations_;
+  std::unordered_map<EntityId, BuildingKnowledge> known_;
+  std::unordered_map<EntityId, BrigadeKnowledge> brigade_known_;
+  std::vector<EntityId> seen_now_;
+  // Coarse grid of buildings for "covered" marking (cell = view range).
+  std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;
+  std::int64_t cell_ = 30000;
+};
+
+/// Straight-line distance between two points, mm.
+double distance_mm(std::pair<std::int64_t, std::int64_t> a, std::pair<std::int64_t, std::int64_t> b);
+
+}  // namespace rcrs::agent

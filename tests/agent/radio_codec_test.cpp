@@ -1,0 +1,114 @@
+#include "agent/radio_codec.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/agent/fire_test_world.h"
+
+namespace rcrs::agent {
+namespace {
+
+EntityTable table_of(const std::vector<Entity>& es) {
+  EntityTable t;
+  for (const auto& e : es) t.insert(e);
+  return t;
+}
+
+TEST(RadioCodec, ReportRoundTrip) {
+  const RadioCodec c(table_of(testing::chain_world(3)));
+  ReportMessage r{17, 4, 12300, {{103, 2, 0}, {105, 1, 3}, {106, 5, 20}}};
+  const Bytes b = c.encode(r, 200);
+  ASSERT_FALSE(b.empty());
+  EXPECT_LE(b.size(), 20u);  // compact: indices, not ids
+  const auto d = c.decode(b);
+  ASSERT_TRUE(d.has_value());
+  const auto& got = std::get<ReportMessage>(*d);
+  EXPECT_EQ(got.time, 17);
+  EXPECT_EQ(got.position, 4);
+  EXPECT_EQ(got.water, 12300);
+  ASSERT_EQ(got.fires.size(), 3u);
+  EXPECT_EQ(got.fires[0], (FireReportEntry{103, 2, 0}));
+  EXPECT_EQ(got.fires[2].age, RadioCodec::kMaxAge);  // saturated
+}
+
+TEST(RadioCodec, AssignmentRoundTrip) {
+  const RadioCodec c(table_of(testing::chain_world(3)));
+  AssignmentMessage a{40, {{301, 103}, {302, 0}, {303, 106}}};
+  const Bytes b = c.encode(a, 100);
+  const auto d = c.decode(b);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(std::get<AssignmentMessage>(*d), a);
+}
+
+TEST(RadioCodec, FitsTheBudgetByDroppingTrailingEntries) {
+  const RadioCodec c(table_of(testing::chain_world(3)));
+  ReportMessage r{5, 1, 15000, {}};
+  for (EntityId b = 101; b <= 106; ++b) r.fires.push_back({b, 1, 0});
+  for (std::size_t budget = 0; budget < 30; ++budget) {
+    const Bytes b = c.encode(r, budget);
+    EXPECT_LE(b.size(), budget);
+    if (b.empty()) continue;
+    const auto d = c.decode(b);
+    ASSERT_TRUE(d.has_value()) << budget;
+    const auto& got = std::get<ReportMessage>(*d);
+    for (std::size_t i = 0; i < got.fires.size(); ++i) EXPECT_EQ(got.fires[i], r.fires[i]);
+  }
+  EXPECT_EQ(std::get<ReportMessage>(*c.decode(c.encode(r, 1000))).fires.size(), 6u);
+}
+
+TEST(RadioCodec, EmptyUnknownVersionAndWrongMapAreIgnored) {
+  const EntityTable world = table_of(testing::chain_world(3));
+  const RadioCodec c(world);
+  EXPECT_FALSE(c.decode({}).has_value());
+  Bytes b = c.encode(AssignmentMessage{3, {{301, 101}}}, 100);
+  ASSERT_TRUE(c.decode(b).has_value());
+  Bytes v = b;
+  v[0] = static_cast<std::uint8_t>((7 << 4) | (v[0] & 0x0F));  // version 7
+  v.back() = crc8(std::span<const std::uint8_t>(v).first(v.size() - 1));
+  EXPECT_FALSE(c.decode(v).has_value());
+  const RadioCodec other(table_of(testing::chain_world(4)));  // another team list → another fingerprint
+  ASSERT_NE(other.fingerprint(), c.fingerprint());
+  EXPECT_FALSE(other.decode(b).has_value());
+}
+
+TEST(RadioCodec, EverySingleBitFlipIsRejected) {
+  const RadioCodec c(table_of(testing::chain_world(3)));
+  const Bytes b = c.encode(ReportMessage{9, 2, 9000, {{101, 1, 0}, {104, 3, 2}}}, 100);
+  for (std::size_t i = 0; i < b.size() * 8; ++i) {
+    Bytes f = b;
+    f[i / 8] ^= static_cast<std::uint8_t>(1u << (i % 8));
+    EXPECT_FALSE(c.decode(f).has_value()) << "bit " << i;
+  }
+  for (std::size_t n = 0; n < b.size(); ++n) {
+    EXPECT_FALSE(c.decode(std::span<const std::uint8_t>(b).first(n)).has_value()) << "truncated to " << n;
+  }
+}
+
+TEST(RadioCodec, RandomBytesNeverCrashAndDecodedOnesAreInRange) {
+  const RadioCodec c(table_of(testing::chain_world(3)));
+  const unsigned seed = 20240611;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  int accepted = 0;
+  for (int i = 0; i < 50000; ++i) {
+    Bytes b(rng() % 40);
+    for (auto& x : b) x = static_cast<std::uint8_t>(rng());
+    if (!b.empty() && (rng() % 2) == 0)
+      b[0] = static_cast<std::uint8_t>(0x10 | (rng() % 3));  // plausible header
+    if (b.size() > 1 && (rng() % 2) == 0) b[1] = c.fingerprint();
+    const auto d = c.decode(b);
+    if (!d) continue;
+    ++accepted;
+    if (const auto* r = std::get_if<ReportMessage>(&*d)) {
+      for (const auto& f : r->fires) {
+        EXPECT_GE(f.building, 101);
+        EXPECT_LE(f.fieryness, 8);
+      }
+    }
+  }
+  EXPECT_LT(accepted, 50000 / 100);  // CRC-8 + structure: random bytes are almost never accepted
+}
+
+}  // namespace
+}  // namespace rcrs::agent

@@ -1,0 +1,120 @@
+#include "agent/world_model.h"
+
+#include <gtest/gtest.h>
+
+#include "agent/area_router.h"
+#include "agent/search_planner.h"
+#include "tests/agent/fire_test_world.h"
+
+namespace rcrs::agent {
+namespace {
+
+using testing::chain_world;
+using testing::see_building;
+using testing::see_self;
+
+TEST(WorldModel, SenseRecordsFierynessAndObservationTime) {
+  WorldModel w(301, chain_world(2));
+  EXPECT_EQ(w.buildings().size(), 8u);  // 6 buildings, refuge, station
+  EXPECT_EQ(w.water_sources(), std::vector<EntityId>{200});
+  EXPECT_EQ(w.stations(), std::vector<EntityId>{400});
+  ChangeSet cs;
+  cs.changes = {see_self(301, 1, 0, 0, 15000), see_building(101, 2)};
+  w.apply_sense(4, cs);
+  ASSERT_NE(w.building(101), nullptr);
+  EXPECT_EQ(w.building(101)->fieryness, 2);
+  EXPECT_EQ(w.building(101)->observed_at, 4);
+  EXPECT_EQ(w.building(101)->burning_since, 4);
+  const auto fires = w.fires(0.0);
+  ASSERT_EQ(fires.size(), 1u);
+  EXPECT_EQ(fires[0].building, 101);
+  EXPECT_DOUBLE_EQ(fires[0].confidence, 1.0);
+}
+
+TEST(WorldModel, ConfidenceDecaysWithAgeAndOldFiresAreDropped) {
+  WorldModelSettings s;
+  s.confidence_half_life = 5;
+  s.report_max_age = 12;
+  WorldModel w(301, chain_world(2), s);
+  ChangeSet cs;
+  cs.changes = {see_building(103, 1)};
+  w.apply_sense(3, cs);
+  w.apply_sense(8, ChangeSet{});
+  EXPECT_NEAR(w.confidence(103), 0.5, 1e-9);
+  EXPECT_EQ(w.fires(0.6).size(), 0u);
+  EXPECT_EQ(w.fires(0.4).size(), 1u);
+  w.apply_sense(16, ChangeSet{});
+  EXPECT_EQ(w.fires(0.0).size(), 0u);  // older than report_max_age
+}
+
+TEST(WorldModel, ReportsMergeOnlyNewerInformation) {
+  WorldModel w(301, chain_world(3));
+  ChangeSet cs;
+  cs.changes = {see_building(104, 0)};
+  w.apply_sense(10, cs);
+  // 302 saw 104 burning at 10 - 2 = 8: older than our own look at 10 → ignored.
+  w.apply_report(302, ReportMessage{10, 2, 9000, {{104, 1, 2}, {105, 2, 0}}}, 11);
+  EXPECT_EQ(w.building(104)->fieryness, 0);
+  EXPECT_EQ(w.building(105)->fieryness, 2);
+  EXPECT_EQ(w.building(105)->observed_at, 10);
+  EXPECT_EQ(w.brigade(302)->position, 2);
+  EXPECT_EQ(w.brigade(302)->water, 9000);
+  // Reports from a non-brigade or from the future are not trusted.
+  w.apply_report(400, ReportMessage{11, 2, 0, {{106, 3, 0}}}, 11);
+  w.apply_report(303, ReportMessage{50, 2, 0, {{106, 3, 0}}}, 11);
+  EXPECT_EQ(w.building(106)->observed_at, -1);
+}
+
+TEST(WorldModel, ReportEntriesPutFreshFiresFirst) {
+  WorldModel w(301, chain_world(2));
+  ChangeSet a;
+  a.changes = {see_building(102, 1)};
+  w.apply_sense(3, a);
+  ChangeSet b;
+  b.changes = {see_building(105, 2), see_building(101, 1)};
+  w.apply_sense(5, b);
+  const auto e = w.report_entries();
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_EQ(e[0].age, 0);
+  EXPECT_EQ(e[0].building, 105);  // fresh and larger first
+  EXPECT_EQ(e[1].building, 101);
+  EXPECT_EQ(e[2].building, 102);
+  EXPECT_EQ(e[2].age, 2);
+}
+
+TEST(AreaRouter, PathsFollowPassableEdgesAndPreferRoads) {
+  EntityTable t;
+  for (const auto& e : chain_world(1)) t.insert(e);
+  const AreaRouter r(t);
+  const auto p = r.path_to_any(1, {5});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->areas, (std::vector<EntityId>{1, 2, 3, 4, 5}));
+  // Within 20 m of building 104 (60 m, 15 m): road 4 (60 m, 0) is the only road in range.
+  const auto q = r.path_to_range(1, 60000, 15000, 20000);
+  ASSERT_TRUE(q.has_value());
+  EXPECT_EQ(q->areas.back(), 4);
+  EXPECT_TRUE(r.is_road(4));
+  EXPECT_FALSE(r.path_to_any(1, {400}).has_value());  // the station has no edges
+}
+
+TEST(SearchPlanner, BrigadesSpreadOverUncoveredBuildings) {
+  WorldModel w(301, chain_world(2));
+  SearchSettings s;
+  s.spread_mm = 50000;
+  SearchPlanner sp(s);
+  const auto g = sp.goals(w, {301, 302});
+  ASSERT_EQ(g.size(), 2u);
+  const auto a = w.xy(g.at(301)), b = w.xy(g.at(302));
+  EXPECT_GE(distance_mm(*a, *b), 50000.0);
+  // After covering the west end, 301's goal moves east.
+  ChangeSet cs;
+  cs.changes = {see_self(301, 1, 0, 0, 15000)};
+  w.apply_sense(3, cs);
+  EXPECT_FALSE(sp.uncovered(w, 101));
+  const EntityId mine = sp.goal_for_self(w, {301, 302});
+  ASSERT_NE(mine, 0);
+  EXPECT_TRUE(sp.uncovered(w, mine));
+}
+
+}  // namespace
+}  // namespace rcrs::agent
