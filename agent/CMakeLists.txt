@@ -5,6 +5,8 @@ rcrs_add_library(agent_core
   SOURCES
     # maps: GML and scenario import, planning graph, generator
     gml_map.cpp
+    map_generator.cpp
+    planning_graph.cpp
     polygon.cpp
     scenario.cpp
     xml_support.cpp
@@ -24,3 +26,7 @@ rcrs_add_library(agent_core
 
 # ---- fire team (issue 6): extra links of the agent sources, and the launcher ---------------------------------
 target_link_libraries(agent_core PUBLIC spdlog::spdlog PRIVATE nlohmann_json::nlohmann_json)
+
+# ---- maps: rcrs-mapgen writes a generated city (map/map.gml, map/scenario.xml, README.md) ----------------------
+add_executable(rcrs-mapgen mapgen_main.cpp)
+target_link_libraries(rcrs-mapgen PRIVATE rcrs::agent_core rcrs::compile_options CLI11::CLI11)

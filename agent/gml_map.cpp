@@ -110,16 +110,21 @@ void read_edges(const XmlDocument& doc, const pugi::xml_node& list,
     if (!is(e, "Edge")) continue;
     const int id = element_id(doc, e);
     std::vector<int> ends;
+    std::vector<std::string_view> orientations;
     for (pugi::xml_node d = e.first_child(); d; d = d.next_sibling()) {
       if (!is(d, "directedNode")) continue;
       const int node = reference(doc, d);
-      if (!nodes.contains(node))
+      if (!nodes.contains(node)) {
         throw doc.error(e, "directedNode refers to unknown node #" + std::to_string(node));
+      }
       ends.push_back(node);
+      orientations.push_back(d.attribute("orientation").value());
     }
     if (ends.size() != 2) {
       throw doc.error(e, "an edge needs exactly 2 gml:directedNode, found " + std::to_string(ends.size()));
     }
+    // The kernel takes the start from the node with orientation "-" and the end from the "+" one.
+    if (orientations[0] == "+" && orientations[1] == "-") std::swap(ends[0], ends[1]);
     if (!edges.emplace(id, GmlEdge{ends[0], ends[1]}).second) {
       throw doc.error(e, "duplicate edge id " + std::to_string(id));
     }

@@ -4,6 +4,9 @@
 rcrs_add_test(agent_map_test
   SOURCES
     gml_map_test.cpp
+    kernel_view_test.cpp
+    map_generator_test.cpp
+    planning_graph_test.cpp
     scenario_test.cpp
   LINKS rcrs::agent_core)
 

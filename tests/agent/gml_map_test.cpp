@@ -290,3 +290,23 @@ TEST(GmlMapTest, ErrorsCarryTheLineOfTheElement) {
 
 }  // namespace
 }  // namespace rcrs::agent
+
+namespace rcrs::agent {
+namespace {
+
+TEST(GmlMapTest, EdgeStartIsTheMinusNodeWhateverTheOrder) {
+  std::string xml = small_map();
+  const std::string forward =
+      R"(<gml:directedNode orientation="-" xlink:href="#1"/><gml:directedNode orientation="+" xlink:href="#2"/>)";
+  const std::string swapped =
+      R"(<gml:directedNode orientation="+" xlink:href="#2"/><gml:directedNode orientation="-" xlink:href="#1"/>)";
+  ASSERT_NE(xml.find(forward), std::string::npos);
+  xml.replace(xml.find(forward), forward.size(), swapped);
+  const GmlMap a = parse_gml_map(small_map(), "a.gml");
+  const GmlMap b = parse_gml_map(xml, "b.gml");
+  EXPECT_EQ(*a.entities.find(10), *b.entities.find(10));
+  EXPECT_EQ(b.entities.find(10)->edges()[0], (Edge{0, 0, 10000, 0, 0}));
+}
+
+}  // namespace
+}  // namespace rcrs::agent
