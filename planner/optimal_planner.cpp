@@ -74,22 +74,20 @@ std::string OptimalPlanner::prepare(int agents) {
     }
   }
   m->bits = static_cast<int>(m->fire_vertex.size());
+  const double positions = std::pow(static_cast<double>(w.size()), agents);
+  const double states = positions * std::ldexp(1.0, m->bits);
+  std::ostringstream size;
+  size << "optimal: joint state space " << w.size() << "^" << agents << " positions x 2^" << m->bits
+       << " fire states = " << states << " states";
   if (m->bits > params().get_int("max_fire_buildings")) {
-    return "optimal: " + std::to_string(m->bits) +
+    return size.str() + ": " + std::to_string(m->bits) +
            " flammable buildings exceed max_fire_buildings = " + params().get_string("max_fire_buildings");
+  }
+  if (states > static_cast<double>(params().get_int("max_joint_states"))) {
+    return size.str() + " exceeds max_joint_states = " + params().get_string("max_joint_states");
   }
   if (d > w.near_radius_m() && p > 0 && m->bits > 1) {
     return "optimal: d = " + params().get_string("d") + " m exceeds the world's near radius";
-  }
-  const double positions = std::pow(static_cast<double>(w.size()), agents);
-  const double states = positions * std::ldexp(1.0, m->bits);
-  const double limit = static_cast<double>(params().get_int("max_joint_states"));
-  if (states > limit) {
-    std::ostringstream os;
-    os << "optimal: joint state space " << w.size() << "^" << agents << " positions x 2^" << m->bits
-       << " fire states = " << states
-       << " states exceeds max_joint_states = " << params().get_int("max_joint_states");
-    return os.str();
   }
   const double memory_mb = states * 8.0 * (horizon + 3) / (1024.0 * 1024.0);
   if (memory_mb > static_cast<double>(params().get_int("max_memory_mb"))) {

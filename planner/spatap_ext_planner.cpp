@@ -201,7 +201,9 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
     std::vector<int> all(static_cast<std::size_t>(n));
     std::iota(all.begin(), all.end(), 0);
     std::vector<AgentModel> level1;
-    const bool done = solve_level(state, all, reward, c, deadline, level1, plan.model_size);
+    Config c1 = c;
+    c1.local.total_tasks = static_cast<int>(clusters.size());
+    const bool done = solve_level(state, all, reward, c1, deadline, level1, plan.model_size);
     graph_.set_clusters({});
     if (!done) return plan;
     std::vector<std::vector<std::pair<int, double>>> lists;
@@ -230,7 +232,9 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
     }
     if (members.empty()) continue;
     for (int b : clusters[g]) reward[static_cast<std::size_t>(b)] = task_reward(world(), state, b);
-    const bool done = solve_level(state, members, reward, c, deadline, level2, plan.model_size);
+    Config c2 = c;
+    c2.local.total_tasks = static_cast<int>(clusters[g].size());
+    const bool done = solve_level(state, members, reward, c2, deadline, level2, plan.model_size);
     for (int b : clusters[g]) reward[static_cast<std::size_t>(b)] = 0.0;
     if (!done) return plan;
     std::vector<std::vector<std::pair<int, double>>> lists;

@@ -46,25 +46,69 @@ void NodeGraph::set_clusters(const std::vector<std::vector<int>>& clusters) {
 
 namespace {
 
-std::vector<double> local_dijkstra(const LocalModel& m, int source) {
+// Dijkstra inside a local model; with `targets`, it stops once all of them are settled (farther states keep
+// +inf).
+std::vector<double> local_dijkstra(const LocalModel& m, int source, std::span<const int> targets = {}) {
   std::vector<double> dist(static_cast<std::size_t>(m.size()), std::numeric_limits<double>::infinity());
+  std::vector<std::uint8_t> wanted;
+  std::size_t remaining = 0;
+  if (!targets.empty()) {
+    wanted.assign(static_cast<std::size_t>(m.size()), 0);
+    for (int t : targets) {
+      if (!wanted[static_cast<std::size_t>(t)]) ++remaining;
+      wanted[static_cast<std::size_t>(t)] = 1;
+    }
+  }
   using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  const auto later = [](const Item& a, const Item& b) { return a.first > b.first; };
+  std::vector<Item> heap;
+  heap.reserve(64);
   dist[static_cast<std::size_t>(source)] = 0;
-  heap.emplace(0.0, source);
+  heap.emplace_back(0.0, source);
   while (!heap.empty()) {
-    auto [d, u] = heap.top();
-    heap.pop();
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const auto [d, u] = heap.back();
+    heap.pop_back();
     if (d > dist[static_cast<std::size_t>(u)]) continue;
+    if (!wanted.empty() && wanted[static_cast<std::size_t>(u)]) {
+      wanted[static_cast<std::size_t>(u)] = 0;
+      if (--remaining == 0) break;
+    }
     for (const auto& [w, len] : m.adj[static_cast<std::size_t>(u)]) {
       const double nd = d + len;
       if (nd < dist[static_cast<std::size_t>(w)]) {
         dist[static_cast<std::size_t>(w)] = nd;
-        heap.emplace(nd, w);
+        heap.emplace_back(nd, w);
+        std::push_heap(heap.begin(), heap.end(), later);
       }
     }
   }
   return dist;
+}
+
+// Marks every state on some shortest path source -> target, walking back from the target along tight edges
+// (dist[w] + len(w, u) == dist[u]). Only exact for states whose distance is final (settled before target).
+void mark_shortest_paths(const LocalModel& m, const std::vector<double>& dist, int target,
+                         std::vector<std::uint8_t>& keep, std::vector<std::uint8_t>& seen,
+                         std::vector<int>& stack) {
+  constexpr double kEps = 1e-6;
+  if (!std::isfinite(dist[static_cast<std::size_t>(target)])) return;
+  std::fill(seen.begin(), seen.end(), 0);
+  stack.assign(1, target);
+  seen[static_cast<std::size_t>(target)] = 1;
+  while (!stack.empty()) {
+    const int u = stack.back();
+    stack.pop_back();
+    keep[static_cast<std::size_t>(u)] = 1;
+    for (const auto& [w, len] : m.adj[static_cast<std::size_t>(u)]) {
+      const double dw = dist[static_cast<std::size_t>(w)];
+      if (seen[static_cast<std::size_t>(w)] || !std::isfinite(dw)) continue;
+      if (dw + len <= dist[static_cast<std::size_t>(u)] + kEps && dw < dist[static_cast<std::size_t>(u)]) {
+        seen[static_cast<std::size_t>(w)] = 1;
+        stack.push_back(w);
+      }
+    }
+  }
 }
 
 // Keeps only local states with keep[i]; re-indexes everything.
@@ -121,7 +165,12 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
   };
   discover(start_node, 0);
   int deepest_task = m.tasks.empty() ? -1 : 0;
-  bool stop = options.dynamic_horizon && static_cast<int>(m.tasks.size()) >= options.k;
+  // The BFS may stop after k tasks (dynamic horizon) or once every task of the graph is found.
+  const int wanted =
+      options.total_tasks >= 0
+          ? (options.dynamic_horizon ? std::min(options.k, options.total_tasks) : options.total_tasks)
+          : (options.dynamic_horizon ? options.k : std::numeric_limits<int>::max());
+  bool stop = static_cast<int>(m.tasks.size()) >= wanted;
   for (std::size_t head = 0; head < m.node.size() && !stop; ++head) {
     const int u = m.node[head];
     const int du = depth_of_local[head];
@@ -131,7 +180,7 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
       discover(w, du + 1);
       if (task_reward[static_cast<std::size_t>(w)] > 0) {
         deepest_task = du + 1;
-        if (options.dynamic_horizon && static_cast<int>(m.tasks.size()) >= options.k) stop = true;
+        if (static_cast<int>(m.tasks.size()) >= wanted) stop = true;
       }
     });
   }
@@ -159,28 +208,20 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
   }
   m.start = 0;
   if (options.pruning && !m.tasks.empty()) {
-    constexpr double kEps = 1e-6;
+    // One Dijkstra from the agent (until every task is settled) and one from each task (until the later tasks
+    // are settled); the shortest-path DAGs are then walked back from each target.
     std::vector<std::uint8_t> keep(static_cast<std::size_t>(m.size()), 0);
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(m.size()), 0);
+    std::vector<int> stack;
     keep[static_cast<std::size_t>(m.start)] = 1;
-    const std::vector<double> from_start = local_dijkstra(m, m.start);
-    std::vector<std::vector<double>> from_task;
-    from_task.reserve(m.tasks.size());
-    for (int t : m.tasks) {
-      from_task.push_back(local_dijkstra(m, t));
-      keep[static_cast<std::size_t>(t)] = 1;
+    const std::vector<double> from_start = local_dijkstra(m, m.start, m.tasks);
+    for (int t : m.tasks) mark_shortest_paths(m, from_start, t, keep, seen, stack);
+    for (std::size_t a = 0; a + 1 < m.tasks.size(); ++a) {
+      const std::span<const int> later(m.tasks.data() + a + 1, m.tasks.size() - a - 1);
+      const std::vector<double> from_task = local_dijkstra(m, m.tasks[a], later);
+      for (int b : later) mark_shortest_paths(m, from_task, b, keep, seen, stack);
     }
-    for (int v = 0; v < m.size(); ++v) {
-      if (keep[static_cast<std::size_t>(v)]) continue;
-      const auto vi = static_cast<std::size_t>(v);
-      for (std::size_t a = 0; a < m.tasks.size() && !keep[vi]; ++a) {
-        const double total = from_start[static_cast<std::size_t>(m.tasks[a])];
-        if (std::isfinite(total) && from_start[vi] + from_task[a][vi] <= total + kEps) keep[vi] = 1;
-        for (std::size_t b = a + 1; b < m.tasks.size() && !keep[vi]; ++b) {
-          const double between = from_task[a][static_cast<std::size_t>(m.tasks[b])];
-          if (std::isfinite(between) && from_task[a][vi] + from_task[b][vi] <= between + kEps) keep[vi] = 1;
-        }
-      }
-    }
+    for (int t : m.tasks) keep[static_cast<std::size_t>(t)] = 1;
     m = compact(m, keep);
     // The pruned graph may need more hops than the BFS depth to reach a kept task.
     const std::vector<int> hops = hop_distances(m);

@@ -65,6 +65,7 @@ struct LocalModelOptions {
   int horizon = 20;             ///< Fixed horizon when dynamic_horizon is off.
   int horizon_cap = 100;        ///< Upper bound on any horizon.
   bool pruning = true;          ///< Keep only vertices on shortest paths agent->tasks and task->task.
+  int total_tasks = -1;  ///< Task nodes in the whole graph if known (-1): the BFS stops once all are found.
 };
 
 /// A small single-agent model in local indices 0..size()-1.

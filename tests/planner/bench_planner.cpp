@@ -1,0 +1,106 @@
+// Google Benchmarks of one decision step (plan() for all agents together), each case with Greedy in the same
+// run.
+//   Town37:   37 buildings, 8 agents, 10 burning           (target <= 1 ms)
+//   City600:  600 buildings, 48 agents, 100 burning        (target <= 10 ms)
+//   City10k:  10,000 buildings, 100 agents, 300 burning    (target <= 100 ms, peak memory <= 500 MB)
+//   District: Optimal on 8 buildings, 2 agents, horizon 20, 30-vertex district, full solve (target <= 2 s)
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "planner/grid_world.h"
+#include "planner/registry.h"
+
+namespace rcrs::planner {
+namespace {
+
+struct Case {
+  std::shared_ptr<const World> world;
+  std::vector<State> states;
+};
+
+const Case& city(int buildings, int agents, int burning) {
+  static std::map<int, Case> cache;
+  auto it = cache.find(buildings);
+  if (it != cache.end()) return it->second;
+  GridWorldSpec spec;
+  spec.buildings = buildings;
+  spec.non_flammable_fraction = 0.02;
+  Case c;
+  c.world = std::make_shared<const World>(make_grid_world(spec));
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    c.states.push_back(make_random_state(*c.world, agents, burning, seed, true));
+  return cache.emplace(buildings, std::move(c)).first->second;
+}
+
+void run(benchmark::State& bs, const Case& c, const std::string& name) {
+  auto planner = make_planner(name, c.world);
+  std::size_t i = 0;
+  std::int64_t states = 0;
+  int timeouts = 0;
+  for (auto _ : bs) {
+    const Plan p = planner->plan(c.states[i++ % c.states.size()], Deadline::never());
+    states += p.model_size.states;
+    timeouts += p.status == PlannerStatus::kTimeout ? 1 : 0;
+    benchmark::DoNotOptimize(p.agents.data());
+  }
+  bs.counters["model_states"] =
+      benchmark::Counter(static_cast<double>(states), benchmark::Counter::kAvgIterations);
+  bs.counters["vertices"] = c.world->size();
+  bs.counters["timeouts"] = timeouts;
+}
+
+void Town37(benchmark::State& bs, const std::string& name) {
+  run(bs, city(37, 8, 10), name);
+}
+void City600(benchmark::State& bs, const std::string& name) {
+  run(bs, city(600, 48, 100), name);
+}
+void City10k(benchmark::State& bs, const std::string& name) {
+  run(bs, city(10000, 100, 300), name);
+}
+
+const Case& district() {
+  static const Case c = [] {
+    Case d;
+    d.world = std::make_shared<const World>(make_district(8, 30, 5));
+    for (std::uint64_t seed = 1; seed <= 4; ++seed)
+      d.states.push_back(make_random_state(*d.world, 2, 3, seed));
+    return d;
+  }();
+  return c;
+}
+
+// Optimal: a fresh planner per iteration, so every iteration builds and solves the full MMDP (20 sweeps).
+void DistrictOptimal(benchmark::State& bs) {
+  const Case& c = district();
+  std::int64_t states = 0;
+  for (auto _ : bs) {
+    auto planner = make_planner("optimal", c.world, {{"horizon", "20"}});
+    const Plan p = planner->plan(c.states[0]);
+    if (p.status != PlannerStatus::kExact) bs.SkipWithError(p.message.c_str());
+    states = p.model_size.states;
+    benchmark::DoNotOptimize(p.agents.data());
+  }
+  bs.counters["model_states"] = static_cast<double>(states);
+}
+void District(benchmark::State& bs, const std::string& name) {
+  run(bs, district(), name);
+}
+
+BENCHMARK_CAPTURE(Town37, greedy, std::string("greedy"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Town37, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Town37, spatap, std::string("spatap"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Town37, sa, std::string("sa"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(City600, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City10k, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City10k, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK(DistrictOptimal)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(District, greedy, std::string("greedy"))->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace rcrs::planner
+
+BENCHMARK_MAIN();
