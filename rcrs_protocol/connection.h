@@ -28,8 +28,8 @@ class Connection : public KernelLink, public std::enable_shared_from_this<Connec
     std::uint16_t port = 27931;                              ///< Kernel port (§1).
     std::size_t max_frame = FrameDecoder::kDefaultMaxFrame;  ///< Largest accepted frame body.
     bool close_on_shutdown = true;                           ///< Close after delivering Shutdown.
-    DecodeOptions decode;                                    ///< Message decoder options.
-    std::shared_ptr<spdlog::logger> logger;                  ///< Defaults to the null logger.
+    DecodeOptions decode{};                                  ///< Message decoder options.
+    std::shared_ptr<spdlog::logger> logger{};                ///< Defaults to the null logger.
     std::string label = "agent";                             ///< Prefix of log lines (e.g. "fb 1102153632").
   };
 

@@ -28,12 +28,12 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
   /// The callbacks.
   struct Handlers {
     /// One complete frame body; the callee may move from it.
-    std::function<void(std::vector<std::uint8_t>& body)> on_frame;
+    std::function<void(std::vector<std::uint8_t>& body)> on_frame{};
     /// A fatal error (socket error, bad frame length); the socket is closed and on_close follows. EOF and
     /// operation_aborted are not errors.
-    std::function<void(boost::system::error_code, const std::string& what)> on_error;
+    std::function<void(boost::system::error_code, const std::string& what)> on_error{};
     /// Closed (EOF, error, close() or close_after_writes()); exactly once.
-    std::function<void()> on_close;
+    std::function<void()> on_close{};
   };
 
   /// Wraps a connected socket; `label` prefixes log lines.

@@ -27,14 +27,14 @@ namespace rcrs {
 /// The callbacks of a KernelLink.
 struct LinkHandlers {
   /// The link is up; sends made before this are queued and go out now.
-  std::function<void()> on_open;
+  std::function<void()> on_open{};
   /// One decoded kernel message. Shutdown is delivered here too, then the link closes.
-  std::function<void(Message)> on_message;
+  std::function<void(Message)> on_message{};
   /// A problem. Fatal ones (socket, framing) are followed by on_close; a message that fails to decode is
   /// reported here and skipped (the stream stays in sync). Unknown message URNs are ignored (logged only).
-  std::function<void(boost::system::error_code, std::string what)> on_error;
+  std::function<void(boost::system::error_code, std::string what)> on_error{};
   /// The link is closed, for whatever reason (Shutdown, EOF, error, close()); called exactly once.
-  std::function<void()> on_close;
+  std::function<void()> on_close{};
 };
 
 /// A bidirectional message link between one agent and the kernel.
@@ -60,9 +60,9 @@ class InMemoryLink : public KernelLink, public std::enable_shared_from_this<InMe
  public:
   /// Options of the in-memory link.
   struct Options {
-    bool through_bytes = true;               ///< Encode and decode every message, as on a socket.
-    bool close_on_shutdown = true;           ///< Close after delivering a Shutdown, as the kernel does.
-    std::shared_ptr<spdlog::logger> logger;  ///< Defaults to the null logger.
+    bool through_bytes = true;                 ///< Encode and decode every message, as on a socket.
+    bool close_on_shutdown = true;             ///< Close after delivering a Shutdown, as the kernel does.
+    std::shared_ptr<spdlog::logger> logger{};  ///< Defaults to the null logger.
   };
 
   /// A link posting its callbacks on `io`.

@@ -36,14 +36,14 @@ namespace rcrs {
 struct ReceivedCommand {
   std::uint64_t seq = 0;                            ///< Arrival order, over all sessions of one listener.
   std::chrono::steady_clock::time_point arrival{};  ///< When the frame was decoded.
-  Message command;                                  ///< The command (an AK… command).
+  Message command{};                                ///< The command (an AK… command).
 };
 
 /// Settings shared by a listener and its sessions.
 struct KernelSessionOptions {
   std::size_t max_frame = FrameDecoder::kDefaultMaxFrame;  ///< Largest accepted frame body.
-  DecodeOptions decode;                                    ///< Message decoder options.
-  std::shared_ptr<spdlog::logger> logger;                  ///< Defaults to the null logger.
+  DecodeOptions decode{};                                  ///< Message decoder options.
+  std::shared_ptr<spdlog::logger> logger{};                ///< Defaults to the null logger.
 };
 
 /// The kernel's end of one agent connection.
@@ -61,12 +61,12 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
 
   /// Optional callbacks (each gets the session).
   struct Handlers {
-    std::function<void(KernelSession&, const AKConnect&)> on_connect;  ///< Answer with accept()/reject().
-    std::function<void(KernelSession&)> on_acknowledge;                ///< The agent is now running.
-    std::function<void(KernelSession&, const ReceivedCommand&)> on_command;  ///< Also kept in commands().
+    std::function<void(KernelSession&, const AKConnect&)> on_connect{};  ///< Answer with accept()/reject().
+    std::function<void(KernelSession&)> on_acknowledge{};                ///< The agent is now running.
+    std::function<void(KernelSession&, const ReceivedCommand&)> on_command{};  ///< Also kept in commands().
     /// Malformed input or a protocol violation; the session is closed after this.
-    std::function<void(KernelSession&, boost::system::error_code, const std::string& reason)> on_error;
-    std::function<void(KernelSession&)> on_close;  ///< Closed, once.
+    std::function<void(KernelSession&, boost::system::error_code, const std::string& reason)> on_error{};
+    std::function<void(KernelSession&)> on_close{};  ///< Closed, once.
   };
 
   /// Installs the callbacks (call from the listener's on_session, before any input is read).
@@ -143,7 +143,7 @@ class KernelListener : public std::enable_shared_from_this<KernelListener> {
   struct Options {
     std::string address = "127.0.0.1";  ///< Address to bind.
     std::uint16_t port = 0;             ///< Port; 0 = an ephemeral port (see port()).
-    KernelSessionOptions session;       ///< Options of every session.
+    KernelSessionOptions session{};     ///< Options of every session.
   };
 
   /// Binds and listens now; throws boost::system::system_error (naming address and port) on failure.
@@ -166,7 +166,7 @@ class KernelListener : public std::enable_shared_from_this<KernelListener> {
   std::shared_ptr<spdlog::logger> log_;
   boost::asio::ip::tcp::acceptor acceptor_;
   std::uint16_t port_ = 0;
-  std::function<void(std::shared_ptr<KernelSession>)> on_session_;
+  std::function<void(std::shared_ptr<KernelSession>)> on_session_{};
   std::shared_ptr<std::uint64_t> sequence_ = std::make_shared<std::uint64_t>(0);
   std::uint64_t accepted_ = 0;
 };

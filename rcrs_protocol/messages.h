@@ -42,9 +42,9 @@ struct AKConnect {
   static constexpr std::int32_t kUrn = 274;  ///< Message URN.
   std::int32_t request_id = 1;               ///< Any int, echoed back by the kernel.
   std::int32_t version = 2;                  ///< Protocol version, 2.
-  std::string name;                          ///< Free text for kernel logs.
+  std::string name{};                        ///< Free text for kernel logs.
   std::vector<std::int32_t>
-      requested_entity_types;  ///< Entity URNs in order of preference ([4364] for an FB).
+      requested_entity_types{};  ///< Entity URNs in order of preference ([4364] for an FB).
   bool operator==(const AKConnect&) const = default;
 };
 
@@ -53,8 +53,8 @@ struct KAConnectOK {
   static constexpr std::int32_t kUrn = 276;  ///< Message URN.
   std::int32_t request_id = 0;               ///< The AKConnect's request id.
   EntityId agent_id = 0;                     ///< The agent's own entity id.
-  std::vector<Entity> entities;              ///< The initial world (§7.2), in wire order.
-  Config config;                             ///< The filtered agent config (§9).
+  std::vector<Entity> entities{};            ///< The initial world (§7.2), in wire order.
+  Config config{};                           ///< The filtered agent config (§9).
   bool operator==(const KAConnectOK&) const = default;
 };
 
@@ -62,7 +62,7 @@ struct KAConnectOK {
 struct KAConnectError {
   static constexpr std::int32_t kUrn = 277;  ///< Message URN.
   std::int32_t request_id = 0;               ///< The AKConnect's request id.
-  std::string reason;                        ///< E.g. "No more agents".
+  std::string reason{};                      ///< E.g. "No more agents".
   bool operator==(const KAConnectError&) const = default;
 };
 
@@ -80,7 +80,7 @@ struct AKSpeak {
   EntityId agent_id = 0;                      ///< Sender.
   std::int32_t time = 0;                      ///< Step the sender spoke in.
   std::int32_t channel = 0;                   ///< 0 voice, ≥ 1 radio.
-  Bytes message;                              ///< Raw bytes (may be empty or garbled after noise).
+  Bytes message{};                            ///< Raw bytes (may be empty or garbled after noise).
   bool operator==(const AKSpeak&) const = default;
 };
 
@@ -89,9 +89,9 @@ struct KASense {
   static constexpr std::int32_t kUrn = 278;  ///< Message URN.
   EntityId agent_id = 0;                     ///< Addressee.
   std::int32_t time = 0;                     ///< Step t (first is 1).
-  ChangeSet updates;                         ///< What the agent perceives now (§7.3).
+  ChangeSet updates{};                       ///< What the agent perceives now (§7.3).
   /// Heard messages (§11). Only AK_SPEAK entries are kept; any other heard URN is skipped on decoding.
-  std::vector<AKSpeak> hearing;
+  std::vector<AKSpeak> hearing{};
   bool operator==(const KASense&) const = default;
 };
 
@@ -117,7 +117,7 @@ struct AKMove {
   static constexpr std::int32_t kUrn = 4866;  ///< Command URN.
   EntityId agent_id = 0;                      ///< Sender.
   std::int32_t time = 0;                      ///< Step answered.
-  std::vector<EntityId> path;                 ///< Area ids, each adjacent to the previous.
+  std::vector<EntityId> path{};               ///< Area ids, each adjacent to the previous.
   std::int32_t destination_x = -1;            ///< Destination X (mm) or −1.
   std::int32_t destination_y = -1;            ///< Destination Y (mm) or −1.
   bool operator==(const AKMove&) const = default;
@@ -145,7 +145,7 @@ struct AKSay {
   static constexpr std::int32_t kUrn = 4869;  ///< Command URN.
   EntityId agent_id = 0;                      ///< Sender.
   std::int32_t time = 0;                      ///< Step answered.
-  Bytes message;                              ///< Raw bytes.
+  Bytes message{};                            ///< Raw bytes.
   bool operator==(const AKSay&) const = default;
 };
 
@@ -155,7 +155,7 @@ struct AKTell {
   EntityId agent_id = 0;                      ///< Sender.
   std::int32_t time = 0;                      ///< Step answered.
   std::int32_t channel = 0;                   ///< Channel.
-  Bytes message;                              ///< Raw bytes.
+  Bytes message{};                            ///< Raw bytes.
   bool operator==(const AKTell&) const = default;
 };
 
@@ -202,7 +202,7 @@ struct AKSubscribe {
   static constexpr std::int32_t kUrn = 4875;  ///< Command URN.
   EntityId agent_id = 0;                      ///< Sender.
   std::int32_t time = 0;                      ///< Step answered.
-  std::vector<std::int32_t> channels;         ///< Channels to listen to.
+  std::vector<std::int32_t> channels{};       ///< Channels to listen to.
   bool operator==(const AKSubscribe&) const = default;
 };
 
@@ -251,7 +251,7 @@ struct DecodeError {
   DecodeStatus status = DecodeStatus::kMalformed;  ///< The kind of error.
   std::int32_t message_urn = 0;                    ///< Message URN, when the frame got that far.
   std::int32_t component_urn = 0;                  ///< Component URN for missing / wrong-slot errors.
-  std::string what;                                ///< E.g. "AKMove: component Path (5125) missing".
+  std::string what{};                              ///< E.g. "AKMove: component Path (5125) missing".
 };
 
 /// A value or a DecodeError; never throws on bad input (value() on an error is misuse and throws).
