@@ -10,6 +10,7 @@ if(RCRS_BUILD_TESTS)
       planning_graph_test.cpp
       scenario_test.cpp
     LINKS rcrs::agent_core)
+  rcrs_add_test(agent_map_large_test SOURCES map_generator_large_test.cpp LINKS rcrs::agent_core LABELS slow)
 endif()
 if(RCRS_BUILD_BENCHMARKS)
   rcrs_add_benchmark(agent_map_bench SOURCES bench_map_import.cpp LINKS rcrs::agent_core)

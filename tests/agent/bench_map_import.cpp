@@ -23,13 +23,18 @@ void import_file(benchmark::State& state, const std::filesystem::path& file) {
     rcrs::agent::GmlMap map = rcrs::agent::parse_gml_map(text, file.string());
     benchmark::DoNotOptimize(map.entities.size());
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(text.size()));
 }
 
-void BM_ImportTestMap(benchmark::State& state) { import_file(state, kShared / "rcrs-maps/test/map/map.gml"); }
+void BM_ImportTestMap(benchmark::State& state) {
+  import_file(state, kShared / "rcrs-maps/test/map/map.gml");
+}
 BENCHMARK(BM_ImportTestMap)->Unit(benchmark::kMillisecond);
 
-void BM_ImportSakae(benchmark::State& state) { import_file(state, kShared / "rcrs-maps/sakae/map/map.gml"); }
+void BM_ImportSakae(benchmark::State& state) {
+  import_file(state, kShared / "rcrs-maps/sakae/map/map.gml");
+}
 BENCHMARK(BM_ImportSakae)->Unit(benchmark::kMillisecond);
 
 void BM_LoadSakaeFromDisk(benchmark::State& state) {
@@ -51,9 +56,11 @@ void BM_GenerateCity(benchmark::State& state) {
 BENCHMARK(BM_GenerateCity)->Arg(600)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void BM_ImportGeneratedCity(benchmark::State& state) {
-  const std::string gml = rcrs::agent::generate_city({.buildings = static_cast<int>(state.range(0)), .seed = 3}).gml;
+  const std::string gml =
+      rcrs::agent::generate_city({.buildings = static_cast<int>(state.range(0)), .seed = 3}).gml;
   for (auto _ : state) benchmark::DoNotOptimize(rcrs::agent::parse_gml_map(gml, "generated").entities.size());
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(gml.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(gml.size()));
 }
 BENCHMARK(BM_ImportGeneratedCity)->Arg(600)->Arg(10000)->Unit(benchmark::kMillisecond);
 
@@ -73,7 +80,8 @@ BENCHMARK(BM_PlanningGraphSakae)->Unit(benchmark::kMillisecond);
 
 void BM_PlanningGraphGenerated(benchmark::State& state) {
   const rcrs::agent::GmlMap map = rcrs::agent::parse_gml_map(
-      rcrs::agent::generate_city({.buildings = static_cast<int>(state.range(0)), .seed = 3}).gml, "generated");
+      rcrs::agent::generate_city({.buildings = static_cast<int>(state.range(0)), .seed = 3}).gml,
+      "generated");
   for (auto _ : state) {
     const auto g = rcrs::agent::PlanningGraph::build(map.entities, {.near_radius_m = 50});
     benchmark::DoNotOptimize(g.size());
