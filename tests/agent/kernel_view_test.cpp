@@ -9,6 +9,7 @@
 #include <set>
 
 #include "agent/gml_map.h"
+#include "agent/planning_graph.h"
 #include "agent/scenario.h"
 #include "map_test_support.h"
 #include "rcrs_protocol/messages.h"
@@ -154,6 +155,33 @@ TEST_F(KernelViewTest, BrigadesStandOnTheirAreasCentroid) {
   EXPECT_EQ(kernel_.find(agent_id_)->position(), 279);
   EXPECT_EQ(mine_.find(279)->x(), 110000);
   EXPECT_EQ(mine_.find(279)->y(), 21053);
+}
+
+TEST_F(KernelViewTest, PlanningGraphFromKAConnectOKEqualsTheOneFromGml) {
+  const PlanningGraph from_kernel = PlanningGraph::build(kernel_, {.near_radius_m = 30});
+  const PlanningGraph from_gml = PlanningGraph::build(mine_, {.near_radius_m = 30});
+  ASSERT_EQ(from_kernel.size(), from_gml.size());
+  ASSERT_TRUE(std::equal(from_kernel.ids().begin(), from_kernel.ids().end(), from_gml.ids().begin()));
+  const planner::World& k = *from_kernel.world();
+  const planner::World& m = *from_gml.world();
+  for (int v = 0; v < k.size(); ++v) {
+    SCOPED_TRACE("area " + std::to_string(from_kernel.id_of(v)));
+    EXPECT_EQ(k.vertex(v).centroid.x, m.vertex(v).centroid.x);
+    EXPECT_EQ(k.vertex(v).centroid.y, m.vertex(v).centroid.y);
+    EXPECT_EQ(k.vertex(v).flammable, m.vertex(v).flammable);
+    ASSERT_EQ(k.neighbours(v).size(), m.neighbours(v).size());
+    for (std::size_t i = 0; i < k.neighbours(v).size(); ++i) {
+      EXPECT_EQ(k.neighbours(v)[i].vertex, m.neighbours(v)[i].vertex);
+      EXPECT_DOUBLE_EQ(k.neighbours(v)[i].length_mm, m.neighbours(v)[i].length_mm);
+    }
+    ASSERT_EQ(k.near_buildings(v).size(), m.near_buildings(v).size());
+    for (std::size_t i = 0; i < k.near_buildings(v).size(); ++i) {
+      EXPECT_EQ(k.near_buildings(v)[i].vertex, m.near_buildings(v)[i].vertex);
+      EXPECT_DOUBLE_EQ(k.near_buildings(v)[i].distance_m, m.near_buildings(v)[i].distance_m);
+    }
+    // Vertex areas differ only through the kernel's random floors (total area = ground × floors).
+  }
+  EXPECT_FALSE(k.vertex(from_kernel.index_of(248)).flammable);  // the fire station never burns
 }
 
 TEST(KernelViewUnmatched, ListIsExplained) {
