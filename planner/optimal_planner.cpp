@@ -30,8 +30,26 @@ struct OptimalPlanner::Model {
     Eigen::SparseMatrix<double, Eigen::RowMajor> t;
   };
   std::vector<Group> groups;
-  std::vector<int> action_offset;  // per column, CSR into action_col
-  std::vector<int> action_col;
+  // Per agent i: for every column, the columns reached when only agent i stays or moves (CSR). The max over
+  // joint actions is separable: max over a_1..a_n = max over a_n of ... max over a_1, one agent at a time.
+  std::vector<std::vector<int>> move_offset;
+  std::vector<std::vector<int>> move_col;
+  /// All joint successors of a column (stay first for every agent).
+  std::vector<int> joint_actions(int col) const {
+    std::vector<int> cols{col};
+    for (std::size_t i = 0; i < move_offset.size(); ++i) {
+      std::vector<int> grown;
+      for (int c : cols) {
+        // Replace agent i's digit of column c: walk c's own move list for agent i.
+        for (int a = move_offset[i][static_cast<std::size_t>(c)];
+             a < move_offset[i][static_cast<std::size_t>(c) + 1]; ++a) {
+          grown.push_back(move_col[i][static_cast<std::size_t>(a)]);
+        }
+      }
+      cols = std::move(grown);
+    }
+    return cols;
+  }
   Eigen::VectorXd reward;          // per fire state
   std::vector<Eigen::MatrixXd> v;  // v[k], k = 0..sweeps done
   std::int64_t states() const { return positions << bits; }
@@ -100,7 +118,6 @@ std::string OptimalPlanner::prepare(int agents) {
   const auto fire_states = static_cast<std::uint32_t>(1U << m->bits);
   // Occupancy mask per joint position; columns sorted by mask so each group is a contiguous block.
   std::vector<std::uint32_t> mask_of(static_cast<std::size_t>(m->positions), 0);
-  std::vector<int> digits(static_cast<std::size_t>(agents));
   for (std::int64_t jp = 0; jp < m->positions; ++jp) {
     std::int64_t x = jp;
     std::uint32_t mask = 0;
@@ -184,30 +201,26 @@ std::string OptimalPlanner::prepare(int agents) {
     g.t.setFromTriplets(triplets.begin(), triplets.end());
     g.t.makeCompressed();
   }
-  // Joint actions per column: every agent stays or moves to a neighbour.
-  m->action_offset.assign(static_cast<std::size_t>(m->positions) + 1, 0);
+  // Single-agent moves per column and agent: stay first, then the neighbours.
+  m->move_offset.assign(static_cast<std::size_t>(agents),
+                        std::vector<int>(static_cast<std::size_t>(m->positions) + 1, 0));
+  m->move_col.assign(static_cast<std::size_t>(agents), {});
   for (int c = 0; c < static_cast<int>(m->positions); ++c) {
-    std::int64_t x = m->position_of_col[static_cast<std::size_t>(c)];
+    const std::int64_t jp = m->position_of_col[static_cast<std::size_t>(c)];
+    std::int64_t x = jp;
+    std::int64_t stride = 1;
     for (int i = 0; i < agents; ++i) {
-      digits[static_cast<std::size_t>(i)] = static_cast<int>(x % w.size());
+      const int v = static_cast<int>(x % w.size());
       x /= w.size();
-    }
-    std::vector<std::int64_t> partial{0};
-    std::int64_t scale = 1;
-    for (int i = 0; i < agents; ++i) {
-      std::vector<int> moves{digits[static_cast<std::size_t>(i)]};
-      for (const Neighbour& nb : w.neighbours(digits[static_cast<std::size_t>(i)]))
-        moves.push_back(nb.vertex);
-      std::vector<std::int64_t> grown;
-      grown.reserve(partial.size() * moves.size());
-      for (std::int64_t base : partial) {
-        for (int mv : moves) grown.push_back(base + scale * mv);
+      auto& cols = m->move_col[static_cast<std::size_t>(i)];
+      cols.push_back(c);
+      for (const Neighbour& nb : w.neighbours(v)) {
+        cols.push_back(m->col_of[static_cast<std::size_t>(jp + stride * (nb.vertex - v))]);
       }
-      partial = std::move(grown);
-      scale *= w.size();
+      m->move_offset[static_cast<std::size_t>(i)][static_cast<std::size_t>(c) + 1] =
+          static_cast<int>(cols.size());
+      stride *= w.size();
     }
-    for (std::int64_t jp : partial) m->action_col.push_back(m->col_of[static_cast<std::size_t>(jp)]);
-    m->action_offset[static_cast<std::size_t>(c) + 1] = static_cast<int>(m->action_col.size());
   }
   // Reward of each fire state: 1 - burning area / total area.
   m->reward.resize(static_cast<Eigen::Index>(fire_states));
@@ -236,13 +249,19 @@ int OptimalPlanner::sweep_to(int k, const Deadline& deadline) {
     for (const Model::Group& g : m.groups)
       u.middleCols(g.start, g.count).noalias() = g.t * w.middleCols(g.start, g.count);
     Eigen::MatrixXd next(m.reward.size(), cols);
-    for (Eigen::Index c = 0; c < cols; ++c) {
-      const int begin = m.action_offset[static_cast<std::size_t>(c)];
-      const int end = m.action_offset[static_cast<std::size_t>(c) + 1];
-      next.col(c) = u.col(m.action_col[static_cast<std::size_t>(begin)]);
-      for (int a = begin + 1; a < end; ++a)
-        next.col(c) = next.col(c).cwiseMax(u.col(m.action_col[static_cast<std::size_t>(a)]));
+    for (std::size_t i = 0; i < m.move_offset.size(); ++i) {
+      const std::vector<int>& offset = m.move_offset[i];
+      const std::vector<int>& to = m.move_col[i];
+      for (Eigen::Index c = 0; c < cols; ++c) {
+        const int begin = offset[static_cast<std::size_t>(c)];
+        const int end = offset[static_cast<std::size_t>(c) + 1];
+        auto out = next.col(c);
+        out = u.col(to[static_cast<std::size_t>(begin)]);
+        for (int a = begin + 1; a < end; ++a) out = out.cwiseMax(u.col(to[static_cast<std::size_t>(a)]));
+      }
+      u.swap(next);
     }
+    next.swap(u);  // the result of the last agent
     m.v.push_back(std::move(next));
   }
   return static_cast<int>(m.v.size()) - 1;
@@ -328,9 +347,7 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
   auto best_action = [&](int col, std::uint32_t f, int steps, double* value) {
     int best = -1;
     double best_q = -std::numeric_limits<double>::infinity();
-    for (int a = m.action_offset[static_cast<std::size_t>(col)];
-         a < m.action_offset[static_cast<std::size_t>(col) + 1]; ++a) {
-      const int next = m.action_col[static_cast<std::size_t>(a)];
+    for (const int next : m.joint_actions(col)) {
       const double q = q_value(f, next, steps);
       if (q > best_q + 1e-12) {
         best_q = q;

@@ -20,6 +20,11 @@ class PlannerSuite : public ::testing::TestWithParam<std::string> {
     static auto w = std::make_shared<const World>(make_district(5, 12, 11));
     return w;
   }
+  // 3 buildings on 8 vertices: small enough for Optimal with 4 agents (8^4 x 2^3 states) under sanitizers.
+  static std::shared_ptr<const World> tiny_district() {
+    static auto w = std::make_shared<const World>(make_district(3, 8, 11));
+    return w;
+  }
   static std::shared_ptr<const World> town() {
     static auto w = [] {
       GridWorldSpec spec;
@@ -126,7 +131,7 @@ TEST_P(PlannerSuite, NoFireMeansNoTargets) {
 }
 
 TEST_P(PlannerSuite, EveryAgentOnOneVertex) {
-  auto w = small_district();
+  auto w = tiny_district();
   State s = make_random_state(*w, 3, 3, 21);
   s.agent_vertex.assign(3, s.agent_vertex[0]);
   const Plan p = make(w)->plan(s);
@@ -159,7 +164,7 @@ TEST_P(PlannerSuite, DisconnectedGraph) {
 }
 
 TEST_P(PlannerSuite, MoreAgentsThanFires) {
-  auto w = small_district();
+  auto w = tiny_district();
   const State s = make_random_state(*w, 4, 1, 33);
   const Plan p = make(w)->plan(s);
   expect_valid(*w, s, p);
