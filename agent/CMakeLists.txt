@@ -13,9 +13,16 @@ rcrs_add_library(agent_core
     # fire team: config, radio, world model, behaviour, agents, launcher (issue 6)
     agent_config.cpp
     area_router.cpp
+    base_agent.cpp
+    decision_log.cpp
+    fire_brigade_agent.cpp
     fire_executor.cpp
+    fire_station_agent.cpp
+    launcher.cpp
     radio_codec.cpp
     search_planner.cpp
+    team_context.cpp
+    team_planner.cpp
     world_model.cpp
   PUBLIC_LINKS
     rcrs::rcrs_protocol
@@ -25,7 +32,9 @@ rcrs_add_library(agent_core
 
 
 # ---- fire team (issue 6): extra links of the agent sources, and the launcher ---------------------------------
-target_link_libraries(agent_core PUBLIC spdlog::spdlog PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(agent_core PUBLIC spdlog::spdlog PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 Boost::headers)
+add_executable(rcrs-fire-agent fire_agent_main.cpp)
+target_link_libraries(rcrs-fire-agent PRIVATE rcrs::agent_core rcrs::compile_options)
 
 # ---- maps: rcrs-mapgen writes a generated city (map/map.gml, map/scenario.xml, README.md) ----------------------
 add_executable(rcrs-mapgen mapgen_main.cpp)

@@ -131,6 +131,14 @@ const std::vector<ConfigKey>& config_keys() {
        {},
        "cycles without an assignment after which a brigade plans for itself"},
       {"radio.channel", T::kInt, "0", 0, 64, {}, "radio channel to use; 0 = the first radio channel offered"},
+      {"radio.speak-first",
+       T::kBool,
+       "true",
+       0,
+       0,
+       {},
+       "write Speak/Subscribe before the cycle's one action: a fast command collector may close the step at "
+       "the last action and drop what follows (false: action first)"},
       {"radio.station-share",
        T::kDouble,
        "0.4",
@@ -289,6 +297,7 @@ AgentSettings ConfigTable::settings() const {
   s.assignment_timeout = get_int("centre.assignment-timeout");
   s.radio_channel = get_int("radio.channel");
   s.station_bandwidth_share = get_double("radio.station-share");
+  s.speak_first = get_bool("radio.speak-first");
   s.report_max_age = get_int("world.report-max-age");
   s.confidence_half_life = get_double("world.confidence-half-life");
   s.confidence_min = get_double("world.confidence-min");

@@ -1,0 +1,251 @@
+#include "agent/base_agent.h"
+
+#include <chrono>
+
+#include "rcrs_protocol/logging.h"
+
+namespace rcrs::agent {
+
+const char* to_string(AgentEnd end) {
+  switch (end) {
+    case AgentEnd::kRunning:
+      return "running";
+    case AgentEnd::kShutdown:
+      return "shutdown";
+    case AgentEnd::kNoMoreAgents:
+      return "no more agents";
+    case AgentEnd::kRefused:
+      return "refused";
+    case AgentEnd::kKernelGone:
+      return "kernel gone";
+    case AgentEnd::kGarbage:
+      return "garbage";
+  }
+  return "?";
+}
+
+RadioSetup read_radio_setup(const Config& config, int wanted) {
+  RadioSetup r;
+  r.max_platoon = config.try_int("comms.channels.max.platoon").value_or(1);
+  r.max_centre = config.try_int("comms.channels.max.centre").value_or(2);
+  const int count = config.try_int("comms.channels.count").value_or(0);
+  auto is_radio = [&](int ch) {
+    return ch >= 1 && ch < count &&
+           config.get_string("comms.channels." + std::to_string(ch) + ".type") == "radio";
+  };
+  int ch = 0;
+  if (wanted > 0 && is_radio(wanted)) {
+    ch = wanted;
+  } else {
+    for (int i = 1; i < count; ++i) {
+      if (is_radio(i)) {
+        ch = i;
+        break;
+      }
+    }
+  }
+  if (ch > 0) {
+    r.channel = ch;
+    r.bandwidth = config.try_int("comms.channels." + std::to_string(ch) + ".bandwidth").value_or(0);
+    if (r.bandwidth <= 0) r.channel = 0;
+  }
+  return r;
+}
+
+BaseAgent::BaseAgent(std::string role, std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
+                     std::shared_ptr<spdlog::logger> logger, int request_id)
+    : role_(std::move(role)),
+      link_(std::move(link)),
+      context_(std::move(context)),
+      log_(or_null_logger(std::move(logger))),
+      request_id_(request_id) {}
+
+std::string BaseAgent::prefix() const {
+  return (role_ == "station" ? "fs " : "fb ") +
+         (id_ != 0 ? std::to_string(id_) : "#" + std::to_string(request_id_)) + " c" + std::to_string(cycle_);
+}
+
+void BaseAgent::start() {
+  LinkHandlers h;
+  h.on_open = [this] { on_open(); };
+  h.on_message = [this](Message m) { on_message(std::move(m)); };
+  h.on_error = [this](boost::system::error_code ec, std::string what) { on_error(ec, what); };
+  h.on_close = [this] { on_close(); };
+  link_->set_handlers(std::move(h));
+  link_->start();
+}
+
+void BaseAgent::stop(const std::string& reason) {
+  if (finished()) return;
+  finish(AgentEnd::kKernelGone, reason);
+  link_->close();
+}
+
+void BaseAgent::on_open() {
+  AKConnect c;
+  c.request_id = request_id_;
+  c.version = 2;
+  c.name = "rcrs-spatap " + role_;
+  c.requested_entity_types = requested_types();
+  link_->send(c);
+}
+
+void BaseAgent::finish(AgentEnd end, std::string reason) {
+  if (finished()) return;
+  exit_.end = end;
+  exit_.cycle = cycle_;
+  exit_.reason = std::move(reason);
+  const auto level =
+      end == AgentEnd::kShutdown || end == AgentEnd::kNoMoreAgents ? spdlog::level::info : spdlog::level::err;
+  log_->log(level, "{}: agent ends at cycle {}: {} ({})", prefix(), cycle_, to_string(end), exit_.reason);
+  handle_exit();
+  if (on_finished) on_finished(*this);
+}
+
+void BaseAgent::on_error(boost::system::error_code ec, const std::string& what) {
+  if (finished()) return;
+  if (ec == boost::system::errc::bad_message) {
+    // Undecodable input: stop this agent, the others go on.
+    finish(AgentEnd::kGarbage, "kernel sent garbage: " + what);
+    link_->close();
+    return;
+  }
+  last_error_ = what.empty() ? ec.message() : what;
+}
+
+void BaseAgent::on_close() {
+  if (finished()) return;
+  if (!connected_ && !last_error_.empty()) {
+    finish(AgentEnd::kKernelGone, "cannot reach the kernel: " + last_error_);
+  } else {
+    finish(AgentEnd::kKernelGone, "connection to the kernel closed before Shutdown" +
+                                      (last_error_.empty() ? "" : ": " + last_error_));
+  }
+}
+
+void BaseAgent::on_message(Message message) {
+  if (finished()) return;
+  if (auto* ok = std::get_if<KAConnectOK>(&message)) {
+    if (ok->request_id != request_id_) return;  // someone else's reply (shared socket)
+    if (connected_) {
+      finish(AgentEnd::kGarbage, "a second KAConnectOK");
+      link_->close();
+      return;
+    }
+    id_ = ok->agent_id;
+    kernel_config_ = ok->config;
+    ignore_until_ = kernel_config_.try_int("kernel.agents.ignoreuntil").value_or(3);
+    think_time_ms_ =
+        kernel_config_.try_int("kernel.agents.think-time").value_or(context_->settings.think_time_ms);
+    context_->budget.configure(context_->settings.think_share * think_time_ms_, context_->planning_agents);
+    try {
+      const AgentSettings& st = context_->settings;
+      world_ = WorldModel(id_, ok->entities,
+                          WorldModelSettings{st.report_max_age, st.confidence_half_life, st.los_range_mm});
+      handle_start(*ok);
+    } catch (const std::exception& e) {
+      finish(AgentEnd::kGarbage, std::string("cannot use KAConnectOK: ") + e.what());
+      link_->close();
+      return;
+    }
+    AKAcknowledge ack;
+    ack.request_id = request_id_;
+    ack.agent_id = id_;
+    link_->send(ack);
+    connected_ = true;
+    log_->info("{}: connected (think-time {} ms, ignore-until {})", prefix(), think_time_ms_, ignore_until_);
+    if (on_connected) on_connected(*this);
+    return;
+  }
+  if (auto* err = std::get_if<KAConnectError>(&message)) {
+    if (err->request_id != request_id_ && err->request_id != 0) return;
+    const bool no_more = err->reason.find("No more agents") != std::string::npos;
+    finish(no_more ? AgentEnd::kNoMoreAgents : AgentEnd::kRefused,
+           "kernel refused the connection: " + err->reason);
+    link_->close();
+    return;
+  }
+  if (auto* s = std::get_if<KASense>(&message)) {
+    if (!connected_) {
+      finish(AgentEnd::kGarbage, "KASense before KAConnectOK");
+      link_->close();
+      return;
+    }
+    if (s->agent_id != id_) return;  // addressed to another agent
+    if (s->time <= cycle_) {
+      log_->warn("{}: ignoring KASense for old cycle {}", prefix(), s->time);
+      return;
+    }
+    sense(*s);
+    return;
+  }
+  if (std::holds_alternative<Shutdown>(message)) {
+    finish(AgentEnd::kShutdown, "Shutdown received");
+    link_->close();
+    return;
+  }
+  log_->debug("{}: ignoring {}", prefix(), message_name(message));
+}
+
+void BaseAgent::sense(const KASense& s) {
+  const auto start = std::chrono::steady_clock::now();
+  cycle_ = s.time;
+  world_.apply_sense(s.time, s.updates);
+  CycleOutput out;
+  try {
+    out = handle_sense(s);
+  } catch (const std::exception& e) {
+    // A bug in one cycle must still leave a safe command (style.md §8).
+    log_->error("{}: cycle failed: {}", prefix(), e.what());
+    out = CycleOutput{};
+    out.action = AKRest{};
+  }
+  if (s.time >= ignore_until_) {  // nothing sent before it matters (§0.5)
+    // Exactly one action per cycle (§0.6). Speak/Subscribe are not actions; by default they are written
+    // before the action, because a fast command collector may close the step as soon as the last action
+    // arrives.
+    std::vector<Message> extras;
+    for (auto& m : out.extras) {
+      if (is_action_command(m)) {
+        log_->error("{}: second action {} dropped", prefix(), message_name(m));
+        continue;
+      }
+      extras.push_back(std::move(m));
+    }
+    const bool speak_first = context_->settings.speak_first;
+    if (speak_first) {
+      for (auto& m : extras) stamp_and_send(std::move(m), s.time);
+    }
+    if (out.action) {
+      if (is_action_command(*out.action)) {
+        stamp_and_send(std::move(*out.action), s.time);
+        ++actions_sent_;
+      } else {
+        log_->error("{}: action slot holds {}: not sent", prefix(), message_name(*out.action));
+      }
+    }
+    if (!speak_first) {
+      for (auto& m : extras) stamp_and_send(std::move(m), s.time);
+    }
+  }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  context_->add_think(s.time, ms);
+}
+
+void BaseAgent::stamp_and_send(Message m, int t) {
+  std::visit(
+      [&](auto& c) {
+        if constexpr (requires {
+                        c.agent_id;
+                        c.time;
+                      }) {
+          c.agent_id = id_;
+          c.time = t;
+        }
+      },
+      m);
+  link_->send(m);
+}
+
+}  // namespace rcrs::agent

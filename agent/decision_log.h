@@ -1,0 +1,49 @@
+#pragma once
+/// @file The per-cycle decision log: one JSON object per line (cycle, agent, role, mode, planner status and
+/// time, targets, the action taken and why) for replay and plots.
+
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rcrs_protocol/entity.h"
+
+namespace rcrs::agent {
+
+/// One agent's decision in one cycle.
+struct DecisionRecord {
+  int cycle = 0;        ///< Kernel step.
+  EntityId agent = 0;   ///< Agent id.
+  std::string role;     ///< "brigade" or "station".
+  std::string mode;     ///< "centre", "decentralised", "assigned", "idle", ...
+  std::string status;   ///< Planner status ("approximate", "timeout", ...) or "-".
+  double plan_ms = 0;   ///< Planner wall time, ms.
+  double think_ms = 0;  ///< Whole cycle handling, ms.
+  int fires = 0;        ///< Fires planned for.
+  std::map<EntityId, std::vector<EntityId>> targets;  ///< Brigade → ordered targets (own plan or assignment).
+  std::string action;                                 ///< "rest", "move", "extinguish".
+  EntityId target = 0;                                ///< Extinguish target or 0.
+  std::string why;                                    ///< Executor's reason.
+  int radio_bytes = 0;                                ///< Bytes spoken this cycle.
+};
+
+/// A JSON-lines sink shared by the agents of a process (single-threaded use).
+class DecisionLog {
+ public:
+  /// Opens (truncates) `path`; throws std::runtime_error naming the file when it cannot.
+  explicit DecisionLog(const std::string& path);
+  /// Writes one record as one line (flushed).
+  void write(const DecisionRecord& record);
+  /// Lines written.
+  std::size_t lines() const { return lines_; }
+  /// The JSON text of one record (no newline).
+  static std::string to_json(const DecisionRecord& record);
+
+ private:
+  std::ofstream out_;
+  std::size_t lines_ = 0;
+};
+
+}  // namespace rcrs::agent

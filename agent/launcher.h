@@ -1,0 +1,38 @@
+#pragma once
+/// @file The `rcrs-fire-agent` launcher: command line and config file into AgentSettings, one io_context, one
+/// connection per agent (brigades and stations; a count of -1 connects until the kernel answers "No more
+/// agents"), a summary at the end (exits, the team's think time per cycle, peak memory) and the exit code.
+
+#include <string>
+#include <vector>
+
+#include "agent/base_agent.h"
+
+namespace rcrs::agent {
+
+/// Exit codes of the launcher.
+enum LauncherExit : int {
+  kExitNormal = 0,       ///< Every agent's run ended with Shutdown (or "No more agents" when counting up).
+  kExitAgentFailed = 1,  ///< Some agent was refused, lost the kernel or got garbage.
+  kExitBadUsage = 2,     ///< Bad flags or configuration; nothing was connected.
+};
+
+/// Summary of a finished run (returned for tests and printed by the launcher).
+struct LauncherReport {
+  int exit_code = kExitNormal;     ///< The process exit code.
+  std::vector<AgentExit> exits;    ///< One per agent started.
+  std::vector<std::string> roles;  ///< Role per agent.
+  std::vector<EntityId> ids;       ///< Entity id per agent (0 when never connected).
+  double think_median_ms = 0;      ///< Median over cycles of the team's think time per cycle.
+  double think_max_ms = 0;         ///< Max over cycles.
+  int cycles = 0;                  ///< Cycles measured.
+  long peak_rss_kb = 0;            ///< Peak resident set of the process (kB).
+};
+
+/// Runs the launcher with command-line arguments (argv[0] included); returns the exit code.
+int run_launcher(int argc, char** argv);
+
+/// Runs the launcher and returns the full report (used by run_launcher and by tests).
+LauncherReport run_launcher_report(const std::vector<std::string>& args);
+
+}  // namespace rcrs::agent

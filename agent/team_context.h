@@ -1,0 +1,73 @@
+#pragma once
+/// @file What the agents of one process share: the settings, the decision log, one planning graph, router and
+/// radio codec per map (built once, not once per agent), the cycle's planning budget, and the think-time
+/// statistics of the team.
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "agent/agent_config.h"
+#include "agent/area_router.h"
+#include "agent/decision_log.h"
+#include "agent/planning_graph.h"
+#include "agent/radio_codec.h"
+#include "planner/planner.h"
+#include "rcrs_protocol/entity.h"
+
+namespace rcrs::agent {
+
+/// The static structures of one map, shared read-only by every agent on it.
+struct MapData {
+  std::shared_ptr<const PlanningGraph> graph;  ///< Planner world and id ↔ index maps.
+  AreaRouter router;                           ///< Paths for AKMove.
+  RadioCodec codec;                            ///< The team's radio codec.
+};
+
+/// Builds MapData once per map (keyed by the sorted area and brigade ids) for all agents of a process.
+class MapCache {
+ public:
+  /// The data for this world (built on first use).
+  std::shared_ptr<const MapData> get(const EntityTable& world, double building_penalty, double near_radius_m);
+  /// Maps built so far.
+  std::size_t builds() const { return builds_; }
+
+ private:
+  std::map<std::uint64_t, std::shared_ptr<const MapData>> cache_;
+  std::size_t builds_ = 0;
+};
+
+/// Splits one cycle's planning budget over the agents of a process that plan in that cycle (they run one
+/// after the other on one thread): the cycle's budget starts with its first sense.
+class CycleBudget {
+ public:
+  /// Total planning share per cycle (ms) and the number of agents that will plan per cycle.
+  void configure(double budget_ms, int planners);
+  /// The deadline for the next planner in cycle `t` (call just before planning).
+  planner::Deadline next(int t);
+  /// The cycle's budget in ms.
+  double budget_ms() const { return budget_ms_; }
+
+ private:
+  double budget_ms_ = 500;
+  int planners_ = 1;
+  int cycle_ = -1;
+  int used_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Everything the agents of one process share.
+struct TeamContext {
+  AgentSettings settings;                    ///< From config file and flags.
+  std::shared_ptr<DecisionLog> decisions;    ///< May be null (no decision log).
+  MapCache maps;                             ///< Per-map structures.
+  CycleBudget budget;                        ///< The planning budget of each cycle.
+  int planning_agents = 1;                   ///< Agents of this process that run the planner each cycle.
+  std::map<int, double> think_ms_per_cycle;  ///< Sum over this process's agents of cycle handling, ms.
+  /// Adds one agent's handling time of cycle t.
+  void add_think(int t, double ms) { think_ms_per_cycle[t] += ms; }
+};
+
+}  // namespace rcrs::agent

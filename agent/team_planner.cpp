@@ -1,0 +1,156 @@
+#include "agent/team_planner.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "planner/registry.h"
+#include "rcrs_protocol/logging.h"
+
+namespace rcrs::agent {
+
+EntityId TeamPlan::target_of(EntityId brigade) const {
+  const auto it = targets.find(brigade);
+  return it == targets.end() || it->second.empty() ? 0 : it->second.front();
+}
+
+TeamPlanner::TeamPlanner(std::shared_ptr<const PlanningGraph> graph, TeamPlannerSettings settings,
+                         FireRules rules, std::shared_ptr<spdlog::logger> logger)
+    : graph_(std::move(graph)),
+      settings_(std::move(settings)),
+      rules_(rules),
+      log_(or_null_logger(std::move(logger))) {
+  planner_ = planner::make_planner(settings_.planner, graph_->world(), settings_.params);
+  // The planner's water per agent-step is the kernel's max-sum unless the user set it.
+  if (planner_->params().has("water_per_agent_step") && settings_.params.count("water_per_agent_step") == 0) {
+    planner_->params().set_double("water_per_agent_step", rules_.max_sum);
+  }
+  planner_->set_log_sink([log = log_](planner::LogLevel level, const std::string& line) {
+    log->log(level == planner::LogLevel::kDebug  ? spdlog::level::debug
+             : level == planner::LogLevel::kInfo ? spdlog::level::info
+             : level == planner::LogLevel::kWarn ? spdlog::level::warn
+                                                 : spdlog::level::err,
+             "planner: {}", line);
+  });
+}
+
+double TeamPlanner::water_need(const WorldModel& world, const KnownFire& fire) const {
+  const Entity* e = world.entity(fire.building);
+  double area = e != nullptr ? e->total_area().value_or(e->ground_area().value_or(100)) : 100;
+  area = std::max(area, 10.0);
+  // Calibration (water_effectiveness.csv): ~3000 per 200-500 m² when young, growing fast with time burnt.
+  const double factor =
+      1.0 + settings_.water_growth * std::max(0, fire.burning_for) + 0.5 * (fire.fieryness - 1);
+  return std::max<double>(rules_.max_sum, area * settings_.water_per_m2 * factor);
+}
+
+planner::State TeamPlanner::build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
+                                        std::vector<EntityId>& order, int& left_for_water) const {
+  const planner::World& pw = *graph_->world();
+  const auto n = static_cast<std::size_t>(pw.size());
+  planner::State s;
+  s.burning.assign(n, 0);
+  s.water_need.assign(n, 0.0);
+  s.fire_weight.assign(n, 1.0);
+  s.cycle = world.now();
+  s.steps_left = std::max(1, settings_.timesteps - world.now());
+  order.clear();
+  left_for_water = 0;
+  double team_water = 0;
+  for (const EntityId fb : brigades) {
+    const BrigadeKnowledge* k = world.brigade(fb);
+    EntityId pos = k != nullptr ? k->position : 0;
+    int water = k != nullptr ? k->water : 0;
+    if (fb == world.self()) {
+      if (const Entity* me = world.entity(fb)) {
+        pos = me->position().value_or(pos);
+        water = me->water().value_or(water);
+      }
+    }
+    const int v = graph_->index_of(pos);
+    if (v < 0) continue;
+    order.push_back(fb);
+    s.agent_vertex.push_back(v);
+    s.agent_water.push_back(std::max(0, water));
+    team_water += std::max(0, water);
+  }
+  struct Candidate {
+    int v;
+    double need;
+    double weight;
+    double value;
+  };
+  std::vector<Candidate> fires;
+  for (const KnownFire& f : world.fires(settings_.confidence_min)) {
+    const int v = graph_->index_of(f.building);
+    if (v < 0 || !pw.is_building(v) || !pw.vertex(v).flammable) continue;
+    double value = pw.vertex(v).area_m2;
+    for (const auto& nb : pw.near_buildings(v)) {
+      if (nb.distance_m > settings_.spread_risk_m) break;
+      const BuildingKnowledge* k = world.building(graph_->id_of(nb.vertex));
+      if (k != nullptr && !k->burning() && k->fieryness < 4) value += 0.5 * pw.vertex(nb.vertex).area_m2;
+    }
+    fires.push_back({v, water_need(world, f), f.confidence, value});
+  }
+  if (world.water_sources().empty() && !fires.empty()) {
+    // Finite water: keep the fires that save the most area per unit of water, as far as the water goes.
+    std::sort(fires.begin(), fires.end(), [](const Candidate& a, const Candidate& b) {
+      return a.value * a.weight / a.need > b.value * b.weight / b.need;
+    });
+    double left = team_water;
+    std::vector<Candidate> kept;
+    for (const auto& c : fires) {
+      if (c.need <= left || kept.empty()) {
+        kept.push_back(c);
+        left -= c.need;
+      } else {
+        ++left_for_water;
+      }
+    }
+    if (team_water <= 0) {
+      left_for_water = static_cast<int>(fires.size());
+      kept.clear();
+    }
+    fires = std::move(kept);
+  }
+  for (const auto& c : fires) {
+    s.burning[static_cast<std::size_t>(c.v)] = 1;
+    s.water_need[static_cast<std::size_t>(c.v)] = c.need;
+    s.fire_weight[static_cast<std::size_t>(c.v)] = std::clamp(c.weight, 0.0, 1.0);
+  }
+  return s;
+}
+
+TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>& brigades,
+                           const planner::Deadline& deadline) {
+  TeamPlan out;
+  std::vector<EntityId> order;
+  const auto start = std::chrono::steady_clock::now();
+  const planner::State state = build_state(world, brigades, order, out.fires_left_for_water);
+  out.fires = static_cast<int>(state.burning_vertices().size());
+  if (order.empty()) {
+    out.status = planner::PlannerStatus::kInvalidInput;
+    out.message = "no brigade with a known position";
+    return out;
+  }
+  planner::Plan p;
+  try {
+    p = planner_->plan(state, deadline);
+  } catch (const std::exception& e) {  // the contract says never; a library bug must not kill the cycle
+    out.status = planner::PlannerStatus::kInvalidInput;
+    out.message = std::string("planner threw: ") + e.what();
+    return out;
+  }
+  out.plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.status = p.status;
+  out.message = p.message;
+  for (std::size_t i = 0; i < order.size() && i < p.agents.size(); ++i) {
+    std::vector<EntityId> ids;
+    for (const int v : p.agents[i].targets) {
+      if (graph_->world()->valid(v) && state.is_burning(v)) ids.push_back(graph_->id_of(v));
+    }
+    out.targets[order[i]] = std::move(ids);
+  }
+  return out;
+}
+
+}  // namespace rcrs::agent
