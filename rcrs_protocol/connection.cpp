@@ -15,6 +15,14 @@ std::shared_ptr<Connection> Connection::create(boost::asio::io_context& io, Opti
 Connection::Connection(boost::asio::io_context& io, Options options)
     : io_(io), options_(std::move(options)), log_(or_null_logger(options_.logger)) {}
 
+Connection::~Connection() {
+  if (socket_) socket_->close();
+  if (connecting_) {
+    boost::system::error_code ignored;
+    connecting_->close(ignored);
+  }
+}
+
 void Connection::set_handlers(LinkHandlers handlers) {
   handlers_ = std::move(handlers);
 }

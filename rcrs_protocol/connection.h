@@ -19,7 +19,8 @@
 
 namespace rcrs {
 
-/// A TCP KernelLink.
+/// A TCP KernelLink. The owner keeps the shared_ptr for as long as it wants the connection: dropping the last
+/// reference closes the socket without further callbacks.
 class Connection : public KernelLink, public std::enable_shared_from_this<Connection> {
  public:
   /// Connection options.
@@ -35,6 +36,10 @@ class Connection : public KernelLink, public std::enable_shared_from_this<Connec
 
   /// A connection on `io` (nothing happens until start()).
   static std::shared_ptr<Connection> create(boost::asio::io_context& io, Options options);
+  /// Closes the socket (without callbacks: the owner is gone).
+  ~Connection() override;
+  Connection(const Connection&) = delete;
+  Connection& operator=(const Connection&) = delete;
 
   void set_handlers(LinkHandlers handlers) override;
   /// Resolves and connects asynchronously; on_open on success, on_error + on_close on failure.

@@ -69,12 +69,14 @@ void FrameDecoder::feed(std::span<const std::uint8_t> bytes) {
     if (!check_header()) return;
     bytes = bytes.subspan(head);
   }
-  if (buf_.size() >= kHeaderSize) {
-    // The pending frame's length is known and below the cap: size the buffer for it (or for this input, if
-    // larger) in one step instead of letting geometric growth overshoot the cap.
+  const std::size_t needed = buf_.size() + bytes.size();
+  if (buf_.size() >= kHeaderSize && needed > buf_.capacity()) {
+    // The pending frame's length is known and below the cap. Grow geometrically, but never past that frame
+    // (unless this input itself reaches beyond it), so capacity stays within the cap.
     const std::size_t total = kHeaderSize + static_cast<std::size_t>(read_be32(buf_.data()));
-    const std::size_t target = std::max(total, buf_.size() + bytes.size());
-    if (buf_.size() + bytes.size() > buf_.capacity()) buf_.reserve(target);
+    std::size_t want = std::max(needed, 2 * buf_.capacity());
+    want = needed <= total ? std::min(want, total) : needed;
+    buf_.reserve(want);
   }
   buf_.insert(buf_.end(), bytes.begin(), bytes.end());
 }

@@ -212,7 +212,7 @@ std::shared_ptr<KernelListener> KernelListener::create(boost::asio::io_context& 
 }
 
 KernelListener::KernelListener(boost::asio::io_context& io, Options options)
-    : io_(io), options_(std::move(options)), log_(or_null_logger(options_.session.logger)), acceptor_(io) {
+    : options_(std::move(options)), log_(or_null_logger(options_.session.logger)), acceptor_(io) {
   const std::string where = options_.address + ":" + std::to_string(options_.port);
   try {
     const auto address = boost::asio::ip::make_address(options_.address);

@@ -161,7 +161,6 @@ class KernelListener : public std::enable_shared_from_this<KernelListener> {
   KernelListener(boost::asio::io_context& io, Options options);
   void accept_next();
 
-  boost::asio::io_context& io_;
   Options options_;
   std::shared_ptr<spdlog::logger> log_;
   boost::asio::ip::tcp::acceptor acceptor_;

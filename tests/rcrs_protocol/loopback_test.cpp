@@ -195,9 +195,10 @@ struct RawClient {
   std::array<std::uint8_t, 256> buf{};
   bool closed = false;
   explicit RawClient(boost::asio::io_context& io) : socket(io) {}
-  void run(std::uint16_t port, Bytes bytes) {
+  void run(std::uint16_t port, Bytes bytes, bool half_close) {
     socket.connect({boost::asio::ip::make_address("127.0.0.1"), port});
     boost::asio::write(socket, boost::asio::buffer(bytes));
+    if (half_close) socket.shutdown(boost::asio::ip::tcp::socket::shutdown_send);  // EOF for the kernel
     read();
   }
   void read() {
@@ -233,7 +234,7 @@ TEST(Loopback, MalformedInputDropsOnlyThatConnection) {
     return a;
   };
   // 1: negative length; 2: oversized length; 3: garbage body; 4: AKMove without its Path; 5: a command before
-  // the handshake; 6: a wrong acknowledge.
+  // the handshake; 6: a wrong acknowledge; 7: a truncated frame, then EOF.
   const Bytes move_without_path = make_frame(test::body(
       urn::cmd::kMove, {test::entry(514, test::comp_int(5, 7)), test::entry(526, test::comp_int(9, 1)),
                         test::entry(5122, test::comp_int(9, -1)), test::entry(5123, test::comp_int(9, -1))}));
@@ -244,11 +245,12 @@ TEST(Loopback, MalformedInputDropsOnlyThatConnection) {
       with(with(connect, ack), move_without_path),
       encode_frame(AKRest{.agent_id = 7, .time = 1}),
       with(connect, encode_frame(AKAcknowledge{1, 8})),
+      Bytes(connect.begin(), connect.end() - 3),
   };
   std::vector<std::unique_ptr<RawClient>> clients;
   for (const auto& in : inputs) {
     clients.push_back(std::make_unique<RawClient>(io));
-    clients.back()->run(listener->port(), in);
+    clients.back()->run(listener->port(), in, /*half_close=*/clients.size() == 7);
     io.run_for(50ms);
   }
   // A well-behaved agent still gets through afterwards.
@@ -278,6 +280,7 @@ TEST(Loopback, MalformedInputDropsOnlyThatConnection) {
   EXPECT_NE(reasons[4].find("AKMove: component Path (5125) missing"), std::string::npos) << reasons[4];
   EXPECT_NE(reasons[5].find("before the agent acknowledged"), std::string::npos) << reasons[5];
   EXPECT_NE(reasons[6].find("does not match"), std::string::npos) << reasons[6];
+  EXPECT_NE(reasons[7].find("connection closed inside a frame"), std::string::npos) << reasons[7];
   for (std::uint64_t n = 1; n <= inputs.size(); ++n) {
     EXPECT_EQ(sessions[n]->state(), KernelSession::State::kClosed) << n;
     EXPECT_EQ(sessions[n]->error(), reasons[n]) << n;
