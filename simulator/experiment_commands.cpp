@@ -58,6 +58,11 @@ PlannerSpec sweep_planner(const std::string& name, int horizon, const planner::F
 
 }  // namespace
 
+std::filesystem::path output_path(const CommonOptions& common, const std::string& stem,
+                                  const std::string& ext) {
+  return common.out / (common.tag.empty() ? stem + ext : stem + "_" + common.tag + ext);
+}
+
 std::vector<ExperimentScenario> sample_scenario_runs(const std::vector<MapWorld>& maps,
                                                      const ScenarioSpec& spec, int runs, std::uint64_t seed) {
   std::vector<std::size_t> eligible;
@@ -125,8 +130,8 @@ std::vector<PlannerSummary> run_table1(const CommonOptions& common, const Table1
   const std::vector<PlannerSummary> summary = summarize(batch, "optimal");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  summary_csv(summary, "pct_optimal").write_file(common.out / "table1.csv");
-  episodes_csv(batch, scenarios).write_file(common.out / "table1_episodes.csv");
+  summary_csv(summary, "pct_optimal").write_file(output_path(common, "table1", ".csv"));
+  episodes_csv(batch, scenarios).write_file(output_path(common, "table1_episodes", ".csv"));
 
   // Per scenario and planner: mean reward, and Optimal's exact expected average reward as a cross-check.
   CsvTable per_scenario({"scenario", "map", "district", "vertices", "buildings", "planner", "samples", "mean",
@@ -151,7 +156,7 @@ std::vector<PlannerSummary> run_table1(const CommonOptions& common, const Table1
            CsvTable::cell(ms.mean, 6), CsvTable::cell(ms.sd, 6), CsvTable::cell(expected, 6)});
     }
   }
-  per_scenario.write_file(common.out / "table1_scenarios.csv");
+  per_scenario.write_file(output_path(common, "table1_scenarios", ".csv"));
 
   std::ostringstream report;
   std::map<std::string, int> per_map;
@@ -183,7 +188,8 @@ std::vector<PlannerSummary> run_table1(const CommonOptions& common, const Table1
   report << "\nwhole run: " << std::fixed << std::setprecision(1) << seconds << " s wall-clock on "
          << resolve_thread_count(common.threads) << " threads (whole-process timing of the batch)\n";
   out << report.str();
-  std::ofstream txt(common.out / "table1.txt");
+  std::filesystem::create_directories(common.out);
+  std::ofstream txt(output_path(common, "table1", ".txt"));
   txt << report.str();
   return summary;
 }
@@ -226,7 +232,7 @@ void run_scalability(const CommonOptions& common, const ScalabilityOptions& opti
   for (int b : options.buildings) sweep("buildings", b, options.agents, options.runs);
   for (int a : options.agent_counts)
     sweep("agents", options.agents_sweep_buildings, a, options.agents_sweep_runs);
-  table.write_file(common.out / "scalability.csv");
+  table.write_file(output_path(common, "scalability", ".csv"));
 }
 
 void run_statespace(const CommonOptions& common, const StateSpaceOptions& options,
@@ -260,7 +266,7 @@ void run_statespace(const CommonOptions& common, const StateSpaceOptions& option
       total[static_cast<std::size_t>(r.planner)] += static_cast<double>(r.step_model_states[t]);
     }
   }
-  table.write_file(common.out / "statespace.csv");
+  table.write_file(output_path(common, "statespace", ".csv"));
   const double steps = static_cast<double>(batch.rows.size() / planners.size()) * options.horizon;
   out << "state space: " << scenarios.size() << " scenario(s) of " << options.scenarios.buildings
       << " buildings (" << scenarios.front().world->size() << " vertices, map " << scenarios.front().map
@@ -285,8 +291,8 @@ std::vector<PlannerSummary> run_ablation(const CommonOptions& common, const Abla
   if (common.progress) config.progress = progress_printer("ablation", err);
   const BatchResult batch = run_batch(scenarios, planners, config);
   const std::vector<PlannerSummary> summary = summarize(batch, "full");
-  summary_csv(summary, "pct_of_full").write_file(common.out / "ablation_summary.csv");
-  episodes_csv(batch, scenarios).write_file(common.out / "ablation_episodes.csv");
+  summary_csv(summary, "pct_of_full").write_file(output_path(common, "ablation_summary", ".csv"));
+  episodes_csv(batch, scenarios).write_file(output_path(common, "ablation_episodes", ".csv"));
   out << "ablation: " << scenarios.size() << " scenarios of " << options.scenarios.buildings << " buildings, "
       << options.scenarios.agents << " agents, " << options.scenarios.ignitions << " ignitions, horizon "
       << options.horizon << ", " << options.samples << " samples (" << std::fixed << std::setprecision(1)

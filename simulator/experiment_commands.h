@@ -22,7 +22,12 @@ struct CommonOptions {
   unsigned threads = 0;                   ///< Worker threads (0 = all cores).
   double budget_ms = 0;                   ///< Per-step planning budget, ms (0 = no deadline).
   bool progress = true;                   ///< Progress lines on the error stream.
+  std::string tag;  ///< Suffix of the output file names ("table1_<tag>.csv"), may be empty.
 };
+
+/// `out/<stem>[_<tag>]<ext>`.
+std::filesystem::path output_path(const CommonOptions& common, const std::string& stem,
+                                  const std::string& ext);
 
 /// `table1`: the paper's Table 1 (all six planners vs Optimal).
 struct Table1Options {

@@ -19,6 +19,7 @@ void add_common(CLI::App* app, sim::CommonOptions& c) {
   app->add_option("--budget-ms", c.budget_ms, "planning budget per step in ms (0 = no deadline)")
       ->capture_default_str();
   app->add_flag("!--no-progress", c.progress, "no progress lines on stderr");
+  app->add_option("--tag", c.tag, "suffix of the output file names (table1_<tag>.csv)");
 }
 
 void add_fire(CLI::App* app, rcrs::planner::FireModel& f) {

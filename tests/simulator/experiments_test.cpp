@@ -160,5 +160,83 @@ TEST(Experiments, Table1CommandWritesItsFiles) {
   std::filesystem::remove_all(out);
 }
 
+std::vector<std::vector<std::string>> read_csv_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_csv(text.str());
+}
+
+CommonOptions quiet_options(const std::string& name) {
+  CommonOptions common;
+  common.out = std::filesystem::path(::testing::TempDir()) / name;
+  std::filesystem::remove_all(common.out);
+  common.threads = 2;
+  common.progress = false;
+  return common;
+}
+
+TEST(Experiments, StateSpaceCommandWritesOneRowPerStep) {
+  CommonOptions common = quiet_options("spatap_statespace_test");
+  common.tag = "small";
+  StateSpaceOptions options;
+  options.scenarios = {10, 3, 2, 1};
+  options.runs = 3;
+  options.horizon = 6;
+  std::ostringstream report, err;
+  run_statespace(common, options, small_maps(), report, err);
+  const auto rows = read_csv_file(common.out / "statespace_small.csv");
+  ASSERT_EQ(rows.size(), 1u + 3u * 6u * 2u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"scenario", "map", "run", "step", "planner", "model_states",
+                                               "reward"}));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_GT(std::stoll(rows[i][5]), 0) << "row " << i;  // both planners solve a model while fires burn
+  }
+  EXPECT_NE(report.str().find("ratio spatap / spatap_ext"), std::string::npos) << report.str();
+  std::filesystem::remove_all(common.out);
+}
+
+TEST(Experiments, ScalabilityCommandCoversBothSweeps) {
+  const CommonOptions common = quiet_options("spatap_scalability_test");
+  ScalabilityOptions options;
+  options.buildings = {6, 12};
+  options.runs = 2;
+  options.horizon = 4;
+  options.agent_counts = {1, 3};
+  options.agents_sweep_buildings = 8;
+  options.agents_sweep_runs = 2;
+  options.planners = {"greedy", "spatap_ext"};
+  std::ostringstream report, err;
+  run_scalability(common, options, small_maps(), report, err);
+  const auto rows = read_csv_file(common.out / "scalability.csv");
+  ASSERT_EQ(rows.size(), 1u + (2u + 2u) * 2u * 2u);
+  int buildings_rows = 0;
+  int agents_rows = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), rows[0].size());
+    (rows[i][0] == "buildings" ? buildings_rows : agents_rows) += 1;
+  }
+  EXPECT_EQ(buildings_rows, 8);
+  EXPECT_EQ(agents_rows, 8);
+  std::filesystem::remove_all(common.out);
+}
+
+TEST(Experiments, AblationCommandComparesAgainstFull) {
+  const CommonOptions common = quiet_options("spatap_ablation_test");
+  AblationOptions options;
+  options.scenarios = {10, 3, 2, 1};
+  options.samples = 2;
+  options.horizon = 5;
+  std::ostringstream report, err;
+  const auto summary = run_ablation(common, options, small_maps(), report, err);
+  ASSERT_EQ(summary.size(), ablation_planners().size());
+  EXPECT_EQ(summary.front().label, "full");
+  EXPECT_DOUBLE_EQ(summary.front().pct_of_reference, 100.0);
+  const auto rows = read_csv_file(common.out / "ablation_summary.csv");
+  EXPECT_EQ(rows.size(), summary.size() + 1);
+  EXPECT_EQ(rows[0][5], "pct_of_full");
+  std::filesystem::remove_all(common.out);
+}
+
 }  // namespace
 }  // namespace rcrs::simulator
