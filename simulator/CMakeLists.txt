@@ -23,3 +23,25 @@ target_compile_definitions(spatap-experiments PRIVATE RCRS_DEFAULT_SHARED_DIR="$
 
 
 # ---- mini kernel (rcrs-mini-kernel) -----------------------------------------------------------------------
+# The socket-free core (world, fire model, comms, perception, score) and the TCP side over the protocol
+# library's kernel session. Own library target so it builds independently of the experiments' `simulator`.
+rcrs_add_library(mini_kernel
+  SOURCES
+    kernel_comms.cpp
+    kernel_config.cpp
+    kernel_connection.cpp
+    kernel_counters.cpp
+    kernel_engine.cpp
+    kernel_fire_model.cpp
+    kernel_geometry.cpp
+    kernel_server.cpp
+  PUBLIC_LINKS
+    rcrs::rcrs_protocol
+    rcrs::agent_core
+    spdlog::spdlog
+  PRIVATE_LINKS
+    nlohmann_json::nlohmann_json)
+
+add_executable(rcrs-mini-kernel mini_kernel_main.cpp)
+target_link_libraries(rcrs-mini-kernel PRIVATE rcrs::mini_kernel CLI11::CLI11 rcrs::compile_options)
+target_compile_definitions(rcrs-mini-kernel PRIVATE RCRS_DEFAULT_MAP_DIR="${PROJECT_SOURCE_DIR}/maps/small")

@@ -11,3 +11,10 @@ rcrs_add_test(simulator_tests
   LINKS rcrs::simulator)
 
 # ---- mini kernel (issue 5) ---------------------------------------------------------------------------------------
+rcrs_add_test(kernel_unit_tests
+  SOURCES
+    kernel_config_test.cpp
+    kernel_engine_test.cpp
+    kernel_fire_model_test.cpp
+    kernel_comms_test.cpp
+  LINKS rcrs::mini_kernel)
