@@ -55,7 +55,7 @@ void KernelSession::start() {
 void KernelSession::on_frame(std::vector<std::uint8_t>& body) {
   auto decoded = decode_body(body, options_.decode);
   if (!decoded) {
-    if (decoded.status() == DecodeStatus::kUnknownMessage) {
+    if (decoded.status() == DecodeStatus::kUnknownMessage && !options_.reject_unknown_messages) {
       log_->warn("{}: ignoring {}", label_, decoded.error().what);
       return;
     }
@@ -108,9 +108,9 @@ void KernelSession::on_message(Message message) {
     const auto from = agent_id_of(message);
     if (!from || *from != *agent_id_) {
       ++foreign_commands_;
-      log_->warn("{}: agent {}: {} with AgentID {} dropped", label_, *agent_id_, message_name(message),
-                 from ? *from : 0);
-      return;
+      log_->warn("{}: agent {}: {} with AgentID {} {}", label_, *agent_id_, message_name(message),
+                 from ? *from : 0, options_.keep_foreign_commands ? "kept" : "dropped");
+      if (!options_.keep_foreign_commands) return;
     }
     ReceivedCommand rc{(*sequence_)++, std::chrono::steady_clock::now(), std::move(message)};
     log_->debug("{}: agent {} t {}: {}", label_, *agent_id_, time_of(rc.command).value_or(0),
@@ -156,6 +156,11 @@ void KernelSession::send_sense(KASense sense) {
 void KernelSession::send(const Message& message) {
   if (state_ == State::kClosing || state_ == State::kClosed) return;
   socket_->send_frame(encode_frame(message));
+}
+
+void KernelSession::send_frame(Bytes frame) {
+  if (state_ == State::kClosing || state_ == State::kClosed) return;
+  socket_->send_frame(std::move(frame));
 }
 
 void KernelSession::shutdown() {

@@ -12,7 +12,8 @@
 /// io_context runs. Malformed input on one connection (a bad frame, an undecodable message, a missing
 /// component, a message out of protocol order) is reported through on_error with a reason, and that session
 /// alone is closed. Commands whose AgentID is not the session's agent are dropped and counted (the real
-/// kernel drops them too). No threads: everything runs on the io_context given at creation.
+/// kernel drops them too), unless KernelSessionOptions::keep_foreign_commands. No threads: everything runs on
+/// the io_context given at creation.
 
 #include <spdlog/logger.h>
 
@@ -44,6 +45,11 @@ struct KernelSessionOptions {
   std::size_t max_frame = FrameDecoder::kDefaultMaxFrame;  ///< Largest accepted frame body.
   DecodeOptions decode{};                                  ///< Message decoder options.
   std::shared_ptr<spdlog::logger> logger{};                ///< Defaults to the null logger.
+  /// Treat a frame with an unknown message URN as a violation (drop the agent) instead of ignoring it.
+  bool reject_unknown_messages = false;
+  /// Keep commands whose AgentID is not the session's agent (still counted in foreign_commands()) instead of
+  /// dropping them, so the owner can apply its own filter.
+  bool keep_foreign_commands = false;
 };
 
 /// The kernel's end of one agent connection.
@@ -84,6 +90,8 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
   void send_sense(KASense sense);
   /// Sends any message as is (for tests of odd kernels).
   void send(const Message& message);
+  /// Sends pre-encoded bytes as one write (fault injection: split or corrupt frames).
+  void send_frame(Bytes frame);
   /// Sends Shutdown and closes once it is written.
   void shutdown();
   /// Closes now.

@@ -290,6 +290,47 @@ TEST(Loopback, MalformedInputDropsOnlyThatConnection) {
   io.run_for(20ms);
 }
 
+TEST(Loopback, SessionOptionsForStricterOrRawerKernels) {
+  for (const bool strict : {false, true}) {
+    SCOPED_TRACE(strict ? "reject unknown + keep foreign" : "defaults");
+    boost::asio::io_context io;
+    auto listener = KernelListener::create(
+        io, {.session = {.reject_unknown_messages = strict, .keep_foreign_commands = strict}});
+    std::shared_ptr<KernelSession> session;
+    std::string reason;
+    listener->start([&](std::shared_ptr<KernelSession> s) {
+      session = s;
+      KernelSession::Handlers h;
+      h.on_connect = [](KernelSession& ss, const AKConnect&) { ss.accept(7, {}, {}); };
+      h.on_error = [&](KernelSession&, boost::system::error_code, const std::string& why) { reason = why; };
+      s->set_handlers(std::move(h));
+    });
+    Bytes in = encode_frame(AKConnect{1, 2, "x", {4364}});
+    for (const Message& m : {Message(AKAcknowledge{1, 7}), Message(AKRest{.agent_id = 8, .time = 1}),
+                             Message(AKRest{.agent_id = 7, .time = 1})}) {
+      append_frame(m, in);
+    }
+    const Bytes unknown = make_frame(test::body(9999, {}));
+    in.insert(in.end(), unknown.begin(), unknown.end());
+    RawClient client(io);
+    client.run(listener->port(), in, false);
+    io.run_for(200ms);
+    ASSERT_NE(session, nullptr);
+    EXPECT_EQ(session->foreign_commands(), 1u);
+    EXPECT_EQ(session->commands().size(), strict ? 2u : 1u);
+    if (strict) {
+      EXPECT_EQ(session->state(), KernelSession::State::kClosed);
+      EXPECT_NE(reason.find("unknown message URN 9999"), std::string::npos) << reason;
+    } else {
+      EXPECT_EQ(session->state(), KernelSession::State::kRunning);
+      EXPECT_TRUE(reason.empty()) << reason;
+      session->close();
+    }
+    listener->close();
+    io.run_for(20ms);
+  }
+}
+
 TEST(Loopback, ManyAgentsOnOneIoContext) {
   boost::asio::io_context io;
   auto listener = KernelListener::create(io, {});
@@ -357,6 +398,53 @@ TEST(Loopback, ManyAgentsOnOneIoContext) {
   std::set<EntityId> ids;
   for (auto& s : sessions) ids.insert(*s->agent_id());
   EXPECT_EQ(ids.size(), static_cast<std::size_t>(kAgents));
+}
+
+TEST(Loopback, AgentReassemblesAHeaderWrittenByteByByte) {
+  // The Java kernel writes the 4 length bytes as four 1-byte writes, then the body (§1).
+  boost::asio::io_context io;
+  auto listener = KernelListener::create(io, {});
+  std::shared_ptr<KernelSession> session;
+  listener->start([&](std::shared_ptr<KernelSession> s) {
+    session = s;
+    KernelSession::Handlers h;
+    h.on_connect = [](KernelSession& ss, const AKConnect&) { ss.accept(kAgent, small_world(), {}); };
+    h.on_acknowledge = [](KernelSession& ss) {
+      for (int t = 1; t <= 2; ++t) {
+        const Bytes f = encode_frame(sense(kAgent, t));
+        for (std::size_t i = 0; i < 4; ++i) ss.send_frame(Bytes{f[i]});
+        ss.send_frame(Bytes(f.begin() + 4, f.end()));
+      }
+      ss.shutdown();
+    };
+    s->set_handlers(std::move(h));
+  });
+  auto c = Connection::create(io, {.port = listener->port()});
+  std::vector<int> times;
+  bool closed = false;
+  c->set_handlers({.on_open =
+                       [&] {
+                         c->send(AKConnect{1, 2, "fb", {4364}});
+                       },
+                   .on_message =
+                       [&](Message m) {
+                         if (auto* ok = std::get_if<KAConnectOK>(&m))
+                           c->send(AKAcknowledge{ok->request_id, ok->agent_id});
+                         if (auto* s = std::get_if<KASense>(&m)) {
+                           EXPECT_EQ(*s, sense(kAgent, s->time));
+                           times.push_back(s->time);
+                         }
+                       },
+                   .on_close =
+                       [&] {
+                         closed = true;
+                         listener->close();
+                       }});
+  c->start();
+  io.run_for(5s);
+  EXPECT_TRUE(closed);
+  EXPECT_EQ(times, (std::vector<int>{1, 2}));
+  EXPECT_EQ(session->state(), KernelSession::State::kClosed);
 }
 
 TEST(Loopback, ConnectFailureIsAnErrorThenClose) {
