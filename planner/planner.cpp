@@ -32,6 +32,8 @@ Planner::Planner(std::shared_ptr<const World> world) : world_(std::move(world)) 
   if (!world_) throw std::invalid_argument("Planner: null world");
 }
 
+Planner::~Planner() = default;
+
 void Planner::log(LogLevel level, const std::string& line) const {
   if (log_) log_(level, line);
 }
@@ -75,11 +77,11 @@ Plan Planner::plan(const State& state, const Deadline& deadline) {
     }
   }
   if (!missing.empty()) {
-    GreedyAssigner assigner(*world_);
+    if (!fallback_) fallback_ = std::make_unique<GreedyAssigner>(*world_);
     const bool multi = params_.has("multi_agent_targets") && params_.get_bool("multi_agent_targets");
     const double water =
         params_.has("water_per_agent_step") ? params_.get_double("water_per_agent_step") : 3000.0;
-    assigner.assign(state, missing, load, multi, water, p.agents);
+    fallback_->assign(state, missing, load, multi, water, p.agents);
     for (int i : missing) p.agents[static_cast<std::size_t>(i)].fallback = true;
   }
   if (p.status != PlannerStatus::kInvalidInput && p.status != PlannerStatus::kTimeout &&

@@ -99,12 +99,14 @@ enum class LogLevel : std::uint8_t { kDebug, kInfo, kWarn, kError };
 /// An injected log sink (the agent forwards to spdlog); the planner is silent without one.
 using LogSink = std::function<void(LogLevel, const std::string&)>;
 
+class GreedyAssigner;
+
 /// Base of all planners: validates the state, calls solve(), guarantees a valid plan.
 class Planner {
  public:
   /// Throws std::invalid_argument on a null world.
   explicit Planner(std::shared_ptr<const World> world);
-  virtual ~Planner() = default;
+  virtual ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
@@ -134,6 +136,7 @@ class Planner {
   std::shared_ptr<const World> world_;
   ParameterSet params_;
   LogSink log_;
+  std::unique_ptr<GreedyAssigner> fallback_;  // scratch of the greedy fallback, built on first use
 };
 
 }  // namespace rcrs::planner

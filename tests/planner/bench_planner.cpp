@@ -34,13 +34,14 @@ const Case& city(int buildings, int agents, int burning) {
   return cache.emplace(buildings, std::move(c)).first->second;
 }
 
-void run(benchmark::State& bs, const Case& c, const std::string& name) {
+void run(benchmark::State& bs, const Case& c, const std::string& name, bool zero_budget = false) {
   auto planner = make_planner(name, c.world);
   std::size_t i = 0;
   std::int64_t states = 0;
   int timeouts = 0;
   for (auto _ : bs) {
-    const Plan p = planner->plan(c.states[i++ % c.states.size()], Deadline::never());
+    const Plan p =
+        planner->plan(c.states[i++ % c.states.size()], zero_budget ? Deadline::expired() : Deadline::never());
     states += p.model_size.states;
     timeouts += p.status == PlannerStatus::kTimeout ? 1 : 0;
     benchmark::DoNotOptimize(p.agents.data());
@@ -59,6 +60,10 @@ void City600(benchmark::State& bs, const std::string& name) {
 }
 void City10k(benchmark::State& bs, const std::string& name) {
   run(bs, city(10000, 100, 300), name);
+}
+// Zero budget: the greedy fallback for every agent.
+void City10kZeroBudget(benchmark::State& bs, const std::string& name) {
+  run(bs, city(10000, 100, 300), name, true);
 }
 
 const Case& district() {
@@ -97,6 +102,7 @@ BENCHMARK_CAPTURE(City600, greedy, std::string("greedy"))->Unit(benchmark::kMill
 BENCHMARK_CAPTURE(City600, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City10kZeroBudget, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK(DistrictOptimal)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(District, greedy, std::string("greedy"))->Unit(benchmark::kMicrosecond);
 
