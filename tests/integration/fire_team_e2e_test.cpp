@@ -1,0 +1,254 @@
+// End-to-end tests of rcrs-fire-agent against rcrs-mini-kernel on the RCRS test map (both as processes):
+// both modes and the greedy planner beat a do-nothing team with no rejected command; centre mode survives
+// radio noise; a killed kernel, a refused connection and an unreachable kernel end the team clearly.
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+
+#include "tests/integration/fire_team_process.h"
+
+namespace rcrs::agent::e2e {
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::filesystem::path kTestGml = std::filesystem::path(RCRS_SHARED_DIR) / "rcrs-maps/test/map/map.gml";
+constexpr int kSteps = 100;
+constexpr int kIgnoreUntil = 3;
+
+/// The scenario: the test map's refuges, a fire station, 10 fires, 8 brigades on roads.
+std::string team_scenario(int brigades = 8) {
+  std::string s =
+      "<scenario:refuge scenario:location=\"298\"/>\n<scenario:refuge scenario:location=\"255\"/>\n"
+      "<scenario:firestation scenario:location=\"960\"/>\n";
+  for (const int f : {956, 937, 945, 949, 253, 249, 936, 941, 934, 950}) {
+    s += "<scenario:fire scenario:location=\"" + std::to_string(f) + "\"/>\n";
+  }
+  const int roads[] = {256, 279, 314, 899, 922, 270, 904, 921};
+  for (int i = 0; i < brigades; ++i) {
+    s += "<scenario:firebrigade scenario:location=\"" + std::to_string(roads[i % 8]) + "\"/>\n";
+  }
+  return s;
+}
+
+struct RunResult {
+  int agent_rc = -1;
+  nlohmann::json summary;
+  std::vector<nlohmann::json> decisions;
+  std::string agent_err;
+};
+
+/// Runs the mini kernel (fast, short think time) and the team; `kernel_extra` / `team_extra` add flags.
+RunResult run_team(const std::string& tag, const std::vector<std::string>& team_extra,
+                   const std::string& kernel_cfg = "") {
+  TempDir dir(tag);
+  dir.make_map(kTestGml, team_scenario());
+  std::vector<std::string> kargs = {RCRS_MINI_KERNEL_BIN, "--map", (dir.dir() / "map").string(), "--port", "0",
+                                    "--steps", std::to_string(kSteps), "--think-time", "300", "--fast",
+                                    "--ignore-until", std::to_string(kIgnoreUntil), "--connect-time", "20000",
+                                    "--summary", (dir.dir() / "summary.json").string(), "--log-level", "warn"};
+  if (!kernel_cfg.empty()) {
+    std::ofstream(dir.dir() / "kernel.cfg") << kernel_cfg;
+    kargs.push_back("-c");
+    kargs.push_back((dir.dir() / "kernel.cfg").string());
+  }
+  Child kernel(kargs, dir.dir() / "k.out", dir.dir() / "k.err");
+  const int port = wait_for_port(kernel);
+  RunResult r;
+  if (port == 0) {
+    ADD_FAILURE() << "kernel did not start: " << kernel.err();
+    return r;
+  }
+  std::vector<std::string> aargs = {RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "8",
+                                    "--fire-stations", "1", "-c", std::string(RCRS_SOURCE_DIR) + "/config/agent.cfg",
+                                    "--set", "kernel.timesteps=" + std::to_string(kSteps), "--decision-log",
+                                    (dir.dir() / "decisions.jsonl").string(), "--log-level", "warn"};
+  aargs.insert(aargs.end(), team_extra.begin(), team_extra.end());
+  Child team(aargs, dir.dir() / "a.out", dir.dir() / "a.err");
+  const auto rc = team.wait(120s);
+  const auto krc = kernel.wait(30s);
+  EXPECT_TRUE(rc.has_value()) << "team did not finish";
+  EXPECT_EQ(krc, std::optional<int>(0)) << kernel.err();
+  r.agent_rc = rc.value_or(-1);
+  r.agent_err = team.err();
+  const std::string sj = slurp(dir.dir() / "summary.json");
+  if (!sj.empty()) r.summary = nlohmann::json::parse(sj);
+  r.decisions = read_json_lines(dir.dir() / "decisions.jsonl");
+  return r;
+}
+
+/// The score of a team that does nothing (every brigade rests all run), computed once.
+double idle_score() {
+  static const double score = [] {
+    const RunResult r = run_team("idle", {"--start-time", "100000"});
+    return r.summary.value("final_score", 1.0);
+  }();
+  return score;
+}
+
+/// The checks every good run must pass.
+void expect_good_run(const RunResult& r, const std::string& expected_brigade_mode) {
+  ASSERT_EQ(r.agent_rc, 0) << r.agent_err;
+  ASSERT_TRUE(r.summary.is_object());
+  EXPECT_EQ(r.summary["steps_run"], kSteps);
+  EXPECT_EQ(r.summary["agents_acknowledged"], 9);
+  EXPECT_TRUE(r.summary["dropped"].empty());
+  // The kernel rejected none of the team's commands (noise is the channel's doing, not a rejection).
+  for (const auto& [reason, n] : r.summary["rejected"].items()) {
+    if (reason.rfind("noise-", 0) == 0) continue;
+    ADD_FAILURE() << "kernel rejected " << n << " command(s): " << reason;
+  }
+  // Every brigade acted in every cycle from ignore-until on.
+  std::map<int, std::set<int>> cycles;
+  std::map<std::string, int> modes;
+  for (const auto& d : r.decisions) {
+    if (d["role"] != "brigade") continue;
+    EXPECT_FALSE(d["action"].get<std::string>().empty());
+    cycles[d["agent"].get<int>()].insert(d["cycle"].get<int>());
+    ++modes[d["mode"].get<std::string>()];
+  }
+  EXPECT_EQ(cycles.size(), 8u);
+  for (const auto& [agent, cs] : cycles) {
+    EXPECT_EQ(cs.size(), static_cast<std::size_t>(kSteps - kIgnoreUntil + 1)) << "brigade " << agent;
+    EXPECT_EQ(*cs.begin(), kIgnoreUntil);
+    EXPECT_EQ(*cs.rbegin(), kSteps);
+  }
+  EXPECT_GT(modes[expected_brigade_mode], 0) << "no brigade decision in mode " << expected_brigade_mode;
+  const double score = r.summary["final_score"].get<double>();
+  const double idle = idle_score();
+  std::cout << "final score " << score << " vs do-nothing " << idle << "\n";
+  EXPECT_GT(score, idle + 0.15) << "score " << score << " does not beat the do-nothing team's " << idle;
+}
+
+class FireTeamE2E : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(kTestGml)) GTEST_SKIP() << "needs ../shared (rcrs-maps/test)";
+  }
+};
+
+TEST_F(FireTeamE2E, CentreModeBeatsDoingNothing) {
+  const RunResult r = run_team("centre", {"--mode", "centre"});
+  expect_good_run(r, "assigned");
+  int station = 0;
+  for (const auto& d : r.decisions) station += d["role"] == "station" && d["radio_bytes"].get<int>() > 0;
+  EXPECT_GE(station, kSteps - kIgnoreUntil);  // the station spoke its assignments every cycle
+}
+
+TEST_F(FireTeamE2E, DecentralisedModeBeatsDoingNothing) {
+  expect_good_run(run_team("dec", {"--mode", "decentralised"}), "decentralised");
+}
+
+TEST_F(FireTeamE2E, GreedyPlannerBeatsDoingNothing) {
+  expect_good_run(run_team("greedy", {"--mode", "centre", "--planner", "greedy"}), "assigned");
+}
+
+TEST_F(FireTeamE2E, CentreModeWithRadioNoiseFallsBackAndCompletes) {
+  const std::string noise =
+      "comms.channels.1.noise.input.failure.p: 0.1\ncomms.channels.1.noise.input.failure.use: true\n"
+      "comms.channels.1.noise.output.dropout.p: 0.05\ncomms.channels.1.noise.output.dropout.use: true\n";
+  // A short fallback timeout so that lost assignments show up as fallback cycles.
+  const RunResult r = run_team("noise", {"--mode", "centre", "--set", "centre.assignment-timeout=1"}, noise);
+  ASSERT_EQ(r.agent_rc, 0) << r.agent_err;
+  EXPECT_EQ(r.summary["steps_run"], kSteps);
+  EXPECT_GT(r.summary["rejected"].value("noise-failure", 0) + r.summary["rejected"].value("noise-dropout", 0), 0);
+  std::map<std::string, int> modes;
+  for (const auto& d : r.decisions) {
+    if (d["role"] == "brigade") ++modes[d["mode"].get<std::string>()];
+  }
+  EXPECT_GT(modes["assigned"], 0);
+  EXPECT_GT(modes["fallback"], 8) << "no brigade fell back although assignments were lost";
+  EXPECT_GT(r.summary["final_score"].get<double>(), idle_score());
+}
+
+TEST_F(FireTeamE2E, KernelKilledMidRunEndsEveryAgentWithin2s) {
+  TempDir dir("kill");
+  dir.make_map(kTestGml, team_scenario());
+  Child kernel({RCRS_MINI_KERNEL_BIN, "--map", (dir.dir() / "map").string(), "--port", "0", "--steps", "300",
+                "--think-time", "100", "--connect-time", "20000", "--log-level", "warn"},
+               dir.dir() / "k.out", dir.dir() / "k.err");
+  const int port = wait_for_port(kernel);
+  ASSERT_NE(port, 0) << kernel.err();
+  Child team({RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "8", "--fire-stations", "1",
+              "--decision-log", (dir.dir() / "d.jsonl").string(), "--log-level", "info"},
+             dir.dir() / "a.out", dir.dir() / "a.err");
+  // Wait until the run is under way (decisions of a few cycles written).
+  const auto until = std::chrono::steady_clock::now() + 30s;
+  while (read_json_lines(dir.dir() / "d.jsonl").size() < 9 * 5 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_GE(read_json_lines(dir.dir() / "d.jsonl").size(), 9u * 5) << team.err();
+  kernel.kill(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  const auto rc = team.wait(5s);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+  ASSERT_TRUE(rc.has_value()) << "the team did not exit after the kernel died";
+  EXPECT_LT(secs, 2.0);
+  EXPECT_NE(*rc, 0);
+  const std::string err = team.err();
+  EXPECT_NE(err.find("kernel gone"), std::string::npos) << err;
+  std::size_t lines = 0;
+  for (std::size_t at = err.find("agent ends at cycle"); at != std::string::npos; at = err.find("agent ends at cycle", at + 1)) {
+    ++lines;
+  }
+  EXPECT_EQ(lines, 9u) << err;  // one clear line per agent, naming its cycle
+}
+
+TEST_F(FireTeamE2E, RefusedConnectionIsAClearError) {
+  TempDir dir("refused");
+  dir.make_map(kTestGml, team_scenario(1));
+  Child kernel({RCRS_MINI_KERNEL_BIN, "--map", (dir.dir() / "map").string(), "--port", "0", "--steps", "5",
+                "--think-time", "50", "--fast", "--connect-time", "3000", "--log-level", "warn"},
+               dir.dir() / "k.out", dir.dir() / "k.err");
+  const int port = wait_for_port(kernel);
+  ASSERT_NE(port, 0) << kernel.err();
+  // Two brigades asked for, one in the world: the second gets KAConnectError "No more agents".
+  Child team({RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "2", "--fire-stations", "0",
+              "--log-level", "info"},
+             dir.dir() / "a.out", dir.dir() / "a.err");
+  const auto rc = team.wait(30s);
+  ASSERT_TRUE(rc.has_value());
+  EXPECT_NE(*rc, 0);
+  const std::string err = team.err();
+  EXPECT_NE(err.find("refused"), std::string::npos) << err;
+  EXPECT_NE(err.find("No more agents"), std::string::npos) << err;
+  kernel.wait(10s);
+}
+
+TEST_F(FireTeamE2E, UnreachableKernelIsAClearError) {
+  TempDir dir("unreachable");
+  // A port nobody listens on: bind one, then close it.
+  int port = 0;
+  {
+    boost::asio::io_context io;
+    boost::asio::ip::tcp::acceptor a(io, {boost::asio::ip::make_address("127.0.0.1"), 0});
+    port = a.local_endpoint().port();
+  }
+  Child team({RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "1", "--fire-stations", "0"},
+             dir.dir() / "a.out", dir.dir() / "a.err");
+  const auto rc = team.wait(10s);
+  ASSERT_TRUE(rc.has_value());
+  EXPECT_NE(*rc, 0);
+  EXPECT_NE(team.err().find("cannot reach the kernel"), std::string::npos) << team.err();
+}
+
+TEST_F(FireTeamE2E, BadFlagsAndConfigAreUsageErrors) {
+  TempDir dir("usage");
+  Child a({RCRS_FIRE_AGENT_BIN, "--planner", "no-such-planner"}, dir.dir() / "a.out", dir.dir() / "a.err");
+  EXPECT_EQ(a.wait(10s), std::optional<int>(2));
+  EXPECT_NE(a.err().find("no-such-planner"), std::string::npos) << a.err();
+  Child b({RCRS_FIRE_AGENT_BIN, "--set", "team.think-share=7"}, dir.dir() / "b.out", dir.dir() / "b.err");
+  EXPECT_EQ(b.wait(10s), std::optional<int>(2));
+  EXPECT_NE(b.err().find("team.think-share"), std::string::npos) << b.err();
+  Child c({RCRS_FIRE_AGENT_BIN, "--help"}, dir.dir() / "c.out", dir.dir() / "c.err");
+  EXPECT_EQ(c.wait(10s), std::optional<int>(0));
+  EXPECT_NE(c.out().find("--fire-brigades"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rcrs::agent::e2e
