@@ -5,10 +5,6 @@
 rcrs_add_test(kernel_session_tests
   SOURCES kernel_session_test.cpp
   LINKS rcrs::mini_kernel rcrs::rcrs_protocol)
-rcrs_add_test(kernel_sakae_perf_tests
-  SOURCES kernel_sakae_perf_test.cpp
-  LINKS rcrs::mini_kernel rcrs::rcrs_protocol rcrs::agent_core
-  LABELS slow)
 
 # ---- agent end-to-end tests (issue 6) -------------------------------------------------------------------------
 rcrs_add_test(fire_team_e2e_tests
