@@ -35,4 +35,5 @@ target_include_directories(rcrs_protocol SYSTEM PRIVATE ${_rcrs_proto_out})
 # In the fuzzing build the library is instrumented too, so libFuzzer sees coverage inside the decoders.
 if(RCRS_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_compile_options(rcrs_protocol PRIVATE -fsanitize=fuzzer-no-link,address)
+  target_link_options(rcrs_protocol INTERFACE -fsanitize=address)  # whatever links it gets the runtime
 endif()

@@ -266,7 +266,7 @@ TEST(Loopback, MalformedInputDropsOnlyThatConnection) {
                             good->close();
                           }});
   good->start();
-  for (int i = 0; i < 100 && !(good_ok && std::all_of(clients.begin(), clients.end(),
+  for (int i = 0; i < 500 && !(good_ok && std::all_of(clients.begin(), clients.end(),
                                                       [](auto& c) { return c->closed; }));
        ++i) {
     io.run_for(20ms);
@@ -314,10 +314,17 @@ TEST(Loopback, SessionOptionsForStricterOrRawerKernels) {
     in.insert(in.end(), unknown.begin(), unknown.end());
     RawClient client(io);
     client.run(listener->port(), in, false);
-    io.run_for(200ms);
+    const std::size_t expected = strict ? 2u : 1u;
+    for (int i = 0; i < 500; ++i) {  // until everything arrived (at most 10 s, also under sanitizers)
+      if (session && session->commands().size() == expected &&
+          (!strict || session->state() == KernelSession::State::kClosed)) {
+        break;
+      }
+      io.run_for(20ms);
+    }
     ASSERT_NE(session, nullptr);
     EXPECT_EQ(session->foreign_commands(), 1u);
-    EXPECT_EQ(session->commands().size(), strict ? 2u : 1u);
+    EXPECT_EQ(session->commands().size(), expected);
     if (strict) {
       EXPECT_EQ(session->state(), KernelSession::State::kClosed);
       EXPECT_NE(reason.find("unknown message URN 9999"), std::string::npos) << reason;
