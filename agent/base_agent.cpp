@@ -104,7 +104,8 @@ void BaseAgent::finish(AgentEnd end, std::string reason) {
 
 void BaseAgent::on_error(boost::system::error_code ec, const std::string& what) {
   if (finished()) return;
-  if (ec == boost::system::errc::bad_message) {
+  if (ec == boost::system::errc::bad_message || ec == boost::system::errc::protocol_error ||
+      ec == boost::system::errc::message_size) {
     // Undecodable input: stop this agent, the others go on.
     finish(AgentEnd::kGarbage, "kernel sent garbage: " + what);
     link_->close();

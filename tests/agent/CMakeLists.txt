@@ -20,6 +20,7 @@ endif()
 rcrs_add_test(agent_fire_test
   SOURCES
     agent_config_test.cpp
+    fire_agents_test.cpp
     fire_executor_test.cpp
     radio_codec_test.cpp
     world_model_test.cpp

@@ -9,7 +9,7 @@ rcrs_add_test(kernel_session_tests
 # ---- agent end-to-end tests (issue 6) -------------------------------------------------------------------------
 rcrs_add_test(fire_team_e2e_tests
   SOURCES fire_team_e2e_test.cpp
-  LINKS nlohmann_json::nlohmann_json Boost::headers)
+  LINKS rcrs::rcrs_protocol nlohmann_json::nlohmann_json Boost::headers)
 target_compile_definitions(fire_team_e2e_tests PRIVATE
   RCRS_FIRE_AGENT_BIN="$<TARGET_FILE:rcrs-fire-agent>" RCRS_MINI_KERNEL_BIN="$<TARGET_FILE:rcrs-mini-kernel>")
 target_include_directories(fire_team_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR})

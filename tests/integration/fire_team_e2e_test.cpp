@@ -10,6 +10,12 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 
+#include <boost/asio/read.hpp>
+#include <boost/asio/write.hpp>
+
+#include "rcrs_protocol/frame_decoder.h"
+#include "rcrs_protocol/messages.h"
+#include "tests/agent/fire_test_world.h"
 #include "tests/integration/fire_team_process.h"
 
 namespace rcrs::agent::e2e {
@@ -248,6 +254,73 @@ TEST_F(FireTeamE2E, BadFlagsAndConfigAreUsageErrors) {
   Child c({RCRS_FIRE_AGENT_BIN, "--help"}, dir.dir() / "c.out", dir.dir() / "c.err");
   EXPECT_EQ(c.wait(10s), std::optional<int>(0));
   EXPECT_NE(c.out().find("--fire-brigades"), std::string::npos);
+}
+
+
+/// A fake kernel on raw sockets: two agents, a garbage frame to the first at t = 3, the second runs on.
+TEST(FireTeamGarbage, GarbageStopsTheAffectedAgentOnly) {
+  using boost::asio::ip::tcp;
+  boost::asio::io_context io;
+  tcp::acceptor acceptor(io, {boost::asio::ip::make_address("127.0.0.1"), 0});
+  const int port = acceptor.local_endpoint().port();
+  TempDir dir("garbage");
+  Child team({RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "2", "--fire-stations", "0",
+              "--mode", "decentralised", "--log-level", "info"},
+             dir.dir() / "a.out", dir.dir() / "a.err");
+  auto read_msg = [](tcp::socket& s) -> std::optional<Message> {
+    std::uint8_t hdr[4];
+    boost::system::error_code ec;
+    boost::asio::read(s, boost::asio::buffer(hdr), ec);
+    if (ec) return std::nullopt;
+    Bytes body(read_be32(hdr));
+    boost::asio::read(s, boost::asio::buffer(body), ec);
+    if (ec) return std::nullopt;
+    auto r = decode_body(body);
+    if (!r.ok()) return std::nullopt;
+    return std::move(r).value();
+  };
+  auto send = [](tcp::socket& s, const Message& m) { boost::asio::write(s, boost::asio::buffer(encode_frame(m))); };
+  Config cfg;
+  cfg.set("kernel.agents.ignoreuntil", "3");
+  cfg.set("kernel.agents.think-time", "100");
+  const auto world = rcrs::agent::testing::chain_world(2);
+  std::vector<tcp::socket> socks;
+  for (int i = 0; i < 2; ++i) {
+    socks.push_back(acceptor.accept());
+    timeval tv{10, 0};
+    setsockopt(socks.back().native_handle(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    const auto c = read_msg(socks.back());
+    ASSERT_TRUE(c && std::holds_alternative<AKConnect>(*c));
+    send(socks.back(), KAConnectOK{std::get<AKConnect>(*c).request_id, 301 + i, world, cfg});
+    const auto ack = read_msg(socks.back());
+    ASSERT_TRUE(ack && std::holds_alternative<AKAcknowledge>(*ack));
+  }
+  int b_actions = 0;
+  for (int t = 1; t <= 6; ++t) {
+    for (int i = 0; i < 2; ++i) {
+      if (i == 0 && t > 3) continue;
+      if (i == 0 && t == 3) {
+        boost::asio::write(socks[0], boost::asio::buffer(Bytes{0, 0, 0, 3, 0xFF, 0xFF, 0xFF}));  // not a message
+        continue;
+      }
+      send(socks[i], KASense{301 + i, t, {}, {}});
+    }
+    if (t < 3) continue;
+    // Agent B answers every cycle from ignore-until on with one action (Subscribe/Speak are absent: no radio).
+    const auto m = read_msg(socks[1]);
+    ASSERT_TRUE(m.has_value()) << "agent B stopped at t=" << t;
+    EXPECT_EQ(time_of(*m), std::optional<std::int32_t>(t));
+    b_actions += is_action_command(*m) ? 1 : 0;
+  }
+  send(socks[1], Shutdown{});
+  socks[1].close();
+  const auto rc = team.wait(10s);
+  ASSERT_TRUE(rc.has_value());
+  EXPECT_EQ(b_actions, 4);
+  EXPECT_NE(*rc, 0);  // one agent did not end normally
+  const std::string err = team.err();
+  EXPECT_NE(err.find("fb 301 c2: agent ends at cycle 2: garbage"), std::string::npos) << err;
+  EXPECT_NE(err.find("fb 302 c6: agent ends at cycle 6: shutdown"), std::string::npos) << err;
 }
 
 }  // namespace

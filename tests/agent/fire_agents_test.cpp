@@ -1,0 +1,291 @@
+// The brigade and station agents over an in-memory kernel link: the session rules (nothing before
+// ignore-until, one stamped action per cycle first among... see base_agent.h), following and falling back from
+// assignments, ignoring forged or garbled radio, and the ways a session ends.
+
+#include <gtest/gtest.h>
+
+#include <boost/asio/io_context.hpp>
+
+#include "agent/fire_brigade_agent.h"
+#include "agent/fire_station_agent.h"
+#include "rcrs_protocol/kernel_link.h"
+#include "rcrs_protocol/urn.h"
+#include "tests/agent/fire_test_world.h"
+
+namespace rcrs::agent {
+namespace {
+
+using testing::chain_world;
+using testing::see_building;
+using testing::see_self;
+
+Config kernel_config() {
+  Config c;
+  c.set("kernel.agents.ignoreuntil", "3");
+  c.set("kernel.agents.think-time", "200");
+  c.set("fire.extinguish.max-sum", "3000");
+  c.set("fire.extinguish.max-distance", "50000");
+  c.set("fire.tank.maximum", "15000");
+  c.set("comms.channels.count", "2");
+  c.set("comms.channels.0.type", "voice");
+  c.set("comms.channels.1.type", "radio");
+  c.set("comms.channels.1.bandwidth", "1024");
+  c.set("comms.channels.max.platoon", "1");
+  return c;
+}
+
+template <typename A>
+struct Harness {
+  explicit Harness(EntityId id, std::string mode = "centre", int brigades = 2) : id(id) {
+    ctx->settings.mode = mode;
+    ctx->settings.planner = "greedy";
+    ctx->settings.assignment_timeout = 3;
+    link = InMemoryLink::create(io);
+    agent = std::make_unique<A>(link, ctx, nullptr, 1);
+    world = chain_world(brigades);
+    for (const auto& e : world) table.insert(e);
+    codec = RadioCodec(table);
+  }
+  void run() {
+    io.restart();
+    io.poll();
+  }
+  void connect() {
+    agent->start();
+    run();
+    link->take_sent();
+    link->deliver(KAConnectOK{1, id, world, kernel_config()});
+    run();
+  }
+  std::vector<Message> sense(int t, ChangeSet cs = {}, std::vector<AKSpeak> hearing = {}) {
+    link->take_sent();
+    link->deliver(KASense{id, t, std::move(cs), std::move(hearing)});
+    run();
+    return link->take_sent();
+  }
+  EntityId id;
+  boost::asio::io_context io;
+  std::shared_ptr<TeamContext> ctx = std::make_shared<TeamContext>();
+  std::shared_ptr<InMemoryLink> link;
+  std::unique_ptr<A> agent;
+  std::vector<Entity> world;
+  EntityTable table;
+  RadioCodec codec;
+};
+
+int actions_in(const std::vector<Message>& ms) {
+  int n = 0;
+  for (const auto& m : ms) n += is_action_command(m) ? 1 : 0;
+  return n;
+}
+
+TEST(FireBrigadeAgent, NothingBeforeIgnoreUntilThenOneStampedActionPerCycle) {
+  Harness<FireBrigadeAgent> h(301);
+  h.agent->start();
+  h.run();
+  ASSERT_EQ(h.link->sent().size(), 1u);
+  const auto& c = std::get<AKConnect>(h.link->sent()[0]);
+  EXPECT_EQ(c.requested_entity_types, std::vector<std::int32_t>{urn::entity::kFireBrigade});
+  h.link->take_sent();
+  h.link->deliver(KAConnectOK{1, 301, h.world, kernel_config()});
+  h.run();
+  ASSERT_EQ(h.link->sent().size(), 1u);
+  EXPECT_EQ(std::get<AKAcknowledge>(h.link->sent()[0]).agent_id, 301);
+  EXPECT_TRUE(h.sense(1).empty());
+  EXPECT_TRUE(h.sense(2).empty());
+  for (int t = 3; t <= 8; ++t) {
+    ChangeSet cs;
+    cs.changes = {see_self(301, 1, 0, 0, 15000), see_building(102, 1)};
+    const auto out = h.sense(t, cs);
+    ASSERT_FALSE(out.empty()) << "cycle " << t;
+    EXPECT_EQ(actions_in(out), 1) << "cycle " << t;
+    EXPECT_TRUE(is_action_command(out.back())) << "the action closes the cycle's commands";
+    int subscribes = 0;
+    for (const auto& m : out) {
+      EXPECT_EQ(agent_id_of(m), std::optional<EntityId>(301));
+      EXPECT_EQ(time_of(m), std::optional<std::int32_t>(t));
+      if (const auto* s = std::get_if<AKSubscribe>(&m)) {
+        ++subscribes;
+        EXPECT_EQ(s->channels, std::vector<std::int32_t>{1});
+      }
+      if (const auto* x = std::get_if<AKExtinguish>(&m)) {
+        EXPECT_EQ(x->target, 102);
+        EXPECT_EQ(x->water, 3000);
+      }
+    }
+    EXPECT_EQ(subscribes, t == 3 ? 1 : 0) << "subscribe once, at ignore-until";
+  }
+}
+
+TEST(FireBrigadeAgent, FollowsStationAssignmentsAndIgnoresForgedOrGarbledRadio) {
+  Harness<FireBrigadeAgent> h(301);
+  h.connect();
+  ChangeSet me;
+  me.changes = {see_self(301, 1, 0, 0, 15000)};
+  h.sense(3, me);
+  // A forged assignment from a brigade, an empty message and random bytes: all ignored.
+  const Bytes forged = h.codec.encode(AssignmentMessage{3, {{301, 106}}}, 100);
+  std::vector<AKSpeak> noise = {AKSpeak{302, 3, 1, forged}, AKSpeak{400, 3, 1, {}}, AKSpeak{400, 3, 1, {0x11, 0x22}}};
+  auto out = h.sense(4, me, noise);
+  EXPECT_EQ(actions_in(out), 1);
+  EXPECT_EQ(h.agent->assigned_cycles(), 0);
+  // The station's assignment is followed: target 105 is 81 m away → the brigade moves towards it.
+  const Bytes real = h.codec.encode(AssignmentMessage{4, {{301, 105}, {302, 0}}}, 100);
+  out = h.sense(5, me, {AKSpeak{400, 4, 1, real}});
+  EXPECT_EQ(h.agent->assigned_cycles(), 1);
+  const AKMove* mv = nullptr;
+  for (const auto& m : out) {
+    if (std::holds_alternative<AKMove>(m)) mv = &std::get<AKMove>(m);
+  }
+  ASSERT_NE(mv, nullptr);
+  ASSERT_FALSE(mv->path.empty());
+  EXPECT_EQ(mv->path.front(), 1);
+  EXPECT_GE(mv->path.back(), 3);  // a road from which 105 is within range
+  // No newer assignment: followed for the timeout (3 cycles after its time 4), then the brigade falls back.
+  const int before = h.agent->fallback_cycles();
+  h.sense(6, me);
+  h.sense(7, me);
+  EXPECT_EQ(h.agent->assigned_cycles(), 3);
+  h.sense(8, me);
+  h.sense(9, me);
+  EXPECT_EQ(h.agent->fallback_cycles(), before + 2);
+}
+
+TEST(FireBrigadeAgent, DecentralisedBrigadesShareReportsAndPlanForTheTeam) {
+  Harness<FireBrigadeAgent> h(302, "decentralised");
+  h.connect();
+  ChangeSet me;
+  me.changes = {see_self(302, 2, 20000, 0, 15000)};
+  h.sense(3, me);
+  // 301 reports a fire at 106 that 302 cannot see: 302's model takes it, and the plan sends 302 there.
+  const Bytes report = h.codec.encode(ReportMessage{3, 1, 15000, {{106, 1, 0}}}, 100);
+  const auto out = h.sense(4, me, {AKSpeak{301, 3, 1, report}});
+  ASSERT_EQ(actions_in(out), 1);
+  EXPECT_EQ(h.agent->fallback_cycles(), 0);
+  ASSERT_TRUE(h.agent->finished() == false);
+  bool moved = false;
+  for (const auto& m : out) moved |= std::holds_alternative<AKMove>(m);
+  EXPECT_TRUE(moved);
+  // Its own report goes out on radio and decodes.
+  bool spoke = false;
+  for (const auto& m : out) {
+    if (const auto* s = std::get_if<AKSpeak>(&m)) {
+      spoke = true;
+      EXPECT_TRUE(h.codec.decode(s->message).has_value());
+    }
+  }
+  EXPECT_TRUE(spoke);
+}
+
+TEST(FireBrigadeAgent, SessionEnds) {
+  {
+    Harness<FireBrigadeAgent> h(301);
+    h.agent->start();
+    h.run();
+    h.link->deliver(KAConnectError{1, "No more agents"});
+    h.run();
+    ASSERT_TRUE(h.agent->finished());
+    EXPECT_EQ(h.agent->exit().end, AgentEnd::kNoMoreAgents);
+    EXPECT_NE(h.agent->exit().reason.find("No more agents"), std::string::npos);
+  }
+  {
+    Harness<FireBrigadeAgent> h(301);
+    h.connect();
+    h.sense(3);
+    // A frame with a valid length and a body that is not a MessageProto: the agent stops.
+    h.link->deliver_bytes(Bytes{0, 0, 0, 4, 0xFF, 0xFF, 0xFF, 0xFF});
+    h.run();
+    ASSERT_TRUE(h.agent->finished());
+    EXPECT_EQ(h.agent->exit().end, AgentEnd::kGarbage);
+    EXPECT_EQ(h.agent->exit().cycle, 3);
+  }
+  {
+    Harness<FireBrigadeAgent> h(301);
+    h.connect();
+    h.sense(3);
+    h.link->deliver_eof();
+    h.run();
+    EXPECT_EQ(h.agent->exit().end, AgentEnd::kKernelGone);
+  }
+  {
+    Harness<FireBrigadeAgent> h(301);
+    h.connect();
+    h.sense(3);
+    h.link->deliver(Shutdown{});
+    h.run();
+    EXPECT_EQ(h.agent->exit().end, AgentEnd::kShutdown);
+  }
+}
+
+TEST(FireStationAgent, MergesReportsAndSpeaksAssignments) {
+  Harness<FireStationAgent> h(400);
+  h.connect();
+  EXPECT_TRUE(h.sense(2).empty());
+  h.sense(3);
+  const Bytes report = h.codec.encode(ReportMessage{3, 2, 15000, {{103, 1, 0}}}, 100);
+  const auto out = h.sense(4, {}, {AKSpeak{301, 3, 1, report}});
+  ASSERT_EQ(actions_in(out), 1);
+  EXPECT_TRUE(std::holds_alternative<AKRest>(out.back()));
+  EXPECT_EQ(h.agent->reports_heard(), 1);
+  const AKSpeak* speak = nullptr;
+  for (const auto& m : out) {
+    if (std::holds_alternative<AKSpeak>(m)) speak = &std::get<AKSpeak>(m);
+  }
+  ASSERT_NE(speak, nullptr);
+  const auto msg = h.codec.decode(speak->message);
+  ASSERT_TRUE(msg.has_value());
+  const auto& a = std::get<AssignmentMessage>(*msg);
+  EXPECT_EQ(a.time, 4);
+  bool someone_on_103 = false;
+  for (const auto& x : a.assignments) someone_on_103 |= x.target == 103;
+  EXPECT_TRUE(someone_on_103);
+}
+
+TEST(TeamPlanner, FiniteWaterGoesWhereItSavesTheMostArea) {
+  // No refuge: the 2 brigades' 12000 water cannot cover every fire; the big ones (more area per water) win.
+  auto entities = chain_world(2, /*refuge=*/false, true, 6000);
+  WorldModel w(301, entities);
+  ChangeSet cs;
+  for (EntityId b = 101; b <= 106; ++b) cs.changes.push_back(see_building(b, 1));
+  w.apply_sense(3, cs);
+  auto graph = std::make_shared<const PlanningGraph>(PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  TeamPlanner tp(graph, s, FireRules{});
+  std::vector<EntityId> order;
+  int left = 0;
+  const planner::State st = tp.build_state(w, {301, 302}, order, left);
+  EXPECT_EQ(order, (std::vector<EntityId>{301, 302}));
+  EXPECT_GT(left, 0);
+  EXPECT_TRUE(st.is_burning(graph->index_of(106)));
+  EXPECT_FALSE(st.is_burning(graph->index_of(101)));
+  double need = 0;
+  for (const int v : st.burning_vertices()) need += st.need(v);
+  EXPECT_LE(need, 12000.0);
+  // With a refuge every known fire is planned.
+  WorldModel w2(301, chain_world(2, true, true, 6000));
+  w2.apply_sense(3, cs);
+  auto graph2 = std::make_shared<const PlanningGraph>(PlanningGraph::build(w2.table()));
+  TeamPlanner tp2(graph2, s, FireRules{});
+  const planner::State st2 = tp2.build_state(w2, {301, 302}, order, left);
+  EXPECT_EQ(left, 0);
+  EXPECT_EQ(st2.burning_vertices().size(), 6u);
+  const TeamPlan p = tp2.plan(w2, {301, 302}, planner::Deadline::in(std::chrono::milliseconds(50)));
+  EXPECT_NE(p.target_of(301), 0);
+}
+
+TEST(CycleBudget, SplitsTheCycleOverThePlanners) {
+  CycleBudget b;
+  b.configure(100, 4);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto d1 = b.next(5);
+  EXPECT_LE(d1.when() - t0, std::chrono::milliseconds(30));
+  b.next(5);
+  b.next(5);
+  const auto d4 = b.next(5);
+  EXPECT_LE(d4.when() - t0, std::chrono::milliseconds(101));
+  EXPECT_GT(b.next(6).when() - t0, std::chrono::milliseconds(10));  // a new cycle starts a new budget
+}
+
+}  // namespace
+}  // namespace rcrs::agent
