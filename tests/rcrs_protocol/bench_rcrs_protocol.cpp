@@ -91,6 +91,29 @@ void BM_EncodeKAConnectOK(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodeKAConnectOK)->Unit(benchmark::kMillisecond);
 
+// One cycle's KASense (as in the captured session: ~25 changes, a few heard messages) decoded and merged.
+void BM_DecodeKASenseAndApply(benchmark::State& state) {
+  KAConnectOK world = sakae_sized(2000);
+  EntityTable table;
+  for (auto& e : world.entities) table.insert(std::move(e));
+  KASense sense{1000001, 5, {}, {}};
+  for (int i = 0; i < 25; ++i) {
+    sense.updates.changes.push_back(
+        EntityChange{10001 + 2 * i,
+                     urn::entity::kBuilding,
+                     {Property{urn::prop::kTemperature, 100 + i}, Property{urn::prop::kFieryness, 1},
+                      Property{urn::prop::kBrokenness, 0}, Property{urn::prop::kCapacity, 0}}});
+  }
+  for (int i = 0; i < 3; ++i) sense.hearing.push_back(AKSpeak{1000002 + i, 4, 1, Bytes(20, 'x')});
+  const Bytes body = encode_body(sense);
+  for (auto _ : state) {
+    auto r = decode_body(body);
+    const auto stats = table.apply(std::get<KASense>(*r).updates);
+    benchmark::DoNotOptimize(stats.updated);
+  }
+}
+BENCHMARK(BM_DecodeKASenseAndApply)->Unit(benchmark::kMicrosecond);
+
 void BM_EncodeDecodeCommand(benchmark::State& state) {
   const Message m = AKMove{.agent_id = 1, .time = 5, .path = {1, 2, 3, 4, 5, 6}};
   for (auto _ : state) {
