@@ -54,6 +54,7 @@ perception.los.ray-count: 72
 perception.los.precision.hp: 1000
 perception.los.precision.damage: 50
 random.seed: 1023
+kernel-move.distance-per-step: 40000
 )";
   parse(defaults, "<defaults>");
 }

@@ -45,6 +45,7 @@ struct FireParams {
 
   /// Reads `fire-model.<name>` keys (names as the members with '_' → '-'); absent keys keep the default.
   static FireParams from_config(const KernelConfig& config);
+  bool operator==(const FireParams&) const = default;
 };
 
 /// The fire state of one building.

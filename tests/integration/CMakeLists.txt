@@ -5,6 +5,18 @@
 rcrs_add_test(kernel_session_tests
   SOURCES kernel_session_test.cpp
   LINKS rcrs::mini_kernel rcrs::rcrs_protocol)
+rcrs_add_test(kernel_sakae_perf_tests
+  SOURCES kernel_sakae_perf_test.cpp
+  LINKS rcrs::mini_kernel rcrs::rcrs_protocol rcrs::agent_core
+  LABELS slow)
+# The executable itself: refuses a non-loopback bind; a short run without agents exits 0 and writes files.
+add_test(NAME kernel_cli_refuses_remote_bind COMMAND rcrs-mini-kernel --bind 192.0.2.1 --port 0)
+set_tests_properties(kernel_cli_refuses_remote_bind PROPERTIES WILL_FAIL TRUE)
+add_test(NAME kernel_cli_short_run
+  COMMAND rcrs-mini-kernel --port 0 --steps 3 --think-time 10 --connect-time 50 --fast
+          -c ${PROJECT_SOURCE_DIR}/config/kernel.cfg -c ${PROJECT_SOURCE_DIR}/config/fire-model.cfg
+          --summary ${CMAKE_CURRENT_BINARY_DIR}/kernel_cli_summary.json)
+set_tests_properties(kernel_cli_short_run PROPERTIES PASS_REGULAR_EXPRESSION "steps run: 3")
 
 # ---- agent end-to-end tests (issue 6) -------------------------------------------------------------------------
 rcrs_add_test(fire_team_e2e_tests
@@ -14,3 +26,11 @@ target_compile_definitions(fire_team_e2e_tests PRIVATE
   RCRS_FIRE_AGENT_BIN="$<TARGET_FILE:rcrs-fire-agent>" RCRS_MINI_KERNEL_BIN="$<TARGET_FILE:rcrs-mini-kernel>")
 target_include_directories(fire_team_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(fire_team_e2e_tests rcrs-fire-agent rcrs-mini-kernel)
+rcrs_add_test(fire_team_sakae_tests
+  SOURCES fire_team_sakae_test.cpp
+  LINKS nlohmann_json::nlohmann_json
+  LABELS slow)
+target_compile_definitions(fire_team_sakae_tests PRIVATE
+  RCRS_FIRE_AGENT_BIN="$<TARGET_FILE:rcrs-fire-agent>" RCRS_MINI_KERNEL_BIN="$<TARGET_FILE:rcrs-mini-kernel>")
+target_include_directories(fire_team_sakae_tests PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(fire_team_sakae_tests rcrs-fire-agent rcrs-mini-kernel)

@@ -18,3 +18,6 @@ rcrs_add_test(kernel_unit_tests
     kernel_fire_model_test.cpp
     kernel_comms_test.cpp
   LINKS rcrs::mini_kernel)
+if(RCRS_BUILD_BENCHMARKS)
+  rcrs_add_benchmark(bench_kernel_step SOURCES bench_kernel_step.cpp LINKS rcrs::mini_kernel)
+endif()

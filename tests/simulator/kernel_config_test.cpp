@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <stdexcept>
+
+#include "simulator/kernel_fire_model.h"
 
 namespace rcrs::kernel {
 namespace {
@@ -47,6 +50,27 @@ TEST(KernelConfig, AgentConfigHasThe35KeysAndActualCounts) {
   EXPECT_EQ(m.count("random.seed"), 0u);
   EXPECT_EQ(m.count("perception.los.ray-count"), 0u);
   EXPECT_EQ(m.count("comms.channels.1.noise.input.failure.p"), 0u);
+}
+
+TEST(KernelConfig, ShippedConfigFilesStateTheDefaults) {
+  const std::filesystem::path dir = std::filesystem::path(RCRS_SOURCE_DIR) / "config";
+  KernelConfig from_files;
+  from_files.load_file(dir / "kernel.cfg");
+  from_files.load_file(dir / "fire-model.cfg");
+  // Every fire-model key of the file equals the built-in default, and every key is read.
+  EXPECT_EQ(FireParams::from_config(from_files), FireParams{});
+  FireParams changed = FireParams::from_config([] {
+    KernelConfig c;
+    c.set("fire-model.radiation-coefficient", "2.5");
+    return c;
+  }());
+  EXPECT_DOUBLE_EQ(changed.radiation_coefficient, 2.5);
+  // kernel.cfg restates the built-in defaults.
+  const KernelConfig defaults;
+  for (const auto& [k, v] : from_files.values()) {
+    if (k.rfind("fire-model.", 0) == 0) continue;
+    EXPECT_EQ(defaults.get(k, "<absent>"), v) << k;
+  }
 }
 
 }  // namespace
