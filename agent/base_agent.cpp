@@ -190,6 +190,7 @@ void BaseAgent::on_message(Message message) {
 
 void BaseAgent::sense(const KASense& s) {
   const auto start = std::chrono::steady_clock::now();
+  context_->budget.begin(s.time);
   cycle_ = s.time;
   world_.apply_sense(s.time, s.updates);
   CycleOutput out;

@@ -146,6 +146,17 @@ CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
         ++assigned_cycles_;
       }
     }
+    if (!planned && context().budget.exhausted(t) && last_target_ != 0) {
+      // The cycle's planning budget is spent: keep the last target while it still burns (a late plan is never
+      // worth a missed cycle).
+      const BuildingKnowledge* k = world().building(last_target_);
+      if (k != nullptr && k->burning()) {
+        target = last_target_;
+        rec.mode = "kept (budget spent)";
+        rec.status = "skipped";
+        planned = true;
+      }
+    }
     if (!planned) {
       const TeamPlan p = planner_->plan(world(), world().brigades(), context().budget.next(t));
       target = p.target_of(id());
@@ -169,6 +180,7 @@ CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
       goal = search_.goal_for_self(world(), searchers);
     }
     act = executor_->act(world(), target, goal);
+    last_target_ = target;
   }
   out.action = to_message(act);
   rec.action = action_name(act.kind);

@@ -46,6 +46,7 @@ class FireBrigadeAgent : public BaseAgent {
   bool subscribed_ = false;
   std::optional<AssignmentMessage> assignment_;
   int assignment_heard_at_ = -1;
+  EntityId last_target_ = 0;
   int fallback_cycles_ = 0;
   int assigned_cycles_ = 0;
 };

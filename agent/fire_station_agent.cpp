@@ -34,6 +34,7 @@ void FireStationAgent::handle_start(const KAConnectOK& ok) {
   ps.timesteps = s.timesteps;
   planner_ = std::make_unique<TeamPlanner>(map_->graph, ps, rules);
   radio_ = read_radio_setup(kernel_config(), s.radio_channel);
+  centre_ = s.mode == "centre";
   if (radio_.channel == 0) {
     log().warn("{}: no radio channel in the kernel config: the station cannot assign", prefix());
   }
@@ -60,7 +61,13 @@ CycleOutput FireStationAgent::handle_sense(const KASense& sense) {
   rec.agent = id();
   rec.role = role();
   rec.mode = "centre";
+  rec.status = "-";
   rec.action = "rest";
+  if (!centre_) {
+    rec.mode = "idle (decentralised)";
+    if (context().decisions) context().decisions->write(rec);
+    return out;  // brigades plan for themselves: the station only rests
+  }
   if (radio_.channel > 0) {
     if (!subscribed_) {
       out.extras.push_back(AKSubscribe{.agent_id = 0, .time = 0, .channels = {radio_.channel}});

@@ -31,6 +31,7 @@ class FireStationAgent : public BaseAgent {
   std::unique_ptr<TeamPlanner> planner_;
   RadioSetup radio_;
   bool subscribed_ = false;
+  bool centre_ = true;
   int assignments_sent_ = 0;
   int reports_heard_ = 0;
 };

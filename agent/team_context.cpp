@@ -35,13 +35,24 @@ void CycleBudget::configure(double budget_ms, int planners) {
   planners_ = std::max(1, planners);
 }
 
-planner::Deadline CycleBudget::next(int t) {
-  const auto now = std::chrono::steady_clock::now();
+void CycleBudget::begin(int t) {
   if (t != cycle_) {
     cycle_ = t;
     used_ = 0;
-    start_ = now;
+    start_ = std::chrono::steady_clock::now();
   }
+}
+
+bool CycleBudget::exhausted(int t) const {
+  if (t != cycle_) return false;
+  return std::chrono::steady_clock::now() >=
+         start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double, std::milli>(budget_ms_));
+}
+
+planner::Deadline CycleBudget::next(int t) {
+  begin(t);
+  const auto now = std::chrono::steady_clock::now();
   const auto end = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                 std::chrono::duration<double, std::milli>(budget_ms_));
   const int left = std::max(1, planners_ - used_);

@@ -45,8 +45,12 @@ class CycleBudget {
  public:
   /// Total planning share per cycle (ms) and the number of agents that will plan per cycle.
   void configure(double budget_ms, int planners);
+  /// Marks the arrival of a sense of cycle `t` (the first one of a cycle starts its budget).
+  void begin(int t);
   /// The deadline for the next planner in cycle `t` (call just before planning).
   planner::Deadline next(int t);
+  /// True when cycle `t`'s budget is spent: planning now would only delay the cycle's commands.
+  bool exhausted(int t) const;
   /// The cycle's budget in ms.
   double budget_ms() const { return budget_ms_; }
 

@@ -1,6 +1,6 @@
 // The brigade and station agents over an in-memory kernel link: the session rules (nothing before
-// ignore-until, one stamped action per cycle first among... see base_agent.h), following and falling back from
-// assignments, ignoring forged or garbled radio, and the ways a session ends.
+// ignore-until, one stamped action per cycle first among... see base_agent.h), following and falling back
+// from assignments, ignoring forged or garbled radio, and the ways a session ends.
 
 #include <gtest/gtest.h>
 
@@ -125,7 +125,8 @@ TEST(FireBrigadeAgent, FollowsStationAssignmentsAndIgnoresForgedOrGarbledRadio) 
   h.sense(3, me);
   // A forged assignment from a brigade, an empty message and random bytes: all ignored.
   const Bytes forged = h.codec.encode(AssignmentMessage{3, {{301, 106}}}, 100);
-  std::vector<AKSpeak> noise = {AKSpeak{302, 3, 1, forged}, AKSpeak{400, 3, 1, {}}, AKSpeak{400, 3, 1, {0x11, 0x22}}};
+  std::vector<AKSpeak> noise = {AKSpeak{302, 3, 1, forged}, AKSpeak{400, 3, 1, {}},
+                                AKSpeak{400, 3, 1, {0x11, 0x22}}};
   auto out = h.sense(4, me, noise);
   EXPECT_EQ(actions_in(out), 1);
   EXPECT_EQ(h.agent->assigned_cycles(), 0);

@@ -4,14 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
-#include <set>
-
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
-
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
+#include <map>
+#include <set>
 
 #include "rcrs_protocol/frame_decoder.h"
 #include "rcrs_protocol/messages.h"
@@ -54,10 +52,24 @@ RunResult run_team(const std::string& tag, const std::vector<std::string>& team_
                    const std::string& kernel_cfg = "") {
   TempDir dir(tag);
   dir.make_map(kTestGml, team_scenario());
-  std::vector<std::string> kargs = {RCRS_MINI_KERNEL_BIN, "--map", (dir.dir() / "map").string(), "--port", "0",
-                                    "--steps", std::to_string(kSteps), "--think-time", "300", "--fast",
-                                    "--ignore-until", std::to_string(kIgnoreUntil), "--connect-time", "20000",
-                                    "--summary", (dir.dir() / "summary.json").string(), "--log-level", "warn"};
+  std::vector<std::string> kargs = {RCRS_MINI_KERNEL_BIN,
+                                    "--map",
+                                    (dir.dir() / "map").string(),
+                                    "--port",
+                                    "0",
+                                    "--steps",
+                                    std::to_string(kSteps),
+                                    "--think-time",
+                                    "300",
+                                    "--fast",
+                                    "--ignore-until",
+                                    std::to_string(kIgnoreUntil),
+                                    "--connect-time",
+                                    "20000",
+                                    "--summary",
+                                    (dir.dir() / "summary.json").string(),
+                                    "--log-level",
+                                    "warn"};
   if (!kernel_cfg.empty()) {
     std::ofstream(dir.dir() / "kernel.cfg") << kernel_cfg;
     kargs.push_back("-c");
@@ -70,10 +82,21 @@ RunResult run_team(const std::string& tag, const std::vector<std::string>& team_
     ADD_FAILURE() << "kernel did not start: " << kernel.err();
     return r;
   }
-  std::vector<std::string> aargs = {RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "8",
-                                    "--fire-stations", "1", "-c", std::string(RCRS_SOURCE_DIR) + "/config/agent.cfg",
-                                    "--set", "kernel.timesteps=" + std::to_string(kSteps), "--decision-log",
-                                    (dir.dir() / "decisions.jsonl").string(), "--log-level", "warn"};
+  std::vector<std::string> aargs = {RCRS_FIRE_AGENT_BIN,
+                                    "-p",
+                                    std::to_string(port),
+                                    "--fire-brigades",
+                                    "8",
+                                    "--fire-stations",
+                                    "1",
+                                    "-c",
+                                    std::string(RCRS_SOURCE_DIR) + "/config/agent.cfg",
+                                    "--set",
+                                    "kernel.timesteps=" + std::to_string(kSteps),
+                                    "--decision-log",
+                                    (dir.dir() / "decisions.jsonl").string(),
+                                    "--log-level",
+                                    "warn"};
   aargs.insert(aargs.end(), team_extra.begin(), team_extra.end());
   Child team(aargs, dir.dir() / "a.out", dir.dir() / "a.err");
   const auto rc = team.wait(120s);
@@ -162,7 +185,8 @@ TEST_F(FireTeamE2E, CentreModeWithRadioNoiseFallsBackAndCompletes) {
   const RunResult r = run_team("noise", {"--mode", "centre", "--set", "centre.assignment-timeout=1"}, noise);
   ASSERT_EQ(r.agent_rc, 0) << r.agent_err;
   EXPECT_EQ(r.summary["steps_run"], kSteps);
-  EXPECT_GT(r.summary["rejected"].value("noise-failure", 0) + r.summary["rejected"].value("noise-dropout", 0), 0);
+  EXPECT_GT(r.summary["rejected"].value("noise-failure", 0) + r.summary["rejected"].value("noise-dropout", 0),
+            0);
   std::map<std::string, int> modes;
   for (const auto& d : r.decisions) {
     if (d["role"] == "brigade") ++modes[d["mode"].get<std::string>()];
@@ -199,7 +223,8 @@ TEST_F(FireTeamE2E, KernelKilledMidRunEndsEveryAgentWithin2s) {
   const std::string err = team.err();
   EXPECT_NE(err.find("kernel gone"), std::string::npos) << err;
   std::size_t lines = 0;
-  for (std::size_t at = err.find("agent ends at cycle"); at != std::string::npos; at = err.find("agent ends at cycle", at + 1)) {
+  for (std::size_t at = err.find("agent ends at cycle"); at != std::string::npos;
+       at = err.find("agent ends at cycle", at + 1)) {
     ++lines;
   }
   EXPECT_EQ(lines, 9u) << err;  // one clear line per agent, naming its cycle
@@ -235,8 +260,9 @@ TEST_F(FireTeamE2E, UnreachableKernelIsAClearError) {
     boost::asio::ip::tcp::acceptor a(io, {boost::asio::ip::make_address("127.0.0.1"), 0});
     port = a.local_endpoint().port();
   }
-  Child team({RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "1", "--fire-stations", "0"},
-             dir.dir() / "a.out", dir.dir() / "a.err");
+  Child team(
+      {RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "1", "--fire-stations", "0"},
+      dir.dir() / "a.out", dir.dir() / "a.err");
   const auto rc = team.wait(10s);
   ASSERT_TRUE(rc.has_value());
   EXPECT_NE(*rc, 0);
@@ -255,7 +281,6 @@ TEST_F(FireTeamE2E, BadFlagsAndConfigAreUsageErrors) {
   EXPECT_EQ(c.wait(10s), std::optional<int>(0));
   EXPECT_NE(c.out().find("--fire-brigades"), std::string::npos);
 }
-
 
 /// A fake kernel on raw sockets: two agents, a garbage frame to the first at t = 3, the second runs on.
 TEST(FireTeamGarbage, GarbageStopsTheAffectedAgentOnly) {
@@ -279,7 +304,9 @@ TEST(FireTeamGarbage, GarbageStopsTheAffectedAgentOnly) {
     if (!r.ok()) return std::nullopt;
     return std::move(r).value();
   };
-  auto send = [](tcp::socket& s, const Message& m) { boost::asio::write(s, boost::asio::buffer(encode_frame(m))); };
+  auto send = [](tcp::socket& s, const Message& m) {
+    boost::asio::write(s, boost::asio::buffer(encode_frame(m)));
+  };
   Config cfg;
   cfg.set("kernel.agents.ignoreuntil", "3");
   cfg.set("kernel.agents.think-time", "100");
@@ -300,13 +327,15 @@ TEST(FireTeamGarbage, GarbageStopsTheAffectedAgentOnly) {
     for (int i = 0; i < 2; ++i) {
       if (i == 0 && t > 3) continue;
       if (i == 0 && t == 3) {
-        boost::asio::write(socks[0], boost::asio::buffer(Bytes{0, 0, 0, 3, 0xFF, 0xFF, 0xFF}));  // not a message
+        boost::asio::write(socks[0],
+                           boost::asio::buffer(Bytes{0, 0, 0, 3, 0xFF, 0xFF, 0xFF}));  // not a message
         continue;
       }
       send(socks[i], KASense{301 + i, t, {}, {}});
     }
     if (t < 3) continue;
-    // Agent B answers every cycle from ignore-until on with one action (Subscribe/Speak are absent: no radio).
+    // Agent B answers every cycle from ignore-until on with one action (Subscribe/Speak are absent: no
+    // radio).
     const auto m = read_msg(socks[1]);
     ASSERT_TRUE(m.has_value()) << "agent B stopped at t=" << t;
     EXPECT_EQ(time_of(*m), std::optional<std::int32_t>(t));

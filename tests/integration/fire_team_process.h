@@ -1,7 +1,7 @@
 #pragma once
-/// @file Helpers for the fire team's end-to-end tests: child processes (the mini kernel and the launcher) with
-/// their output in files, a temporary map folder (symlinked map.gml + a written scenario), and a helper that
-/// runs one kernel + team pair and collects the kernel's JSON summary and the team's decision log.
+/// @file Helpers for the fire team's end-to-end tests: child processes (the mini kernel and the launcher)
+/// with their output in files, a temporary map folder (symlinked map.gml + a written scenario), and a helper
+/// that runs one kernel + team pair and collects the kernel's JSON summary and the team's decision log.
 
 #include <fcntl.h>
 #include <signal.h>
@@ -12,13 +12,12 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 extern char** environ;
 
@@ -36,7 +35,8 @@ inline std::string slurp(const std::filesystem::path& p) {
 class Child {
  public:
   /// Starts `argv` (argv[0] is the program path).
-  Child(const std::vector<std::string>& argv, const std::filesystem::path& out, const std::filesystem::path& err)
+  Child(const std::vector<std::string>& argv, const std::filesystem::path& out,
+        const std::filesystem::path& err)
       : out_(out), err_(err) {
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
@@ -119,7 +119,8 @@ class TempDir {
 };
 
 /// Waits until the kernel printed its port ("listening on 127.0.0.1:PORT"); 0 on timeout.
-inline int wait_for_port(const Child& kernel, std::chrono::milliseconds timeout = std::chrono::milliseconds(20000)) {
+inline int wait_for_port(const Child& kernel,
+                         std::chrono::milliseconds timeout = std::chrono::milliseconds(20000)) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
     const std::string out = kernel.out();
@@ -127,7 +128,8 @@ inline int wait_for_port(const Child& kernel, std::chrono::milliseconds timeout 
     if (at != std::string::npos) {
       const auto colon = out.find(':', at);
       const auto stop = out.find(' ', colon);
-      if (colon != std::string::npos && stop != std::string::npos) return std::stoi(out.substr(colon + 1, stop - colon - 1));
+      if (colon != std::string::npos && stop != std::string::npos)
+        return std::stoi(out.substr(colon + 1, stop - colon - 1));
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
