@@ -34,11 +34,3 @@ target_compile_definitions(fire_team_sakae_tests PRIVATE
   RCRS_FIRE_AGENT_BIN="$<TARGET_FILE:rcrs-fire-agent>" RCRS_MINI_KERNEL_BIN="$<TARGET_FILE:rcrs-mini-kernel>")
 target_include_directories(fire_team_sakae_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(fire_team_sakae_tests rcrs-fire-agent rcrs-mini-kernel)
-rcrs_add_test(fire_team_sakae_tests
-  SOURCES fire_team_sakae_test.cpp
-  LINKS nlohmann_json::nlohmann_json
-  LABELS slow)
-target_compile_definitions(fire_team_sakae_tests PRIVATE
-  RCRS_FIRE_AGENT_BIN="$<TARGET_FILE:rcrs-fire-agent>" RCRS_MINI_KERNEL_BIN="$<TARGET_FILE:rcrs-mini-kernel>")
-target_include_directories(fire_team_sakae_tests PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(fire_team_sakae_tests rcrs-fire-agent rcrs-mini-kernel)
