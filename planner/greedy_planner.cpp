@@ -9,17 +9,22 @@
 namespace rcrs::planner {
 
 int target_capacity(const State& s, int v, bool multi_agent_targets, double water_per_agent_step) {
-  if (!multi_agent_targets || water_per_agent_step <= 0) return 1;
+  if (!multi_agent_targets || water_per_agent_step <= 0) {
+    return 1;
+  }
   const double need = s.need(v);
-  if (need <= 0) return 1;
+  if (need <= 0) {
+    return 1;
+  }
   return std::max(1, static_cast<int>(std::ceil(need / water_per_agent_step - 1e-9)));
 }
 
 void GreedyAssigner::assign(const State& s, std::span<const int> agents, std::vector<int>& load,
                             bool multi_agent_targets, double water_per_agent_step,
                             std::vector<AgentPlan>& plans) {
-  while (searches_.size() < agents.size())
+  while (searches_.size() < agents.size()) {
     searches_.push_back(std::make_unique<IncrementalDijkstra>(*world_));
+  }
   auto is_task = [&](int v) { return s.is_burning(v) && s.weight(v) > 0; };
   std::vector<int> nearest(agents.size(), -1);  // first burning found, for overflow
   // (distance, slot, target): slot indexes `agents`.
@@ -28,8 +33,12 @@ void GreedyAssigner::assign(const State& s, std::span<const int> agents, std::ve
   auto advance = [&](int slot) {
     IncrementalDijkstra& search = *searches_[static_cast<std::size_t>(slot)];
     for (int v = search.next(); v != -1; v = search.next()) {
-      if (!is_task(v)) continue;
-      if (nearest[static_cast<std::size_t>(slot)] == -1) nearest[static_cast<std::size_t>(slot)] = v;
+      if (!is_task(v)) {
+        continue;
+      }
+      if (nearest[static_cast<std::size_t>(slot)] == -1) {
+        nearest[static_cast<std::size_t>(slot)] = v;
+      }
       if (load[static_cast<std::size_t>(v)] <
           target_capacity(s, v, multi_agent_targets, water_per_agent_step)) {
         heap.emplace(search.distance(v), slot, v);
@@ -57,7 +66,9 @@ void GreedyAssigner::assign(const State& s, std::span<const int> agents, std::ve
     p.next_vertex = searches_[static_cast<std::size_t>(slot)]->first_step_to(v);
   }
   for (std::size_t slot = 0; slot < agents.size(); ++slot) {
-    if (done[slot]) continue;
+    if (done[slot]) {
+      continue;
+    }
     AgentPlan& p = plans[static_cast<std::size_t>(agents[slot])];
     const int here = s.agent_vertex[static_cast<std::size_t>(agents[slot])];
     const int v = nearest[slot];
@@ -89,7 +100,9 @@ Plan GreedyPlanner::solve(const State& state, const Deadline& /*deadline*/) {
   plan.agents.resize(state.agent_vertex.size());
   std::vector<int> load(static_cast<std::size_t>(world().size()), 0);
   std::vector<int> all(state.agent_vertex.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    all[i] = static_cast<int>(i);
+  }
   assigner_.assign(state, all, load, params().get_bool("multi_agent_targets"),
                    params().get_double("water_per_agent_step"), plan.agents);
   plan.status = PlannerStatus::kApproximate;

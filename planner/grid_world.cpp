@@ -10,11 +10,15 @@
 namespace rcrs::planner {
 
 World make_grid_world(const GridWorldSpec& spec) {
-  if (spec.buildings < 0) throw std::invalid_argument("GridWorldSpec.buildings must be >= 0");
+  if (spec.buildings < 0) {
+    throw std::invalid_argument("GridWorldSpec.buildings must be >= 0");
+  }
   if (spec.buildings_per_block < 1 || spec.buildings_per_block > 4) {
     throw std::invalid_argument("GridWorldSpec.buildings_per_block must be 1..4");
   }
-  if (spec.road_subdivisions < 0) throw std::invalid_argument("GridWorldSpec.road_subdivisions must be >= 0");
+  if (spec.road_subdivisions < 0) {
+    throw std::invalid_argument("GridWorldSpec.road_subdivisions must be >= 0");
+  }
   if (!(spec.block_m > 0) || !(spec.building_side_m > 0) || spec.building_side_m >= spec.block_m / 2) {
     throw std::invalid_argument("GridWorldSpec: need 0 < building_side_m < block_m / 2");
   }
@@ -53,8 +57,12 @@ World make_grid_world(const GridWorldSpec& spec) {
   };
   for (int j = 0; j <= rows; ++j) {
     for (int i = 0; i <= cols; ++i) {
-      if (i < cols) road_line(intersection(i, j), intersection(i + 1, j));
-      if (j < rows) road_line(intersection(i, j), intersection(i, j + 1));
+      if (i < cols) {
+        road_line(intersection(i, j), intersection(i + 1, j));
+      }
+      if (j < rows) {
+        road_line(intersection(i, j), intersection(i, j + 1));
+      }
     }
   }
   const double half = spec.building_side_m * 500.0;
@@ -96,12 +104,16 @@ World make_grid_world(const GridWorldSpec& spec) {
     World copy;
     for (int v = 0; v < w.size(); ++v) {
       Vertex x = w.vertex(v);
-      if (refuge[static_cast<std::size_t>(v)]) x.flammable = false;
+      if (refuge[static_cast<std::size_t>(v)]) {
+        x.flammable = false;
+      }
       copy.add_vertex(std::move(x));
     }
     for (int v = 0; v < w.size(); ++v) {
       for (const Neighbour& n : w.neighbours(v)) {
-        if (n.vertex > v) copy.add_edge(v, n.vertex, n.length_mm);
+        if (n.vertex > v) {
+          copy.add_edge(v, n.vertex, n.length_mm);
+        }
       }
     }
     w = std::move(copy);
@@ -125,13 +137,17 @@ World make_district(int buildings, int total_vertices, std::uint64_t seed, doubl
   for (int s = 1;; ++s) {
     spec.road_subdivisions = s;
     World bigger = make_grid_world(spec);
-    if (bigger.size() > total_vertices) break;
+    if (bigger.size() > total_vertices) {
+      break;
+    }
     w = std::move(bigger);
   }
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   std::vector<int> roads;
   for (int v = 0; v < w.size(); ++v) {
-    if (!w.is_building(v)) roads.push_back(v);
+    if (!w.is_building(v)) {
+      roads.push_back(v);
+    }
   }
   while (w.size() < total_vertices) {
     const int at = roads[static_cast<std::size_t>(uniform01(rng) * static_cast<double>(roads.size()))];
@@ -149,13 +165,17 @@ State make_random_state(const World& world, int agents, int burning, std::uint64
   std::mt19937_64 rng(seed);
   std::vector<int> flammable;
   for (int b : world.buildings()) {
-    if (world.vertex(b).flammable) flammable.push_back(b);
+    if (world.vertex(b).flammable) {
+      flammable.push_back(b);
+    }
   }
   if (burning > static_cast<int>(flammable.size())) {
     throw std::invalid_argument("make_random_state: " + std::to_string(burning) + " fires but only " +
                                 std::to_string(flammable.size()) + " flammable buildings");
   }
-  if (agents > 0 && world.size() == 0) throw std::invalid_argument("make_random_state: empty world");
+  if (agents > 0 && world.size() == 0) {
+    throw std::invalid_argument("make_random_state: empty world");
+  }
   for (int k = 0; k < burning; ++k) {
     const auto pick =
         static_cast<std::size_t>(k) +
@@ -171,7 +191,9 @@ State make_random_state(const World& world, int agents, int burning, std::uint64
   State s = State::make(world, std::move(positions), fires);
   if (with_water) {
     s.water_need.assign(static_cast<std::size_t>(world.size()), 0.0);
-    for (int b : fires) s.water_need[static_cast<std::size_t>(b)] = 3000.0 * world.vertex(b).area_m2 / 200.0;
+    for (int b : fires) {
+      s.water_need[static_cast<std::size_t>(b)] = 3000.0 * world.vertex(b).area_m2 / 200.0;
+    }
   }
   return s;
 }

@@ -73,7 +73,9 @@ OptimalPlanner::OptimalPlanner(std::shared_ptr<const World> world) : Planner(std
 OptimalPlanner::~OptimalPlanner() = default;
 
 std::string OptimalPlanner::prepare(int agents) {
-  if (model_ && model_->agents == agents && model_->params_version == params().version()) return {};
+  if (model_ && model_->agents == agents && model_->params_version == params().version()) {
+    return {};
+  }
   model_.reset();
   const World& w = world();
   const double d = params().get_double("d");
@@ -125,13 +127,16 @@ std::string OptimalPlanner::prepare(int agents) {
       const int v = static_cast<int>(x % w.size());
       x /= w.size();
       const int bit = m->bit_of_vertex[static_cast<std::size_t>(v)];
-      if (bit >= 0) mask |= 1U << bit;
+      if (bit >= 0) {
+        mask |= 1U << bit;
+      }
     }
     mask_of[static_cast<std::size_t>(jp)] = mask;
   }
   m->position_of_col.resize(static_cast<std::size_t>(m->positions));
-  for (std::int64_t jp = 0; jp < m->positions; ++jp)
+  for (std::int64_t jp = 0; jp < m->positions; ++jp) {
     m->position_of_col[static_cast<std::size_t>(jp)] = static_cast<int>(jp);
+  }
   std::stable_sort(m->position_of_col.begin(), m->position_of_col.end(), [&](int a, int b) {
     return mask_of[static_cast<std::size_t>(a)] < mask_of[static_cast<std::size_t>(b)];
   });
@@ -141,7 +146,9 @@ std::string OptimalPlanner::prepare(int agents) {
     const int jp = m->position_of_col[static_cast<std::size_t>(c)];
     m->col_of[static_cast<std::size_t>(jp)] = c;
     const std::uint32_t mask = mask_of[static_cast<std::size_t>(jp)];
-    if (m->groups.empty() || m->groups.back().mask != mask) m->groups.push_back({mask, c, 0, {}});
+    if (m->groups.empty() || m->groups.back().mask != mask) {
+      m->groups.push_back({mask, c, 0, {}});
+    }
     ++m->groups.back().count;
     m->group_of_col[static_cast<std::size_t>(c)] = static_cast<int>(m->groups.size()) - 1;
   }
@@ -149,16 +156,22 @@ std::string OptimalPlanner::prepare(int agents) {
   std::vector<std::uint32_t> near_mask(static_cast<std::size_t>(m->bits), 0);
   for (int bit = 0; bit < m->bits; ++bit) {
     for (const NearBuilding& nb : w.near_buildings(m->fire_vertex[static_cast<std::size_t>(bit)])) {
-      if (nb.distance_m > d) break;
+      if (nb.distance_m > d) {
+        break;
+      }
       const int other = m->bit_of_vertex[static_cast<std::size_t>(nb.vertex)];
-      if (other >= 0) near_mask[static_cast<std::size_t>(bit)] |= 1U << other;
+      if (other >= 0) {
+        near_mask[static_cast<std::size_t>(bit)] |= 1U << other;
+      }
     }
   }
   std::vector<double> q(
       static_cast<std::size_t>(fire_states) * static_cast<std::size_t>(std::max(1, m->bits)), 0.0);
   for (std::uint32_t f = 0; f < fire_states; ++f) {
     for (int bit = 0; bit < m->bits; ++bit) {
-      if (f >> bit & 1U) continue;
+      if (f >> bit & 1U) {
+        continue;
+      }
       const int burning_near = std::popcount(f & near_mask[static_cast<std::size_t>(bit)]);
       q[f * static_cast<std::size_t>(m->bits) + static_cast<std::size_t>(bit)] =
           std::min(1.0, p * burning_near);
@@ -172,7 +185,9 @@ std::string OptimalPlanner::prepare(int agents) {
       std::uint32_t base = f & ~g.mask;
       random_bits.clear();
       for (int bit = 0; bit < m->bits; ++bit) {
-        if ((f >> bit & 1U) || (g.mask >> bit & 1U)) continue;
+        if ((f >> bit & 1U) || (g.mask >> bit & 1U)) {
+          continue;
+        }
         const double qb = q[f * static_cast<std::size_t>(m->bits) + static_cast<std::size_t>(bit)];
         if (qb >= 1.0) {
           base |= 1U << bit;
@@ -228,7 +243,9 @@ std::string OptimalPlanner::prepare(int agents) {
   for (std::uint32_t f = 0; f < fire_states; ++f) {
     double area = 0;
     for (int bit = 0; bit < m->bits; ++bit) {
-      if (f >> bit & 1U) area += w.vertex(m->fire_vertex[static_cast<std::size_t>(bit)]).area_m2;
+      if (f >> bit & 1U) {
+        area += w.vertex(m->fire_vertex[static_cast<std::size_t>(bit)]).area_m2;
+      }
     }
     m->reward[static_cast<Eigen::Index>(f)] = total > 0 ? 1.0 - area / total : 1.0;
   }
@@ -243,11 +260,14 @@ int OptimalPlanner::sweep_to(int k, const Deadline& deadline) {
   const auto cols = static_cast<Eigen::Index>(m.positions);
   Eigen::MatrixXd u(m.reward.size(), cols);
   while (static_cast<int>(m.v.size()) - 1 < k) {
-    if (deadline.is_expired()) break;
+    if (deadline.is_expired()) {
+      break;
+    }
     Eigen::MatrixXd w = m.gamma * m.v.back();
     w.colwise() += m.reward;
-    for (const Model::Group& g : m.groups)
+    for (const Model::Group& g : m.groups) {
       u.middleCols(g.start, g.count).noalias() = g.t * w.middleCols(g.start, g.count);
+    }
     Eigen::MatrixXd next(m.reward.size(), cols);
     for (std::size_t i = 0; i < m.move_offset.size(); ++i) {
       const std::vector<int>& offset = m.move_offset[i];
@@ -257,7 +277,9 @@ int OptimalPlanner::sweep_to(int k, const Deadline& deadline) {
         const int end = offset[static_cast<std::size_t>(c) + 1];
         auto out = next.col(c);
         out = u.col(to[static_cast<std::size_t>(begin)]);
-        for (int a = begin + 1; a < end; ++a) out = out.cwiseMax(u.col(to[static_cast<std::size_t>(a)]));
+        for (int a = begin + 1; a < end; ++a) {
+          out = out.cwiseMax(u.col(to[static_cast<std::size_t>(a)]));
+        }
       }
       u.swap(next);
     }
@@ -270,7 +292,9 @@ int OptimalPlanner::sweep_to(int k, const Deadline& deadline) {
 double OptimalPlanner::optimal_value(const State& state, int horizon, std::string* error) {
   const std::string why = prepare(state.agent_count());
   if (!why.empty()) {
-    if (error) *error = why;
+    if (error) {
+      *error = why;
+    }
     return std::numeric_limits<double>::quiet_NaN();
   }
   sweep_to(horizon, Deadline::never());
@@ -283,7 +307,9 @@ double OptimalPlanner::optimal_value(const State& state, int horizon, std::strin
   }
   std::uint32_t f = 0;
   for (int bit = 0; bit < m.bits; ++bit) {
-    if (state.is_burning(m.fire_vertex[static_cast<std::size_t>(bit)])) f |= 1U << bit;
+    if (state.is_burning(m.fire_vertex[static_cast<std::size_t>(bit)])) {
+      f |= 1U << bit;
+    }
   }
   return m.v[static_cast<std::size_t>(horizon)](static_cast<Eigen::Index>(f),
                                                 m.col_of[static_cast<std::size_t>(jp)]);
@@ -314,8 +340,9 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
   }
   const int k = std::min(wanted, available);
   plan.status = k == wanted ? PlannerStatus::kExact : PlannerStatus::kTimeout;
-  if (k < wanted)
+  if (k < wanted) {
     plan.message = "optimal: acted on a " + std::to_string(k) + "-step horizon, deadline passed";
+  }
   auto position_col = [&](const std::vector<int>& pos) {
     std::int64_t jp = 0;
     std::int64_t scale = 1;
@@ -328,7 +355,9 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
   auto fire_of = [&](const State& s) {
     std::uint32_t f = 0;
     for (int bit = 0; bit < m.bits; ++bit) {
-      if (s.is_burning(m.fire_vertex[static_cast<std::size_t>(bit)])) f |= 1U << bit;
+      if (s.is_burning(m.fire_vertex[static_cast<std::size_t>(bit)])) {
+        f |= 1U << bit;
+      }
     }
     return f;
   };
@@ -354,7 +383,9 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
         best = next;
       }
     }
-    if (value) *value = best_q;
+    if (value) {
+      *value = best_q;
+    }
     return best;
   };
   auto decode = [&](int col) {
@@ -370,7 +401,9 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
   std::uint32_t f = fire_of(state);
   const int first = best_action(col, f, k, &plan.expected_value);
   const std::vector<int> next = decode(first);
-  for (std::size_t i = 0; i < next.size(); ++i) plan.agents[i].next_vertex = next[i];
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    plan.agents[i].next_vertex = next[i];
+  }
   // Targets: roll the policy out on the most likely fire course (no new ignitions).
   for (int step = k; step >= 1; --step) {
     const int chosen = best_action(col, f, step, nullptr);
@@ -379,14 +412,18 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
       const int bit = m.bit_of_vertex[static_cast<std::size_t>(pos[i])];
       if (bit >= 0 && (f >> bit & 1U)) {
         auto& t = plan.agents[i].targets;
-        if (std::find(t.begin(), t.end(), pos[i]) == t.end()) t.push_back(pos[i]);
+        if (std::find(t.begin(), t.end(), pos[i]) == t.end()) {
+          t.push_back(pos[i]);
+        }
       }
     }
     std::uint32_t mask =
         m.groups[static_cast<std::size_t>(m.group_of_col[static_cast<std::size_t>(chosen)])].mask;
     f &= ~mask;
     col = chosen;
-    if (f == 0) break;
+    if (f == 0) {
+      break;
+    }
   }
   return plan;
 }

@@ -9,8 +9,12 @@ namespace rcrs::planner {
 namespace {
 
 std::string format(const ParameterInfo& p, double v) {
-  if (p.type == ParameterType::kBool) return v != 0 ? "true" : "false";
-  if (p.type == ParameterType::kInt) return std::to_string(static_cast<std::int64_t>(v));
+  if (p.type == ParameterType::kBool) {
+    return v != 0 ? "true" : "false";
+  }
+  if (p.type == ParameterType::kInt) {
+    return std::to_string(static_cast<std::int64_t>(v));
+  }
   std::ostringstream os;
   os << v;
   return os.str();
@@ -19,7 +23,9 @@ std::string format(const ParameterInfo& p, double v) {
 }  // namespace
 
 void ParameterSet::declare(ParameterInfo info) {
-  if (params_.count(info.name) != 0) throw std::logic_error("parameter '" + info.name + "' declared twice");
+  if (params_.count(info.name) != 0) {
+    throw std::logic_error("parameter '" + info.name + "' declared twice");
+  }
   if (!(info.default_value >= info.min && info.default_value <= info.max)) {
     throw std::logic_error("parameter '" + info.name + "': default outside its range");
   }
@@ -48,7 +54,9 @@ ParameterInfo& ParameterSet::find(std::string_view name) {
   auto it = params_.find(name);
   if (it == params_.end()) {
     std::string known;
-    for (const auto& [n, p] : params_) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& [n, p] : params_) {
+      known += (known.empty() ? "" : ", ") + n;
+    }
     throw std::invalid_argument("unknown planner parameter '" + std::string(name) + "' (known: " + known +
                                 ")");
   }
@@ -76,23 +84,29 @@ void ParameterSet::set_double(std::string_view name, double value) {
 
 void ParameterSet::set_int(std::string_view name, std::int64_t value) {
   ParameterInfo& p = find(name);
-  if (p.type == ParameterType::kBool)
+  if (p.type == ParameterType::kBool) {
     throw std::invalid_argument("planner parameter '" + p.name + "' is a switch");
+  }
   set_double(name, static_cast<double>(value));
 }
 
 void ParameterSet::set_bool(std::string_view name, bool value) {
   ParameterInfo& p = find(name);
-  if (p.type != ParameterType::kBool)
+  if (p.type != ParameterType::kBool) {
     throw std::invalid_argument("planner parameter '" + p.name + "' is not a switch");
+  }
   set_double(name, value ? 1.0 : 0.0);
 }
 
 void ParameterSet::set(std::string_view name, std::string_view value) {
   ParameterInfo& p = find(name);
   if (p.type == ParameterType::kBool) {
-    if (value == "true" || value == "on" || value == "yes" || value == "1") return set_bool(name, true);
-    if (value == "false" || value == "off" || value == "no" || value == "0") return set_bool(name, false);
+    if (value == "true" || value == "on" || value == "yes" || value == "1") {
+      return set_bool(name, true);
+    }
+    if (value == "false" || value == "off" || value == "no" || value == "0") {
+      return set_bool(name, false);
+    }
     throw std::invalid_argument("planner parameter '" + p.name + "': '" + std::string(value) +
                                 "' is not a boolean");
   }
@@ -108,7 +122,9 @@ void ParameterSet::set(std::string_view name, std::string_view value) {
 }
 
 void ParameterSet::set_all(const std::map<std::string, std::string>& values) {
-  for (const auto& [k, v] : values) set(k, v);
+  for (const auto& [k, v] : values) {
+    set(k, v);
+  }
 }
 
 double ParameterSet::get_double(std::string_view name) const {
@@ -130,7 +146,9 @@ bool ParameterSet::has(std::string_view name) const {
 
 std::vector<ParameterInfo> ParameterSet::list() const {
   std::vector<ParameterInfo> out;
-  for (const auto& [n, p] : params_) out.push_back(p);
+  for (const auto& [n, p] : params_) {
+    out.push_back(p);
+  }
   return out;
 }
 

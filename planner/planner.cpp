@@ -24,18 +24,24 @@ std::string_view to_string(PlannerStatus status) {
 std::vector<int> Plan::next_vertices() const {
   std::vector<int> out;
   out.reserve(agents.size());
-  for (const AgentPlan& a : agents) out.push_back(a.next_vertex);
+  for (const AgentPlan& a : agents) {
+    out.push_back(a.next_vertex);
+  }
   return out;
 }
 
 Planner::Planner(std::shared_ptr<const World> world) : world_(std::move(world)) {
-  if (!world_) throw std::invalid_argument("Planner: null world");
+  if (!world_) {
+    throw std::invalid_argument("Planner: null world");
+  }
 }
 
 Planner::~Planner() = default;
 
 void Planner::log(LogLevel level, const std::string& line) const {
-  if (log_) log_(level, line);
+  if (log_) {
+    log_(level, line);
+  }
 }
 
 Plan Planner::plan(const State& state, const Deadline& deadline) {
@@ -77,18 +83,23 @@ Plan Planner::plan(const State& state, const Deadline& deadline) {
     }
   }
   if (!missing.empty()) {
-    if (!fallback_) fallback_ = std::make_unique<GreedyAssigner>(*world_);
+    if (!fallback_) {
+      fallback_ = std::make_unique<GreedyAssigner>(*world_);
+    }
     const bool multi = params_.has("multi_agent_targets") && params_.get_bool("multi_agent_targets");
     const double water =
         params_.has("water_per_agent_step") ? params_.get_double("water_per_agent_step") : 3000.0;
     fallback_->assign(state, missing, load, multi, water, p.agents);
-    for (int i : missing) p.agents[static_cast<std::size_t>(i)].fallback = true;
+    for (int i : missing) {
+      p.agents[static_cast<std::size_t>(i)].fallback = true;
+    }
   }
   if (p.status != PlannerStatus::kInvalidInput && p.status != PlannerStatus::kTimeout &&
       deadline.is_expired() && !missing.empty()) {
     p.status = PlannerStatus::kTimeout;
-    if (p.message.empty())
+    if (p.message.empty()) {
       p.message = std::to_string(missing.size()) + " agents planned by the greedy fallback";
+    }
   }
   if (p.status == PlannerStatus::kTimeout || p.status == PlannerStatus::kInvalidInput) {
     log(LogLevel::kInfo, "cycle " + std::to_string(state.cycle) + " " + std::string(name()) + ": " +

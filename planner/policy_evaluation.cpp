@@ -6,7 +6,9 @@ namespace rcrs::planner {
 
 double exact_policy_value(const Dynamics& dynamics, Planner& planner, const State& state, int horizon,
                           double gamma, int max_random_buildings) {
-  if (horizon <= 0) return 0.0;
+  if (horizon <= 0) {
+    return 0.0;
+  }
   State s = state;
   s.steps_left = horizon;
   const Plan plan = planner.plan(s);

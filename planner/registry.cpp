@@ -31,16 +31,22 @@ const PlannerRegistry& PlannerRegistry::builtin() {
 }
 
 void PlannerRegistry::add(std::string name, std::string description, PlannerFactory factory) {
-  if (contains(name)) throw std::logic_error("planner '" + name + "' registered twice");
+  if (contains(name)) {
+    throw std::logic_error("planner '" + name + "' registered twice");
+  }
   entries_.push_back({std::move(name), std::move(description), std::move(factory)});
 }
 
 const PlannerRegistry::Entry& PlannerRegistry::entry(std::string_view name) const {
   for (const Entry& e : entries_) {
-    if (e.name == name) return e;
+    if (e.name == name) {
+      return e;
+    }
   }
   std::string known;
-  for (const Entry& e : entries_) known += (known.empty() ? "" : ", ") + e.name;
+  for (const Entry& e : entries_) {
+    known += (known.empty() ? "" : ", ") + e.name;
+  }
   throw std::invalid_argument("unknown planner '" + std::string(name) + "' (known: " + known + ")");
 }
 
@@ -57,7 +63,9 @@ std::unique_ptr<Planner> PlannerRegistry::create(std::string_view name, std::sha
 
 std::vector<std::string> PlannerRegistry::names() const {
   std::vector<std::string> out;
-  for (const Entry& e : entries_) out.push_back(e.name);
+  for (const Entry& e : entries_) {
+    out.push_back(e.name);
+  }
   return out;
 }
 
@@ -67,7 +75,9 @@ const std::string& PlannerRegistry::description(std::string_view name) const {
 
 bool PlannerRegistry::contains(std::string_view name) const {
   for (const Entry& e : entries_) {
-    if (e.name == name) return true;
+    if (e.name == name) {
+      return true;
+    }
   }
   return false;
 }

@@ -12,13 +12,17 @@ std::vector<int> ShortestPaths::path_to(int v) const {
       distance[static_cast<std::size_t>(v)] == kUnreachable) {
     return path;
   }
-  for (int u = v; u != -1; u = parent[static_cast<std::size_t>(u)]) path.push_back(u);
+  for (int u = v; u != -1; u = parent[static_cast<std::size_t>(u)]) {
+    path.push_back(u);
+  }
   std::reverse(path.begin(), path.end());
   return path;
 }
 
 int ShortestPaths::first_step_to(int v) const {
-  if (v == source) return source;
+  if (v == source) {
+    return source;
+  }
   const std::vector<int> path = path_to(v);
   return path.size() >= 2 ? path[1] : -1;
 }
@@ -28,7 +32,9 @@ ShortestPaths dijkstra(const World& world, int source) {
   sp.source = source;
   sp.distance.assign(static_cast<std::size_t>(world.size()), kUnreachable);
   sp.parent.assign(static_cast<std::size_t>(world.size()), -1);
-  if (!world.valid(source)) return sp;
+  if (!world.valid(source)) {
+    return sp;
+  }
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   sp.distance[static_cast<std::size_t>(source)] = 0;
@@ -36,7 +42,9 @@ ShortestPaths dijkstra(const World& world, int source) {
   while (!heap.empty()) {
     auto [d, u] = heap.top();
     heap.pop();
-    if (d > sp.distance[static_cast<std::size_t>(u)]) continue;
+    if (d > sp.distance[static_cast<std::size_t>(u)]) {
+      continue;
+    }
     for (const Neighbour& n : world.neighbours(u)) {
       const double nd = d + n.length_mm;
       auto& dv = sp.distance[static_cast<std::size_t>(n.vertex)];
@@ -66,7 +74,9 @@ void IncrementalDijkstra::reset(int source) {
   heap_.clear();
   settled_ = 0;
   source_ = source;
-  if (!world_->valid(source)) return;
+  if (!world_->valid(source)) {
+    return;
+  }
   dist_[static_cast<std::size_t>(source)] = 0;
   touched_.push_back(source);
   heap_.push_back({0.0, source});
@@ -78,14 +88,18 @@ int IncrementalDijkstra::next() {
     const Item top = heap_.back();
     heap_.pop_back();
     const auto u = static_cast<std::size_t>(top.v);
-    if (done_[u] || top.d > dist_[u]) continue;
+    if (done_[u] || top.d > dist_[u]) {
+      continue;
+    }
     done_[u] = 1;
     ++settled_;
     for (const Neighbour& n : world_->neighbours(top.v)) {
       const auto w = static_cast<std::size_t>(n.vertex);
       const double nd = top.d + n.length_mm;
       if (nd < dist_[w]) {
-        if (dist_[w] == kUnreachable) touched_.push_back(n.vertex);
+        if (dist_[w] == kUnreachable) {
+          touched_.push_back(n.vertex);
+        }
         dist_[w] = nd;
         parent_[w] = top.v;
         heap_.push_back({nd, n.vertex});
@@ -102,12 +116,18 @@ double IncrementalDijkstra::distance(int v) const {
 }
 
 int IncrementalDijkstra::first_step_to(int v) const {
-  if (v == source_) return source_;
-  if (dist_[static_cast<std::size_t>(v)] == kUnreachable) return -1;
+  if (v == source_) {
+    return source_;
+  }
+  if (dist_[static_cast<std::size_t>(v)] == kUnreachable) {
+    return -1;
+  }
   int u = v;
   while (parent_[static_cast<std::size_t>(u)] != source_) {
     u = parent_[static_cast<std::size_t>(u)];
-    if (u == -1) return -1;
+    if (u == -1) {
+      return -1;
+    }
   }
   return u;
 }

@@ -38,11 +38,15 @@ std::vector<int> coordinate_targets(const std::vector<std::vector<std::pair<int,
   const std::size_t n = lists.size();
   std::vector<int> assigned(n, -1);
   std::size_t longest = 0;
-  for (const auto& l : lists) longest = std::max(longest, l.size());
+  for (const auto& l : lists) {
+    longest = std::max(longest, l.size());
+  }
   for (std::size_t round = 0; round < longest; ++round) {
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < n; ++i) {
-      if (assigned[i] == -1 && round < lists[i].size()) order.push_back(i);
+      if (assigned[i] == -1 && round < lists[i].size()) {
+        order.push_back(i);
+      }
     }
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return lists[a][round].second > lists[b][round].second;
@@ -96,7 +100,9 @@ bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& a
   out.resize(agents.size());
   int max_h = 0;
   for (std::size_t j = 0; j < agents.size(); ++j) {
-    if (deadline.is_expired()) return false;
+    if (deadline.is_expired()) {
+      return false;
+    }
     AgentModel& a = out[j];
     const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(agents[j])]);
     a.model = build_local_model(graph_, start, reward, c.local, scratch_);
@@ -110,12 +116,16 @@ bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& a
     field_.reset(graph_.node_count(), max_h);
     std::vector<Eigen::MatrixXd> occupancy(agents.size());
     for (std::size_t j = 0; j < agents.size(); ++j) {
-      if (deadline.is_expired()) return false;
+      if (deadline.is_expired()) {
+        return false;
+      }
       occupancy[j] = boltzmann_occupancy(out[j].model, out[j].values, c.gamma, c.tau);
       field_.add(out[j].model, occupancy[j]);
     }
     for (std::size_t j = 0; j < agents.size(); ++j) {
-      if (deadline.is_expired()) return false;
+      if (deadline.is_expired()) {
+        return false;
+      }
       AgentModel& a = out[j];
       const double f = presence_scale(a.model, a.values);
       a.factor = presence_factor(a.model, occupancy[j], field_, f);
@@ -139,7 +149,9 @@ bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& a
     a.ranked.clear();
     for (int t : order) {
       const int h = hops[static_cast<std::size_t>(t)];
-      if (h < 0) continue;
+      if (h < 0) {
+        continue;
+      }
       a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.gamma, h));
     }
     if (!c.priority_order) {
@@ -173,14 +185,19 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
   plan.agents.resize(static_cast<std::size_t>(n));
   std::vector<int> tasks;
   for (int b : world().buildings()) {
-    if (state.is_burning(b) && state.weight(b) > 0) tasks.push_back(b);
+    if (state.is_burning(b) && state.weight(b) > 0) {
+      tasks.push_back(b);
+    }
   }
   if (tasks.empty()) {
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n; ++i) {
       plan.agents[static_cast<std::size_t>(i)].next_vertex = state.agent_vertex[static_cast<std::size_t>(i)];
+    }
     return plan;
   }
-  if (deadline.is_expired()) return plan;  // every agent gets the greedy fallback
+  if (deadline.is_expired()) {
+    return plan;  // every agent gets the greedy fallback
+  }
 
   // Steps 1-2: clusters and cluster assignment.
   std::vector<std::vector<int>> clusters;
@@ -205,9 +222,13 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
     c1.local.total_tasks = static_cast<int>(clusters.size());
     const bool done = solve_level(state, all, reward, c1, deadline, level1, plan.model_size);
     graph_.set_clusters({});
-    if (!done) return plan;
+    if (!done) {
+      return plan;
+    }
     std::vector<std::vector<std::pair<int, double>>> lists;
-    for (const AgentModel& a : level1) lists.push_back(a.ranked);
+    for (const AgentModel& a : level1) {
+      lists.push_back(a.ranked);
+    }
     std::vector<int> load(capacity.size(), 0);
     const std::vector<int> assigned = coordinate_targets(lists, capacity, load);
     for (int i = 0; i < n; ++i) {
@@ -221,24 +242,38 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
 
   // Step 3-5 inside each cluster.
   std::vector<int> capacity(static_cast<std::size_t>(world().size()), 0);
-  for (int b : tasks) capacity[static_cast<std::size_t>(b)] = target_capacity(state, b, c.multi, c.water);
+  for (int b : tasks) {
+    capacity[static_cast<std::size_t>(b)] = target_capacity(state, b, c.multi, c.water);
+  }
   std::vector<int> load(capacity.size(), 0);
   std::vector<double> reward(static_cast<std::size_t>(world().size()), 0.0);
   std::vector<AgentModel> level2;
   for (std::size_t g = 0; g < clusters.size(); ++g) {
     std::vector<int> members;
     for (int i = 0; i < n; ++i) {
-      if (group_of_agent[static_cast<std::size_t>(i)] == static_cast<int>(g)) members.push_back(i);
+      if (group_of_agent[static_cast<std::size_t>(i)] == static_cast<int>(g)) {
+        members.push_back(i);
+      }
     }
-    if (members.empty()) continue;
-    for (int b : clusters[g]) reward[static_cast<std::size_t>(b)] = task_reward(world(), state, b);
+    if (members.empty()) {
+      continue;
+    }
+    for (int b : clusters[g]) {
+      reward[static_cast<std::size_t>(b)] = task_reward(world(), state, b);
+    }
     Config c2 = c;
     c2.local.total_tasks = static_cast<int>(clusters[g].size());
     const bool done = solve_level(state, members, reward, c2, deadline, level2, plan.model_size);
-    for (int b : clusters[g]) reward[static_cast<std::size_t>(b)] = 0.0;
-    if (!done) return plan;
+    for (int b : clusters[g]) {
+      reward[static_cast<std::size_t>(b)] = 0.0;
+    }
+    if (!done) {
+      return plan;
+    }
     std::vector<std::vector<std::pair<int, double>>> lists;
-    for (const AgentModel& a : level2) lists.push_back(a.ranked);
+    for (const AgentModel& a : level2) {
+      lists.push_back(a.ranked);
+    }
     const std::vector<int> assigned = coordinate_targets(lists, capacity, load);
     for (std::size_t j = 0; j < members.size(); ++j) {
       const auto i = static_cast<std::size_t>(members[j]);
@@ -261,7 +296,9 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
       }
       out.targets.push_back(target);
       for (const auto& [node, score] : a.ranked) {
-        if (node != target) out.targets.push_back(node);
+        if (node != target) {
+          out.targets.push_back(node);
+        }
       }
       const auto local_target =
           static_cast<int>(std::find(m.node.begin(), m.node.end(), target) - m.node.begin());
@@ -269,17 +306,25 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
       if (!c.priority_order) {
         // Act on the value function; ties towards the target.
         std::vector<int> options{m.start};
-        for (const auto& [s, len] : m.adj[static_cast<std::size_t>(m.start)]) options.push_back(s);
+        for (const auto& [s, len] : m.adj[static_cast<std::size_t>(m.start)]) {
+          options.push_back(s);
+        }
         const int toward = first_step_towards(m, local_target, a.w);
         step = options.front();
         for (int o : options) {
-          if (a.w[o] > a.w[step] || (a.w[o] == a.w[step] && o == toward)) step = o;
+          if (a.w[o] > a.w[step] || (a.w[o] == a.w[step] && o == toward)) {
+            step = o;
+          }
         }
-        if (a.w[step] <= 0) step = toward;
+        if (a.w[step] <= 0) {
+          step = toward;
+        }
       } else {
         step = first_step_towards(m, local_target, a.w);
       }
-      if (step >= 0) out.next_vertex = m.node[static_cast<std::size_t>(step)];
+      if (step >= 0) {
+        out.next_vertex = m.node[static_cast<std::size_t>(step)];
+      }
     }
   }
   return plan;

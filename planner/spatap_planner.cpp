@@ -46,8 +46,9 @@ Plan ValueFunctionPlanner::solve(const State& state, const Deadline& deadline) {
     }
   }
   if (!any_task) {
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n; ++i) {
       plan.agents[static_cast<std::size_t>(i)].next_vertex = state.agent_vertex[static_cast<std::size_t>(i)];
+    }
     return plan;
   }
   LocalModelOptions opts;
@@ -60,7 +61,9 @@ Plan ValueFunctionPlanner::solve(const State& state, const Deadline& deadline) {
   std::vector<Eigen::MatrixXd> factors;
   int solved = 0;
   for (int i = 0; i < n; ++i) {
-    if (deadline.is_expired()) break;
+    if (deadline.is_expired()) {
+      break;
+    }
     models.push_back(
         build_local_model(graph_, state.agent_vertex[static_cast<std::size_t>(i)], reward, opts, scratch_));
     values.push_back(solve_static_tasks(models.back(), gamma, nullptr));
@@ -71,7 +74,9 @@ Plan ValueFunctionPlanner::solve(const State& state, const Deadline& deadline) {
   }
   if (presence_mass_ && solved == n) {
     int max_h = 0;
-    for (const LocalModel& m : models) max_h = std::max(max_h, m.horizon);
+    for (const LocalModel& m : models) {
+      max_h = std::max(max_h, m.horizon);
+    }
     field_.reset(graph_.node_count(), max_h);
     std::vector<Eigen::MatrixXd> occupancy;
     for (int i = 0; i < n && !deadline.is_expired(); ++i) {
@@ -103,13 +108,19 @@ Plan ValueFunctionPlanner::solve(const State& state, const Deadline& deadline) {
     const Eigen::MatrixXd* factor = ui < factors.size() ? &factors[ui] : nullptr;
     const Eigen::VectorXd w = m.horizon > 0 ? move_values(m, values[ui], m.horizon, gamma, factor) : m.reward;
     std::vector<int> options{m.start};
-    for (const auto& [a, len] : m.adj[static_cast<std::size_t>(m.start)]) options.push_back(a);
+    for (const auto& [a, len] : m.adj[static_cast<std::size_t>(m.start)]) {
+      options.push_back(a);
+    }
     std::stable_sort(options.begin(), options.end(), [&](int x, int y) { return w[x] > w[y]; });
-    if (w[options.front()] <= 0) continue;  // nothing within the horizon: greedy fallback
+    if (w[options.front()] <= 0) {
+      continue;  // nothing within the horizon: greedy fallback
+    }
     const int from = state.agent_vertex[ui];
     int choice = options.front();
     for (int o : options) {
-      if (w[o] <= 0) break;
+      if (w[o] <= 0) {
+        break;
+      }
       if (taken.count({from, m.node[static_cast<std::size_t>(o)]}) == 0) {
         choice = o;
         break;
@@ -119,7 +130,9 @@ Plan ValueFunctionPlanner::solve(const State& state, const Deadline& deadline) {
     taken.insert({from, to});
     AgentPlan& p = plan.agents[ui];
     p.next_vertex = to;
-    for (int t : priority_order(m, w)) p.targets.push_back(m.node[static_cast<std::size_t>(t)]);
+    for (int t : priority_order(m, w)) {
+      p.targets.push_back(m.node[static_cast<std::size_t>(t)]);
+    }
   }
   return plan;
 }

@@ -21,7 +21,9 @@ State State::make(const World& world, std::vector<int> agents, std::span<const i
 std::vector<int> State::burning_vertices() const {
   std::vector<int> out;
   for (std::size_t v = 0; v < burning.size(); ++v) {
-    if (burning[v]) out.push_back(static_cast<int>(v));
+    if (burning[v]) {
+      out.push_back(static_cast<int>(v));
+    }
   }
   return out;
 }
@@ -38,15 +40,18 @@ std::string State::validate(const World& world) const {
     }
   }
   for (std::size_t v = 0; v < n; ++v) {
-    if (burning[v] && !world.is_building(static_cast<int>(v)))
+    if (burning[v] && !world.is_building(static_cast<int>(v))) {
       return "road vertex " + std::to_string(v) + " burns";
+    }
   }
   if (!agent_water.empty() && agent_water.size() != agent_vertex.size()) {
     return "agent_water has " + std::to_string(agent_water.size()) + " entries for " +
            std::to_string(agent_vertex.size()) + " agents";
   }
   if (!water_need.empty()) {
-    if (water_need.size() != n) return "water_need has " + std::to_string(water_need.size()) + " entries";
+    if (water_need.size() != n) {
+      return "water_need has " + std::to_string(water_need.size()) + " entries";
+    }
     for (std::size_t v = 0; v < n; ++v) {
       if (!(water_need[v] >= 0) || !std::isfinite(water_need[v])) {
         return "water_need of vertex " + std::to_string(v) + " is negative or not finite";
@@ -54,14 +59,18 @@ std::string State::validate(const World& world) const {
     }
   }
   if (!fire_weight.empty()) {
-    if (fire_weight.size() != n) return "fire_weight has " + std::to_string(fire_weight.size()) + " entries";
+    if (fire_weight.size() != n) {
+      return "fire_weight has " + std::to_string(fire_weight.size()) + " entries";
+    }
     for (std::size_t v = 0; v < n; ++v) {
       if (!(fire_weight[v] >= 0 && fire_weight[v] <= 1)) {
         return "fire_weight of vertex " + std::to_string(v) + " is outside [0,1]";
       }
     }
   }
-  if (steps_left < 0) return "steps_left is negative";
+  if (steps_left < 0) {
+    return "steps_left is negative";
+  }
   return {};
 }
 

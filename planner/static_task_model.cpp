@@ -9,11 +9,15 @@
 namespace rcrs::planner {
 
 NodeGraph::NodeGraph(const World& world) : world_(&world), node_of_(static_cast<std::size_t>(world.size())) {
-  for (int v = 0; v < world.size(); ++v) node_of_[static_cast<std::size_t>(v)] = v;
+  for (int v = 0; v < world.size(); ++v) {
+    node_of_[static_cast<std::size_t>(v)] = v;
+  }
 }
 
 void NodeGraph::set_clusters(const std::vector<std::vector<int>>& clusters) {
-  for (int v : contracted_) node_of_[static_cast<std::size_t>(v)] = v;
+  for (int v : contracted_) {
+    node_of_[static_cast<std::size_t>(v)] = v;
+  }
   contracted_.clear();
   cluster_adjacency_.assign(clusters.size(), {});
   const int base = world_->size();
@@ -29,7 +33,9 @@ void NodeGraph::set_clusters(const std::vector<std::vector<int>>& clusters) {
     for (int v : clusters[c]) {
       for (const Neighbour& n : world_->neighbours(v)) {
         const int other = node_of(n.vertex);
-        if (other == self) continue;
+        if (other == self) {
+          continue;
+        }
         auto it =
             std::find_if(adj.begin(), adj.end(), [other](const Neighbour& x) { return x.vertex == other; });
         if (it == adj.end()) {
@@ -55,7 +61,9 @@ std::vector<double> local_dijkstra(const LocalModel& m, int source, std::span<co
   if (!targets.empty()) {
     wanted.assign(static_cast<std::size_t>(m.size()), 0);
     for (int t : targets) {
-      if (!wanted[static_cast<std::size_t>(t)]) ++remaining;
+      if (!wanted[static_cast<std::size_t>(t)]) {
+        ++remaining;
+      }
       wanted[static_cast<std::size_t>(t)] = 1;
     }
   }
@@ -69,10 +77,14 @@ std::vector<double> local_dijkstra(const LocalModel& m, int source, std::span<co
     std::pop_heap(heap.begin(), heap.end(), later);
     const auto [d, u] = heap.back();
     heap.pop_back();
-    if (d > dist[static_cast<std::size_t>(u)]) continue;
+    if (d > dist[static_cast<std::size_t>(u)]) {
+      continue;
+    }
     if (!wanted.empty() && wanted[static_cast<std::size_t>(u)]) {
       wanted[static_cast<std::size_t>(u)] = 0;
-      if (--remaining == 0) break;
+      if (--remaining == 0) {
+        break;
+      }
     }
     for (const auto& [w, len] : m.adj[static_cast<std::size_t>(u)]) {
       const double nd = d + len;
@@ -92,7 +104,9 @@ void mark_shortest_paths(const LocalModel& m, const std::vector<double>& dist, i
                          std::vector<std::uint8_t>& keep, std::vector<std::uint8_t>& seen,
                          std::vector<int>& stack) {
   constexpr double kEps = 1e-6;
-  if (!std::isfinite(dist[static_cast<std::size_t>(target)])) return;
+  if (!std::isfinite(dist[static_cast<std::size_t>(target)])) {
+    return;
+  }
   std::fill(seen.begin(), seen.end(), 0);
   stack.assign(1, target);
   seen[static_cast<std::size_t>(target)] = 1;
@@ -102,7 +116,9 @@ void mark_shortest_paths(const LocalModel& m, const std::vector<double>& dist, i
     keep[static_cast<std::size_t>(u)] = 1;
     for (const auto& [w, len] : m.adj[static_cast<std::size_t>(u)]) {
       const double dw = dist[static_cast<std::size_t>(w)];
-      if (seen[static_cast<std::size_t>(w)] || !std::isfinite(dw)) continue;
+      if (seen[static_cast<std::size_t>(w)] || !std::isfinite(dw)) {
+        continue;
+      }
       if (dw + len <= dist[static_cast<std::size_t>(u)] + kEps && dw < dist[static_cast<std::size_t>(u)]) {
         seen[static_cast<std::size_t>(w)] = 1;
         stack.push_back(w);
@@ -125,16 +141,21 @@ LocalModel compact(const LocalModel& m, const std::vector<std::uint8_t>& keep) {
   out.reward.resize(static_cast<Eigen::Index>(out.node.size()));
   for (int i = 0; i < m.size(); ++i) {
     const int ni = new_index[static_cast<std::size_t>(i)];
-    if (ni < 0) continue;
+    if (ni < 0) {
+      continue;
+    }
     out.reward[ni] = m.reward[i];
     for (const auto& [w, len] : m.adj[static_cast<std::size_t>(i)]) {
       const int nw = new_index[static_cast<std::size_t>(w)];
-      if (nw >= 0) out.adj[static_cast<std::size_t>(ni)].emplace_back(nw, len);
+      if (nw >= 0) {
+        out.adj[static_cast<std::size_t>(ni)].emplace_back(nw, len);
+      }
     }
   }
   for (int t : m.tasks) {
-    if (new_index[static_cast<std::size_t>(t)] >= 0)
+    if (new_index[static_cast<std::size_t>(t)] >= 0) {
       out.tasks.push_back(new_index[static_cast<std::size_t>(t)]);
+    }
   }
   out.start = new_index[static_cast<std::size_t>(m.start)];
   out.horizon = m.horizon;
@@ -160,8 +181,9 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
     scratch.depth[static_cast<std::size_t>(node)] = depth;
     m.node.push_back(node);
     depth_of_local.push_back(depth);
-    if (task_reward[static_cast<std::size_t>(node)] > 0)
+    if (task_reward[static_cast<std::size_t>(node)] > 0) {
       m.tasks.push_back(static_cast<int>(m.node.size()) - 1);
+    }
   };
   discover(start_node, 0);
   int deepest_task = m.tasks.empty() ? -1 : 0;
@@ -174,13 +196,19 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
   for (std::size_t head = 0; head < m.node.size() && !stop; ++head) {
     const int u = m.node[head];
     const int du = depth_of_local[head];
-    if (du >= limit) break;
+    if (du >= limit) {
+      break;
+    }
     graph.for_each_neighbour(u, [&](int w, double) {
-      if (stop || scratch.local_of[static_cast<std::size_t>(w)] != -1) return;
+      if (stop || scratch.local_of[static_cast<std::size_t>(w)] != -1) {
+        return;
+      }
       discover(w, du + 1);
       if (task_reward[static_cast<std::size_t>(w)] > 0) {
         deepest_task = du + 1;
-        if (static_cast<int>(m.tasks.size()) >= wanted) stop = true;
+        if (static_cast<int>(m.tasks.size()) >= wanted) {
+          stop = true;
+        }
       }
     });
   }
@@ -193,7 +221,9 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
     auto& adj = m.adj[i];
     graph.for_each_neighbour(m.node[i], [&](int w, double len) {
       const int lw = scratch.local_of[static_cast<std::size_t>(w)];
-      if (lw < 0 || lw == static_cast<int>(i)) return;
+      if (lw < 0 || lw == static_cast<int>(i)) {
+        return;
+      }
       auto it = std::find_if(adj.begin(), adj.end(), [lw](const auto& p) { return p.first == lw; });
       if (it == adj.end()) {
         adj.emplace_back(lw, len);
@@ -215,18 +245,26 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
     std::vector<int> stack;
     keep[static_cast<std::size_t>(m.start)] = 1;
     const std::vector<double> from_start = local_dijkstra(m, m.start, m.tasks);
-    for (int t : m.tasks) mark_shortest_paths(m, from_start, t, keep, seen, stack);
+    for (int t : m.tasks) {
+      mark_shortest_paths(m, from_start, t, keep, seen, stack);
+    }
     for (std::size_t a = 0; a + 1 < m.tasks.size(); ++a) {
       const std::span<const int> later(m.tasks.data() + a + 1, m.tasks.size() - a - 1);
       const std::vector<double> from_task = local_dijkstra(m, m.tasks[a], later);
-      for (int b : later) mark_shortest_paths(m, from_task, b, keep, seen, stack);
+      for (int b : later) {
+        mark_shortest_paths(m, from_task, b, keep, seen, stack);
+      }
     }
-    for (int t : m.tasks) keep[static_cast<std::size_t>(t)] = 1;
+    for (int t : m.tasks) {
+      keep[static_cast<std::size_t>(t)] = 1;
+    }
     m = compact(m, keep);
     // The pruned graph may need more hops than the BFS depth to reach a kept task.
     const std::vector<int> hops = hop_distances(m);
     int needed = 0;
-    for (int t : m.tasks) needed = std::max(needed, hops[static_cast<std::size_t>(t)]);
+    for (int t : m.tasks) {
+      needed = std::max(needed, hops[static_cast<std::size_t>(t)]);
+    }
     m.horizon = std::min(cap, std::max(m.horizon, needed));
   }
   return m;
@@ -251,7 +289,9 @@ StaticTaskValues solve_static_tasks(const LocalModel& model, double gamma,
     const Eigen::VectorXd w = move_values(model, out, k, gamma, presence_factor);
     for (Eigen::Index s = 0; s < n; ++s) {
       double best = w[s];  // stay
-      for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) best = std::max(best, w[a]);
+      for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {
+        best = std::max(best, w[a]);
+      }
       out.v(s, k) = best;
     }
   }
@@ -269,10 +309,14 @@ Eigen::MatrixXd boltzmann_occupancy(const LocalModel& model, const StaticTaskVal
     const Eigen::VectorXd w = move_values(model, values, h - t, gamma, nullptr);
     for (Eigen::Index s = 0; s < n; ++s) {
       const double mass = occ(s, t);
-      if (mass <= 0) continue;
+      if (mass <= 0) {
+        continue;
+      }
       const auto& adj = model.adj[static_cast<std::size_t>(s)];
       q.assign(1, w[s]);
-      for (const auto& [a, len] : adj) q.push_back(w[a]);
+      for (const auto& [a, len] : adj) {
+        q.push_back(w[a]);
+      }
       const double qmax = *std::max_element(q.begin(), q.end());
       const double qmin = *std::min_element(q.begin(), q.end());
       const double temperature = tau * (qmax - qmin);
@@ -282,26 +326,33 @@ Eigen::MatrixXd boltzmann_occupancy(const LocalModel& model, const StaticTaskVal
         z += x;
       }
       occ(s, t + 1) += mass * q[0] / z;
-      for (std::size_t j = 0; j < adj.size(); ++j) occ(adj[j].first, t + 1) += mass * q[j + 1] / z;
+      for (std::size_t j = 0; j < adj.size(); ++j) {
+        occ(adj[j].first, t + 1) += mass * q[j + 1] / z;
+      }
     }
   }
   return occ;
 }
 
 void PresenceField::reset(int node_count, int max_time) {
-  for (int node : touched_) slot_of_[static_cast<std::size_t>(node)] = -1;
+  for (int node : touched_) {
+    slot_of_[static_cast<std::size_t>(node)] = -1;
+  }
   touched_.clear();
   data_.clear();
-  if (slot_of_.size() < static_cast<std::size_t>(node_count))
+  if (slot_of_.size() < static_cast<std::size_t>(node_count)) {
     slot_of_.resize(static_cast<std::size_t>(node_count), -1);
+  }
   max_time_ = std::max(0, max_time);
 }
 
 void PresenceField::add(const LocalModel& model, const Eigen::MatrixXd& occupancy) {
-  const auto width = static_cast<std::size_t>(max_time_ + 1);
+  const auto width = static_cast<std::size_t>(max_time_) + 1;
   const auto last = static_cast<int>(occupancy.cols()) - 1;
   for (int s = 0; s < model.size(); ++s) {
-    if (occupancy.row(s).maxCoeff() <= 0) continue;
+    if (occupancy.row(s).maxCoeff() <= 0) {
+      continue;
+    }
     const int node = model.node[static_cast<std::size_t>(s)];
     int& slot = slot_of_[static_cast<std::size_t>(node)];
     if (slot < 0) {
@@ -310,14 +361,20 @@ void PresenceField::add(const LocalModel& model, const Eigen::MatrixXd& occupanc
       data_.resize(data_.size() + width, 0.0);
     }
     double* row = data_.data() + static_cast<std::size_t>(slot) * width;
-    for (int t = 0; t <= max_time_; ++t) row[t] += occupancy(s, std::min(t, last));
+    for (int t = 0; t <= max_time_; ++t) {
+      row[t] += occupancy(s, std::min(t, last));
+    }
   }
 }
 
 double PresenceField::get(int node, int t) const {
-  if (node < 0 || static_cast<std::size_t>(node) >= slot_of_.size()) return 0;
+  if (node < 0 || static_cast<std::size_t>(node) >= slot_of_.size()) {
+    return 0;
+  }
   const int slot = slot_of_[static_cast<std::size_t>(node)];
-  if (slot < 0) return 0;
+  if (slot < 0) {
+    return 0;
+  }
   t = std::clamp(t, 0, max_time_);
   return data_[static_cast<std::size_t>(slot) * static_cast<std::size_t>(max_time_ + 1) +
                static_cast<std::size_t>(t)];
@@ -348,10 +405,14 @@ std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& 
   std::vector<int> order;
   std::vector<std::uint8_t> visited(static_cast<std::size_t>(model.size()), 0);
   std::vector<std::uint8_t> is_task(static_cast<std::size_t>(model.size()), 0);
-  for (int t : model.tasks) is_task[static_cast<std::size_t>(t)] = 1;
+  for (int t : model.tasks) {
+    is_task[static_cast<std::size_t>(t)] = 1;
+  }
   auto children = [&](int s) {
     std::vector<int> c;
-    for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) c.push_back(a);
+    for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {
+      c.push_back(a);
+    }
     std::sort(c.begin(), c.end(),
               [&](int x, int y) { return key[x] > key[y] || (key[x] == key[y] && x < y); });
     return c;
@@ -362,7 +423,9 @@ std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& 
   };
   std::vector<Frame> stack;
   visited[static_cast<std::size_t>(model.start)] = 1;
-  if (is_task[static_cast<std::size_t>(model.start)]) order.push_back(model.start);
+  if (is_task[static_cast<std::size_t>(model.start)]) {
+    order.push_back(model.start);
+  }
   stack.push_back({children(model.start), 0});
   while (!stack.empty()) {
     Frame& f = stack.back();
@@ -371,9 +434,13 @@ std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& 
       continue;
     }
     const int c = f.children[f.next++];
-    if (visited[static_cast<std::size_t>(c)]) continue;
+    if (visited[static_cast<std::size_t>(c)]) {
+      continue;
+    }
     visited[static_cast<std::size_t>(c)] = 1;
-    if (is_task[static_cast<std::size_t>(c)]) order.push_back(c);
+    if (is_task[static_cast<std::size_t>(c)]) {
+      order.push_back(c);
+    }
     stack.push_back({children(c), 0});
   }
   return order;
@@ -381,7 +448,9 @@ std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& 
 
 std::vector<int> hop_distances(const LocalModel& model) {
   std::vector<int> hops(static_cast<std::size_t>(model.size()), -1);
-  if (model.size() == 0) return hops;
+  if (model.size() == 0) {
+    return hops;
+  }
   std::vector<int> queue{model.start};
   hops[static_cast<std::size_t>(model.start)] = 0;
   for (std::size_t head = 0; head < queue.size(); ++head) {
@@ -397,13 +466,17 @@ std::vector<int> hop_distances(const LocalModel& model) {
 }
 
 int first_step_towards(const LocalModel& model, int target, const Eigen::VectorXd& key) {
-  if (target == model.start) return model.start;
+  if (target == model.start) {
+    return model.start;
+  }
   const std::vector<double> dist = local_dijkstra(model, target);
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (const auto& [a, len] : model.adj[static_cast<std::size_t>(model.start)]) {
     const double d = len + dist[static_cast<std::size_t>(a)];
-    if (!std::isfinite(d)) continue;
+    if (!std::isfinite(d)) {
+      continue;
+    }
     const bool better = d < best_d - 1e-9 || (std::abs(d - best_d) <= 1e-9 &&
                                               (key[a] > key[best] || (key[a] == key[best] && a < best)));
     if (best == -1 || better) {

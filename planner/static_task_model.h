@@ -42,11 +42,14 @@ class NodeGraph {
   template <typename F>
   void for_each_neighbour(int node, F&& f) const {
     if (is_cluster(node)) {
-      for (const Neighbour& n : cluster_adjacency_[static_cast<std::size_t>(node - world_->size())])
+      for (const Neighbour& n : cluster_adjacency_[static_cast<std::size_t>(node - world_->size())]) {
         f(n.vertex, n.length_mm);
+      }
       return;
     }
-    for (const Neighbour& n : world_->neighbours(node)) f(node_of(n.vertex), n.length_mm);
+    for (const Neighbour& n : world_->neighbours(node)) {
+      f(node_of(n.vertex), n.length_mm);
+    }
   }
   /// The world.
   const World& world() const { return *world_; }

@@ -28,18 +28,26 @@ std::vector<std::vector<int>> cluster_tasks(const World& world, std::span<const 
   auto unite = [&](int a, int b) {
     a = find_root(parent, a);
     b = find_root(parent, b);
-    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    if (a != b) {
+      parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
   };
   if (d_c_m > 0) {
     if (d_c_m <= world.near_radius_m()) {
       std::unordered_map<int, int> slot;
       slot.reserve(tasks.size() * 2);
-      for (int i = 0; i < n; ++i) slot.emplace(tasks[static_cast<std::size_t>(i)], i);
+      for (int i = 0; i < n; ++i) {
+        slot.emplace(tasks[static_cast<std::size_t>(i)], i);
+      }
       for (int i = 0; i < n; ++i) {
         for (const NearBuilding& nb : world.near_buildings(tasks[static_cast<std::size_t>(i)])) {
-          if (nb.distance_m >= d_c_m) break;
+          if (nb.distance_m >= d_c_m) {
+            break;
+          }
           auto it = slot.find(nb.vertex);
-          if (it != slot.end()) unite(i, it->second);
+          if (it != slot.end()) {
+            unite(i, it->second);
+          }
         }
       }
     } else {

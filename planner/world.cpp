@@ -45,7 +45,9 @@ struct Box {
 };
 
 Box bounds(const Vertex& v) {
-  if (v.footprint.empty()) return {v.centroid.x, v.centroid.y, v.centroid.x, v.centroid.y};
+  if (v.footprint.empty()) {
+    return {v.centroid.x, v.centroid.y, v.centroid.x, v.centroid.y};
+  }
   Box b{v.footprint[0].x, v.footprint[0].y, v.footprint[0].x, v.footprint[0].y};
   for (const PointMm& p : v.footprint) {
     b.x0 = std::min(b.x0, p.x);
@@ -65,10 +67,18 @@ double box_gap_mm(const Box& a, const Box& b) {
 }  // namespace
 
 double polygon_distance_mm(std::span<const PointMm> a, std::span<const PointMm> b) {
-  if (a.empty() || b.empty()) throw std::invalid_argument("polygon_distance_mm: empty polygon");
-  if (a.size() == 1 && b.size() == 1) return std::hypot(a[0].x - b[0].x, a[0].y - b[0].y);
-  if (a.size() >= 3 && point_in_polygon(b[0], a)) return 0.0;
-  if (b.size() >= 3 && point_in_polygon(a[0], b)) return 0.0;
+  if (a.empty() || b.empty()) {
+    throw std::invalid_argument("polygon_distance_mm: empty polygon");
+  }
+  if (a.size() == 1 && b.size() == 1) {
+    return std::hypot(a[0].x - b[0].x, a[0].y - b[0].y);
+  }
+  if (a.size() >= 3 && point_in_polygon(b[0], a)) {
+    return 0.0;
+  }
+  if (b.size() >= 3 && point_in_polygon(a[0], b)) {
+    return 0.0;
+  }
   double best = std::numeric_limits<double>::infinity();
   const std::size_t na = a.size();
   const std::size_t nb = b.size();
@@ -78,7 +88,9 @@ double polygon_distance_mm(std::span<const PointMm> a, std::span<const PointMm> 
     for (std::size_t j = 0; j < nb; ++j) {
       const PointMm b0 = b[j];
       const PointMm b1 = b[(j + 1) % nb];
-      if (segments_intersect(a0, a1, b0, b1)) return 0.0;
+      if (segments_intersect(a0, a1, b0, b1)) {
+        return 0.0;
+      }
       best = std::min({best, point_segment_distance(a0, b0, b1), point_segment_distance(a1, b0, b1),
                        point_segment_distance(b0, a0, a1), point_segment_distance(b1, a0, a1)});
     }
@@ -87,7 +99,9 @@ double polygon_distance_mm(std::span<const PointMm> a, std::span<const PointMm> 
 }
 
 int World::add_vertex(Vertex v) {
-  if (!(v.area_m2 >= 0)) throw std::invalid_argument("World::add_vertex: negative or NaN area_m2");
+  if (!(v.area_m2 >= 0)) {
+    throw std::invalid_argument("World::add_vertex: negative or NaN area_m2");
+  }
   const int index = size();
   if (v.kind == VertexKind::kBuilding) {
     building_slot_.push_back(static_cast<int>(buildings_.size()));
@@ -107,8 +121,12 @@ void World::add_edge(int a, int b, double length_mm) {
     throw std::invalid_argument("World::add_edge: vertex index out of range (" + std::to_string(a) + ", " +
                                 std::to_string(b) + ")");
   }
-  if (a == b) throw std::invalid_argument("World::add_edge: self-loop on vertex " + std::to_string(a));
-  if (!(length_mm > 0)) length_mm = std::max(1.0, centroid_distance_mm(a, b));
+  if (a == b) {
+    throw std::invalid_argument("World::add_edge: self-loop on vertex " + std::to_string(a));
+  }
+  if (!(length_mm > 0)) {
+    length_mm = std::max(1.0, centroid_distance_mm(a, b));
+  }
   auto insert = [&](int from, int to) {
     auto& list = adjacency_[static_cast<std::size_t>(from)];
     auto it = std::lower_bound(list.begin(), list.end(), to,
@@ -128,7 +146,9 @@ bool World::adjacent(int a, int b) const {
 }
 
 double World::edge_length_mm(int a, int b) const {
-  if (!valid(a) || !valid(b)) return -1;
+  if (!valid(a) || !valid(b)) {
+    return -1;
+  }
   const auto list = neighbours(a);
   auto it =
       std::lower_bound(list.begin(), list.end(), b, [](const Neighbour& n, int v) { return n.vertex < v; });
@@ -144,15 +164,23 @@ double World::centroid_distance_mm(int a, int b) const {
 double World::building_distance_m(int a, int b) const {
   const Vertex& va = vertex(a);
   const Vertex& vb = vertex(b);
-  if (va.footprint.empty() || vb.footprint.empty()) return centroid_distance_mm(a, b) / 1000.0;
+  if (va.footprint.empty() || vb.footprint.empty()) {
+    return centroid_distance_mm(a, b) / 1000.0;
+  }
   return polygon_distance_mm(va.footprint, vb.footprint) / 1000.0;
 }
 
 void World::compute_near_buildings(double radius_m) {
-  if (!(radius_m >= 0)) throw std::invalid_argument("World::compute_near_buildings: negative radius_m");
-  for (auto& list : near_) list.clear();
+  if (!(radius_m >= 0)) {
+    throw std::invalid_argument("World::compute_near_buildings: negative radius_m");
+  }
+  for (auto& list : near_) {
+    list.clear();
+  }
   near_radius_m_ = radius_m;
-  if (buildings_.empty()) return;
+  if (buildings_.empty()) {
+    return;
+  }
   std::vector<Box> boxes;
   boxes.reserve(buildings_.size());
   double max_extent = 0;
@@ -178,10 +206,16 @@ void World::compute_near_buildings(double radius_m) {
     for (std::int64_t dx = -1; dx <= 1; ++dx) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         auto it = grid.find(key(cell_of[i].first + dx, cell_of[i].second + dy));
-        if (it == grid.end()) continue;
+        if (it == grid.end()) {
+          continue;
+        }
         for (int j : it->second) {
-          if (static_cast<std::size_t>(j) <= i) continue;
-          if (box_gap_mm(boxes[i], boxes[static_cast<std::size_t>(j)]) > radius_mm) continue;
+          if (static_cast<std::size_t>(j) <= i) {
+            continue;
+          }
+          if (box_gap_mm(boxes[i], boxes[static_cast<std::size_t>(j)]) > radius_mm) {
+            continue;
+          }
           const int a = buildings_[i];
           const int b = buildings_[static_cast<std::size_t>(j)];
           const double dist_m = building_distance_m(a, b);
@@ -205,7 +239,9 @@ void World::add_near_building(int a, int b, double distance_m) {
     throw std::invalid_argument("World::add_near_building: both must be distinct buildings (" +
                                 std::to_string(a) + ", " + std::to_string(b) + ")");
   }
-  if (!(distance_m >= 0)) throw std::invalid_argument("World::add_near_building: negative distance_m");
+  if (!(distance_m >= 0)) {
+    throw std::invalid_argument("World::add_near_building: negative distance_m");
+  }
   auto insert = [&](int from, int to) {
     auto& list = near_[static_cast<std::size_t>(from)];
     std::erase_if(list, [to](const NearBuilding& n) { return n.vertex == to; });

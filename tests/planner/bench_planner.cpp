@@ -23,14 +23,17 @@ struct Case {
 const Case& city(int buildings, int agents, int burning) {
   static std::map<int, Case> cache;
   auto it = cache.find(buildings);
-  if (it != cache.end()) return it->second;
+  if (it != cache.end()) {
+    return it->second;
+  }
   GridWorldSpec spec;
   spec.buildings = buildings;
   spec.non_flammable_fraction = 0.02;
   Case c;
   c.world = std::make_shared<const World>(make_grid_world(spec));
-  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     c.states.push_back(make_random_state(*c.world, agents, burning, seed, true));
+  }
   return cache.emplace(buildings, std::move(c)).first->second;
 }
 
@@ -70,8 +73,9 @@ const Case& district() {
   static const Case c = [] {
     Case d;
     d.world = std::make_shared<const World>(make_district(8, 30, 5));
-    for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
       d.states.push_back(make_random_state(*d.world, 2, 3, seed));
+    }
     return d;
   }();
   return c;
@@ -84,7 +88,9 @@ void DistrictOptimal(benchmark::State& bs) {
   for (auto _ : bs) {
     auto planner = make_planner("optimal", c.world, {{"horizon", "20"}});
     const Plan p = planner->plan(c.states[0]);
-    if (p.status != PlannerStatus::kExact) bs.SkipWithError(p.message.c_str());
+    if (p.status != PlannerStatus::kExact) {
+      bs.SkipWithError(p.message.c_str());
+    }
     states = p.model_size.states;
     benchmark::DoNotOptimize(p.agents.data());
   }

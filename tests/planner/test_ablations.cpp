@@ -42,7 +42,9 @@ TEST_P(Ablation, EachSwitchChangesTheModel) {
   const Sizes no_clustering = solve(w, s, {{"clustering", "false"}});
   EXPECT_EQ(no_clustering.size.models, 8);
   EXPECT_GT(all.size.models, 8);  // two levels
-  for (const AgentPlan& a : no_clustering.plan.agents) EXPECT_EQ(a.cluster, -1);
+  for (const AgentPlan& a : no_clustering.plan.agents) {
+    EXPECT_EQ(a.cluster, -1);
+  }
   // Presence mass off: each model is swept once instead of twice.
   const Sizes no_pm = solve(w, s, {{"presence_mass", "false"}, {"clustering", "false"}});
   EXPECT_EQ(no_pm.size.sweeps * 2, no_clustering.size.sweeps);

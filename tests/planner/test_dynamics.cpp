@@ -86,8 +86,12 @@ TEST(Dynamics, ExactDistributionSumsToOneAndMatchesSampling) {
   std::mt19937_64 rng(seed);
   std::map<std::vector<std::uint8_t>, int> counts;
   const int runs = 20000;
-  for (int r = 0; r < runs; ++r) ++counts[dyn.sample(s, stay, rng).burning];
-  for (const auto& [burning, p] : exact) EXPECT_NEAR(counts[burning] / double(runs), p, 0.015);
+  for (int r = 0; r < runs; ++r) {
+    ++counts[dyn.sample(s, stay, rng).burning];
+  }
+  for (const auto& [burning, p] : exact) {
+    EXPECT_NEAR(counts[burning] / double(runs), p, 0.015);
+  }
 }
 
 TEST(Dynamics, SamplingIsDeterministicForASeed) {
@@ -98,7 +102,9 @@ TEST(Dynamics, SamplingIsDeterministicForASeed) {
   const std::vector<int> stay{4};
   std::mt19937_64 a(7);
   std::mt19937_64 b(7);
-  for (int i = 0; i < 20; ++i) EXPECT_EQ(dyn.sample(s, stay, a).burning, dyn.sample(s, stay, b).burning);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(dyn.sample(s, stay, a).burning, dyn.sample(s, stay, b).burning);
+  }
 }
 
 }  // namespace

@@ -21,7 +21,9 @@ std::shared_ptr<World> corridor() {
   std::vector<std::pair<int, int>> edges;
   for (int i = 0; i < 10; ++i) {
     vs.push_back(road(i * 10.0, 0));
-    if (i > 0) edges.emplace_back(i - 1, i);
+    if (i > 0) {
+      edges.emplace_back(i - 1, i);
+    }
   }
   vs.push_back(building(20, 10, 10));   // 10 = S
   vs.push_back(building(60, 10, 100));  // 11 = B

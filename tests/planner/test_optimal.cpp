@@ -27,19 +27,25 @@ std::shared_ptr<World> tiny_world() {
 
 // max over joint moves of the expected reward, enumerated recursively (no value iteration, no sharing).
 double brute_force(const Dynamics& dyn, const State& s, int horizon) {
-  if (horizon == 0) return 0.0;
+  if (horizon == 0) {
+    return 0.0;
+  }
   const World& w = dyn.world();
   std::vector<std::vector<int>> moves;
   for (int v : s.agent_vertex) {
     std::vector<int> m{v};
-    for (const Neighbour& n : w.neighbours(v)) m.push_back(n.vertex);
+    for (const Neighbour& n : w.neighbours(v)) {
+      m.push_back(n.vertex);
+    }
     moves.push_back(m);
   }
   double best = -1;
   std::vector<std::size_t> choice(moves.size(), 0);
   while (true) {
     std::vector<int> next;
-    for (std::size_t i = 0; i < moves.size(); ++i) next.push_back(moves[i][choice[i]]);
+    for (std::size_t i = 0; i < moves.size(); ++i) {
+      next.push_back(moves[i][choice[i]]);
+    }
     double value = 0;
     for (FireOutcome& o : dyn.distribution(s, next)) {
       const double r = dyn.reward(o.burning);
@@ -48,15 +54,21 @@ double brute_force(const Dynamics& dyn, const State& s, int horizon) {
     }
     best = std::max(best, value);
     std::size_t i = 0;
-    while (i < choice.size() && ++choice[i] == moves[i].size()) choice[i++] = 0;
-    if (i == choice.size()) break;
+    while (i < choice.size() && ++choice[i] == moves[i].size()) {
+      choice[i++] = 0;
+    }
+    if (i == choice.size()) {
+      break;
+    }
   }
   return best;
 }
 
 std::vector<State> tiny_states(const World& w) {
   std::vector<State> out;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) out.push_back(make_random_state(w, 2, 1 + seed % 2, seed));
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    out.push_back(make_random_state(w, 2, 1 + seed % 2, seed));
+  }
   out.push_back(State::make(w, {0, 0}, std::vector<int>{5}));     // both far from the big fire
   out.push_back(State::make(w, {3, 5}, std::vector<int>{3, 4}));  // agents on buildings
   return out;
@@ -80,7 +92,9 @@ TEST(Optimal, EqualsBruteForceOnATinyWorld) {
     EXPECT_EQ(plan.status, PlannerStatus::kExact);
     EXPECT_NEAR(plan.expected_value, expected, 1e-9);
     EXPECT_EQ(plan.model_size.states, 36 * 8);  // 6^2 positions x 2^3 fire states
-    for (int h = 1; h <= 2; ++h) EXPECT_NEAR(opt->optimal_value(s, h), brute_force(dyn, s, h), 1e-9);
+    for (int h = 1; h <= 2; ++h) {
+      EXPECT_NEAR(opt->optimal_value(s, h), brute_force(dyn, s, h), 1e-9);
+    }
   }
 }
 
@@ -98,7 +112,9 @@ TEST(Optimal, NoOtherPlannerBeatsOptimalOverTheFullMmdp) {
       SCOPED_TRACE("horizon " + std::to_string(horizon) + ", state " + std::to_string(index++));
       EXPECT_NEAR(exact_policy_value(dyn, *opt, s, horizon), best, 1e-9);  // Optimal follows its own values
       for (const std::string& name : PlannerRegistry::builtin().names()) {
-        if (name == "optimal") continue;
+        if (name == "optimal") {
+          continue;
+        }
         for (std::uint64_t seed : {1u, 2u}) {
           auto planner = make_planner(name, w, {{"seed", std::to_string(seed)}});
           const double value = exact_policy_value(dyn, *planner, s, horizon);
@@ -123,7 +139,9 @@ TEST(Optimal, TooLargeIsInvalidInputNamingTheSize) {
       << p.message;
   Dynamics dyn(w);
   EXPECT_TRUE(dyn.valid_joint_move(s, p.next_vertices()));  // greedy fallback
-  for (const AgentPlan& a : p.agents) EXPECT_TRUE(a.fallback);
+  for (const AgentPlan& a : p.agents) {
+    EXPECT_TRUE(a.fallback);
+  }
   // A small world over the state limit: 12^2 x 2^5 = 4608 states.
   auto small = std::make_shared<const World>(make_district(5, 12, 11));
   const State t = make_random_state(*small, 2, 1, 1);

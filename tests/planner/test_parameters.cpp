@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "planner/parameters.h"
 #include "planner/registry.h"
 #include "test_worlds.h"
@@ -92,7 +94,7 @@ TEST(Registry, UnknownPlannerOrParameterThrowsNamingIt) {
   EXPECT_THROW(make_planner("greedy", nullptr), std::invalid_argument);
   PlannerRegistry mine;
   mine.add("x", "test", [](std::shared_ptr<const World> world) {
-    return PlannerRegistry::builtin().create("greedy", world);
+    return PlannerRegistry::builtin().create("greedy", std::move(world));
   });
   EXPECT_THROW(mine.add("x", "again", nullptr), std::logic_error);
   EXPECT_EQ(mine.create("x", w)->name(), "greedy");

@@ -52,7 +52,7 @@ class PlannerSuite : public ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(PlannerSuite, ValidMovesOnlyAlongEpisodes) {
-  for (auto w : {small_district(), town()}) {
+  for (const auto& w : {small_district(), town()}) {
     Dynamics dyn(w);
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       SCOPED_TRACE("seed " + std::to_string(seed) + ", world of " + std::to_string(w->size()) + " vertices");
@@ -89,15 +89,16 @@ TEST_P(PlannerSuite, RepeatedPlansAreDeterministicForASeed) {
       const Plan pb = b->plan(s);
       EXPECT_EQ(pa.next_vertices(), pb.next_vertices());
       EXPECT_EQ(pa.status, pb.status);
-      for (std::size_t j = 0; j < pa.agents.size(); ++j)
+      for (std::size_t j = 0; j < pa.agents.size(); ++j) {
         EXPECT_EQ(pa.agents[j].targets, pb.agents[j].targets);
+      }
       expect_valid(*w, s, pa);
     }
   }
 }
 
 TEST_P(PlannerSuite, ZeroAndTinyBudgetsStillGiveValidPlans) {
-  for (auto w : {small_district(), town()}) {
+  for (const auto& w : {small_district(), town()}) {
     const int agents = w->size() > 20 ? 8 : 2;
     const State s = make_random_state(*w, agents, agents > 2 ? 10 : 2, 5);
     auto planner = make(w);
@@ -109,7 +110,9 @@ TEST_P(PlannerSuite, ZeroAndTinyBudgetsStillGiveValidPlans) {
         continue;
       }
       expect_valid(*w, s, p);
-      for (const AgentPlan& a : p.agents) EXPECT_GE(a.next_vertex, 0);
+      for (const AgentPlan& a : p.agents) {
+        EXPECT_GE(a.next_vertex, 0);
+      }
     }
   }
   // A planner that did not finish says so.
@@ -118,7 +121,9 @@ TEST_P(PlannerSuite, ZeroAndTinyBudgetsStillGiveValidPlans) {
   const Plan p = make(w)->plan(s, Deadline::expired());
   if (GetParam() == "spatap_ext" || GetParam() == "sa" || GetParam() == "spatap") {
     EXPECT_EQ(p.status, PlannerStatus::kTimeout);
-    for (const AgentPlan& a : p.agents) EXPECT_TRUE(a.fallback);
+    for (const AgentPlan& a : p.agents) {
+      EXPECT_TRUE(a.fallback);
+    }
   }
 }
 
@@ -127,7 +132,9 @@ TEST_P(PlannerSuite, NoFireMeansNoTargets) {
   const State s = make_random_state(*w, 2, 0, 9);
   const Plan p = make(w)->plan(s);
   expect_valid(*w, s, p);
-  for (const AgentPlan& a : p.agents) EXPECT_TRUE(a.targets.empty());
+  for (const AgentPlan& a : p.agents) {
+    EXPECT_TRUE(a.targets.empty());
+  }
 }
 
 TEST_P(PlannerSuite, EveryAgentOnOneVertex) {
@@ -170,7 +177,9 @@ TEST_P(PlannerSuite, MoreAgentsThanFires) {
   expect_valid(*w, s, p);
   if (GetParam() != "random") {
     int on_fire = 0;
-    for (const AgentPlan& a : p.agents) on_fire += a.targets.empty() ? 0 : 1;
+    for (const AgentPlan& a : p.agents) {
+      on_fire += a.targets.empty() ? 0 : 1;
+    }
     EXPECT_GE(on_fire, 1);
   }
 }

@@ -18,7 +18,9 @@ using testing::road;
 
 std::vector<double> rewards_for(const World& w, const State& s) {
   std::vector<double> r(static_cast<std::size_t>(w.size()), 0.0);
-  for (int v : s.burning_vertices()) r[static_cast<std::size_t>(v)] = task_reward(w, s, v);
+  for (int v : s.burning_vertices()) {
+    r[static_cast<std::size_t>(v)] = task_reward(w, s, v);
+  }
   return r;
 }
 
@@ -131,7 +133,9 @@ TEST(DynamicHorizon, DepthOfTheKthBurningVertex) {
   std::vector<std::pair<int, int>> edges;
   for (int i = 0; i < 10; ++i) {
     vs.push_back(i == 2 || i == 4 || i == 5 || i == 7 ? building(i * 100.0, 0, 10) : road(i * 100.0, 0));
-    if (i > 0) edges.emplace_back(i - 1, i);
+    if (i > 0) {
+      edges.emplace_back(i - 1, i);
+    }
   }
   auto w = testing::drawn_world(vs, edges);
   const std::vector<int> fires{2, 4, 5, 7};
@@ -223,7 +227,9 @@ TEST(PriorityOrder, DepthFirstWalkOfTheValueFunction) {
   const StaticTaskValues v = solve_static_tasks(m, 0.95, nullptr);
   const Eigen::VectorXd key = move_values(m, v, m.horizon, 0.95, nullptr);
   std::vector<int> order;
-  for (int t : priority_order(m, key)) order.push_back(m.node[static_cast<std::size_t>(t)]);
+  for (int t : priority_order(m, key)) {
+    order.push_back(m.node[static_cast<std::size_t>(t)]);
+  }
   EXPECT_EQ(order, (std::vector<int>{1, 2, 3}));
 }
 
@@ -241,7 +247,9 @@ TEST(PresenceMass, OtherAgentsDiscountWhereTheyWillBe) {
   ASSERT_EQ(m.horizon, 2);
   const StaticTaskValues v = solve_static_tasks(m, 0.95, nullptr);
   const Eigen::MatrixXd occ = boltzmann_occupancy(m, v, 0.95, 1e-6);
-  for (int t = 0; t <= m.horizon; ++t) EXPECT_NEAR(occ.col(t).sum(), 1.0, 1e-12) << t;
+  for (int t = 0; t <= m.horizon; ++t) {
+    EXPECT_NEAR(occ.col(t).sum(), 1.0, 1e-12) << t;
+  }
   auto local = [&](int node) {
     return static_cast<int>(std::find(m.node.begin(), m.node.end(), node) - m.node.begin());
   };

@@ -26,7 +26,9 @@ TEST(PolygonDistance, GapsOverlapAndContainment) {
 
 TEST(World, EdgesAreUndirectedSortedAndKeepTheShorterLength) {
   World w;
-  for (int i = 0; i < 3; ++i) w.add_vertex(Vertex{VertexKind::kRoad, {i * 1000.0, 0}, 0, {}, true});
+  for (int i = 0; i < 3; ++i) {
+    w.add_vertex(Vertex{VertexKind::kRoad, {i * 1000.0, 0}, 0, {}, true});
+  }
   w.add_edge(0, 2, 5000);
   w.add_edge(0, 1);  // centroid distance: 1000 mm
   w.add_edge(2, 0, 3000);
@@ -72,11 +74,17 @@ TEST(GridWorld, SizesAreDeterministicAndConnected) {
   const World w2 = make_grid_world(spec);
   ASSERT_EQ(w1.size(), w2.size());
   EXPECT_EQ(static_cast<int>(w1.buildings().size()), 37);
-  for (int b : w1.buildings()) EXPECT_DOUBLE_EQ(w1.vertex(b).area_m2, w2.vertex(b).area_m2);
+  for (int b : w1.buildings()) {
+    EXPECT_DOUBLE_EQ(w1.vertex(b).area_m2, w2.vertex(b).area_m2);
+  }
   const ShortestPaths sp = dijkstra(w1, 0);
-  for (int v = 0; v < w1.size(); ++v) EXPECT_LT(sp.distance[static_cast<std::size_t>(v)], kUnreachable) << v;
+  for (int v = 0; v < w1.size(); ++v) {
+    EXPECT_LT(sp.distance[static_cast<std::size_t>(v)], kUnreachable) << v;
+  }
   // Buildings in a block are 6 m apart (40 m blocks, 14 m squares): all have near buildings.
-  for (int b : w1.buildings()) EXPECT_FALSE(w1.near_buildings(b).empty());
+  for (int b : w1.buildings()) {
+    EXPECT_FALSE(w1.near_buildings(b).empty());
+  }
   const World district = make_district(8, 30, 3);
   EXPECT_EQ(district.size(), 30);
   EXPECT_EQ(district.buildings().size(), 8u);
@@ -89,7 +97,9 @@ TEST(GridWorld, RandomStateHasDistinctFiresAndWaterNeeds) {
   spec.non_flammable_fraction = 0.1;
   const World w = make_grid_world(spec);
   int refuges = 0;
-  for (int b : w.buildings()) refuges += w.vertex(b).flammable ? 0 : 1;
+  for (int b : w.buildings()) {
+    refuges += w.vertex(b).flammable ? 0 : 1;
+  }
   EXPECT_EQ(refuges, 2);
   const State s = make_random_state(w, 5, 6, 42, true);
   EXPECT_EQ(s.validate(w), "");
