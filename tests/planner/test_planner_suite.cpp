@@ -184,6 +184,18 @@ TEST_P(PlannerSuite, MoreAgentsThanFires) {
   }
 }
 
+TEST_P(PlannerSuite, NoAgentsAndNoBuildings) {
+  auto w = small_district();
+  const State none = make_random_state(*w, 0, 2, 4);
+  const Plan p = make(w)->plan(none);
+  EXPECT_TRUE(p.agents.empty());
+  EXPECT_NE(p.status, PlannerStatus::kInvalidInput) << p.message;
+  auto roads = testing::drawn_world({testing::road(0, 0), testing::road(10, 0)}, {{0, 1}});
+  const State s = State::make(*roads, {0, 1}, std::vector<int>{});
+  const Plan q = make(roads)->plan(s);
+  expect_valid(*roads, s, q);
+}
+
 TEST_P(PlannerSuite, InvalidStateIsReportedNotThrown) {
   auto w = small_district();
   State s = make_random_state(*w, 2, 1, 1);
