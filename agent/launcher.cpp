@@ -59,9 +59,11 @@ class AgentChain {
     } else {
       a = std::make_unique<FireBrigadeAgent>(link, ctx_, log_, next_request_id_++);
     }
-    if (count_ < 0) {
-      a->on_connected = [this](BaseAgent&) { launch_one(); };
-    }
+    const bool chain = count_ < 0;
+    a->on_connected = [this, chain, weak = std::weak_ptr<Connection>(link)](BaseAgent& agent) {
+      if (auto c = weak.lock()) c->set_label((agent.role() == "station" ? "fs " : "fb ") + std::to_string(agent.id()));
+      if (chain) launch_one();
+    };
     a->on_finished = [this](BaseAgent&) { on_agent_end_(); };
     BaseAgent* raw = a.get();
     agents_.push_back(std::move(a));
