@@ -49,7 +49,8 @@ struct RunResult {
 
 /// Runs the mini kernel (fast, short think time) and the team; `kernel_extra` / `team_extra` add flags.
 RunResult run_team(const std::string& tag, const std::vector<std::string>& team_extra,
-                   const std::string& kernel_cfg = "") {
+                   const std::string& kernel_cfg = "", const std::string& brigades = "8",
+                   const std::string& stations = "1") {
   TempDir dir(tag);
   dir.make_map(kTestGml, team_scenario());
   std::vector<std::string> kargs = {RCRS_MINI_KERNEL_BIN,
@@ -86,9 +87,9 @@ RunResult run_team(const std::string& tag, const std::vector<std::string>& team_
                                     "-p",
                                     std::to_string(port),
                                     "--fire-brigades",
-                                    "8",
+                                    brigades,
                                     "--fire-stations",
-                                    "1",
+                                    stations,
                                     "-c",
                                     std::string(RCRS_SOURCE_DIR) + "/config/agent.cfg",
                                     "--set",
@@ -175,6 +176,12 @@ TEST_F(FireTeamE2E, DecentralisedModeBeatsDoingNothing) {
 
 TEST_F(FireTeamE2E, GreedyPlannerBeatsDoingNothing) {
   expect_good_run(run_team("greedy", {"--mode", "centre", "--planner", "greedy"}), "assigned");
+}
+
+TEST_F(FireTeamE2E, ConnectsUntilTheKernelHasNoMoreAgents) {
+  // -1 / -1: brigades and stations connect one after the other until "No more agents": a normal end (rc 0).
+  const RunResult r = run_team("chain", {"--mode", "centre"}, "", "-1", "-1");
+  expect_good_run(r, "assigned");
 }
 
 TEST_F(FireTeamE2E, CentreModeWithRadioNoiseFallsBackAndCompletes) {
