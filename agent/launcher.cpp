@@ -93,6 +93,7 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
   LauncherReport report;
   CLI::App app{
       "rcrs-fire-agent: the rcrs-spatap fire-brigade team (brigades and fire stations) for an RCRS kernel"};
+  app.name("rcrs-fire-agent");
   app.set_help_flag("--help", "Print this help and exit");
   std::string host, mode, planner_name, config_file = "config/agent.cfg", log_level = "info", decision_log;
   int port = 0, brigades = -1, stations = -1, start_time = -1;
