@@ -253,3 +253,34 @@ TEST(KernelEngine, BuildingDamageScoreWeightsAreaAndFactor) {
 
 }  // namespace
 }  // namespace rcrs::kernel
+
+namespace rcrs::kernel {
+namespace {
+
+TEST(KernelGeometry, WalkStopsPartWayAndCrossesAtEdgeMidpoints) {
+  const KernelScenario s = test::row_world();
+  const KernelGeometry g(s.world);
+  // From road 1's centre east: crossings at x = 10, 20, 30, 40 m; 25 m reaches the 3|4 crossing exactly.
+  MoveOutcome a = g.walk(1, 5000, 5000, {1, 2, 3, 4, 5}, -1, -1, 25000);
+  ASSERT_TRUE(a.valid);
+  EXPECT_EQ(a.area, 4);
+  EXPECT_DOUBLE_EQ(a.x, 30000);
+  EXPECT_DOUBLE_EQ(a.travelled, 25000);
+  MoveOutcome b = g.walk(1, 5000, 5000, {1, 2, 3, 4, 5}, -1, -1, 22000);
+  EXPECT_EQ(b.area, 3);
+  EXPECT_DOUBLE_EQ(b.x, 27000);
+  EXPECT_EQ(b.history.size(), 6u);  // two crossings and the end point
+  // A destination point in the last area; an unknown area or a wall in the path rejects the whole move.
+  MoveOutcome c = g.walk(1, 5000, 5000, {2}, 12000, 3000, 40000);
+  EXPECT_EQ(c.area, 2);
+  EXPECT_DOUBLE_EQ(c.y, 3000);
+  EXPECT_FALSE(g.walk(1, 5000, 5000, {2, 102, 9999}, -1, -1, 40000).valid);
+  EXPECT_FALSE(g.walk(1, 5000, 5000, {2, 3, 103, 102}, -1, -1, 40000).valid);  // 103 and 102 share a wall
+  // Walls: the segment through building 101 (from road 1 up to y 25 m) crosses its walls.
+  EXPECT_TRUE(g.wall_between(5000, 5000, 5000, 25000, 0, 0));
+  EXPECT_FALSE(g.wall_between(5000, 5000, 45000, 5000, 0, 0));
+  EXPECT_EQ(g.areas_within(5000, 5000, 6000), (std::vector<EntityId>{1, 2, 101}));
+}
+
+}  // namespace
+}  // namespace rcrs::kernel
