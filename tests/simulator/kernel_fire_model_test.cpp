@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -87,6 +88,7 @@ TEST_F(KernelFireModelTest, BigBuildingNeedsSeveralBrigadesAtOnce) {
       << "one brigade must not put out the 843 m² fire";
   const int two = steps_to_put_out(m, 936, 2, 3, 1000000);
   const int four = steps_to_put_out(m, 936, 4, 3);
+  std::printf("936 (843 m²) from step 3: 2 brigades %d steps, 4 brigades %d steps\n", two, four);
   EXPECT_GT(two, 0);
   EXPECT_LE(two, 10);
   EXPECT_GT(four, 0);
@@ -99,6 +101,8 @@ TEST_F(KernelFireModelTest, LargeOneFloorBuildingNeedsMoreThanOneTank) {
   // k 3 4 steps / 36000; k 5 3 steps.
   EXPECT_EQ(steps_to_put_out(m, 249, 1, 10), -1);
   const int four = steps_to_put_out(m, 249, 4, 10);
+  std::printf("249 (500 m²) from step 10: 4 brigades %d steps; 1 brigade unlimited %d steps\n", four,
+              steps_to_put_out(m, 249, 1, 10, 1000000));
   EXPECT_GT(four, 0);
   EXPECT_LE(four, 5);
 }
@@ -118,6 +122,8 @@ TEST_F(KernelFireModelTest, FreeBurnSpreadsAcrossSmallGapsOnly) {
       if (b.fieryness >= 1 && b.fieryness <= 3 && ignited.insert(b.id).second) ++ever;
     }
   }
+  std::printf("free burn: 956 fieryness 2 at %d, 8 at %d; 957 caught at %d; %d buildings burnt\n",
+              first_f2_956, first_f8_956, caught_957, ever);
   // Measured: 956 fieryness 2 at step 11, burnt out at 56; 957 (1 m gap) caught at 15; 15 buildings in all.
   EXPECT_GE(first_f2_956, 6);
   EXPECT_LE(first_f2_956, 20);
