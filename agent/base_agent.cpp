@@ -65,6 +65,26 @@ std::string BaseAgent::prefix() const {
          (id_ != 0 ? std::to_string(id_) : "#" + std::to_string(request_id_)) + " c" + std::to_string(cycle_);
 }
 
+BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
+  const AgentSettings& s = context().settings;
+  PlanningSetup setup;
+  // 50 m: the fire-neighbour radius of the planning graph, which must cover the planner's d and d_c
+  // (paper.md).
+  setup.map = context().maps.get(world().table(), s.building_path_penalty, 50.0);
+  setup.rules.max_sum = kernel_config().try_int("fire.extinguish.max-sum").value_or(3000);
+  setup.rules.max_distance = kernel_config().try_int("fire.extinguish.max-distance").value_or(50000);
+  setup.rules.tank_max = kernel_config().try_int("fire.tank.maximum").value_or(15000);
+  TeamPlannerSettings ps;
+  ps.planner = s.planner;
+  ps.params = parse_param_list(s.planner_params, "team.planner-params");
+  ps.water_per_m2 = s.water_per_m2;
+  ps.water_growth = s.water_growth;
+  ps.confidence_min = s.confidence_min;
+  ps.timesteps = s.timesteps;
+  setup.planner = std::make_unique<TeamPlanner>(setup.map->graph, ps, setup.rules);
+  return setup;
+}
+
 void BaseAgent::start() {
   LinkHandlers h;
   h.on_open = [this] { on_open(); };

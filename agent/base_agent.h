@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "agent/team_context.h"
+#include "agent/team_planner.h"
 #include "agent/world_model.h"
 #include "rcrs_protocol/kernel_link.h"
 #include "rcrs_protocol/messages.h"
@@ -122,6 +123,16 @@ class BaseAgent {
   spdlog::logger& log() { return *log_; }
   /// "fb 123 c45" for log lines.
   std::string prefix() const;
+
+  /// What brigades and the station both build at start-up: the shared map data, the kernel's fire rules
+  /// (fire.extinguish.*, fire.tank.maximum) and a team planner configured from the settings.
+  struct PlanningSetup {
+    std::shared_ptr<const MapData> map;    ///< Planning graph, router and codec of this map.
+    FireRules rules;                       ///< The kernel's extinguish and tank rules.
+    std::unique_ptr<TeamPlanner> planner;  ///< The team planner over `map->graph`.
+  };
+  /// Builds the PlanningSetup from the world model, the kernel config and the settings (after KAConnectOK).
+  PlanningSetup make_planning_setup();
 
  private:
   void on_open();

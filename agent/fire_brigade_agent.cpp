@@ -56,19 +56,10 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& ok) {
   if (me == nullptr || me->urn() != urn::entity::kFireBrigade) {
     throw std::runtime_error("agent " + std::to_string(id()) + " is not a fire brigade of the world");
   }
-  map_ = context().maps.get(world().table(), s.building_path_penalty, 50.0);
-  FireRules rules;
-  rules.max_sum = kernel_config().try_int("fire.extinguish.max-sum").value_or(3000);
-  rules.max_distance = kernel_config().try_int("fire.extinguish.max-distance").value_or(50000);
-  rules.tank_max = kernel_config().try_int("fire.tank.maximum").value_or(15000);
-  TeamPlannerSettings ps;
-  ps.planner = s.planner;
-  ps.params = parse_param_list(s.planner_params, "team.planner-params");
-  ps.water_per_m2 = s.water_per_m2;
-  ps.water_growth = s.water_growth;
-  ps.confidence_min = s.confidence_min;
-  ps.timesteps = s.timesteps;
-  planner_ = std::make_unique<TeamPlanner>(map_->graph, ps, rules);
+  PlanningSetup setup = make_planning_setup();
+  map_ = std::move(setup.map);
+  planner_ = std::move(setup.planner);
+  const FireRules rules = setup.rules;
   ExecutorSettings es;
   es.refill_low = s.refill_low;
   es.refill_full = s.refill_full;
