@@ -95,6 +95,7 @@ struct KernelServer::Impl {
         acceptor(io),
         connect_timer(io),
         think_timer(io),
+        grace_timer(io),
         exit_timer(io) {
     if (!opt.allow_remote && !is_loopback_address(opt.bind)) {
       throw std::runtime_error("--bind " + opt.bind +
@@ -156,7 +157,7 @@ struct KernelServer::Impl {
       if (!opt.fast || !step_open || !cp->running) return;
       if (is_action(rc.command) && time_of_command(rc.command) == engine.time()) {
         acted.insert(cp->agent);
-        if (all_acted()) post_end_step();
+        if (all_acted()) end_step_after_grace();
       }
     };
     h.on_violation = [this, cp](KernelConnection&, const std::string& reason) {
@@ -170,7 +171,7 @@ struct KernelServer::Impl {
         engine.release(cp->agent);  // never acknowledged: the entity is free again
         cp->agent = 0;
       }
-      if (opt.fast && step_open && all_acted()) post_end_step();
+      if (opt.fast && step_open && all_acted()) end_step_after_grace();
       if (finished) maybe_exit();
     };
     s->start(std::move(h));
@@ -225,6 +226,16 @@ struct KernelServer::Impl {
       if (!ec && gen == generation) end_step();
     });
     if (opt.fast && all_acted()) post_end_step();
+  }
+
+  /// Fast mode: every agent has acted; Speak/Subscribe sent right after an action may still be in flight, so
+  /// the step ends after a short grace period (ServerOptions::fast_grace_ms).
+  void end_step_after_grace() {
+    const std::uint64_t gen = generation;
+    grace_timer.expires_after(std::chrono::milliseconds(opt.fast_grace_ms));
+    grace_timer.async_wait([this, gen](boost::system::error_code ec) {
+      if (!ec && gen == generation) end_step();
+    });
   }
 
   void post_end_step() {
@@ -354,6 +365,7 @@ struct KernelServer::Impl {
   std::vector<std::shared_ptr<Conn>> conns;
   asio::steady_timer connect_timer;
   asio::steady_timer think_timer;
+  asio::steady_timer grace_timer;
   asio::steady_timer exit_timer;
   bool started = false;
   bool step_open = false;

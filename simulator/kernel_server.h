@@ -26,6 +26,7 @@ struct ServerOptions {
   int think_time_ms = 1000;         ///< kernel.agents.think-time.
   int connect_time_ms = 300000;     ///< kernel.startup.connect-time.
   bool fast = false;                ///< End a step once every running agent has sent an action.
+  int fast_grace_ms = 20;           ///< Fast mode: wait this long after the last action (trailing speaks).
   std::filesystem::path score_csv;  ///< Per-step score CSV ("" = none).
   std::filesystem::path summary;    ///< JSON summary ("" = none).
 };

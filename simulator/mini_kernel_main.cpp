@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   app.add_option("-c,--config", config_files,
                  "config file(s), `key: value` per line, # comments (repeatable)");
   app.add_flag("--fast", so.fast, "end a step as soon as every agent has sent an action");
+  app.add_option("--fast-grace", so.fast_grace_ms,
+                 "with --fast: ms to wait after the last action for trailing Speak/Subscribe (default 20)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--score-csv", so.score_csv, "write the score after every step to this CSV");
   app.add_option("--summary", so.summary,
                  "write a JSON summary (score, rejected commands by reason, timing)");

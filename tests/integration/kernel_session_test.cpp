@@ -95,8 +95,8 @@ TEST(KernelSession, CommandFiltersAndExtinguishRejections) {
   for (int t = 1; t <= 4; ++t) {
     for (auto& cl : c) ASSERT_TRUE(cl->expect<KASense>());
     if (t == 1) {  // frozen: everything dropped, also the subscribe
-      c[0]->send(AKExtinguish{.agent_id = id[0], .time = 1, .target = 949, .water = 1000});
       c[0]->send(AKSubscribe{.agent_id = id[0], .time = 1, .channels = {1}});
+      c[0]->send(AKExtinguish{.agent_id = id[0], .time = 1, .target = 949, .water = 1000});
       for (int i = 1; i < 4; ++i) c[i]->send(AKRest{.agent_id = id[i], .time = 1});
     } else if (t == 3) {
       c[0]->send(AKExtinguish{.agent_id = id[0], .time = 3, .target = 949, .water = 3001});  // over max-sum
@@ -170,12 +170,12 @@ TEST(KernelSession, RadioHeardNextStepBandwidthAndVoiceRange) {
     ASSERT_NE(id.back(), 0);
   }
   std::vector<std::vector<KASense>> senses(4);
+  // Speak/Subscribe go out before each agent's action (the fast step ends once every agent has acted).
   for (int t = 1; t <= 5; ++t) {
     for (int i = 0; i < 4; ++i) {
       auto s = c[i]->expect<KASense>();
       ASSERT_TRUE(s);
       senses[i].push_back(*s);
-      c[i]->send(AKRest{.agent_id = id[i], .time = t});
     }
     if (t == 3) {
       c[0]->send(AKSubscribe{.agent_id = id[0], .time = 3, .channels = {1}});
@@ -187,6 +187,7 @@ TEST(KernelSession, RadioHeardNextStepBandwidthAndVoiceRange) {
       c[1]->send(AKSpeak{.agent_id = id[1], .time = 4, .channel = 1, .message = Bytes(8, 'b')});
       c[0]->send(AKSpeak{.agent_id = id[0], .time = 4, .channel = 1, .message = Bytes(8, 'a')});
     }
+    for (int i = 0; i < 4; ++i) c[i]->send(AKRest{.agent_id = id[i], .time = t});
   }
   for (auto& cl : c) EXPECT_TRUE(cl->expect<Shutdown>());
   run.wait();
