@@ -22,6 +22,8 @@ namespace {
 using namespace std::chrono_literals;
 
 const std::filesystem::path kTestGml = std::filesystem::path(RCRS_SHARED_DIR) / "rcrs-maps/test/map/map.gml";
+/// The project's own generated map (8 brigades, 1 station, 3 fires): for the tests that need no RCRS map.
+const std::filesystem::path kSmallGml = std::filesystem::path(RCRS_SOURCE_DIR) / "maps/small/map/map.gml";
 constexpr int kSteps = 100;
 constexpr int kIgnoreUntil = 3;
 
@@ -203,11 +205,11 @@ TEST_F(FireTeamE2E, CentreModeWithRadioNoiseFallsBackAndCompletes) {
   EXPECT_GT(r.summary["final_score"].get<double>(), idle_score());
 }
 
-TEST_F(FireTeamE2E, KernelKilledMidRunEndsEveryAgentWithin2s) {
+// The robustness tests run on the project's own map, so they need no ../shared.
+TEST(FireTeamRobustness, KernelKilledMidRunEndsEveryAgentWithin2s) {
   TempDir dir("kill");
-  dir.make_map(kTestGml, team_scenario());
-  Child kernel({RCRS_MINI_KERNEL_BIN, "--map", (dir.dir() / "map").string(), "--port", "0", "--steps", "300",
-                "--think-time", "100", "--connect-time", "20000", "--log-level", "warn"},
+  Child kernel({RCRS_MINI_KERNEL_BIN, "--map", kSmallGml.parent_path().string(), "--port", "0", "--steps",
+                "300", "--think-time", "100", "--connect-time", "20000", "--log-level", "warn"},
                dir.dir() / "k.out", dir.dir() / "k.err");
   const int port = wait_for_port(kernel);
   ASSERT_NE(port, 0) << kernel.err();
@@ -237,9 +239,9 @@ TEST_F(FireTeamE2E, KernelKilledMidRunEndsEveryAgentWithin2s) {
   EXPECT_EQ(lines, 9u) << err;  // one clear line per agent, naming its cycle
 }
 
-TEST_F(FireTeamE2E, RefusedConnectionIsAClearError) {
+TEST(FireTeamRobustness, RefusedConnectionIsAClearError) {
   TempDir dir("refused");
-  dir.make_map(kTestGml, team_scenario(1));
+  dir.make_map(kSmallGml, "<scenario:firebrigade scenario:location=\"56\"/>\n");
   Child kernel({RCRS_MINI_KERNEL_BIN, "--map", (dir.dir() / "map").string(), "--port", "0", "--steps", "5",
                 "--think-time", "50", "--fast", "--connect-time", "3000", "--log-level", "warn"},
                dir.dir() / "k.out", dir.dir() / "k.err");
@@ -258,7 +260,7 @@ TEST_F(FireTeamE2E, RefusedConnectionIsAClearError) {
   kernel.wait(10s);
 }
 
-TEST_F(FireTeamE2E, UnreachableKernelIsAClearError) {
+TEST(FireTeamRobustness, UnreachableKernelIsAClearError) {
   TempDir dir("unreachable");
   // A port nobody listens on: bind one, then close it.
   int port = 0;
@@ -276,7 +278,7 @@ TEST_F(FireTeamE2E, UnreachableKernelIsAClearError) {
   EXPECT_NE(team.err().find("cannot reach the kernel"), std::string::npos) << team.err();
 }
 
-TEST_F(FireTeamE2E, BadFlagsAndConfigAreUsageErrors) {
+TEST(FireTeamRobustness, BadFlagsAndConfigAreUsageErrors) {
   TempDir dir("usage");
   Child a({RCRS_FIRE_AGENT_BIN, "--planner", "no-such-planner"}, dir.dir() / "a.out", dir.dir() / "a.err");
   EXPECT_EQ(a.wait(10s), std::optional<int>(2));
