@@ -53,6 +53,9 @@ void KernelSession::start() {
 }
 
 void KernelSession::on_frame(std::vector<std::uint8_t>& body) {
+  // After a violation or Shutdown nothing more is read: frames already buffered must not report (and so
+  // count) a second violation for the same connection.
+  if (state_ == State::kClosing || state_ == State::kClosed) return;
   auto decoded = decode_body(body, options_.decode);
   if (!decoded) {
     if (decoded.status() == DecodeStatus::kUnknownMessage && !options_.reject_unknown_messages) {

@@ -29,7 +29,6 @@ rcrs_add_library(mini_kernel
   SOURCES
     kernel_comms.cpp
     kernel_config.cpp
-    kernel_connection.cpp
     kernel_counters.cpp
     kernel_engine.cpp
     kernel_fire_model.cpp

@@ -13,9 +13,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "rcrs_protocol/kernel_session.h"
 #include "rcrs_protocol/logging.h"
 #include "rcrs_protocol/urn.h"
-#include "simulator/kernel_connection.h"
 
 namespace rcrs::kernel {
 namespace asio = boost::asio;
@@ -82,7 +82,7 @@ std::string RunSummary::to_json(const RejectCounters& counters) const {
 
 struct KernelServer::Impl {
   struct Conn {
-    std::shared_ptr<KernelConnection> session;
+    std::shared_ptr<KernelSession> session;
     EntityId agent = 0;
     bool running = false;
     bool closed = false;
@@ -92,7 +92,6 @@ struct KernelServer::Impl {
       : engine(e),
         opt(std::move(o)),
         log(or_null_logger(std::move(l))),
-        acceptor(io),
         connect_timer(io),
         think_timer(io),
         grace_timer(io),
@@ -101,34 +100,29 @@ struct KernelServer::Impl {
       throw std::runtime_error("--bind " + opt.bind +
                                " is not a loopback address (use --allow-remote to allow it)");
     }
+    KernelListener::Options lo;
+    lo.address = opt.bind == "localhost" ? "127.0.0.1" : opt.bind;
+    lo.port = static_cast<std::uint16_t>(opt.port);
+    lo.session.logger = log;
+    // The mini kernel drops an agent that sends an unknown message, and filters foreign AgentIDs itself so
+    // that the engine counts them (KernelSession would drop them silently).
+    lo.session.reject_unknown_messages = true;
+    lo.session.keep_foreign_commands = true;
     try {
-      const auto address = asio::ip::make_address(opt.bind == "localhost" ? "127.0.0.1" : opt.bind);
-      const asio::ip::tcp::endpoint ep(address, opt.port);
-      acceptor.open(ep.protocol());
-      acceptor.set_option(asio::ip::tcp::acceptor::reuse_address(true));
-      acceptor.bind(ep);
-      acceptor.listen();
+      listener = KernelListener::create(io, std::move(lo));
     } catch (const std::exception& ex) {
       throw std::runtime_error("cannot listen on " + opt.bind + ":" + std::to_string(opt.port) + ": " +
                                ex.what());
     }
   }
 
-  void accept_next() {
-    acceptor.async_accept([this](boost::system::error_code ec, asio::ip::tcp::socket socket) {
-      if (ec) return;  // closed (operation_aborted) or failed: stop accepting
-      on_session(KernelConnection::create(std::move(socket), sequence, log));
-      accept_next();
-    });
-  }
-
-  void on_session(std::shared_ptr<KernelConnection> s) {
+  void on_session(std::shared_ptr<KernelSession> s) {
     auto c = std::make_shared<Conn>();
     c->session = s;
     conns.push_back(c);
-    KernelConnection::Handlers h;
+    KernelSession::Handlers h;
     Conn* cp = c.get();
-    h.on_connect = [this, cp](KernelConnection& ss, const AKConnect& req) {
+    h.on_connect = [this, cp](KernelSession& ss, const AKConnect& req) {
       if (finished) {
         ss.reject("Kernel is shutting down");
         return;
@@ -143,29 +137,29 @@ struct KernelServer::Impl {
       const double c0 = thread_cpu_ms();
       KAConnectOK ok = engine.connect_ok(*id, req.request_id);
       cp->agent = *id;
-      ss.accept(std::move(ok));
+      ss.accept(ok.agent_id, std::move(ok.entities), std::move(ok.config));
       summary.timing.connect_cpu_ms += thread_cpu_ms() - c0;
       log->info("agent {}: connected as '{}' ({})", *id, req.name, ss.remote());
     };
-    h.on_acknowledge = [this, cp](KernelConnection&) {
+    h.on_acknowledge = [this, cp](KernelSession&) {
       cp->running = true;
       ++summary.agents_acknowledged;
       log->info("agent {}: acknowledged{}", cp->agent, started ? " (joins at the next step)" : "");
       maybe_start();
     };
-    h.on_command = [this, cp](KernelConnection&, const ArrivedCommand& rc) {
+    h.on_command = [this, cp](KernelSession&, const ReceivedCommand& rc) {
       if (!opt.fast || !step_open || !cp->running) return;
       if (is_action(rc.command) && time_of_command(rc.command) == engine.time()) {
         acted.insert(cp->agent);
         if (all_acted()) end_step_after_grace();
       }
     };
-    h.on_violation = [this, cp](KernelConnection&, const std::string& reason) {
+    h.on_error = [this, cp](KernelSession&, boost::system::error_code, const std::string& reason) {
       log->warn("agent {}: dropped at t={}: {}", cp->agent, engine.time(), reason);
       engine.counters().add(reason::kDroppedAgent, cp->agent);
       summary.dropped.push_back({cp->agent, engine.time(), reason});
     };
-    h.on_close = [this, cp](KernelConnection&) {
+    h.on_close = [this, cp](KernelSession&) {
       cp->closed = true;
       if (!cp->running && cp->agent != 0) {
         engine.release(cp->agent);  // never acknowledged: the entity is free again
@@ -174,7 +168,7 @@ struct KernelServer::Impl {
       if (opt.fast && step_open && all_acted()) end_step_after_grace();
       if (finished) maybe_exit();
     };
-    s->start(std::move(h));
+    s->set_handlers(std::move(h));
   }
 
   bool all_acknowledged() const {
@@ -219,7 +213,7 @@ struct KernelServer::Impl {
       if (c->running && !c->closed) order.push_back(c.get());
     }
     std::sort(order.begin(), order.end(), [](const Conn* a, const Conn* b) { return a->agent < b->agent; });
-    for (Conn* c : order) c->session->send(engine.sense(c->agent));
+    for (Conn* c : order) c->session->send_sense(engine.sense(c->agent));
     const std::uint64_t gen = generation;
     think_timer.expires_after(std::chrono::milliseconds(opt.think_time_ms));
     think_timer.async_wait([this, gen](boost::system::error_code ec) {
@@ -282,8 +276,7 @@ struct KernelServer::Impl {
   void finish() {
     if (finished) return;
     finished = true;
-    boost::system::error_code ignored;
-    acceptor.close(ignored);
+    listener->close();
     for (auto& c : conns) {
       if (!c->closed) c->session->shutdown();
     }
@@ -313,10 +306,9 @@ struct KernelServer::Impl {
       if (!csv) throw std::runtime_error("cannot write score CSV " + opt.score_csv.string());
       csv << "time,score,burning,commands,accepted_actions,extinguishes_accepted,moves,kernel_cpu_ms\n";
     }
-    accept_next();
-    log->info("listening on {}:{} for {} agent(s), {} steps, think {} ms{}", opt.bind,
-              acceptor.local_endpoint().port(), engine.agents().size(), opt.steps, opt.think_time_ms,
-              opt.fast ? ", fast" : "");
+    listener->start([this](std::shared_ptr<KernelSession> s) { on_session(std::move(s)); });
+    log->info("listening on {}:{} for {} agent(s), {} steps, think {} ms{}", opt.bind, listener->port(),
+              engine.agents().size(), opt.steps, opt.think_time_ms, opt.fast ? ", fast" : "");
     connect_timer.expires_after(std::chrono::milliseconds(opt.connect_time_ms));
     connect_timer.async_wait([this](boost::system::error_code ec) {
       if (!ec && !started) {
@@ -360,8 +352,7 @@ struct KernelServer::Impl {
   ServerOptions opt;
   std::shared_ptr<spdlog::logger> log;
   asio::io_context io;
-  asio::ip::tcp::acceptor acceptor;
-  std::shared_ptr<std::uint64_t> sequence = std::make_shared<std::uint64_t>(0);
+  std::shared_ptr<KernelListener> listener;
   std::vector<std::shared_ptr<Conn>> conns;
   asio::steady_timer connect_timer;
   asio::steady_timer think_timer;
@@ -387,7 +378,7 @@ KernelServer::KernelServer(KernelEngine& engine, ServerOptions options,
 KernelServer::~KernelServer() = default;
 
 std::uint16_t KernelServer::port() const {
-  return impl_->acceptor.local_endpoint().port();
+  return impl_->listener->port();
 }
 
 RunSummary KernelServer::run() {
