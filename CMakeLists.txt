@@ -35,8 +35,10 @@ get_filename_component(RCRS_SHARED_DIR "${RCRS_SHARED_DIR}" ABSOLUTE)
 # ---- the libraries, one per folder; the links are the architecture ---------------------------------------
 add_subdirectory(rcrs_protocol)
 add_subdirectory(planner)
+add_subdirectory(rcrs_map)
 add_subdirectory(agent)
-add_subdirectory(simulator)
+add_subdirectory(mini_kernel)
+add_subdirectory(experiments)
 
 if(RCRS_BUILD_TESTS OR RCRS_BUILD_BENCHMARKS OR RCRS_BUILD_FUZZERS)
   enable_testing()

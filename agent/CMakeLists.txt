@@ -1,16 +1,9 @@
-# agent/: the agent core library (world model from GML or KAConnectOK, planning graph, behaviour) and its tools.
+# agent/: the agent core library (world model, brigade and station behaviour, radio codec, launcher) and
+# rcrs-fire-agent. Maps and the planning graph come from rcrs_map.
 # Add new sources to the list of agent_core below (one per line, alphabetical within each group).
 
 rcrs_add_library(agent_core
   SOURCES
-    # maps: GML and scenario import, planning graph, generator
-    gml_map.cpp
-    map_generator.cpp
-    planning_graph.cpp
-    polygon.cpp
-    scenario.cpp
-    xml_support.cpp
-    # fire team: config, radio, world model, behaviour, agents, launcher (issue 6)
     agent_config.cpp
     area_router.cpp
     base_agent.cpp
@@ -25,10 +18,9 @@ rcrs_add_library(agent_core
     team_planner.cpp
     world_model.cpp
   PUBLIC_LINKS
+    rcrs::rcrs_map
     rcrs::rcrs_protocol
-    rcrs::planner
-  PRIVATE_LINKS
-    pugixml::pugixml)
+    rcrs::planner)
 
 
 # ---- fire team (issue 6): extra links of the agent sources, and the launcher ---------------------------------
@@ -36,6 +28,3 @@ target_link_libraries(agent_core PUBLIC spdlog::spdlog PRIVATE nlohmann_json::nl
 add_executable(rcrs-fire-agent fire_agent_main.cpp)
 target_link_libraries(rcrs-fire-agent PRIVATE rcrs::agent_core rcrs::compile_options)
 
-# ---- maps: rcrs-mapgen writes a generated city (map/map.gml, map/scenario.xml, README.md) ----------------------
-add_executable(rcrs-mapgen mapgen_main.cpp)
-target_link_libraries(rcrs-mapgen PRIVATE rcrs::agent_core rcrs::compile_options CLI11::CLI11)

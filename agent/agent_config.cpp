@@ -123,6 +123,14 @@ const std::vector<ConfigKey>& config_keys() {
        {},
        "think time in ms when the kernel config has no kernel.agents.think-time"},
       {"team.seed", T::kInt, "1", 0, 2147483647, {}, "seed for tie-breaking and search"},
+      {"centre.own-plan-first",
+       T::kBool,
+       "true",
+       0,
+       1,
+       {},
+       "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's assignment "
+       "serves brigades the own plan leaves idle"},
       {"centre.assignment-timeout",
        T::kInt,
        "5",
@@ -163,20 +171,36 @@ const std::vector<ConfigKey>& config_keys() {
       {"world.confidence-min", T::kDouble, "0.15", 0, 1, {}, "fires with a lower confidence are not planned"},
       {"water.refill-low", T::kDouble, "0.25", 0, 1, {}, "go refilling when the tank is below this share"},
       {"water.refill-full", T::kDouble, "0.95", 0, 1, {}, "rest at the refuge or hydrant until this share"},
-      {"water.per-m2",
+      {"water.per-m2-degree",
        T::kDouble,
-       "12",
+       "0.18",
        0,
-       100000,
+       1000,
        {},
-       "water a young fire needs per m² of total area (calibration: ~3000 per 200-500 m²)"},
-      {"water.growth",
+       "water a fire needs per m² of total area and degree of temperature (resq-fire calibration: 500 m² at 100 "
+       "degrees takes 9000 in one step)"},
+      {"water.heat-rate",
        T::kDouble,
-       "0.12",
+       "25",
        0,
+       1000,
+       {},
+       "degrees a fire gains per cycle, to estimate the temperature of a fire seen earlier or not seen at all"},
+      {"water.reserve",
+       T::kDouble,
+       "0.1",
+       0,
+       1,
+       {},
+       "with no refuge or hydrant: share of the team's water kept for fires that start later"},
+      {"water.max-rounds",
+       T::kDouble,
+       "2",
+       0.5,
        100,
        {},
-       "relative extra water need per cycle a fire has burnt"},
+       "a fire is fought only when the team can deliver its need within this many cycles (else the water is "
+       "wasted: the fire gains energy faster)"},
       {"search.view-range", T::kDouble, "30000", 1000, 1e7, {}, "assumed line-of-sight range, mm (§7.3)"},
       {"search.spread",
        T::kDouble,
@@ -303,8 +327,11 @@ AgentSettings ConfigTable::settings() const {
   s.confidence_min = get_double("world.confidence-min");
   s.refill_low = get_double("water.refill-low");
   s.refill_full = get_double("water.refill-full");
-  s.water_per_m2 = get_double("water.per-m2");
-  s.water_growth = get_double("water.growth");
+  s.own_plan_first = get_bool("centre.own-plan-first");
+  s.water_per_m2_degree = get_double("water.per-m2-degree");
+  s.water_heat_rate = get_double("water.heat-rate");
+  s.water_reserve = get_double("water.reserve");
+  s.water_max_rounds = get_double("water.max-rounds");
   s.los_range_mm = get_double("search.view-range");
   s.search_spread_mm = get_double("search.spread");
   s.range_margin = get_double("move.range-margin");

@@ -53,8 +53,11 @@ struct AgentSettings {
   double confidence_min = 0.15;          ///< world.confidence-min: fires below it are not planned.
   double refill_low = 0.25;              ///< water.refill-low: go refill below this share of the tank.
   double refill_full = 0.95;             ///< water.refill-full: rest in the refuge until this share.
-  double water_per_m2 = 12.0;            ///< water.per-m2: water a fresh fire needs per m² of total area.
-  double water_growth = 0.12;            ///< water.growth: extra need per cycle a fire has burnt.
+  bool own_plan_first = true;            ///< centre.own-plan-first: own plan before the station's assignment.
+  double water_per_m2_degree = 0.18;     ///< water.per-m2-degree: need per m² of total area and degree.
+  double water_heat_rate = 25;           ///< water.heat-rate: degrees a fire gains per cycle (estimates).
+  double water_reserve = 0.1;            ///< water.reserve: share kept for later fires (finite water).
+  double water_max_rounds = 2;           ///< water.max-rounds: deliverable within this many cycles.
   double los_range_mm = 30000;           ///< search.view-range: assumed line-of-sight range (mm).
   double search_spread_mm = 60000;       ///< search.spread: brigades' search goals at least this apart.
   double range_margin = 0.9;             ///< move.range-margin: approach to this share of max-distance.

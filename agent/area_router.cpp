@@ -57,7 +57,8 @@ std::vector<EntityId> AreaRouter::neighbours(EntityId id) const {
   return out;
 }
 
-std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<bool(EntityId)>& goal) const {
+std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<bool(EntityId)>& goal,
+                                            const AreaPenalty& penalty) const {
   const auto start = index_.find(from);
   if (start == index_.end()) return std::nullopt;
   const std::size_t n = ids_.size();
@@ -80,7 +81,9 @@ std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<b
       return p;
     }
     for (const auto& a : arcs_[u]) {
-      const double nd = d + a.cost;
+      const double factor = penalty ? penalty(ids_[a.to]) : 1.0;
+      if (!(factor < std::numeric_limits<double>::infinity())) continue;
+      const double nd = d + a.cost * std::max(1.0, factor);
       if (nd < dist[a.to]) {
         dist[a.to] = nd;
         prev[a.to] = u;
@@ -92,7 +95,7 @@ std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<b
 }
 
 std::optional<AreaPath> AreaRouter::path_to_range(EntityId from, std::int64_t x, std::int64_t y,
-                                                  double range_mm) const {
+                                                  double range_mm, const AreaPenalty& penalty) const {
   const double r2 = range_mm * range_mm;
   auto in_range = [&](EntityId id, bool roads_only) {
     const auto it = index_.find(id);
@@ -101,13 +104,14 @@ std::optional<AreaPath> AreaRouter::path_to_range(EntityId from, std::int64_t x,
     const double dy = static_cast<double>(y_[it->second] - y);
     return dx * dx + dy * dy <= r2;
   };
-  if (auto p = path_to(from, [&](EntityId id) { return in_range(id, true); })) return p;
-  return path_to(from, [&](EntityId id) { return in_range(id, false); });
+  if (auto p = path_to(from, [&](EntityId id) { return in_range(id, true); }, penalty)) return p;
+  return path_to(from, [&](EntityId id) { return in_range(id, false); }, penalty);
 }
 
-std::optional<AreaPath> AreaRouter::path_to_any(EntityId from, const std::vector<EntityId>& targets) const {
+std::optional<AreaPath> AreaRouter::path_to_any(EntityId from, const std::vector<EntityId>& targets,
+                                                const AreaPenalty& penalty) const {
   const std::unordered_set<EntityId> set(targets.begin(), targets.end());
-  return path_to(from, [&](EntityId id) { return set.count(id) != 0; });
+  return path_to(from, [&](EntityId id) { return set.count(id) != 0; }, penalty);
 }
 
 }  // namespace rcrs::agent

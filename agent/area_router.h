@@ -19,7 +19,11 @@ struct AreaPath {
   double cost = 0;              ///< Weighted length, mm.
 };
 
-/// The passable-area graph of a map, built once at connect.
+/// The cost factor of entering an area (1 = normal; larger = avoid; infinity = never enter), or empty for none.
+using AreaPenalty = std::function<double(EntityId)>;
+
+/// The passable-area graph of a map, built once at connect (shared by every agent of a process: it is
+/// immutable; what one agent knows of blockades comes in as its own AreaPenalty).
 class AreaRouter {
  public:
   /// An empty router.
@@ -29,12 +33,15 @@ class AreaRouter {
 
   /// The cheapest path from `from` to the first area for which `goal(area)` holds; nullopt when none is
   /// reachable. `goal(from)` gives the one-area path.
-  std::optional<AreaPath> path_to(EntityId from, const std::function<bool(EntityId)>& goal) const;
+  std::optional<AreaPath> path_to(EntityId from, const std::function<bool(EntityId)>& goal,
+                                  const AreaPenalty& penalty = {}) const;
   /// The cheapest path to an area whose centroid is within `range_mm` of (x, y); roads are preferred as the
   /// end (buildings only when no road qualifies).
-  std::optional<AreaPath> path_to_range(EntityId from, std::int64_t x, std::int64_t y, double range_mm) const;
+  std::optional<AreaPath> path_to_range(EntityId from, std::int64_t x, std::int64_t y, double range_mm,
+                                        const AreaPenalty& penalty = {}) const;
   /// The cheapest path to one of the `targets`.
-  std::optional<AreaPath> path_to_any(EntityId from, const std::vector<EntityId>& targets) const;
+  std::optional<AreaPath> path_to_any(EntityId from, const std::vector<EntityId>& targets,
+                                      const AreaPenalty& penalty = {}) const;
 
   /// Number of areas.
   std::size_t size() const { return ids_.size(); }

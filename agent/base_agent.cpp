@@ -77,8 +77,10 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   TeamPlannerSettings ps;
   ps.planner = s.planner;
   ps.params = parse_param_list(s.planner_params, "team.planner-params");
-  ps.water_per_m2 = s.water_per_m2;
-  ps.water_growth = s.water_growth;
+  ps.water_per_m2_degree = s.water_per_m2_degree;
+  ps.water_heat_rate = s.water_heat_rate;
+  ps.water_reserve = s.water_reserve;
+  ps.water_max_rounds = s.water_max_rounds;
   ps.confidence_min = s.confidence_min;
   ps.timesteps = s.timesteps;
   setup.planner = std::make_unique<TeamPlanner>(setup.map->graph, ps, setup.rules);

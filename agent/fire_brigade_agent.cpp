@@ -99,6 +99,25 @@ void FireBrigadeAgent::hear(const KASense& sense) {
   }
 }
 
+void FireBrigadeAgent::plan_own(DecisionRecord& rec, EntityId& target, std::vector<EntityId>& searchers,
+                                const char* mode) {
+  const int t = world().now();
+  const TeamPlan p = planner_->plan(world(), world().active_brigades(), context().budget.next(t));
+  target = p.target_of(id());
+  rec.status = std::string(planner::to_string(p.status));
+  rec.plan_ms = p.plan_ms;
+  rec.fires = p.fires;
+  for (const auto& [fb, list] : p.targets) {
+    rec.targets[fb] = list;
+    if (list.empty()) searchers.push_back(fb);
+  }
+  rec.mode = mode;
+  if (centre_ && std::string_view(mode) == "fallback") ++fallback_cycles_;
+  if (p.status == planner::PlannerStatus::kInvalidInput) {
+    log().warn("{}: planner: invalid input: {}", prefix(), p.message);
+  }
+}
+
 CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
   const auto start = std::chrono::steady_clock::now();
   const int t = sense.time;
@@ -120,10 +139,20 @@ CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
     bool planned = false;
     std::vector<EntityId> searchers;
     const bool fresh = centre_ && assignment_ && t - assignment_->time <= s.assignment_timeout;
-    if (fresh) {
+    bool own_done = false;
+    if (centre_ && s.own_plan_first && !context().budget.exhausted(t)) {
+      // The station's assignment rests on reports two cycles old; a brigade whose own (same-rule) plan gives
+      // it a fire acts on the fresher picture, and the assignment serves those the own plan leaves idle.
+      plan_own(rec, target, searchers, "own plan (centre)");
+      own_done = true;
+      planned = target != 0;
+    }
+    if (fresh && !planned) {
       const auto mine = std::find_if(assignment_->assignments.begin(), assignment_->assignments.end(),
                                      [&](const Assignment& a) { return a.brigade == id(); });
       if (mine != assignment_->assignments.end()) {
+        rec.targets.clear();
+        searchers.clear();
         target = mine->target;
         // The station's picture is older than ours: drop a target we have since seen out.
         const BuildingKnowledge* k = target != 0 ? world().building(target) : nullptr;
@@ -148,29 +177,22 @@ CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
         planned = true;
       }
     }
-    if (!planned) {
-      const TeamPlan p = planner_->plan(world(), world().brigades(), context().budget.next(t));
-      target = p.target_of(id());
-      rec.status = std::string(planner::to_string(p.status));
-      rec.plan_ms = p.plan_ms;
-      rec.fires = p.fires;
-      for (const auto& [fb, list] : p.targets) {
-        rec.targets[fb] = list;
-        if (list.empty()) searchers.push_back(fb);
-      }
-      rec.mode = centre_ ? "fallback" : "decentralised";
-      if (centre_) ++fallback_cycles_;
-      if (p.status == planner::PlannerStatus::kInvalidInput) {
-        log().warn("{}: planner: invalid input: {}", prefix(), p.message);
-      }
+    if (!planned && own_done) {
+      rec.mode = "fallback";  // no fire of its own and no fresh assignment: the own plan's search goal
+      ++fallback_cycles_;
     }
+    if (!planned && !own_done) plan_own(rec, target, searchers, centre_ ? "fallback" : "decentralised");
     EntityId goal = 0;
     if (target == 0) {
       if (std::find(searchers.begin(), searchers.end(), id()) == searchers.end()) searchers.push_back(id());
       std::sort(searchers.begin(), searchers.end());
       goal = search_.goal_for_self(world(), searchers);
     }
-    act = executor_->act(world(), target, goal);
+    std::vector<EntityId> planned_fires;
+    for (const auto& [fb, list] : rec.targets) planned_fires.insert(planned_fires.end(), list.begin(), list.end());
+    std::sort(planned_fires.begin(), planned_fires.end());
+    planned_fires.erase(std::unique(planned_fires.begin(), planned_fires.end()), planned_fires.end());
+    act = executor_->act(world(), target, goal, planned_fires);
     last_target_ = target;
   }
   out.action = to_message(act);
@@ -187,6 +209,7 @@ CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
     r.time = t;
     r.position = me != nullptr ? me->position().value_or(0) : 0;
     r.water = me != nullptr ? me->water().value_or(0) : 0;
+    r.immobile = world().self_immobile();
     r.fires = world().report_entries();
     const double share = centre_ ? 1.0 - s.station_bandwidth_share : 1.0;
     const auto n = std::max<std::size_t>(1, world().brigades().size());

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "agent/base_agent.h"
+#include "agent/decision_log.h"
 #include "agent/fire_executor.h"
 #include "agent/search_planner.h"
 #include "agent/team_planner.h"
@@ -36,6 +37,7 @@ class FireBrigadeAgent : public BaseAgent {
 
  private:
   void hear(const KASense& sense);
+  void plan_own(DecisionRecord& rec, EntityId& target, std::vector<EntityId>& searchers, const char* mode);
 
   std::shared_ptr<const MapData> map_;
   std::unique_ptr<TeamPlanner> planner_;

@@ -1,6 +1,7 @@
 #include "agent/fire_executor.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "rcrs_protocol/urn.h"
 
@@ -21,7 +22,8 @@ bool in_extinguish_range(const WorldModel& world, std::pair<std::int64_t, std::i
 FireExecutor::FireExecutor(const AreaRouter* router, FireRules rules, ExecutorSettings settings)
     : router_(router), rules_(rules), settings_(settings) {}
 
-FireAction FireExecutor::move_along(const AreaPath& path, const char* why) const {
+FireAction FireExecutor::move_along(const AreaPath& path, const char* why) {
+  last_path_ = path.areas;
   FireAction a;
   a.kind = FireAction::Kind::kMove;
   a.path = path.areas;
@@ -29,7 +31,63 @@ FireAction FireExecutor::move_along(const AreaPath& path, const char* why) const
   return a;
 }
 
-FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId search_goal) {
+std::size_t FireExecutor::blocked_areas(int now) const {
+  return static_cast<std::size_t>(std::count_if(blocked_until_.begin(), blocked_until_.end(),
+                                                [now](const auto& kv) { return kv.second >= now; }));
+}
+
+void FireExecutor::note_progress(EntityId pos, std::pair<std::int64_t, std::int64_t> xy, int now) {
+  const bool moved_last_cycle = last_move_at_ == now - 1 && last_path_.size() > 1;
+  if (moved_last_cycle) {
+    const double dx = static_cast<double>(xy.first - last_xy_.first);
+    const double dy = static_cast<double>(xy.second - last_xy_.second);
+    const bool still = dx * dx + dy * dy < 2000.0 * 2000.0;  // < 2 m: the move did nothing
+    const bool same_area = pos == last_path_.front();
+    if (same_area && (still || stuck_ > 0)) {
+      ++stuck_;
+      // traffic3 neither reroutes nor reports: keep the next area out of the routes for a while.
+      blocked_until_[last_path_[1]] = now + settings_.block_memory;
+      if (stuck_ >= settings_.trapped_after) trapped_until_ = now + settings_.trapped_cycles;
+    } else {
+      stuck_ = 0;
+    }
+  } else if (last_move_at_ != now - 1) {
+    stuck_ = 0;
+  }
+  last_xy_ = xy;
+  last_path_.clear();
+}
+
+double FireExecutor::penalty(const WorldModel& world, EntityId area) const {
+  const auto it = blocked_until_.find(area);
+  if (it != blocked_until_.end() && it->second >= world.now()) return std::numeric_limits<double>::infinity();
+  const double c = world.blockade_cover(area);
+  if (c <= 0) return 1.0;
+  return c >= settings_.blocked_cover ? 50.0 : 1.0 + 10.0 * c;
+}
+
+EntityId FireExecutor::fire_in_range(const WorldModel& world, std::pair<std::int64_t, std::int64_t> xy,
+                                     const std::vector<EntityId>* only) const {
+  // The cheapest fire to put out first: lowest fieryness, then smallest total area; fresh knowledge only.
+  EntityId best = 0;
+  std::pair<int, int> best_key{1 << 30, 1 << 30};
+  for (const KnownFire& f : world.fires(0.0)) {
+    if (f.age > 1 || !in_extinguish_range(world, xy, f.building, rules_.max_distance)) continue;
+    if (only != nullptr && !only->empty() && std::find(only->begin(), only->end(), f.building) == only->end()) {
+      continue;
+    }
+    const Entity* e = world.entity(f.building);
+    const std::pair<int, int> key{f.fieryness, e != nullptr ? e->total_area().value_or(0) : 0};
+    if (key < best_key) {
+      best_key = key;
+      best = f.building;
+    }
+  }
+  return best;
+}
+
+FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId search_goal,
+                             const std::vector<EntityId>& planned) {
   FireAction rest;
   const Entity* me = world.entity(world.self());
   const auto xy = world.xy(world.self());
@@ -38,6 +96,18 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     return rest;
   }
   const EntityId pos = *me->position();
+  const int now = world.now();
+  note_progress(pos, *xy, now);
+  if (world.self_immobile()) {
+    rest.why = "buried";  // the kernel drops every command of a buried agent
+    return rest;
+  }
+  const bool trapped = trapped_until_ >= now;
+  const AreaPenalty avoid = [this, &world](EntityId a) { return penalty(world, a); };
+  auto moving = [&](FireAction a) {
+    last_move_at_ = now;
+    return a;
+  };
   const int water = std::max(0, me->water().value_or(0));
   const auto& sources = world.water_sources();
   const bool at_source = std::binary_search(sources.begin(), sources.end(), pos);
@@ -63,27 +133,48 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     a.why = refilling_ ? "extinguish (then refill)" : "extinguish";
     return a;
   }
+  if (shot > 0 && !refilling_ && !(target_ok && in_extinguish_range(world, *xy, target, rules_.max_distance))) {
+    if (const EntityId near = fire_in_range(world, *xy, &planned); near != 0) {
+      FireAction a;
+      a.kind = FireAction::Kind::kExtinguish;
+      a.target = near;
+      a.water = shot;
+      a.why = "extinguish in range";
+      return a;
+    }
+  }
   if (refilling_) {
     if (at_source) {
       rest.why = "refill";
       return rest;
     }
-    if (router_ != nullptr) {
-      if (auto p = router_->path_to_any(pos, sources)) return move_along(*p, "to water source");
+    if (router_ != nullptr && !trapped) {
+      if (auto p = router_->path_to_any(pos, sources, avoid)) return moving(move_along(*p, "to water source"));
     }
     refilling_ = false;  // no reachable source: carry on with what is left
   }
   if (target_ok && water > 0 && router_ != nullptr) {
     const auto to = *world.xy(target);
-    if (auto p =
-            router_->path_to_range(pos, to.first, to.second, rules_.max_distance * settings_.range_margin)) {
-      return move_along(*p, "approach target");
+    if (!trapped) {
+      if (auto p = router_->path_to_range(pos, to.first, to.second,
+                                          rules_.max_distance * settings_.range_margin, avoid)) {
+        return moving(move_along(*p, stuck_ > 0 ? "approach target (re-routed)" : "approach target"));
+      }
+    }
+    // The target cannot be reached (blocked, trapped): spray what burns within range instead.
+    if (const EntityId near = fire_in_range(world, *xy); near != 0 && shot > 0) {
+      FireAction a;
+      a.kind = FireAction::Kind::kExtinguish;
+      a.target = near;
+      a.water = shot;
+      a.why = "extinguish in range (target unreachable)";
+      return a;
     }
   }
-  if (search_goal != 0 && router_ != nullptr) {
+  if (search_goal != 0 && router_ != nullptr && !trapped) {
     if (const auto g = world.xy(search_goal)) {
-      if (auto p = router_->path_to_range(pos, g->first, g->second, settings_.search_range_mm)) {
-        if (p->areas.size() > 1) return move_along(*p, "search");
+      if (auto p = router_->path_to_range(pos, g->first, g->second, settings_.search_range_mm, avoid)) {
+        if (p->areas.size() > 1) return moving(move_along(*p, "search"));
       }
     }
   }

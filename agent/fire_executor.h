@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "agent/area_router.h"
@@ -39,6 +40,10 @@ struct ExecutorSettings {
   double refill_full = 0.95;       ///< Refill until this share.
   double range_margin = 0.9;       ///< Approach to this share of max-distance.
   double search_range_mm = 18000;  ///< Approach a search goal this close (inside line of sight).
+  double blocked_cover = 0.5;      ///< A road this much covered by known blockades is avoided (cost × 50).
+  int block_memory = 20;           ///< Cycles an area that stopped a move stays out of the routes.
+  int trapped_after = 3;           ///< Moves in a row without progress after which the brigade stays put.
+  int trapped_cycles = 8;          ///< Cycles it then only sprays in range before trying to move again.
 };
 
 /// True when a brigade at (x, y) may extinguish building b (§10.1: integer-exact distance to the centroid).
@@ -53,19 +58,37 @@ class FireExecutor {
 
   /// The action of this cycle for the agent `world.self()`: `target` is a building to put out (0 = none),
   /// `search_goal` a building to go and look at when there is no target (0 = none).
-  FireAction act(const WorldModel& world, EntityId target, EntityId search_goal);
+  /// `planned` are the fires the team's plan covers: when the target is out of range, a planned fire within
+  /// range is sprayed first (every fire in range when `planned` is empty), as a brigade that walks past a
+  /// fire it could put out loses the step it walks.
+  FireAction act(const WorldModel& world, EntityId target, EntityId search_goal,
+                 const std::vector<EntityId>& planned = {});
   /// True while the brigade is on its way to, or resting at, a water source.
   bool refilling() const { return refilling_; }
+  /// Moves in a row that made no progress (blockades, §traffic3 gives no error).
+  int stuck_moves() const { return stuck_; }
+  /// Areas currently kept out of the routes because a move into them made no progress.
+  std::size_t blocked_areas(int now) const;
   /// The rules in force.
   const FireRules& rules() const { return rules_; }
 
  private:
-  FireAction move_along(const AreaPath& path, const char* why) const;
+  FireAction move_along(const AreaPath& path, const char* why);
+  void note_progress(EntityId pos, std::pair<std::int64_t, std::int64_t> xy, int now);
+  double penalty(const WorldModel& world, EntityId area) const;
+  EntityId fire_in_range(const WorldModel& world, std::pair<std::int64_t, std::int64_t> xy,
+                         const std::vector<EntityId>* only = nullptr) const;
 
   const AreaRouter* router_;
   FireRules rules_;
   ExecutorSettings settings_;
   bool refilling_ = false;
+  std::vector<EntityId> last_path_;              // the last move's path (empty: the last action was no move)
+  std::pair<std::int64_t, std::int64_t> last_xy_{0, 0};
+  int last_move_at_ = -1;
+  int stuck_ = 0;
+  int trapped_until_ = -1;
+  std::unordered_map<EntityId, int> blocked_until_;  // area -> last cycle it is avoided
 };
 
 }  // namespace rcrs::agent

@@ -63,7 +63,7 @@ CycleOutput FireStationAgent::handle_sense(const KASense& sense) {
       out.extras.push_back(AKSubscribe{.agent_id = 0, .time = 0, .channels = {radio_.channel}});
       subscribed_ = true;
     }
-    const TeamPlan p = planner_->plan(world(), world().brigades(), context().budget.next(t));
+    const TeamPlan p = planner_->plan(world(), world().active_brigades(), context().budget.next(t));
     rec.status = std::string(planner::to_string(p.status));
     rec.plan_ms = p.plan_ms;
     rec.fires = p.fires;

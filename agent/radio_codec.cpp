@@ -122,22 +122,31 @@ Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const 
   put_varint(out, static_cast<std::uint32_t>(msg.time));
   put_varint(out, pos->second);
   put_varint(out, static_cast<std::uint32_t>(std::max(0, msg.water) / 100));
+  out.push_back(msg.immobile ? 1 : 0);  // flags (version 2)
   // Count first: decide how many entries fit (count varint is ≤ 2 bytes for any sane list).
-  std::vector<std::pair<std::uint32_t, std::uint8_t>> entries;
+  struct Entry {
+    std::uint32_t index;
+    std::uint8_t state;
+    std::uint8_t temperature;  // /10, 255 = unknown
+  };
+  std::vector<Entry> entries;
   std::size_t size = out.size() + 1 /*crc*/;
   for (const auto& f : msg.fires) {
     const auto b = building_index_.find(f.building);
     if (b == building_index_.end() || f.fieryness < 0 || f.fieryness > 8) continue;
-    const std::size_t need = varint_size(b->second) + 1;
+    const std::size_t need = varint_size(b->second) + 2;
     if (size + need + varint_size(static_cast<std::uint32_t>(entries.size() + 1)) > max_bytes) break;
     const int age = std::clamp(f.age, 0, kMaxAge);
-    entries.emplace_back(b->second, static_cast<std::uint8_t>((age << 4) | f.fieryness));
+    const int t10 = f.temperature < 0 ? 255 : std::min(254, f.temperature / 10);
+    entries.push_back({b->second, static_cast<std::uint8_t>((age << 4) | f.fieryness),
+                       static_cast<std::uint8_t>(t10)});
     size += need;
   }
   put_varint(out, static_cast<std::uint32_t>(entries.size()));
-  for (const auto& [idx, state] : entries) {
-    put_varint(out, idx);
-    out.push_back(state);
+  for (const Entry& e : entries) {
+    put_varint(out, e.index);
+    out.push_back(e.state);
+    out.push_back(e.temperature);
   }
   out.push_back(crc8(out));
   if (out.size() > max_bytes) return {};
@@ -191,20 +200,23 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
     ReportMessage m;
     m.time = static_cast<int>(time);
     std::uint32_t pos = 0, water = 0, n = 0;
-    if (!r.varint(pos) || pos >= areas_.size() || !r.varint(water) || water > 10000000 || !r.varint(n)) {
+    std::uint8_t flags = 0;
+    if (!r.varint(pos) || pos >= areas_.size() || !r.varint(water) || water > 10000000 || !r.byte(flags) ||
+        flags > 1 || !r.varint(n)) {
       return std::nullopt;
     }
+    m.immobile = (flags & 1) != 0;
     if (n > buildings_.size()) return std::nullopt;
     m.position = areas_[pos];
     m.water = static_cast<int>(water) * 100;
     m.fires.reserve(n);
     for (std::uint32_t i = 0; i < n; ++i) {
       std::uint32_t b = 0;
-      std::uint8_t state = 0;
-      if (!r.varint(b) || b >= buildings_.size() || !r.byte(state)) return std::nullopt;
+      std::uint8_t state = 0, t10 = 0;
+      if (!r.varint(b) || b >= buildings_.size() || !r.byte(state) || !r.byte(t10)) return std::nullopt;
       const int fieryness = state & 0x0F;
       if (fieryness > 8) return std::nullopt;
-      m.fires.push_back({buildings_[b], fieryness, state >> 4});
+      m.fires.push_back({buildings_[b], fieryness, state >> 4, t10 == 255 ? -1 : t10 * 10});
     }
     if (!r.done()) return std::nullopt;
     return RadioMessage{std::move(m)};

@@ -25,6 +25,7 @@ struct FireReportEntry {
   EntityId building = 0;  ///< Building id.
   int fieryness = 0;      ///< 0..8 as seen (0 and 4..8 tell the others it is not burning).
   int age = 0;            ///< Cycles between the observation and the report's time, saturated at 15.
+  int temperature = -1;   ///< TEMPERATURE seen, in steps of 10 up to 2540 (−1: not known).
   bool operator==(const FireReportEntry&) const = default;
 };
 
@@ -34,6 +35,7 @@ struct ReportMessage {
   EntityId position = 0;               ///< The sender's area.
   int water = 0;                       ///< The sender's tank (rounded down to 100).
   std::vector<FireReportEntry> fires;  ///< Buildings, most important first.
+  bool immobile = false;               ///< The sender is buried or dead: plan without it.
   bool operator==(const ReportMessage&) const = default;
 };
 
@@ -58,7 +60,7 @@ using RadioMessage = std::variant<ReportMessage, AssignmentMessage>;
 class RadioCodec {
  public:
   /// The codec version written in every message; other versions are ignored.
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
   /// Bytes of framing around a payload (header byte, fingerprint, CRC).
   static constexpr std::size_t kOverhead = 3;
   /// Largest age a report carries (older observations say 15).

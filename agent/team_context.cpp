@@ -20,9 +20,9 @@ std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double bu
   }
   if (const auto it = cache_.find(h); it != cache_.end()) return it->second;
   auto data = std::make_shared<MapData>();
-  PlanningGraphOptions opt;
+  map::PlanningGraphOptions opt;
   opt.near_radius_m = near_radius_m;
-  data->graph = std::make_shared<const PlanningGraph>(PlanningGraph::build(world, opt));
+  data->graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world, opt));
   data->router = AreaRouter(world, building_penalty);
   data->codec = RadioCodec(world);
   ++builds_;

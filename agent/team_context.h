@@ -12,7 +12,7 @@
 #include "agent/agent_config.h"
 #include "agent/area_router.h"
 #include "agent/decision_log.h"
-#include "agent/planning_graph.h"
+#include "rcrs_map/planning_graph.h"
 #include "agent/radio_codec.h"
 #include "planner/planner.h"
 #include "rcrs_protocol/entity.h"
@@ -21,7 +21,7 @@ namespace rcrs::agent {
 
 /// The static structures of one map, shared read-only by every agent on it.
 struct MapData {
-  std::shared_ptr<const PlanningGraph> graph;  ///< Planner world and id ↔ index maps.
+  std::shared_ptr<const map::PlanningGraph> graph;  ///< Planner world and id ↔ index maps.
   AreaRouter router;                           ///< Paths for AKMove.
   RadioCodec codec;                            ///< The team's radio codec.
 };

@@ -13,7 +13,7 @@ EntityId TeamPlan::target_of(EntityId brigade) const {
   return it == targets.end() || it->second.empty() ? 0 : it->second.front();
 }
 
-TeamPlanner::TeamPlanner(std::shared_ptr<const PlanningGraph> graph, TeamPlannerSettings settings,
+TeamPlanner::TeamPlanner(std::shared_ptr<const map::PlanningGraph> graph, TeamPlannerSettings settings,
                          FireRules rules, std::shared_ptr<spdlog::logger> logger)
     : graph_(std::move(graph)),
       settings_(std::move(settings)),
@@ -37,14 +37,19 @@ double TeamPlanner::water_need(const WorldModel& world, const KnownFire& fire) c
   const Entity* e = world.entity(fire.building);
   double area = e != nullptr ? e->total_area().value_or(e->ground_area().value_or(100)) : 100;
   area = std::max(area, 10.0);
-  // Calibration (water_effectiveness.csv): ~3000 per 200-500 m² when young, growing fast with time burnt.
-  const double factor =
-      1.0 + settings_.water_growth * std::max(0, fire.burning_for) + 0.5 * (fire.fieryness - 1);
-  return std::max<double>(rules_.max_sum, area * settings_.water_per_m2 * factor);
+  // resq-fire: water removes 20 energy per unit and the energy is temperature x capacity (∝ volume), so the
+  // need grows with total area and temperature (calibration: 500 m² at 100° -> 9000 in one step, 200 m² at
+  // 286° -> 12000). An unseen temperature is estimated from how long the fire has burnt.
+  double temp = fire.temperature >= 0
+                    ? fire.temperature + settings_.water_heat_rate * std::max(0, fire.temperature_age)
+                    : 100.0 + settings_.water_heat_rate * std::max(0, fire.burning_for);
+  temp = std::clamp(temp, 60.0, 900.0);
+  return std::max<double>(rules_.max_sum, settings_.water_per_m2_degree * area * temp);
 }
 
 planner::State TeamPlanner::build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
-                                        std::vector<EntityId>& order, int& left_for_water) const {
+                                        std::vector<EntityId>& order, int& left_for_water,
+                                        int* hopeless) const {
   const planner::World& pw = *graph_->world();
   const auto n = static_cast<std::size_t>(pw.size());
   planner::State s;
@@ -56,6 +61,7 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
   order.clear();
   left_for_water = 0;
   double team_water = 0;
+  double team_rate = 0;  // water the team can put on one fire per cycle
   for (const EntityId fb : brigades) {
     const BrigadeKnowledge* k = world.brigade(fb);
     EntityId pos = k != nullptr ? k->position : 0;
@@ -72,12 +78,16 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
     s.agent_vertex.push_back(v);
     s.agent_water.push_back(std::max(0, water));
     team_water += std::max(0, water);
+    team_rate += std::min(std::max(0, water), rules_.max_sum);
   }
+  if (hopeless != nullptr) *hopeless = 0;
+  const bool finite = world.water_sources().empty();
   struct Candidate {
     int v;
     double need;
     double weight;
     double value;
+    bool young;
   };
   std::vector<Candidate> fires;
   for (const KnownFire& f : world.fires(settings_.confidence_min)) {
@@ -89,17 +99,25 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
       const BuildingKnowledge* k = world.building(graph_->id_of(nb.vertex));
       if (k != nullptr && !k->burning() && k->fieryness < 4) value += 0.5 * pw.vertex(nb.vertex).area_m2;
     }
-    fires.push_back({v, water_need(world, f), f.confidence, value});
+    const double need = water_need(world, f);
+    if (finite && need > settings_.water_max_rounds * team_rate) {
+      if (hopeless != nullptr) ++*hopeless;  // cannot be put out in time: the water would be wasted
+      continue;
+    }
+    fires.push_back({v, need, f.confidence, value, f.burning_for <= settings_.young_cycles});
   }
-  if (world.water_sources().empty() && !fires.empty()) {
-    // Finite water: keep the fires that save the most area per unit of water, as far as the water goes.
+  if (finite && !fires.empty()) {
+    // Finite water: keep the fires that save the most area per unit of water, as far as the water goes; fires
+    // that have burnt a while may not touch the reserve kept for fires that start later.
     std::sort(fires.begin(), fires.end(), [](const Candidate& a, const Candidate& b) {
-      return a.value * a.weight / a.need > b.value * b.weight / b.need;
+      const double va = a.value * a.weight / a.need, vb = b.value * b.weight / b.need;
+      return va != vb ? va > vb : a.v < b.v;
     });
+    const double reserve = settings_.water_reserve * team_water;
     double left = team_water;
     std::vector<Candidate> kept;
     for (const auto& c : fires) {
-      if (c.need <= left || kept.empty()) {
+      if (c.need <= left - (c.young ? 0.0 : reserve)) {
         kept.push_back(c);
         left -= c.need;
       } else {
@@ -125,7 +143,7 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>&
   TeamPlan out;
   std::vector<EntityId> order;
   const auto start = std::chrono::steady_clock::now();
-  const planner::State state = build_state(world, brigades, order, out.fires_left_for_water);
+  const planner::State state = build_state(world, brigades, order, out.fires_left_for_water, &out.fires_hopeless);
   out.fires = static_cast<int>(state.burning_vertices().size());
   if (order.empty()) {
     out.status = planner::PlannerStatus::kInvalidInput;
@@ -143,11 +161,27 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>&
   out.plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.status = p.status;
   out.message = p.message;
+  std::unordered_map<int, int> load;  // fire vertex -> brigades kept on it
   for (std::size_t i = 0; i < order.size() && i < p.agents.size(); ++i) {
     std::vector<EntityId> ids;
-    for (const int v : p.agents[i].targets) {
-      if (graph_->world()->valid(v) && state.is_burning(v)) ids.push_back(graph_->id_of(v));
+    // Commitment: with the radio's two-cycle delay, a brigade sent back and forth between fires sprays
+    // nothing; it keeps its last target while that is still planned for (burning, funded, not hopeless) and
+    // the fire's need still calls for it.
+    const auto last = last_target_.find(order[i]);
+    if (settings_.keep_targets && last != last_target_.end() && last->second != 0) {
+      const int v = graph_->index_of(last->second);
+      const double per = std::max(1, rules_.max_sum);
+      if (v >= 0 && state.is_burning(v) && load[v] < std::max(1.0, std::ceil(state.need(v) / per))) {
+        ids.push_back(last->second);
+        ++load[v];
+      }
     }
+    for (const int v : p.agents[i].targets) {
+      if (graph_->world()->valid(v) && state.is_burning(v) && (ids.empty() || graph_->id_of(v) != ids.front())) {
+        ids.push_back(graph_->id_of(v));
+      }
+    }
+    last_target_[order[i]] = ids.empty() ? 0 : ids.front();
     out.targets[order[i]] = std::move(ids);
   }
   return out;

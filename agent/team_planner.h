@@ -3,7 +3,10 @@
 /// buildings with confidence and water need, brigade positions and water), calls `plan(state, deadline)` of
 /// the configured planner and maps the dense indices back to kernel ids. With no refuge or hydrant on the
 /// map the team's water is finite: fires are then ranked by building area saved per unit of water needed and
-/// only those the team's remaining water can cover are planned for.
+/// only those the team's remaining water can cover are planned for, with a reserve for fires that start
+/// later; a fire whose need the team cannot deliver within `water_max_rounds` cycles is left alone (its
+/// energy grows faster than the water removes it: the calibration's 843 m² building took 144,000 units from
+/// one brigade and still burnt down).
 
 #include <spdlog/logger.h>
 
@@ -14,7 +17,7 @@
 #include <vector>
 
 #include "agent/fire_executor.h"
-#include "agent/planning_graph.h"
+#include "rcrs_map/planning_graph.h"
 #include "agent/world_model.h"
 #include "planner/planner.h"
 
@@ -24,8 +27,12 @@ namespace rcrs::agent {
 struct TeamPlannerSettings {
   std::string planner = "spatap_ext";         ///< Registered planner name.
   std::map<std::string, std::string> params;  ///< Planner parameter overrides.
-  double water_per_m2 = 12.0;                 ///< Water a young fire needs per m² of total area.
-  double water_growth = 0.12;                 ///< Relative extra need per cycle burnt.
+  double water_per_m2_degree = 0.18;          ///< Need per m² of total area and degree of temperature.
+  double water_heat_rate = 25;                ///< Degrees gained per cycle (temperature estimates).
+  double water_reserve = 0.1;                 ///< Finite water: share kept for fires that start later.
+  double water_max_rounds = 2;                ///< A fire is fought only if deliverable within this many cycles.
+  int young_cycles = 3;                       ///< Fires burning this long or less may use the reserve.
+  bool keep_targets = true;                   ///< A brigade keeps its last target while it is still planned.
   double confidence_min = 0.15;               ///< Fires below this confidence are left out.
   int timesteps = 300;                        ///< Run length (for steps_left).
   double spread_risk_m = 20.0;                ///< Near buildings within this count as area a fire threatens.
@@ -39,6 +46,7 @@ struct TeamPlan {
   std::unordered_map<EntityId, std::vector<EntityId>> targets;           ///< Brigade → ordered buildings.
   int fires = 0;                 ///< Burning buildings given to the planner.
   int fires_left_for_water = 0;  ///< Known fires left out because the finite water cannot cover them.
+  int fires_hopeless = 0;        ///< Known fires left out because the team cannot deliver their need in time.
   /// The brigade's first target, or 0.
   EntityId target_of(EntityId brigade) const;
 };
@@ -48,7 +56,7 @@ class TeamPlanner {
  public:
   /// A planner over a shared planning graph; throws std::invalid_argument (naming planner or parameter) when
   /// the planner or a parameter is unknown.
-  TeamPlanner(std::shared_ptr<const PlanningGraph> graph, TeamPlannerSettings settings, FireRules rules,
+  TeamPlanner(std::shared_ptr<const map::PlanningGraph> graph, TeamPlannerSettings settings, FireRules rules,
               std::shared_ptr<spdlog::logger> logger = nullptr);
 
   /// Plans for `brigades` (those with a known position) by `deadline`; never throws.
@@ -57,16 +65,17 @@ class TeamPlanner {
 
   /// The state the planner would get, and the brigade ids in its agent order (exposed for tests).
   planner::State build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
-                             std::vector<EntityId>& order, int& left_for_water) const;
+                             std::vector<EntityId>& order, int& left_for_water, int* hopeless = nullptr) const;
   /// The water a known fire still needs (RCRS units).
   double water_need(const WorldModel& world, const KnownFire& fire) const;
 
  private:
-  std::shared_ptr<const PlanningGraph> graph_;
+  std::shared_ptr<const map::PlanningGraph> graph_;
   TeamPlannerSettings settings_;
   FireRules rules_;
   std::shared_ptr<spdlog::logger> log_;
   std::unique_ptr<planner::Planner> planner_;
+  std::unordered_map<EntityId, EntityId> last_target_;  // brigade -> its first target in the last plan
 };
 
 }  // namespace rcrs::agent

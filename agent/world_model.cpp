@@ -11,6 +11,18 @@ namespace {
 std::int64_t cell_key(std::int64_t cx, std::int64_t cy) {
   return (cx << 32) ^ (cy & 0xFFFFFFFF);
 }
+
+/// Shoelace area (mm², absolute) of a closed polygon given as x0,y0,x1,y1,...
+double polygon_area(const std::vector<double>& xy) {
+  const std::size_t n = xy.size() / 2;
+  if (n < 3) return 0;
+  double a = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    a += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+  }
+  return std::abs(a) / 2;
+}
 }  // namespace
 
 double distance_mm(std::pair<std::int64_t, std::int64_t> a, std::pair<std::int64_t, std::int64_t> b) {
@@ -74,7 +86,7 @@ const BrigadeKnowledge* WorldModel::brigade(EntityId id) const {
   return it == brigade_known_.end() ? nullptr : &it->second;
 }
 
-void WorldModel::observe(EntityId b, int fieryness, int time, bool own) {
+void WorldModel::observe(EntityId b, int fieryness, int time, bool own, int temperature) {
   auto it = known_.find(b);
   if (it == known_.end()) return;
   BuildingKnowledge& k = it->second;
@@ -82,6 +94,10 @@ void WorldModel::observe(EntityId b, int fieryness, int time, bool own) {
   const bool changed = k.fieryness != fieryness || k.observed_at < 0;
   k.fieryness = fieryness;
   k.observed_at = std::max(k.observed_at, time);
+  if (temperature >= 0 && time >= k.temperature_at) {
+    k.temperature = temperature;
+    k.temperature_at = time;
+  }
   if (k.burning()) {
     if (!was_burning || k.burning_since < 0) k.burning_since = time;
   } else {
@@ -123,20 +139,81 @@ void WorldModel::apply_sense(int time, const ChangeSet& changes) {
       bool has_fieryness = false;
       for (const auto& p : c.properties) has_fieryness |= p.urn == urn::prop::kFieryness;
       if (has_fieryness) {
-        observe(c.id, e->fieryness().value_or(0), time, true);
+        observe(c.id, e->fieryness().value_or(0), time, true, e->get_int(urn::prop::kTemperature).value_or(-1));
         seen_now_.push_back(c.id);
       }
     } else if (e->urn() == urn::entity::kFireBrigade) {
-      auto& k = brigade_known_[c.id];
-      if (std::find(brigades_.begin(), brigades_.end(), c.id) == brigades_.end()) {
-        brigades_.insert(std::upper_bound(brigades_.begin(), brigades_.end(), c.id), c.id);
-      }
-      k.position = e->position().value_or(k.position);
-      if (const auto w = e->water()) k.water = *w;
-      k.observed_at = time;
+      observe_brigade(c.id, *e, time);
+    } else if (e->urn() == urn::entity::kRoad || e->urn() == urn::entity::kHydrant) {
+      update_cover(c.id);
+    } else if (e->urn() == urn::entity::kBlockade) {
+      if (const auto road = e->get_int(urn::prop::kPosition)) update_cover(*road);
     }
   }
+  if (!changes.deletes.empty()) {
+    // A cleared blockade: recompute the roads known to be blocked.
+    std::vector<EntityId> roads;
+    for (const auto& [road, share] : cover_) roads.push_back(road);
+    for (const EntityId road : roads) update_cover(road);
+  }
   if (const auto me = xy(self_)) mark_covered(me->first, me->second, time);
+}
+
+void WorldModel::observe_brigade(EntityId fb, const Entity& e, int time) {
+  auto& k = brigade_known_[fb];
+  if (std::find(brigades_.begin(), brigades_.end(), fb) == brigades_.end()) {
+    brigades_.insert(std::upper_bound(brigades_.begin(), brigades_.end(), fb), fb);
+  }
+  k.position = e.position().value_or(k.position);
+  if (const auto w = e.water()) k.water = *w;
+  if (const auto b = e.get_int(urn::prop::kBuriedness)) k.buriedness = *b;
+  if (const auto hp = e.get_int(urn::prop::kHp)) k.hp = *hp;
+  k.observed_at = time;
+}
+
+void WorldModel::update_cover(EntityId road) {
+  const Entity* r = table_.find(road);
+  const auto* list = r != nullptr ? r->get_int_list(urn::prop::kBlockades) : nullptr;
+  if (list == nullptr || list->empty()) {
+    cover_.erase(road);
+    return;
+  }
+  std::vector<double> outline;
+  for (const Edge& ed : r->edges()) {
+    outline.push_back(static_cast<double>(ed.start_x));
+    outline.push_back(static_cast<double>(ed.start_y));
+  }
+  const double road_area = polygon_area(outline);
+  double covered = 0;
+  for (const EntityId b : *list) {
+    const Entity* be = table_.find(b);
+    const auto* apexes = be != nullptr ? be->get_int_list(urn::prop::kApexes) : nullptr;
+    if (apexes == nullptr) {
+      covered += 0.25 * road_area;  // listed but not seen in detail: assume a partial block
+      continue;
+    }
+    covered += polygon_area(std::vector<double>(apexes->begin(), apexes->end()));
+  }
+  cover_[road] = road_area > 0 ? std::clamp(covered / road_area, 0.01, 1.0) : 1.0;
+}
+
+double WorldModel::blockade_cover(EntityId area) const {
+  const auto it = cover_.find(area);
+  return it == cover_.end() ? 0.0 : it->second;
+}
+
+std::vector<EntityId> WorldModel::active_brigades() const {
+  std::vector<EntityId> out;
+  for (const EntityId fb : brigades_) {
+    const BrigadeKnowledge* k = brigade(fb);
+    if (k == nullptr || k->can_act()) out.push_back(fb);
+  }
+  return out;
+}
+
+bool WorldModel::self_immobile() const {
+  const BrigadeKnowledge* k = brigade(self_);
+  return k != nullptr && !k->can_act();
 }
 
 void WorldModel::apply_report(EntityId sender, const ReportMessage& report, int now) {
@@ -148,13 +225,18 @@ void WorldModel::apply_report(EntityId sender, const ReportMessage& report, int 
     bk.position = report.position;
     bk.water = report.water;
     bk.observed_at = report.time;
+    if (report.immobile) {
+      bk.buriedness = std::max(1, bk.buriedness);
+    } else {
+      bk.buriedness = 0;  // the sender says it can act
+    }
     if (const auto p = xy(report.position)) mark_covered(p->first, p->second, report.time);
   }
   for (const auto& f : report.fires) {
     const int when = report.time - f.age;
     const auto it = known_.find(f.building);
     if (it == known_.end() || when <= it->second.observed_at) continue;
-    observe(f.building, f.fieryness, when, false);
+    observe(f.building, f.fieryness, when, false, f.temperature);
   }
 }
 
@@ -174,7 +256,8 @@ std::vector<KnownFire> WorldModel::fires(double min_confidence) const {
     if (age > settings_.report_max_age) continue;
     const double c = confidence(b);
     if (c < min_confidence) continue;
-    out.push_back({b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c});
+    out.push_back({b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c, k.temperature,
+                   k.temperature_at >= 0 ? now_ - k.temperature_at : 0});
   }
   return out;
 }
@@ -193,9 +276,10 @@ std::vector<FireReportEntry> WorldModel::report_entries() const {
     if (age > RadioCodec::kMaxAge) continue;
     if (k.burning()) {
       const Entity* e = table_.find(b);
-      items.push_back({{b, k.fieryness, age}, e ? e->total_area().value_or(0) : 0, true});
+      const int temp = k.temperature_at == k.self_seen_at ? k.temperature : -1;
+      items.push_back({{b, k.fieryness, age, temp}, e ? e->total_area().value_or(0) : 0, true});
     } else if (k.changed_at >= 0 && now_ - k.changed_at <= 3 && k.fieryness != 0) {
-      items.push_back({{b, k.fieryness, age}, 0, false});
+      items.push_back({{b, k.fieryness, age, -1}, 0, false});
     }
   }
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {

@@ -22,6 +22,8 @@ struct BuildingKnowledge {
   int covered_at = -1;     ///< Last cycle some team mate was close enough to see it (search coverage).
   int burning_since = -1;  ///< First cycle of the current burning spell, −1 when not burning.
   int changed_at = -1;     ///< Cycle of the last own observation that changed the fieryness.
+  int temperature = -1;    ///< Last known TEMPERATURE (−1 never known).
+  int temperature_at = -1; ///< Cycle of that temperature.
   /// True when the last known fieryness is 1..3.
   bool burning() const { return fieryness >= 1 && fieryness <= 3; }
 };
@@ -31,6 +33,10 @@ struct BrigadeKnowledge {
   EntityId position = 0;  ///< Area.
   int water = 0;          ///< Tank.
   int observed_at = -1;   ///< Cycle of the information.
+  int buriedness = 0;     ///< BURIEDNESS last seen or reported (> 0: the kernel drops all its commands).
+  int hp = 10000;         ///< HP last seen (0: dead).
+  /// True when the brigade can act (not buried, not dead).
+  bool can_act() const { return buriedness <= 0 && hp > 0; }
 };
 
 /// A burning building as the planner should see it.
@@ -40,6 +46,8 @@ struct KnownFire {
   int age = 0;            ///< Cycles since the observation.
   int burning_for = 0;    ///< Cycles it is known to have burnt.
   double confidence = 1;  ///< 0..1, decaying with age.
+  int temperature = -1;   ///< Last known temperature (−1 unknown).
+  int temperature_age = 0;  ///< Cycles since that temperature was known.
 };
 
 /// Settings of the knowledge bookkeeping.
@@ -86,6 +94,15 @@ class WorldModel {
   /// Knowledge of one brigade, or nullptr.
   const BrigadeKnowledge* brigade(EntityId id) const;
 
+  /// The brigades that can act as far as this agent knows (not buried, not dead), ascending.
+  std::vector<EntityId> active_brigades() const;
+  /// True when this agent itself is buried or dead (its commands would all be dropped).
+  bool self_immobile() const;
+  /// Share (0..1) of a road's area covered by the blockades this agent knows of; 0 for other areas.
+  double blockade_cover(EntityId area) const;
+  /// Roads with at least one known blockade.
+  std::size_t blocked_road_count() const { return cover_.size(); }
+
   /// Confidence (0..1) in the building's last known state, by its age.
   double confidence(EntityId building) const;
   /// The burning buildings with confidence ≥ `min_confidence`, by id.
@@ -98,7 +115,9 @@ class WorldModel {
 
  private:
   void mark_covered(std::int64_t x, std::int64_t y, int time);
-  void observe(EntityId b, int fieryness, int time, bool own);
+  void observe(EntityId b, int fieryness, int time, bool own, int temperature = -1);
+  void observe_brigade(EntityId fb, const Entity& e, int time);
+  void update_cover(EntityId road);
 
   EntityId self_ = 0;
   int now_ = 0;
@@ -111,6 +130,7 @@ class WorldModel {
   std::unordered_map<EntityId, BuildingKnowledge> known_;
   std::unordered_map<EntityId, BrigadeKnowledge> brigade_known_;
   std::vector<EntityId> seen_now_;
+  std::unordered_map<EntityId, double> cover_;  // roads with known blockades -> covered share
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;
   std::int64_t cell_ = 30000;

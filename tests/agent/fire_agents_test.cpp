@@ -120,19 +120,24 @@ TEST(FireBrigadeAgent, NothingBeforeIgnoreUntilThenOneStampedActionPerCycle) {
 TEST(FireBrigadeAgent, FollowsStationAssignmentsAndIgnoresForgedOrGarbledRadio) {
   Harness<FireBrigadeAgent> h(301);
   h.connect();
-  ChangeSet me;
-  me.changes = {see_self(301, 1, 0, 0, 15000)};
-  h.sense(3, me);
+  // The brigade keeps to road 1 but its position changes by 3 m a cycle: its moves make progress (a brigade
+  // that does not budge after a move takes the next area for blocked, see FireExecutor's tests).
+  auto at = [](int t) {
+    ChangeSet c;
+    c.changes = {see_self(301, 1, (t % 2) * 3000, 0, 15000)};
+    return c;
+  };
+  h.sense(3, at(3));
   // A forged assignment from a brigade, an empty message and random bytes: all ignored.
   const Bytes forged = h.codec.encode(AssignmentMessage{3, {{301, 106}}}, 100);
   std::vector<AKSpeak> noise = {AKSpeak{302, 3, 1, forged}, AKSpeak{400, 3, 1, {}},
                                 AKSpeak{400, 3, 1, {0x11, 0x22}}};
-  auto out = h.sense(4, me, noise);
+  auto out = h.sense(4, at(4), noise);
   EXPECT_EQ(actions_in(out), 1);
   EXPECT_EQ(h.agent->assigned_cycles(), 0);
   // The station's assignment is followed: target 105 is 81 m away → the brigade moves towards it.
   const Bytes real = h.codec.encode(AssignmentMessage{4, {{301, 105}, {302, 0}}}, 100);
-  out = h.sense(5, me, {AKSpeak{400, 4, 1, real}});
+  out = h.sense(5, at(5), {AKSpeak{400, 4, 1, real}});
   EXPECT_EQ(h.agent->assigned_cycles(), 1);
   const AKMove* mv = nullptr;
   for (const auto& m : out) {
@@ -144,23 +149,26 @@ TEST(FireBrigadeAgent, FollowsStationAssignmentsAndIgnoresForgedOrGarbledRadio) 
   EXPECT_GE(mv->path.back(), 3);  // a road from which 105 is within range
   // No newer assignment: followed for the timeout (3 cycles after its time 4), then the brigade falls back.
   const int before = h.agent->fallback_cycles();
-  h.sense(6, me);
-  h.sense(7, me);
+  h.sense(6, at(6));
+  h.sense(7, at(7));
   EXPECT_EQ(h.agent->assigned_cycles(), 3);
-  h.sense(8, me);
-  h.sense(9, me);
+  h.sense(8, at(8));
+  h.sense(9, at(9));
   EXPECT_EQ(h.agent->fallback_cycles(), before + 2);
 }
 
 TEST(FireBrigadeAgent, DecentralisedBrigadesShareReportsAndPlanForTheTeam) {
   Harness<FireBrigadeAgent> h(302, "decentralised");
   h.connect();
-  ChangeSet me;
-  me.changes = {see_self(302, 2, 20000, 0, 15000)};
-  h.sense(3, me);
+  auto at = [](int t) {
+    ChangeSet c;
+    c.changes = {see_self(302, 2, 20000 + (t % 2) * 3000, 0, 15000)};
+    return c;
+  };
+  h.sense(3, at(3));
   // 301 reports a fire at 106 that 302 cannot see: 302's model takes it, and the plan sends 302 there.
   const Bytes report = h.codec.encode(ReportMessage{3, 1, 15000, {{106, 1, 0}}}, 100);
-  const auto out = h.sense(4, me, {AKSpeak{301, 3, 1, report}});
+  const auto out = h.sense(4, at(4), {AKSpeak{301, 3, 1, report}});
   ASSERT_EQ(actions_in(out), 1);
   EXPECT_EQ(h.agent->fallback_cycles(), 0);
   ASSERT_TRUE(h.agent->finished() == false);
@@ -249,7 +257,7 @@ TEST(TeamPlanner, FiniteWaterGoesWhereItSavesTheMostArea) {
   ChangeSet cs;
   for (EntityId b = 101; b <= 106; ++b) cs.changes.push_back(see_building(b, 1));
   w.apply_sense(3, cs);
-  auto graph = std::make_shared<const PlanningGraph>(PlanningGraph::build(w.table()));
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
   TeamPlannerSettings s;
   s.planner = "greedy";
   TeamPlanner tp(graph, s, FireRules{});
@@ -266,13 +274,66 @@ TEST(TeamPlanner, FiniteWaterGoesWhereItSavesTheMostArea) {
   // With a refuge every known fire is planned.
   WorldModel w2(301, chain_world(2, true, true, 6000));
   w2.apply_sense(3, cs);
-  auto graph2 = std::make_shared<const PlanningGraph>(PlanningGraph::build(w2.table()));
+  auto graph2 = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w2.table()));
   TeamPlanner tp2(graph2, s, FireRules{});
   const planner::State st2 = tp2.build_state(w2, {301, 302}, order, left);
   EXPECT_EQ(left, 0);
   EXPECT_EQ(st2.burning_vertices().size(), 6u);
   const TeamPlan p = tp2.plan(w2, {301, 302}, planner::Deadline::in(std::chrono::milliseconds(50)));
   EXPECT_NE(p.target_of(301), 0);
+}
+
+TEST(TeamPlanner, WaterNeedGrowsWithAreaAndTemperatureAndHopelessFiresAreLeftAlone) {
+  auto entities = chain_world(2, /*refuge=*/false, true, 15000);
+  WorldModel w(301, entities);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  TeamPlanner tp(graph, s, FireRules{});
+  KnownFire young{106, 1, 0, 0, 1.0, 100, 0};  // 600 m² at 100 degrees
+  KnownFire hot = young;
+  hot.temperature = 400;
+  EXPECT_NEAR(tp.water_need(w, young), 0.18 * 600 * 100, 1e-6);
+  EXPECT_NEAR(tp.water_need(w, hot), 0.18 * 600 * 400, 1e-6);
+  KnownFire small{101, 1, 0, 0, 1.0, 100, 0};
+  EXPECT_EQ(tp.water_need(w, small), 3000.0);  // never below one spray
+  KnownFire unseen{106, 1, 0, 4, 1.0, -1, 0};  // temperature unknown: estimated from 4 cycles of burning
+  EXPECT_NEAR(tp.water_need(w, unseen), 0.18 * 600 * (100 + 4 * 25), 1e-6);
+  // Two brigades deliver 6000 a cycle: 106 at 400 degrees needs 43200 > 2 x 6000, so it is left alone and the
+  // water goes to 101.
+  ChangeSet cs;
+  EntityChange c106 = see_building(106, 1);
+  c106.properties[1] = Property{urn::prop::kTemperature, 400};
+  cs.changes = {c106, see_building(101, 1)};
+  w.apply_sense(3, cs);
+  std::vector<EntityId> order;
+  int left = 0, hopeless = 0;
+  const planner::State st = tp.build_state(w, {301, 302}, order, left, &hopeless);
+  EXPECT_EQ(hopeless, 1);
+  EXPECT_FALSE(st.is_burning(graph->index_of(106)));
+  EXPECT_TRUE(st.is_burning(graph->index_of(101)));
+}
+
+TEST(TeamPlanner, BuriedBrigadesDropOutOfThePlan) {
+  auto entities = chain_world(3, true, true, 15000);
+  WorldModel w(301, entities);
+  ChangeSet cs;
+  EntityChange buried;
+  buried.id = 302;
+  buried.urn = urn::entity::kFireBrigade;
+  buried.properties.push_back(Property{urn::prop::kBuriedness, 30});
+  cs.changes = {buried, see_building(103, 1)};
+  w.apply_sense(3, cs);
+  EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301, 303}));
+  EXPECT_FALSE(w.self_immobile());
+  // A report from 303 saying it is buried takes it out too; a later report that it can act brings it back.
+  ReportMessage r{3, 3, 15000, {}, true};
+  w.apply_report(303, r, 4);
+  EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301}));
+  r.time = 4;
+  r.immobile = false;
+  w.apply_report(303, r, 5);
+  EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301, 303}));
 }
 
 TEST(CycleBudget, SplitsTheCycleOverThePlanners) {

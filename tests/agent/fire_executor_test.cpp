@@ -101,5 +101,109 @@ TEST(FireExecutor, SearchesTowardsAGoal) {
   EXPECT_EQ(a.why, "search");
 }
 
+TEST(FireExecutor, AMoveWithoutProgressIsReroutedThenTheBrigadeSpraysWhatIsInRange) {
+  Fixture f;
+  FireExecutor ex(&f.router, FireRules{3000, 20000, 15000}, ExecutorSettings{});
+  ChangeSet cs;
+  cs.changes = {see_building(101, 1), see_building(105, 1)};
+  f.world.apply_sense(3, cs);
+  f.place(1, 0, 0, 15000, 3);
+  // Only 105 is in the team's plan: 101, in range, is left to others while the way is open.
+  const std::vector<EntityId> planned{105};
+  auto a = ex.act(f.world, 105, 0, planned);  // (80 m, 15 m): out of the 20 m range, go along the roads
+  ASSERT_EQ(a.kind, FireAction::Kind::kMove);
+  ASSERT_GE(a.path.size(), 2u);
+  EXPECT_EQ(a.path[1], 2);
+  // The kernel accepted the move but the brigade did not budge (a blockade): road 2 is avoided, and as the
+  // chain has no other way the brigade puts water on the fire within its range instead.
+  f.place(1, 0, 0, 15000, 4);
+  a = ex.act(f.world, 105, 0, planned);
+  EXPECT_EQ(ex.stuck_moves(), 1);
+  EXPECT_EQ(ex.blocked_areas(4), 1u);
+  ASSERT_EQ(a.kind, FireAction::Kind::kExtinguish);
+  EXPECT_EQ(a.target, 101);
+  EXPECT_EQ(a.why, "extinguish in range (target unreachable)");
+  // Twenty cycles later the memory has faded and the road is tried again.
+  cs.changes = {see_building(101, 1), see_building(105, 1)};
+  f.world.apply_sense(30, cs);
+  f.place(1, 0, 0, 15000, 30);
+  a = ex.act(f.world, 105, 0, planned);
+  ASSERT_EQ(a.kind, FireAction::Kind::kMove);
+  EXPECT_EQ(a.path[1], 2);
+}
+
+TEST(FireExecutor, AFireInRangeIsSprayedBeforeWalkingToTheTarget) {
+  Fixture f;
+  FireExecutor ex(&f.router, FireRules{3000, 30000, 15000}, ExecutorSettings{});
+  ChangeSet cs;
+  cs.changes = {see_building(101, 1), see_building(102, 2), see_building(105, 1)};
+  f.world.apply_sense(3, cs);
+  f.place(1, 0, 0, 15000, 3);
+  // 101 (fieryness 1, 15 m) and 102 (2, 25 m) are in the 30 m range, the target 105 (81 m) is not: the cheapest in range first.
+  auto a = ex.act(f.world, 105, 0);
+  ASSERT_EQ(a.kind, FireAction::Kind::kExtinguish);
+  EXPECT_EQ(a.target, 101);
+  EXPECT_EQ(a.why, "extinguish in range");
+  // With a plan that covers only 102 and 105, 102 is sprayed.
+  a = ex.act(f.world, 105, 0, {102, 105});
+  ASSERT_EQ(a.kind, FireAction::Kind::kExtinguish);
+  EXPECT_EQ(a.target, 102);
+  // Old news is not acted on: ten cycles later, with nothing seen since, the brigade walks to its target.
+  f.place(1, 3000, 0, 15000, 13);
+  a = ex.act(f.world, 105, 0);
+  EXPECT_EQ(a.kind, FireAction::Kind::kMove);
+}
+
+TEST(FireExecutor, ABuriedBrigadeRests) {
+  Fixture f;
+  FireExecutor ex(&f.router, FireRules{3000, 50000, 15000}, ExecutorSettings{});
+  ChangeSet cs;
+  EntityChange me = see_self(301, 1, 0, 0, 15000);
+  me.properties.push_back(Property{urn::prop::kBuriedness, 20});
+  cs.changes = {me, see_building(102, 1)};
+  f.world.apply_sense(3, cs);
+  const auto a = ex.act(f.world, 102, 0);
+  EXPECT_EQ(a.kind, FireAction::Kind::kRest);
+  EXPECT_EQ(a.why, "buried");
+}
+
+TEST(WorldModelBlockades, CoverIsTheBlockedShareOfTheRoad) {
+  // A 10 m x 10 m road with a 5 m x 10 m blockade on it: half covered.
+  Entity road(50, urn::entity::kRoad);
+  road.set(urn::prop::kX, 5000);
+  road.set(urn::prop::kY, 5000);
+  road.set(urn::prop::kEdges, std::vector<Edge>{{0, 0, 10000, 0, 0},
+                                                {10000, 0, 10000, 10000, 0},
+                                                {10000, 10000, 0, 10000, 0},
+                                                {0, 10000, 0, 0, 0}});
+  Entity fb = testing::make_brigade(301, 50, 1000, 1000, 15000);
+  WorldModel w(301, {road, fb});
+  EXPECT_EQ(w.blockade_cover(50), 0.0);
+  ChangeSet cs;
+  EntityChange blk;
+  blk.id = 900;
+  blk.urn = urn::entity::kBlockade;
+  blk.properties.push_back(Property{urn::prop::kPosition, 50});
+  blk.properties.push_back(Property{urn::prop::kApexes, std::vector<std::int32_t>{0, 0, 5000, 0, 5000, 10000, 0, 10000}});
+  EntityChange r;
+  r.id = 50;
+  r.urn = urn::entity::kRoad;
+  r.properties.push_back(Property{urn::prop::kBlockades, std::vector<std::int32_t>{900}});
+  cs.changes = {blk, r};
+  w.apply_sense(3, cs);
+  EXPECT_NEAR(w.blockade_cover(50), 0.5, 1e-9);
+  EXPECT_EQ(w.blocked_road_count(), 1u);
+  // Cleared: the blockade is deleted and the road lists none.
+  ChangeSet cleared;
+  EntityChange r2;
+  r2.id = 50;
+  r2.urn = urn::entity::kRoad;
+  r2.properties.push_back(Property{urn::prop::kBlockades, std::vector<std::int32_t>{}});
+  cleared.changes = {r2};
+  cleared.deletes = {900};
+  w.apply_sense(4, cleared);
+  EXPECT_EQ(w.blockade_cover(50), 0.0);
+}
+
 }  // namespace
 }  // namespace rcrs::agent

@@ -110,5 +110,19 @@ TEST(RadioCodec, RandomBytesNeverCrashAndDecodedOnesAreInRange) {
   EXPECT_LT(accepted, 50000 / 100);  // CRC-8 + structure: random bytes are almost never accepted
 }
 
+TEST(RadioCodec, ReportsCarryTemperatureAndTheImmobileFlag) {
+  const RadioCodec codec(table_of(testing::chain_world(3)));
+  ReportMessage r{7, 2, 9000, {{103, 1, 0, 240}, {104, 2, 3, -1}}, true};
+  const auto got = codec.decode(codec.encode(r, 100));
+  ASSERT_TRUE(got.has_value());
+  const auto& m = std::get<ReportMessage>(*got);
+  EXPECT_TRUE(m.immobile);
+  ASSERT_EQ(m.fires.size(), 2u);
+  EXPECT_EQ(m.fires[0].temperature, 240);
+  EXPECT_EQ(m.fires[1].temperature, -1);
+  r.immobile = false;
+  EXPECT_FALSE(std::get<ReportMessage>(*codec.decode(codec.encode(r, 100))).immobile);
+}
+
 }  // namespace
 }  // namespace rcrs::agent

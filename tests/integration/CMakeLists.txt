@@ -7,7 +7,7 @@ rcrs_add_test(kernel_session_tests
   LINKS rcrs::mini_kernel rcrs::rcrs_protocol)
 rcrs_add_test(kernel_sakae_perf_tests
   SOURCES kernel_sakae_perf_test.cpp
-  LINKS rcrs::mini_kernel rcrs::rcrs_protocol rcrs::agent_core
+  LINKS rcrs::mini_kernel rcrs::rcrs_protocol rcrs::rcrs_map
   LABELS slow)
 # The executable itself: refuses a non-loopback bind; a short run without agents exits 0 and writes files.
 add_test(NAME kernel_cli_refuses_remote_bind COMMAND rcrs-mini-kernel --bind 192.0.2.1 --port 0)

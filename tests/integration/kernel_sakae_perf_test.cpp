@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "agent/gml_map.h"
+#include "rcrs_map/gml_map.h"
 #include "kernel_test_client.h"
 #include "rcrs_protocol/urn.h"
 
@@ -24,7 +24,7 @@ TEST(KernelSakaePerf, HundredStepsWith48DummyBrigades) {
   std::stringstream ss;
   ss << in.rdbuf();
   std::string xml = ss.str();
-  const auto gml = agent::load_gml_map(sakae / "map.gml");
+  const auto gml = map::load_gml_map(sakae / "map.gml");
   std::string fires;
   for (std::size_t i = 0; i < gml.buildings.size() && i < 600; i += 60) {
     fires += "<scenario:fire scenario:location=\"" + std::to_string(gml.buildings[i]) + "\"/>\n";

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "rcrs_protocol/messages.h"
-#include "simulator/kernel_engine.h"
-#include "simulator/kernel_server.h"
+#include "mini_kernel/kernel_engine.h"
+#include "mini_kernel/kernel_server.h"
 
 namespace rcrs::kernel::test {
 
@@ -56,7 +56,7 @@ class TempMap {
   std::filesystem::path dir_;
 };
 
-/// Scenario XML from the given entries (e.g. `<scenario:firebrigade scenario:location="256"/>`).
+/// map::Scenario XML from the given entries (e.g. `<scenario:firebrigade scenario:location="256"/>`).
 inline std::string scenario_xml(const std::string& entries) {
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<scenario:scenario "
          "xmlns:scenario=\"urn:roborescue:map:scenario\">\n" +

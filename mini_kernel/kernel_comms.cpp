@@ -1,0 +1,148 @@
+#include "mini_kernel/kernel_comms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace rcrs::kernel {
+namespace {
+
+double noise_p(const KernelConfig& c, const std::string& prefix) {
+  if (!c.has(prefix + ".p")) return 0;
+  if (!c.get_bool(prefix + ".use", true)) return 0;
+  return std::clamp(c.get_double(prefix + ".p", 0), 0.0, 1.0);
+}
+
+}  // namespace
+
+CommsModel::CommsModel(const KernelConfig& config, std::uint64_t seed) : rng_(seed) {
+  const std::int64_t count = config.get_int("comms.channels.count", 0);
+  if (count < 0 || count > 1000) throw std::runtime_error("config key comms.channels.count: out of range");
+  max_platoon_ = config.get_int("comms.channels.max.platoon", 1);
+  max_centre_ = config.get_int("comms.channels.max.centre", 2);
+  for (std::int64_t i = 0; i < count; ++i) {
+    const std::string p = "comms.channels." + std::to_string(i) + ".";
+    Channel ch;
+    const std::string type = config.get(p + "type", i == 0 ? "voice" : "radio");
+    if (type != "voice" && type != "radio") {
+      throw std::runtime_error("config key " + p + "type: '" + type + "' is neither voice nor radio");
+    }
+    ch.voice = type == "voice";
+    ch.range = config.get_int(p + "range", 30000);
+    ch.size = config.get_int(p + "messages.size", 256);
+    ch.max = config.get_int(p + "messages.max", 1);
+    ch.bandwidth = config.get_int(p + "bandwidth", 1024);
+    ch.noise.input_failure = noise_p(config, p + "noise.input.failure");
+    ch.noise.input_dropout = noise_p(config, p + "noise.input.dropout");
+    ch.noise.output_failure = noise_p(config, p + "noise.output.failure");
+    ch.noise.output_dropout = noise_p(config, p + "noise.output.dropout");
+    channels_.push_back(ch);
+  }
+}
+
+std::vector<std::int32_t> CommsModel::subscriptions(EntityId id) const {
+  auto it = subs_.find(id);
+  return it == subs_.end() ? std::vector<std::int32_t>{} : it->second;
+}
+
+std::map<EntityId, std::vector<AKSpeak>> CommsModel::process(const std::vector<AKSubscribe>& subscribes,
+                                                             const std::vector<AKSpeak>& speaks,
+                                                             const std::vector<CommsParticipant>& receivers,
+                                                             RejectCounters& counters) {
+  std::map<EntityId, const CommsParticipant*> by_id;
+  for (const auto& r : receivers) by_id[r.id] = &r;
+  // 1. Subscriptions (replace; too many → the whole subscribe ignored; unknown channels skipped).
+  for (const AKSubscribe& s : subscribes) {
+    auto it = by_id.find(s.agent_id);
+    const bool centre = it != by_id.end() && it->second->centre;
+    const std::int64_t limit = centre ? max_centre_ : max_platoon_;
+    if (static_cast<std::int64_t>(s.channels.size()) > limit) {
+      counters.add(reason::kSubscribeTooMany, s.agent_id);
+      continue;
+    }
+    std::vector<std::int32_t> keep;
+    for (std::int32_t c : s.channels) {
+      if (c >= 0 && c < static_cast<std::int32_t>(channels_.size()) && !channels_[c].voice) keep.push_back(c);
+    }
+    subs_[s.agent_id] = keep;
+  }
+  // 2. Speaks, ascending sender id, arrival order within a sender.
+  std::vector<const AKSpeak*> order;
+  for (const AKSpeak& s : speaks) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const AKSpeak* a, const AKSpeak* b) { return a->agent_id < b->agent_id; });
+  std::vector<std::int64_t> used(channels_.size(), 0);
+  std::map<EntityId, std::int64_t> voice_count;
+  std::map<EntityId, std::vector<AKSpeak>> heard;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto draw = [&](double p) { return p > 0 && u(rng_) < p; };
+  for (const AKSpeak* sp : order) {
+    const EntityId from = sp->agent_id;
+    if (sp->message.empty()) {
+      counters.add(reason::kSpeakEmpty, from);
+      continue;
+    }
+    if (sp->channel < 0 || sp->channel >= static_cast<std::int32_t>(channels_.size())) {
+      counters.add(reason::kSpeakBadChannel, from);
+      continue;
+    }
+    const Channel& ch = channels_[sp->channel];
+    auto sender_it = by_id.find(from);
+    const CommsParticipant* sender = sender_it == by_id.end() ? nullptr : sender_it->second;
+    AKSpeak msg = *sp;
+    if (ch.voice) {
+      if (!sender || !sender->human) {
+        counters.add(reason::kVoiceNotHuman, from);
+        continue;
+      }
+      if (static_cast<std::int64_t>(msg.message.size()) > ch.size) {
+        counters.add(reason::kVoiceTooLong, from);
+        continue;
+      }
+      if (++voice_count[from] > ch.max) {
+        counters.add(reason::kVoiceTooMany, from);
+        continue;
+      }
+    } else {
+      const auto bytes = static_cast<std::int64_t>(msg.message.size());
+      if (used[sp->channel] + bytes > ch.bandwidth) {
+        counters.add(reason::kRadioBandwidth, from);
+        continue;
+      }
+      used[sp->channel] += bytes;  // counted even when input noise destroys the message
+    }
+    if (draw(ch.noise.input_failure)) {
+      counters.add(reason::kNoiseFailure, from);
+      continue;
+    }
+    if (draw(ch.noise.input_dropout)) {
+      counters.add(reason::kNoiseDropout, from);
+      msg.message.clear();
+    }
+    auto deliver = [&](EntityId to) {
+      if (draw(ch.noise.output_failure)) {
+        counters.add(reason::kNoiseFailure, from);
+        return;
+      }
+      AKSpeak copy = msg;
+      if (draw(ch.noise.output_dropout)) {
+        counters.add(reason::kNoiseDropout, from);
+        copy.message.clear();
+      }
+      heard[to].push_back(std::move(copy));
+    };
+    if (ch.voice) {
+      for (const auto& r : receivers) {
+        if (!r.human) continue;
+        if (std::hypot(r.x - sender->x, r.y - sender->y) <= static_cast<double>(ch.range)) deliver(r.id);
+      }
+    } else {
+      for (const auto& [id, list] : subs_) {
+        if (std::find(list.begin(), list.end(), sp->channel) != list.end()) deliver(id);
+      }
+    }
+  }
+  return heard;
+}
+
+}  // namespace rcrs::kernel

@@ -1,0 +1,86 @@
+// rcrs-mini-kernel: a loopback RCRS kernel for tests and the demo (see README "mini kernel").
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "mini_kernel/kernel_config.h"
+#include "mini_kernel/kernel_engine.h"
+#include "mini_kernel/kernel_server.h"
+
+#ifndef RCRS_DEFAULT_MAP_DIR
+#define RCRS_DEFAULT_MAP_DIR "maps/small"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"rcrs-mini-kernel: a loopback RCRS kernel (protobuf protocol v2) with its own fire model"};
+  std::string map_dir = RCRS_DEFAULT_MAP_DIR;
+  std::vector<std::string> config_files;
+  rcrs::kernel::ServerOptions so;
+  int port = 27931;
+  std::optional<int> steps, think, ignore_until, connect_time;
+  std::optional<std::int64_t> seed;
+  std::string log_level = "info";
+  app.add_option("--map", map_dir, "map folder with map.gml and scenario.xml (or a map/ subfolder)");
+  app.add_option("--port", port, "TCP port (0 = ephemeral, printed)")->check(CLI::Range(0, 65535));
+  app.add_option("--bind", so.bind, "listen address (loopback only unless --allow-remote)");
+  app.add_flag("--allow-remote", so.allow_remote, "allow a non-loopback --bind address");
+  app.add_option("--steps", steps, "kernel.timesteps (default 300)")->check(CLI::PositiveNumber);
+  app.add_option("--think-time", think, "kernel.agents.think-time, ms (default 1000)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--ignore-until", ignore_until, "kernel.agents.ignoreuntil (default 3)");
+  app.add_option("--connect-time", connect_time, "kernel.startup.connect-time, ms (default 300000)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed, "random.seed: fire model jitter and comms noise (default 1023)");
+  app.add_option("-c,--config", config_files,
+                 "config file(s), `key: value` per line, # comments (repeatable)");
+  app.add_flag("--fast", so.fast, "end a step as soon as every agent has sent an action");
+  app.add_option("--fast-grace", so.fast_grace_ms,
+                 "with --fast: ms to wait after the last action for trailing Speak/Subscribe (default 20)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--score-csv", so.score_csv, "write the score after every step to this CSV");
+  app.add_option("--summary", so.summary,
+                 "write a JSON summary (score, rejected commands by reason, timing)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
+  CLI11_PARSE(app, argc, argv);
+
+  auto log = spdlog::stderr_color_mt("kernel");
+  log->set_level(spdlog::level::from_str(log_level));
+  log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  try {
+    rcrs::kernel::KernelConfig config;
+    for (const auto& f : config_files) config.load_file(f);
+    if (steps) config.set("kernel.timesteps", std::to_string(*steps));
+    if (think) config.set("kernel.agents.think-time", std::to_string(*think));
+    if (ignore_until) config.set("kernel.agents.ignoreuntil", std::to_string(*ignore_until));
+    if (connect_time) config.set("kernel.startup.connect-time", std::to_string(*connect_time));
+    if (seed) config.set("random.seed", std::to_string(*seed));
+    so.port = static_cast<std::uint16_t>(port);
+    so.steps = static_cast<int>(config.get_int("kernel.timesteps", 300));
+    so.think_time_ms = static_cast<int>(config.get_int("kernel.agents.think-time", 1000));
+    so.connect_time_ms = static_cast<int>(config.get_int("kernel.startup.connect-time", 300000));
+
+    rcrs::kernel::KernelEngine engine(rcrs::kernel::load_kernel_scenario(map_dir, config), config, log);
+    rcrs::kernel::KernelServer server(engine, so, log);
+    std::printf("rcrs-mini-kernel listening on %s:%u (map %s, %zu agent slot(s))\n", so.bind.c_str(),
+                static_cast<unsigned>(server.port()), map_dir.c_str(), engine.agents().size());
+    std::fflush(stdout);
+    rcrs::kernel::RunSummary s = server.run();
+    std::printf(
+        "steps run: %d\nfinal score: %.6f\nagents acknowledged: %d, connect errors: %d, dropped: %zu\n",
+        s.steps_run, s.final_score, s.agents_acknowledged, s.connect_errors, s.dropped.size());
+    for (const auto& d : s.dropped)
+      std::printf("  dropped agent %d at t=%d: %s\n", d.agent, d.time, d.reason.c_str());
+    std::printf("rejected commands by reason:\n%s", engine.counters().to_text().c_str());
+    std::printf(
+        "kernel CPU per step: mean %.3f ms, max %.3f ms (kernel thread; wall %.1f ms incl. think time)\n",
+        s.timing.cpu_ms_mean, s.timing.cpu_ms_max, s.timing.wall_ms_mean);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rcrs-mini-kernel: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,28 @@
+# Real-kernel games (label real-kernel): the team against rcrs-server in ../shared/rcrs-server. Each test
+# skips (exit 77, "SKIPPED: ..." in its output) when the server or Java is missing. scripts/test runs them
+# in the normal build only. Python: Debian's /usr/bin/python3 (matplotlib is not needed here).
+find_program(RCRS_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT RCRS_PYTHON3)
+  find_program(RCRS_PYTHON3 python3 REQUIRED)
+endif()
+set(_rk ${CMAKE_CURRENT_SOURCE_DIR}/real_kernel_games.py)
+set(_env "RCRS_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "RCRS_BUILD=${PROJECT_BINARY_DIR}" "RCRS_SHARED=${RCRS_SHARED_DIR}")
+
+# name | arguments: two scenarios x two settings; scenario 11 in fire plays 300 steps, scenario 12 in fire
+# plays decentralised (centre is the default elsewhere).
+set(_games
+  "fire_s11_centre_300|game --seed 11 --setting fire --steps 300 --port 31000"
+  "fire_s12_decentralised|game --seed 12 --setting fire --mode decentralised --port 31100"
+  "stock_s11_centre|game --seed 11 --setting stock --port 31200"
+  "stock_s12_centre|game --seed 12 --setting stock --port 31300"
+  "kernel_killed|kill --seed 13 --port 31400")
+foreach(g IN LISTS _games)
+  string(REPLACE "|" ";" parts "${g}")
+  list(GET parts 0 name)
+  list(GET parts 1 args)
+  separate_arguments(args)
+  add_test(NAME real_kernel_${name} COMMAND ${RCRS_PYTHON3} ${_rk} ${args})
+  set_tests_properties(real_kernel_${name} PROPERTIES LABELS real-kernel SKIP_RETURN_CODE 77 TIMEOUT 900
+                       ENVIRONMENT "${_env}" RESOURCE_LOCK real_kernel_cpu_${name})
+endforeach()
+add_custom_target(real_kernel_deps DEPENDS rcrs-fire-agent rcrs-mapgen)

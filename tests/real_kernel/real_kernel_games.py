@@ -1,0 +1,222 @@
+#!/usr/bin/env python3
+"""Real-kernel checks (ctest label `real-kernel`): the team against rcrs-server (../shared/rcrs-server).
+
+  real_kernel_games.py game --seed N --setting fire|stock [--mode centre|decentralised] [--steps N]
+      One generated paper-recipe scenario, played by the do-nothing team and by ours (100 steps unless --steps;
+      with more steps ours is compared at step 100). Passes when ours ends above the do-nothing team and the
+      kernel rejected none of our commands except those of agents it reports buried, and every non-buried
+      brigade acted in every cycle from ignore-until on.
+  real_kernel_games.py kill --seed N
+      Ours alone; the kernel is killed (SIGKILL) at about step 10: every agent must exit within 2 s, non-zero.
+
+Exit 77 (ctest: skipped) with a loud message when the server or Java is missing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.machinery
+import importlib.util
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(os.environ.get("RCRS_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+SKIP = 77
+
+
+def load_arena():
+    path = ROOT / "scripts" / "arena"
+    loader = importlib.machinery.SourceFileLoader("arena", str(path))
+    spec = importlib.util.spec_from_loader("arena", loader)
+    mod = importlib.util.module_from_spec(spec)
+    loader.exec_module(mod)
+    return mod
+
+
+def require_server(arena) -> None:
+    if not (arena.SERVER / "run-game").is_file():
+        print(f"SKIPPED: no rcrs-server at {arena.SERVER}: the real-kernel games did not run", flush=True)
+        sys.exit(SKIP)
+    if shutil.which("java") is None:
+        print("SKIPPED: no java (scripts/setup installs the server's packages): the real-kernel games did not run",
+              flush=True)
+        sys.exit(SKIP)
+
+
+def make_scenario(arena, seed: int, work: Path) -> Path:
+    d = work / f"paper-{seed:03d}"
+    mapgen = arena.BUILD / "rcrs_map" / "rcrs-mapgen"
+    gml = arena.SHARED / "rcrs-maps" / "test" / "map"
+    subprocess.run([str(mapgen), "scenario", "--map", str(gml), "--recipe", "paper", "--seed", str(seed),
+                    "--out", str(d)], check=True, capture_output=True)
+    return d
+
+
+class Args:
+    """What arena.play_real reads of its command line."""
+
+    def __init__(self, steps: int, port: int, agent_bin: str):
+        self.steps = steps
+        self.port = port
+        self.kernel_args: list[str] = []
+        self.ignore_until = None
+        self.agent_bin = agent_bin
+
+
+def acted_every_cycle(decisions: Path, buried: set[int], first: int, last: int) -> list[str]:
+    """Brigades (not buried) that have no decision record for some cycle in [first, last]."""
+    seen: dict[int, set[int]] = {}
+    for line in decisions.read_text().splitlines():
+        d = json.loads(line)
+        if d.get("role") == "brigade":
+            seen.setdefault(int(d["agent"]), set()).add(int(d["cycle"]))
+    missing = []
+    for agent, cycles in sorted(seen.items()):
+        if agent in buried:
+            continue
+        gaps = [c for c in range(first, last + 1) if c not in cycles]
+        if gaps:
+            missing.append(f"brigade {agent} has no decision in cycles {gaps[:5]}{'...' if len(gaps) > 5 else ''}")
+    return missing
+
+
+def buried_agents(kernel_log: Path) -> set[int]:
+    import re
+    out = set()
+    for line in kernel_log.read_text(errors="replace").splitlines():
+        m = re.search(r"Agent .*\((\d+)\) is buried", line)
+        if m:
+            out.add(int(m.group(1)))
+    return out
+
+
+def cmd_game(arena, a) -> int:
+    work = Path(tempfile.mkdtemp(prefix=f"rk-{a.setting}-{a.seed}-"))
+    scn = make_scenario(arena, a.seed, work)
+    agent_copy = work / "rcrs-fire-agent"
+    shutil.copy2(arena.BUILD / "agent" / "rcrs-fire-agent", agent_copy)
+    args = Args(a.steps, a.port, str(agent_copy))
+    failures = []
+    dummy_args = Args(100, a.port, str(agent_copy))
+    dummy = arena.play_real(scn.name, scn, a.setting, arena.Team("dummy", "dummy"), dummy_args, work / "dummy")
+    flags = ["--mode", a.mode]
+    ours = arena.play_real(scn.name, scn, a.setting, arena.Team("ours", "ours", flags), args, work / "ours")
+    for g in (dummy, ours):
+        if not g.ok:
+            failures.append(f"{g.team} game failed: {g.why} (logs in {g.log})")
+    ours_100 = dict(ours.curve).get(100, ours.score)
+    print(f"scenario {scn.name} ({a.setting}, {a.mode}, {a.steps} steps): ours {ours_100} at step 100 "
+          f"(final {ours.score}), do-nothing {dummy.score}; rejected {arena.reasons_text(ours.rejected)}; "
+          f"team CPU {ours.team_cpu_s} s, peak {ours.team_rss_mb} MB", flush=True)
+    if ours_100 is None or dummy.score is None or not ours_100 > dummy.score:
+        failures.append(f"ours ({ours_100}) is not above the do-nothing team ({dummy.score})")
+    not_buried = {r: n for r, n in ours.rejected.items() if "buried" not in r}
+    if not_buried:
+        failures.append(f"rejected commands not explained by burying: {not_buried}")
+    if ours.team_exit not in (0, None):
+        failures.append(f"the team exited with {ours.team_exit}")
+    missing = acted_every_cycle(work / "ours" / "decisions.jsonl", buried_agents(work / "ours" / "kernel.log"),
+                                3, a.steps)
+    failures += missing
+    for f in failures:
+        print("FAIL:", f, flush=True)
+    if not failures:
+        shutil.rmtree(work, ignore_errors=True)
+    return 1 if failures else 0
+
+
+def cmd_kill(arena, a) -> int:
+    work = Path(tempfile.mkdtemp(prefix=f"rk-kill-{a.seed}-"))
+    scn = make_scenario(arena, a.seed, work)
+    port = arena.next_port(a.port)
+    log = work / "game"
+    game = subprocess.Popen([str(arena.SERVER / "run-game"), "--map", str(scn), "--steps", "100", "--port",
+                             str(port), "--log", str(log), "--score", arena.SCORE, "--agents", "none", "--",
+                             arena.FAST, "--collapse.create-road-blockages=false",
+                             "--kernel.startup.connect-time=60000"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    failures = []
+    try:
+        deadline = time.time() + 240
+        clear = log / "sim-clear.log"  # the last simulator: the kernel then waits for agents
+        while not (clear.is_file() and "success" in clear.read_text(errors="replace")):
+            if time.time() > deadline or game.poll() is not None:
+                print("FAIL: the kernel and its simulators did not come up", flush=True)
+                return 1
+            time.sleep(0.5)
+        decisions = work / "decisions.jsonl"
+        agent = subprocess.Popen([str(arena.BUILD / "agent" / "rcrs-fire-agent"), "-h", "127.0.0.1", "-p", str(port),
+                                  "--fire-brigades", "-1", "--fire-stations", "-1", "--set", "kernel.timesteps=100",
+                                  "--decision-log", str(decisions)],
+                                 stdout=open(work / "agent.log", "w"), stderr=subprocess.STDOUT)
+        while True:
+            cycles = [json.loads(x)["cycle"] for x in decisions.read_text().splitlines()] if decisions.is_file() else []
+            if cycles and max(cycles) >= 10:
+                break
+            if time.time() > deadline or agent.poll() is not None:
+                print(f"FAIL: the game did not reach step 10 (agent exit {agent.poll()})", flush=True)
+                return 1
+            time.sleep(0.2)
+        kernel = subprocess.run(["pgrep", "-f", f"kernel.StartKernel.*--kernel.port={port}"],
+                                capture_output=True, text=True).stdout.split()
+        if not kernel:
+            print("FAIL: cannot find the kernel process", flush=True)
+            return 1
+        t_kill = time.time()
+        for pid in kernel:
+            os.kill(int(pid), signal.SIGKILL)
+        try:
+            rc = agent.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            agent.kill()
+            print("FAIL: the team did not exit within 10 s of the kernel's death", flush=True)
+            return 1
+        took = time.time() - t_kill
+        print(f"kernel killed at step {max(cycles)}: the team exited with {rc} after {took:.2f} s", flush=True)
+        if took > 2.0:
+            failures.append(f"the team took {took:.2f} s to exit (limit 2 s)")
+        if rc == 0:
+            failures.append("the team exited 0 although the kernel disappeared")
+        text = (work / "agent.log").read_text(errors="replace")
+        if "kernel" not in text.lower():
+            failures.append("the team's log does not say the kernel went away")
+    finally:
+        try:
+            os.killpg(game.pid, signal.SIGTERM)
+        except ProcessLookupError:
+            pass
+        game.wait(timeout=30)
+    for f in failures:
+        print("FAIL:", f, flush=True)
+    if not failures:
+        shutil.rmtree(work, ignore_errors=True)
+    return 1 if failures else 0
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    g = sub.add_parser("game")
+    g.add_argument("--seed", type=int, required=True)
+    g.add_argument("--setting", choices=["fire", "stock"], required=True)
+    g.add_argument("--mode", default="centre", choices=["centre", "decentralised"])
+    g.add_argument("--steps", type=int, default=100)
+    g.add_argument("--port", type=int, default=31000)
+    k = sub.add_parser("kill")
+    k.add_argument("--seed", type=int, required=True)
+    k.add_argument("--port", type=int, default=31500)
+    a = ap.parse_args()
+    arena = load_arena()
+    require_server(arena)
+    return cmd_game(arena, a) if a.cmd == "game" else cmd_kill(arena, a)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
