@@ -8,6 +8,11 @@
 
 namespace rcrs {
 
+namespace {
+/// Buffers above this size are released after use rather than kept as spare capacity.
+constexpr std::size_t kKeepCapacity = std::size_t{1} << 20;
+}  // namespace
+
 std::shared_ptr<Connection> Connection::create(boost::asio::io_context& io, Options options) {
   return std::shared_ptr<Connection>(new Connection(io, std::move(options)));
 }
@@ -82,12 +87,16 @@ void Connection::on_connected(boost::asio::ip::tcp::socket socket) {
 
 void Connection::on_frame(std::vector<std::uint8_t>& body) {
   auto decoded = decode_body(body, options_.decode);
+  const std::size_t body_size = body.size();
+  // The encoded bytes are not needed once decoded: free them before the agent builds its world from the
+  // message (for a big KAConnectOK they are a large share of the peak).
+  if (body.capacity() > kKeepCapacity) std::vector<std::uint8_t>().swap(body);
   if (!decoded) {
     if (decoded.status() == DecodeStatus::kUnknownMessage) {
       log_->debug("{}: ignoring {}", options_.label, decoded.error().what);
       return;
     }
-    log_->warn("{}: undecodable frame of {} bytes skipped: {}", options_.label, body.size(),
+    log_->warn("{}: undecodable frame of {} bytes skipped: {}", options_.label, body_size,
                decoded.error().what);
     report(boost::system::errc::make_error_code(boost::system::errc::bad_message), decoded.error().what);
     return;

@@ -4,6 +4,11 @@
 
 namespace rcrs {
 
+namespace {
+/// Buffers above this size are released after use rather than kept as spare capacity.
+constexpr std::size_t kKeepCapacity = std::size_t{1} << 20;
+}  // namespace
+
 std::int32_t read_be32(const std::uint8_t* p) {
   const std::uint32_t u = (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) |
                           (std::uint32_t{p[2]} << 8) | std::uint32_t{p[3]};
@@ -94,6 +99,8 @@ FrameDecoder::Status FrameDecoder::next(std::vector<std::uint8_t>& body) {
   if (pos_ == buf_.size()) {
     buf_.clear();
     pos_ = 0;
+    // After a big frame, give its memory back: the buffer must not stay as large as the largest frame seen.
+    if (buf_.capacity() > kKeepCapacity) buf_.shrink_to_fit();
   }
   return Status::kFrame;
 }

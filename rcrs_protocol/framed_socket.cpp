@@ -9,6 +9,8 @@
 namespace rcrs {
 
 namespace {
+/// Buffers above this size are released after use rather than kept as spare capacity.
+constexpr std::size_t kKeepCapacity = std::size_t{1} << 20;
 constexpr std::size_t kReadChunk = std::size_t{64} << 10;
 
 boost::system::error_code frame_error(const FrameDecoder& d) {
@@ -30,7 +32,8 @@ FramedSocket::FramedSocket(boost::asio::ip::tcp::socket socket, std::size_t max_
       decoder_(max_frame),
       log_(or_null_logger(std::move(logger))),
       label_(std::move(label)),
-      read_buf_(kReadChunk) {
+      read_buf_(kReadChunk),
+      frame_timer_(socket_.get_executor()) {
   boost::system::error_code ec;
   const auto ep = socket_.remote_endpoint(ec);
   if (!ec) remote_ = ep.address().to_string() + ":" + std::to_string(ep.port());
@@ -75,9 +78,31 @@ void FramedSocket::read_some() {
         return;
       }
       if (self->handlers_.on_frame) self->handlers_.on_frame(self->body_);
+      // A big body (e.g. KAConnectOK) is not kept as spare capacity for the rest of the session.
+      if (self->body_.capacity() > kKeepCapacity) std::vector<std::uint8_t>().swap(self->body_);
       if (self->closing_) break;  // a handler asked to close: stop delivering
     }
+    if (self->closed_) return;
+    self->arm_frame_timer();
     self->read_some();
+  });
+}
+
+void FramedSocket::arm_frame_timer() {
+  // Restarted by every read that leaves a partial frame; a read that ends on a frame boundary disarms it.
+  ++frame_timer_generation_;
+  if (limits_.partial_frame_timeout.count() <= 0 || decoder_.idle()) {
+    frame_timer_.cancel();
+    return;
+  }
+  frame_timer_.expires_after(limits_.partial_frame_timeout);
+  frame_timer_.async_wait([self = shared_from_this(), keep = owner_.lock(),
+                           gen = frame_timer_generation_](boost::system::error_code ec) {
+    if (ec || self->closed_ || gen != self->frame_timer_generation_ || self->decoder_.idle()) return;
+    self->fail(boost::system::errc::make_error_code(boost::system::errc::timed_out),
+               "frame started but not completed: " + std::to_string(self->decoder_.buffered()) +
+                   " bytes pending and nothing more for " +
+                   std::to_string(self->limits_.partial_frame_timeout.count()) + " ms");
   });
 }
 
@@ -86,6 +111,20 @@ void FramedSocket::send_frame(std::vector<std::uint8_t> frame) {
     log_->debug("{}: frame of {} bytes dropped, socket closing", label_, frame.size());
     return;
   }
+  if (limits_.max_queued_bytes > 0 && !queue_.empty() &&
+      queued_bytes_ + frame.size() > limits_.max_queued_bytes) {
+    // The peer does not read: drop it (posted, so the caller's loop is not re-entered by the handlers).
+    const std::string what = "peer is not reading: " + std::to_string(queued_bytes_) + " bytes in " +
+                             std::to_string(queue_.size()) + " frame(s) queued, a frame of " +
+                             std::to_string(frame.size()) + " bytes would pass the limit of " +
+                             std::to_string(limits_.max_queued_bytes);
+    closing_ = true;  // nothing more is queued or read
+    boost::asio::post(socket_.get_executor(), [self = shared_from_this(), keep = owner_.lock(), what] {
+      self->fail(boost::system::errc::make_error_code(boost::system::errc::no_buffer_space), what);
+    });
+    return;
+  }
+  queued_bytes_ += frame.size();
   queue_.push_back(std::move(frame));
   if (!writing_) write_next();
 }
@@ -111,6 +150,7 @@ void FramedSocket::write_next() {
           self->fail(ec, "write failed: " + ec.message());
           return;
         }
+        self->queued_bytes_ -= self->queue_.front().size();
         self->queue_.pop_front();
         ++self->frames_sent_;
         self->write_next();
@@ -140,6 +180,7 @@ void FramedSocket::finish() {
   closed_ = true;
   closing_ = true;
   // The queue stays alive: a write in flight still references its front buffer until its handler runs.
+  frame_timer_.cancel();
   boost::system::error_code ignored;
   socket_.close(ignored);
   boost::asio::post(socket_.get_executor(), [self = shared_from_this(), keep = owner_.lock()] {

@@ -4,12 +4,20 @@
 /// buffer. The building block of rcrs::Connection (agent side) and rcrs::KernelSession (kernel side).
 ///
 /// Threading: use from the io_context's thread only. Handlers run on it; on_close is posted, never called
-/// from inside a method.
+/// from inside a method (nor is on_error for an overflowing write queue).
+///
+/// Limits against a hostile or broken peer (Limits, off by default): a cap on the bytes waiting in the write
+/// queue (a peer that stops reading is dropped with a reason instead of growing the queue without bound; a
+/// single frame larger than the cap is still accepted when the queue is empty, e.g. a big KAConnectOK), and an
+/// idle timeout on a frame that has started but does not complete (no byte for that long while inside a
+/// frame).
 
 #include <spdlog/logger.h>
 
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/system/error_code.hpp>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -36,6 +44,16 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
     std::function<void()> on_close{};
   };
 
+  /// Limits against a peer that stops reading or stalls inside a frame (0 = no limit).
+  struct Limits {
+    /// Most bytes queued for writing (frames waiting plus the one in flight) before the peer is dropped with
+    /// errc::no_buffer_space. A frame is always accepted into an empty queue, whatever its size.
+    std::size_t max_queued_bytes = 0;
+    /// Once a frame has started, the longest wait for its next byte before the peer is dropped with
+    /// errc::timed_out.
+    std::chrono::milliseconds partial_frame_timeout{0};
+  };
+
   /// Wraps a connected socket; `label` prefixes log lines.
   static std::shared_ptr<FramedSocket> create(boost::asio::ip::tcp::socket socket, std::size_t max_frame,
                                               std::shared_ptr<spdlog::logger> logger, std::string label);
@@ -44,6 +62,10 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
   /// only (never by the socket itself), so an owner whose handlers capture a raw `this` lives exactly as long
   /// as the connection has work, and destroying the io_context frees everything without reference cycles.
   void start(Handlers handlers, std::weak_ptr<void> owner = {});
+  /// Sets the limits (before start(); they apply from then on).
+  void set_limits(Limits limits) { limits_ = limits; }
+  /// The limits.
+  const Limits& limits() const { return limits_; }
   /// Queues one whole frame (header + body); ignored once closing.
   void send_frame(std::vector<std::uint8_t> frame);
   /// Stops reading and closes once every queued frame is written (graceful end, e.g. after Shutdown).
@@ -54,6 +76,8 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
   bool is_open() const { return !closing_ && !closed_; }
   /// Frames queued or in flight.
   std::size_t queued() const { return queue_.size(); }
+  /// Bytes of the frames queued or in flight.
+  std::size_t queued_bytes() const { return queued_bytes_; }
   /// "address:port" of the peer, or "?" when unknown.
   const std::string& remote() const { return remote_; }
   /// Frames received so far.
@@ -66,6 +90,7 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
                std::shared_ptr<spdlog::logger> logger, std::string label);
   void read_some();
   void write_next();
+  void arm_frame_timer();
   void fail(boost::system::error_code ec, const std::string& what);
   void finish();
 
@@ -79,6 +104,10 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
   std::vector<std::uint8_t> read_buf_;
   std::vector<std::uint8_t> body_;
   std::deque<std::vector<std::uint8_t>> queue_;
+  Limits limits_;
+  boost::asio::steady_timer frame_timer_;
+  std::uint64_t frame_timer_generation_ = 0;
+  std::size_t queued_bytes_ = 0;
   bool writing_ = false;
   bool closing_ = false;
   bool closed_ = false;

@@ -2,7 +2,9 @@
 
 #include <boost/asio/error.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/write.hpp>
 #include <boost/system/system_error.hpp>
+#include <vector>
 
 #include "rcrs_protocol/logging.h"
 
@@ -15,6 +17,52 @@ boost::system::error_code bad_message() {
 boost::system::error_code protocol_error() {
   return boost::system::errc::make_error_code(boost::system::errc::protocol_error);
 }
+boost::system::error_code timed_out() {
+  return boost::system::errc::make_error_code(boost::system::errc::timed_out);
+}
+
+/// A connection refused at accept: writes its KAConnectError, shuts down its sending side, and discards what
+/// the peer still sends until EOF or a short linger time, so the reply is not lost to a reset caused by
+/// unread input.
+struct RefusedConnection : std::enable_shared_from_this<RefusedConnection> {
+  RefusedConnection(boost::asio::ip::tcp::socket s, Bytes frame)
+      : socket(std::move(s)), timer(socket.get_executor()), reply(std::move(frame)), scratch(4096) {}
+  void start() {
+    timer.expires_after(std::chrono::seconds(2));
+    timer.async_wait([self = shared_from_this()](boost::system::error_code ec) {
+      if (!ec) self->close();
+    });
+    boost::asio::async_write(socket, boost::asio::buffer(reply),
+                             [self = shared_from_this()](boost::system::error_code ec, std::size_t) {
+                               if (ec) {
+                                 self->close();
+                                 return;
+                               }
+                               boost::system::error_code ignored;
+                               self->socket.shutdown(boost::asio::ip::tcp::socket::shutdown_send, ignored);
+                               self->drain();
+                             });
+  }
+  void drain() {
+    socket.async_read_some(boost::asio::buffer(scratch),
+                           [self = shared_from_this()](boost::system::error_code ec, std::size_t) {
+                             if (ec) {
+                               self->close();
+                               return;
+                             }
+                             self->drain();
+                           });
+  }
+  void close() {
+    boost::system::error_code ignored;
+    timer.cancel();
+    socket.close(ignored);
+  }
+  boost::asio::ip::tcp::socket socket;
+  boost::asio::steady_timer timer;
+  Bytes reply;
+  std::vector<std::uint8_t> scratch;
+};
 }  // namespace
 
 // ---- KernelSession
@@ -34,8 +82,36 @@ KernelSession::KernelSession(boost::asio::ip::tcp::socket socket, std::uint64_t 
       sequence_(sequence ? std::move(sequence) : std::make_shared<std::uint64_t>(0)),
       options_(options),
       log_(or_null_logger(options.logger)),
-      label_("session " + std::to_string(number)) {
+      label_("session " + std::to_string(number)),
+      handshake_timer_(socket.get_executor()) {
   socket_ = FramedSocket::create(std::move(socket), options_.max_frame, log_, label_);
+  socket_->set_limits(FramedSocket::Limits{options_.max_queued_bytes, options_.partial_frame_timeout});
+}
+
+std::string KernelSession::who() const {
+  if (agent_id_) return "agent " + std::to_string(*agent_id_);
+  return "connection from " + socket_->remote() + " (no agent yet)";
+}
+
+void KernelSession::arm_handshake_deadline() {
+  ++handshake_generation_;
+  handshake_timer_.cancel();
+  if (options_.handshake_timeout.count() <= 0) return;
+  if (state_ != State::kAwaitingConnect && state_ != State::kAwaitingAcknowledge) return;
+  handshake_timer_.expires_after(options_.handshake_timeout);
+  handshake_timer_.async_wait(
+      [weak = weak_from_this(), gen = handshake_generation_](boost::system::error_code ec) {
+        auto self = weak.lock();
+        if (ec || !self || gen != self->handshake_generation_) return;
+        const auto ms = std::to_string(self->options_.handshake_timeout.count());
+        if (self->state_ == State::kAwaitingConnect) {
+          self->violation(timed_out(), "no AKConnect within " + ms + " ms (kernel.startup.connect-time)");
+        } else if (self->state_ == State::kAwaitingAcknowledge) {
+          self->violation(timed_out(), "no AKAcknowledge within " + ms + " ms of KAConnectOK (request " +
+                                           std::to_string(self->connect_->request_id) +
+                                           "; kernel.startup.connect-time): the slot is freed");
+        }
+      });
 }
 
 void KernelSession::start() {
@@ -44,12 +120,14 @@ void KernelSession::start() {
   // the handlers may use `this`.
   h.on_frame = [this](std::vector<std::uint8_t>& body) { on_frame(body); };
   h.on_error = [this](boost::system::error_code ec, const std::string& what) {
-    if (error_.empty()) error_ = what;
-    if (handlers_.on_error) handlers_.on_error(*this, ec, what);
+    const std::string text = who() + ": " + what;  // names the agent, or the connection when none yet
+    if (error_.empty()) error_ = text;
+    if (handlers_.on_error) handlers_.on_error(*this, ec, text);
   };
   h.on_close = [this] { finish(); };
-  log_->info("{}: agent connected from {}", label_, socket_->remote());
+  log_->info("{}: connection from {}", label_, socket_->remote());
   socket_->start(std::move(h), weak_from_this());
+  arm_handshake_deadline();
 }
 
 void KernelSession::on_frame(std::vector<std::uint8_t>& body) {
@@ -72,12 +150,22 @@ void KernelSession::on_message(Message message) {
   if (state_ == State::kClosing || state_ == State::kClosed) return;
   if (auto* c = std::get_if<AKConnect>(&message)) {
     if (state_ != State::kAwaitingConnect) {
-      violation(protocol_error(), "AKConnect received while " +
-                                      std::string(state_ == State::kConnectPending ? "another is pending"
-                                                                                   : "already connected") +
-                                      " (one agent per connection)");
+      const std::string req = std::to_string(c->request_id);
+      const std::string first = std::to_string(connect_->request_id);
+      if (state_ == State::kConnectPending) {
+        violation(protocol_error(), "a second AKConnect (request " + req + ") while request " + first +
+                                        " awaits the kernel's answer (one agent per connection)");
+      } else if (state_ == State::kAwaitingAcknowledge) {
+        violation(protocol_error(), "a second AKConnect (request " + req + ") while KAConnectOK for request " +
+                                        first + " awaits acknowledgement (one agent per connection)");
+      } else {
+        violation(protocol_error(), "AKConnect (request " + req +
+                                        ") after the agent is connected (one agent per connection)");
+      }
       return;
     }
+    ++handshake_generation_;  // the owner answers now; no deadline while it decides
+    handshake_timer_.cancel();
     log_->info("{}: AKConnect request {} name '{}' ({} types)", label_, c->request_id, c->name,
                c->requested_entity_types.size());
     connect_ = *c;
@@ -98,6 +186,8 @@ void KernelSession::on_message(Message message) {
       return;
     }
     state_ = State::kRunning;
+    ++handshake_generation_;
+    handshake_timer_.cancel();
     log_->info("{}: agent {} acknowledged", label_, *agent_id_);
     if (handlers_.on_acknowledge) handlers_.on_acknowledge(*this);
     return;
@@ -136,6 +226,7 @@ void KernelSession::accept(EntityId agent_id, std::vector<Entity> entities, Conf
              connect_->request_id, agent_id, entities.size(), config.size());
   socket_->send_frame(
       encode_frame(KAConnectOK{connect_->request_id, agent_id, std::move(entities), std::move(config)}));
+  arm_handshake_deadline();
 }
 
 void KernelSession::reject(std::string reason) {
@@ -146,6 +237,7 @@ void KernelSession::reject(std::string reason) {
   state_ = State::kAwaitingConnect;
   log_->info("{}: KAConnectError request {}: {}", label_, connect_->request_id, reason);
   socket_->send_frame(encode_frame(KAConnectError{connect_->request_id, std::move(reason)}));
+  arm_handshake_deadline();
 }
 
 void KernelSession::send_sense(KASense sense) {
@@ -195,8 +287,7 @@ std::vector<ReceivedCommand> KernelSession::take_commands(std::int32_t time) {
 }
 
 void KernelSession::violation(boost::system::error_code ec, const std::string& reason) {
-  const std::string text =
-      "agent " + (agent_id_ ? std::to_string(*agent_id_) : std::string("?")) + ": " + reason;
+  const std::string text = who() + ": " + reason;
   log_->warn("{}: dropping connection: {}", label_, text);
   if (error_.empty()) error_ = text;
   if (handlers_.on_error) handlers_.on_error(*this, ec, text);
@@ -206,7 +297,11 @@ void KernelSession::violation(boost::system::error_code ec, const std::string& r
 void KernelSession::finish() {
   if (state_ == State::kClosed) return;
   state_ = State::kClosed;
+  ++handshake_generation_;
+  handshake_timer_.cancel();
   log_->info("{}: closed", label_);
+  if (auto f = std::move(on_finished_)) f();
+  on_finished_ = {};
   Handlers h = std::move(handlers_);
   handlers_ = {};
   if (h.on_close) h.on_close(*this);
@@ -220,7 +315,10 @@ std::shared_ptr<KernelListener> KernelListener::create(boost::asio::io_context& 
 }
 
 KernelListener::KernelListener(boost::asio::io_context& io, Options options)
-    : options_(std::move(options)), log_(or_null_logger(options_.session.logger)), acceptor_(io) {
+    : options_(std::move(options)),
+      log_(or_null_logger(options_.session.logger)),
+      acceptor_(io),
+      backoff_timer_(io) {
   const std::string where = options_.address + ":" + std::to_string(options_.port);
   try {
     const auto address = boost::asio::ip::make_address(options_.address);
@@ -247,10 +345,22 @@ void KernelListener::accept_next() {
       [self = shared_from_this()](boost::system::error_code ec, boost::asio::ip::tcp::socket s) {
         if (ec == boost::asio::error::operation_aborted || !self->acceptor_.is_open()) return;
         if (ec) {
-          self->log_->warn("kernel listener: accept failed: {}", ec.message());
+          self->on_accept_error(ec);  // retries after a back-off, never at once
+          return;
+        }
+        if (self->backoff_.count() > 0) {
+          self->log_->debug("kernel listener: accept works again ({} failure(s) so far)", self->accept_errors_);
+          self->backoff_ = std::chrono::milliseconds(0);
+        }
+        if (self->options_.max_sessions > 0 && self->open_ >= self->options_.max_sessions) {
+          self->refuse(std::move(s));
         } else {
           auto session =
               KernelSession::create(std::move(s), ++self->accepted_, self->sequence_, self->options_.session);
+          ++self->open_;
+          session->on_finished_ = [weak = std::weak_ptr<KernelListener>(self)] {
+            if (auto l = weak.lock(); l && l->open_ > 0) --l->open_;
+          };
           if (self->on_session_) self->on_session_(session);
           session->start();
         }
@@ -258,8 +368,50 @@ void KernelListener::accept_next() {
       });
 }
 
+void KernelListener::on_accept_error(boost::system::error_code ec) {
+  ++accept_errors_;
+  backoff_ = backoff_.count() == 0 ? options_.accept_backoff_min
+                                   : std::min(2 * backoff_, options_.accept_backoff_max);
+  if (backoff_.count() <= 0) backoff_ = std::chrono::milliseconds(1);
+  const auto now = std::chrono::steady_clock::now();
+  if (last_error_log_ == std::chrono::steady_clock::time_point{} ||
+      now - last_error_log_ >= options_.accept_log_period) {
+    log_->warn(
+        "kernel listener: accept failed: {} ({} session(s) open; {} more failure(s) since the last such line); "
+        "retrying in {} ms, backing off up to {} ms",
+        ec.message(), open_, errors_since_log_, backoff_.count(), options_.accept_backoff_max.count());
+    last_error_log_ = now;
+    errors_since_log_ = 0;
+  } else {
+    ++errors_since_log_;
+  }
+  backoff_timer_.expires_after(backoff_);
+  backoff_timer_.async_wait([weak = weak_from_this()](boost::system::error_code tec) {
+    auto self = weak.lock();
+    if (tec || !self) return;
+    self->accept_next();
+  });
+}
+
+void KernelListener::refuse(boost::asio::ip::tcp::socket socket) {
+  ++refused_;
+  boost::system::error_code ec;
+  const auto ep = socket.remote_endpoint(ec);
+  const std::string from = ec ? std::string("?") : ep.address().to_string() + ":" + std::to_string(ep.port());
+  const std::string reason = "too many connections: " + std::to_string(open_) + " open (limit " +
+                             std::to_string(options_.max_sessions) + ")";
+  const auto now = std::chrono::steady_clock::now();
+  if (last_refusal_log_ == std::chrono::steady_clock::time_point{} ||
+      now - last_refusal_log_ >= options_.accept_log_period) {
+    log_->warn("kernel listener: refused {}: {} ({} refused in all)", from, reason, refused_);
+    last_refusal_log_ = now;
+  }
+  std::make_shared<RefusedConnection>(std::move(socket), encode_frame(KAConnectError{0, reason}))->start();
+}
+
 void KernelListener::close() {
   boost::system::error_code ignored;
+  backoff_timer_.cancel();
   acceptor_.close(ignored);
 }
 

@@ -14,11 +14,19 @@
 /// alone is closed. Commands whose AgentID is not the session's agent are dropped and counted (the real
 /// kernel drops them too), unless KernelSessionOptions::keep_foreign_commands. No threads: everything runs on
 /// the io_context given at creation.
+///
+/// Limits against hostile or broken peers (KernelSessionOptions, KernelListener::Options): a handshake deadline
+/// (no AKConnect within it, or no AKAcknowledge within it after KAConnectOK: the session is dropped, so the
+/// owner frees the slot), a cap on the bytes queued for a client that stops reading, an idle timeout on a frame
+/// that has started but does not complete, a cap on open sessions (a connection beyond it gets
+/// KAConnectError(request 0, "too many connections …") and is closed), and a timer back-off with a
+/// rate-limited log line when accept fails (e.g. "Too many open files"), so the listener never spins.
 
 #include <spdlog/logger.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/system/error_code.hpp>
 #include <chrono>
 #include <cstdint>
@@ -50,6 +58,15 @@ struct KernelSessionOptions {
   /// Keep commands whose AgentID is not the session's agent (still counted in foreign_commands()) instead of
   /// dropping them, so the owner can apply its own filter.
   bool keep_foreign_commands = false;
+  /// Deadline for AKConnect after the connection opens (and again after each KAConnectError), and for
+  /// AKAcknowledge after KAConnectOK; a session that misses it is dropped (errc::timed_out). 0 = none. Test
+  /// kernels use `kernel.startup.connect-time`.
+  std::chrono::milliseconds handshake_timeout{0};
+  /// Most bytes queued for a client that does not read (FramedSocket::Limits); beyond it the session is dropped
+  /// (errc::no_buffer_space). One frame of any size is accepted into an empty queue. 0 = unbounded.
+  std::size_t max_queued_bytes = std::size_t{16} << 20;
+  /// Once a frame from the client has started, the longest wait for its next byte (errc::timed_out). 0 = none.
+  std::chrono::milliseconds partial_frame_timeout{10000};
 };
 
 /// The kernel's end of one agent connection.
@@ -128,6 +145,8 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
   void on_message(Message message);
   void violation(boost::system::error_code ec, const std::string& reason);
   void finish();
+  void arm_handshake_deadline();
+  std::string who() const;
 
   std::shared_ptr<FramedSocket> socket_;
   std::uint64_t number_;
@@ -142,6 +161,10 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
   std::vector<ReceivedCommand> commands_;
   std::uint64_t foreign_commands_ = 0;
   std::string error_;
+  boost::asio::steady_timer handshake_timer_;
+  std::uint64_t handshake_generation_ = 0;
+  std::function<void()> on_finished_{};  // the listener's count of open sessions
+  friend class KernelListener;
 };
 
 /// Accepts agent connections on a (loopback) address.
@@ -152,6 +175,15 @@ class KernelListener : public std::enable_shared_from_this<KernelListener> {
     std::string address = "127.0.0.1";  ///< Address to bind.
     std::uint16_t port = 0;             ///< Port; 0 = an ephemeral port (see port()).
     KernelSessionOptions session{};     ///< Options of every session.
+    /// Most sessions open at once; a connection beyond it gets KAConnectError(request 0, "too many
+    /// connections …") and is closed. 0 = unlimited.
+    std::size_t max_sessions = 0;
+    /// When accept fails (e.g. out of file descriptors), the first retry waits this long, doubling up to
+    /// accept_backoff_max; a success resets it.
+    std::chrono::milliseconds accept_backoff_min{10};
+    std::chrono::milliseconds accept_backoff_max{1000};  ///< Longest wait between failing accepts.
+    /// At most one "accept failed" log line per this period (the others are counted in the next line).
+    std::chrono::milliseconds accept_log_period{10000};
   };
 
   /// Binds and listens now; throws boost::system::system_error (naming address and port) on failure.
@@ -162,12 +194,20 @@ class KernelListener : public std::enable_shared_from_this<KernelListener> {
   void start(std::function<void(std::shared_ptr<KernelSession>)> on_session);
   /// Stops accepting (open sessions stay open).
   void close();
-  /// Sessions accepted so far.
+  /// Sessions accepted so far (refused connections not included).
   std::uint64_t accepted() const { return accepted_; }
+  /// Sessions open now.
+  std::size_t open_sessions() const { return open_; }
+  /// Connections refused because max_sessions were open.
+  std::uint64_t refused() const { return refused_; }
+  /// Failed accepts so far.
+  std::uint64_t accept_errors() const { return accept_errors_; }
 
  private:
   KernelListener(boost::asio::io_context& io, Options options);
   void accept_next();
+  void on_accept_error(boost::system::error_code ec);
+  void refuse(boost::asio::ip::tcp::socket socket);
 
   Options options_;
   std::shared_ptr<spdlog::logger> log_;
@@ -176,6 +216,14 @@ class KernelListener : public std::enable_shared_from_this<KernelListener> {
   std::function<void(std::shared_ptr<KernelSession>)> on_session_{};
   std::shared_ptr<std::uint64_t> sequence_ = std::make_shared<std::uint64_t>(0);
   std::uint64_t accepted_ = 0;
+  std::size_t open_ = 0;
+  std::uint64_t refused_ = 0;
+  std::uint64_t accept_errors_ = 0;
+  boost::asio::steady_timer backoff_timer_;
+  std::chrono::milliseconds backoff_{0};
+  std::uint64_t errors_since_log_ = 0;
+  std::chrono::steady_clock::time_point last_error_log_{};
+  std::chrono::steady_clock::time_point last_refusal_log_{};
 };
 
 }  // namespace rcrs
