@@ -65,7 +65,7 @@ std::string RunSummary::to_json(const RejectCounters& counters) const {
   j["connect_errors"] = connect_errors;
   j["dropped"] = nlohmann::json::array();
   for (const auto& d : dropped)
-    j["dropped"].push_back({{"agent", d.agent}, {"time", d.time}, {"reason", d.reason}});
+    j["dropped"].push_back({{"agent", d.agent}, {"time", d.time}, {"reason", d.reason}, {"remote", d.remote}});
   j["rejected"] = nlohmann::json::object();
   for (const auto& [k, v] : counters.by_reason()) j["rejected"][k] = v;
   j["rejected_by_agent"] = nlohmann::json::object();
@@ -108,6 +108,11 @@ struct KernelServer::Impl {
     // that the engine counts them (KernelSession would drop them silently).
     lo.session.reject_unknown_messages = true;
     lo.session.keep_foreign_commands = true;
+    // Hostile or broken clients: a silent or unacknowledging connection loses its slot after the connect time;
+    // the number of open connections is capped.
+    lo.session.handshake_timeout = std::chrono::milliseconds(std::max(0, opt.connect_time_ms));
+    lo.max_sessions = opt.max_connections > 0 ? static_cast<std::size_t>(opt.max_connections)
+                                              : 2 * engine.agents().size() + 16;
     try {
       listener = KernelListener::create(io, std::move(lo));
     } catch (const std::exception& ex) {
@@ -117,6 +122,8 @@ struct KernelServer::Impl {
   }
 
   void on_session(std::shared_ptr<KernelSession> s) {
+    // Connections that closed without ever running are forgotten (junk must not grow this list).
+    std::erase_if(conns, [](const std::shared_ptr<Conn>& c) { return c->closed && !c->running; });
     auto c = std::make_shared<Conn>();
     c->session = s;
     conns.push_back(c);
@@ -154,10 +161,14 @@ struct KernelServer::Impl {
         if (all_acted()) end_step_after_grace();
       }
     };
-    h.on_error = [this, cp](KernelSession&, boost::system::error_code, const std::string& reason) {
-      log->warn("agent {}: dropped at t={}: {}", cp->agent, engine.time(), reason);
+    h.on_error = [this, cp](KernelSession& ss, boost::system::error_code, const std::string& reason) {
+      if (cp->agent != 0) {
+        log->warn("agent {}: dropped at t={}: {}", cp->agent, engine.time(), reason);
+      } else {  // never connected: not an agent
+        log->warn("connection {} from {}: closed at t={}: {}", ss.number(), ss.remote(), engine.time(), reason);
+      }
       engine.counters().add(reason::kDroppedAgent, cp->agent);
-      summary.dropped.push_back({cp->agent, engine.time(), reason});
+      summary.dropped.push_back({cp->agent, engine.time(), reason, ss.remote()});
     };
     h.on_close = [this, cp](KernelSession&) {
       cp->closed = true;

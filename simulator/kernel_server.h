@@ -27,6 +27,10 @@ struct ServerOptions {
   int connect_time_ms = 300000;     ///< kernel.startup.connect-time.
   bool fast = false;                ///< End a step once every running agent has sent an action.
   int fast_grace_ms = 20;           ///< Fast mode: wait this long after the last action (trailing speaks).
+  /// Most connections open at once; beyond it a client gets KAConnectError "too many connections". 0 = twice
+  /// the agent slots plus 16. Connections that send no AKConnect, or no AKAcknowledge after KAConnectOK,
+  /// within connect_time_ms are dropped and free their slot.
+  int max_connections = 0;
   std::filesystem::path score_csv;  ///< Per-step score CSV ("" = none).
   std::filesystem::path summary;    ///< JSON summary ("" = none).
 };
@@ -41,9 +45,10 @@ struct ServerTiming {
 
 /// A connection that was dropped, with its reason.
 struct DroppedAgent {
-  EntityId agent = 0;  ///< The agent (0 when it had not connected yet).
+  EntityId agent = 0;  ///< The agent (0 for a connection that never got one).
   int time = 0;        ///< The step.
   std::string reason;  ///< Why.
+  std::string remote;  ///< "address:port" of the connection.
 };
 
 /// The result of a run.

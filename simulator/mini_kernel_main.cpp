@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   app.add_option("--fast-grace", so.fast_grace_ms,
                  "with --fast: ms to wait after the last action for trailing Speak/Subscribe (default 20)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-connections", so.max_connections,
+                 "most connections open at once; beyond it KAConnectError (default 0: 2 x slots + 16)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--score-csv", so.score_csv, "write the score after every step to this CSV");
   app.add_option("--summary", so.summary,
                  "write a JSON summary (score, rejected commands by reason, timing)");
@@ -72,8 +75,14 @@ int main(int argc, char** argv) {
     std::printf(
         "steps run: %d\nfinal score: %.6f\nagents acknowledged: %d, connect errors: %d, dropped: %zu\n",
         s.steps_run, s.final_score, s.agents_acknowledged, s.connect_errors, s.dropped.size());
-    for (const auto& d : s.dropped)
-      std::printf("  dropped agent %d at t=%d: %s\n", d.agent, d.time, d.reason.c_str());
+    for (const auto& d : s.dropped) {
+      if (d.agent != 0) {
+        std::printf("  dropped agent %d at t=%d: %s\n", d.agent, d.time, d.reason.c_str());
+      } else {
+        std::printf("  closed connection from %s (never an agent) at t=%d: %s\n", d.remote.c_str(), d.time,
+                    d.reason.c_str());
+      }
+    }
     std::printf("rejected commands by reason:\n%s", engine.counters().to_text().c_str());
     std::printf(
         "kernel CPU per step: mean %.3f ms, max %.3f ms (kernel thread; wall %.1f ms incl. think time)\n",

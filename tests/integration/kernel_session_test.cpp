@@ -308,3 +308,56 @@ TEST(KernelSession, OneBrigadeCannotPutOutTheBigFireFourCan) {
 
 }  // namespace
 }  // namespace rcrs::kernel::test
+
+namespace rcrs::kernel::test {
+namespace {
+
+// Issue 14: eight connects that never acknowledge took every brigade slot of maps/small forever. Now each
+// loses its slot and its socket after kernel.startup.connect-time, a silent connection too, and a brigade
+// connecting afterwards gets a slot and plays.
+TEST(KernelSession, UnacknowledgedConnectsAndSilentConnectionsLoseTheirSlotAtTheConnectTime) {
+  KernelConfig c;
+  c.set("kernel.timesteps", "8");
+  c.set("kernel.agents.think-time", "200");
+  c.set("kernel.startup.connect-time", "500");
+  KernelRun run(std::filesystem::path(RCRS_SOURCE_DIR) / "maps/small/map", c, ServerOptions{});
+  ScriptedClient silent(run.port());
+  std::vector<std::unique_ptr<ScriptedClient>> hogs;
+  for (int i = 0; i < 8; ++i) {
+    hogs.push_back(std::make_unique<ScriptedClient>(run.port()));
+    hogs.back()->send(AKConnect{
+        .request_id = i + 1, .version = 2, .name = "hog", .requested_entity_types = {u::entity::kFireBrigade}});
+    ASSERT_TRUE(hogs.back()->expect<KAConnectOK>()) << "hog " << i;
+  }
+  ScriptedClient late(run.port());
+  std::string reason;
+  EXPECT_FALSE(late.handshake({u::entity::kFireBrigade}, &reason));
+  EXPECT_EQ(reason, "No more agents");  // every brigade slot is taken by the hogs
+  for (auto& h : hogs) EXPECT_TRUE(h->at_eof());
+  EXPECT_TRUE(silent.at_eof());
+  ScriptedClient player(run.port());
+  auto id = player.handshake({u::entity::kFireBrigade});
+  ASSERT_TRUE(id) << "the freed slots were not offered again";
+  auto s = player.expect<KASense>();
+  ASSERT_TRUE(s);
+  for (int t = s->time;; ++t) {
+    player.send(AKRest{.agent_id = *id, .time = t});
+    auto m = player.receive();
+    ASSERT_TRUE(m);
+    if (std::holds_alternative<Shutdown>(*m)) break;
+  }
+  const RunSummary& sum = run.wait();
+  int unacked = 0, never = 0;
+  for (const auto& d : sum.dropped) {
+    if (d.reason.find("no AKAcknowledge within 500 ms of KAConnectOK") != std::string::npos) ++unacked;
+    if (d.agent == 0 && d.reason.find("no AKConnect within 500 ms") != std::string::npos &&
+        d.reason.find("(no agent yet)") != std::string::npos && !d.remote.empty())
+      ++never;
+  }
+  EXPECT_EQ(unacked, 8);
+  EXPECT_GE(never, 1);  // `silent` (and `late`, rejected then silent)
+  EXPECT_EQ(sum.agents_acknowledged, 1);
+}
+
+}  // namespace
+}  // namespace rcrs::kernel::test
