@@ -1,5 +1,6 @@
 #include "agent/base_agent.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "rcrs_protocol/logging.h"
@@ -24,11 +25,67 @@ const char* to_string(AgentEnd end) {
   return "?";
 }
 
+namespace {
+
+/// The range the agent accepts for a config value it reads.
+struct ConfigBound {
+  const char* key;
+  int lo;
+  int hi;
+};
+
+// Counts and sizes read from KAConnectOK's config, with the protocol's limits (rcrs-protocol.md §9, §11):
+// generous beyond every known kernel config, small enough that no loop or allocation sized by them is costly.
+constexpr ConfigBound kConfigBounds[] = {
+    {"kernel.agents.think-time", 0, 600000},        // ms
+    {"kernel.agents.ignoreuntil", 0, 100000},       // steps
+    {"comms.channels.count", 0, kMaxChannels},      // channels
+    {"comms.channels.max.platoon", 0, kMaxChannels},
+    {"comms.channels.max.centre", 0, kMaxChannels},
+    {"fire.extinguish.max-sum", 0, 100000000},      // water per step
+    {"fire.extinguish.max-distance", 0, 1000000000},  // mm
+    {"fire.tank.maximum", 0, 100000000},            // water
+};
+constexpr int kMaxBandwidth = 1 << 20;  // bytes per step on one radio channel
+
+/// Clamps one key; true when it changed.
+bool clamp_key(Config& config, const std::string& key, int lo, int hi, spdlog::logger& log,
+               const std::string& prefix) {
+  const std::string* raw = config.find(key);
+  if (!raw) return false;
+  const auto v = config.try_int(key);
+  if (!v) {
+    log.warn("{}: kernel config key '{}': '{}' is not an integer; using the default", prefix, key,
+             raw->size() > 40 ? raw->substr(0, 40) + "…" : *raw);
+    config.erase(key);
+    return true;
+  }
+  if (*v >= lo && *v <= hi) return false;
+  const int c = *v < lo ? lo : hi;
+  log.warn("{}: kernel config key '{}': {} is outside [{}, {}]; using {}", prefix, key, *v, lo, hi, c);
+  config.set(key, std::to_string(c));
+  return true;
+}
+
+}  // namespace
+
+int clamp_kernel_config(Config& config, spdlog::logger& log, const std::string& prefix) {
+  int changed = 0;
+  for (const auto& b : kConfigBounds) changed += clamp_key(config, b.key, b.lo, b.hi, log, prefix) ? 1 : 0;
+  const int count = config.try_int("comms.channels.count").value_or(0);  // clamped above
+  for (int ch = 0; ch < count; ++ch) {
+    const std::string key = "comms.channels." + std::to_string(ch) + ".bandwidth";
+    changed += clamp_key(config, key, 0, kMaxBandwidth, log, prefix) ? 1 : 0;
+  }
+  return changed;
+}
+
 RadioSetup read_radio_setup(const Config& config, int wanted) {
   RadioSetup r;
-  r.max_platoon = config.try_int("comms.channels.max.platoon").value_or(1);
-  r.max_centre = config.try_int("comms.channels.max.centre").value_or(2);
-  const int count = config.try_int("comms.channels.count").value_or(0);
+  auto bounded = [](int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); };
+  r.max_platoon = bounded(config.try_int("comms.channels.max.platoon").value_or(1), 0, kMaxChannels);
+  r.max_centre = bounded(config.try_int("comms.channels.max.centre").value_or(2), 0, kMaxChannels);
+  const int count = bounded(config.try_int("comms.channels.count").value_or(0), 0, kMaxChannels);
   auto is_radio = [&](int ch) {
     return ch >= 1 && ch < count &&
            config.get_string("comms.channels." + std::to_string(ch) + ".type") == "radio";
@@ -46,7 +103,8 @@ RadioSetup read_radio_setup(const Config& config, int wanted) {
   }
   if (ch > 0) {
     r.channel = ch;
-    r.bandwidth = config.try_int("comms.channels." + std::to_string(ch) + ".bandwidth").value_or(0);
+    r.bandwidth = bounded(config.try_int("comms.channels." + std::to_string(ch) + ".bandwidth").value_or(0), 0,
+                          kMaxBandwidth);
     if (r.bandwidth <= 0) r.channel = 0;
   }
   return r;
@@ -154,7 +212,10 @@ void BaseAgent::on_message(Message message) {
       return;
     }
     id_ = ok->agent_id;
+    last_sense_ = std::chrono::steady_clock::now();
     kernel_config_ = ok->config;
+    clamp_kernel_config(kernel_config_, *log_, prefix());
+    ok->config = kernel_config_;  // handle_start() reads the clamped values too
     ignore_until_ = kernel_config_.try_int("kernel.agents.ignoreuntil").value_or(3);
     think_time_ms_ =
         kernel_config_.try_int("kernel.agents.think-time").value_or(context_->settings.think_time_ms);
@@ -163,6 +224,12 @@ void BaseAgent::on_message(Message message) {
       const AgentSettings& st = context_->settings;
       world_ = WorldModel(id_, ok->entities,
                           WorldModelSettings{st.report_max_age, st.confidence_half_life, st.los_range_mm});
+      // The world model holds its own copy now: free the message's entities before the subclass builds the
+      // planning data, so the two are never alive at once (memory stays proportional to the world). Their
+      // count stays, as empty placeholders, for whoever logs it.
+      const std::size_t entity_count = ok->entities.size();
+      std::vector<Entity>().swap(ok->entities);
+      ok->entities.resize(entity_count);
       handle_start(*ok);
     } catch (const std::exception& e) {
       finish(AgentEnd::kGarbage, std::string("cannot use KAConnectOK: ") + e.what());
@@ -208,8 +275,21 @@ void BaseAgent::on_message(Message message) {
   log_->debug("{}: ignoring {}", prefix(), message_name(message));
 }
 
+bool BaseAgent::check_sense_wait(std::chrono::steady_clock::time_point now) {
+  if (!connected_ || finished()) return false;
+  const auto quiet = std::chrono::milliseconds(std::max(1, think_time_ms_)) * 10;
+  if (now - last_sense_ < quiet) return false;
+  if (last_wait_warning_ > last_sense_ && now - last_wait_warning_ < std::chrono::seconds(10)) return false;
+  last_wait_warning_ = now;
+  const double s = std::chrono::duration<double>(now - last_sense_).count();
+  log_->warn("{}: no KASense for {:.1f} s since {} (think-time {} ms); still waiting for the kernel", prefix(),
+             s, cycle_ > 0 ? "cycle " + std::to_string(cycle_) : std::string("KAConnectOK"), think_time_ms_);
+  return true;
+}
+
 void BaseAgent::sense(const KASense& s) {
   const auto start = std::chrono::steady_clock::now();
+  last_sense_ = start;
   context_->budget.begin(s.time);
   cycle_ = s.time;
   world_.apply_sense(s.time, s.updates);

@@ -11,6 +11,7 @@
 
 #include <spdlog/logger.h>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -54,8 +55,18 @@ struct RadioSetup {
   int max_centre = 2;   ///< comms.channels.max.centre.
 };
 
-/// Reads the radio set-up; `wanted` > 0 picks that channel if it is a radio channel.
+/// Reads the radio set-up; `wanted` > 0 picks that channel if it is a radio channel. Counts are clamped to
+/// the limits of clamp_kernel_config() (so a huge comms.channels.count costs nothing).
 RadioSetup read_radio_setup(const Config& config, int wanted);
+
+/// The largest channel count the agent reads (rcrs-server configs use 2–4).
+inline constexpr int kMaxChannels = 256;
+
+/// Clamps every count or size the agent reads from the kernel's config to what the protocol allows (think
+/// time, ignore-until, channel counts and bandwidths, extinguish and tank sizes), in place; a malformed value
+/// is removed (the default applies). Each change is logged as a warning naming the key; returns how many
+/// keys were changed.
+int clamp_kernel_config(Config& config, spdlog::logger& log, const std::string& prefix);
 
 /// What a subclass answers for one cycle.
 struct CycleOutput {
@@ -94,6 +105,12 @@ class BaseAgent {
   std::function<void(BaseAgent&)> on_finished;
   /// Called once when KAConnectOK has been acknowledged.
   std::function<void(BaseAgent&)> on_connected;
+
+  /// The no-sense watchdog: call it periodically (the launcher does, every second). When no KASense has come
+  /// for `kernel.agents.think-time` × 10 after the last one (or after KAConnectOK), it logs a warning naming
+  /// the agent and the last cycle, then again every 10 s while the silence lasts; the agent keeps waiting.
+  /// Returns true when it logged.
+  bool check_sense_wait(std::chrono::steady_clock::time_point now);
 
  protected:
   // ---- override points ----
@@ -154,6 +171,8 @@ class BaseAgent {
   int think_time_ms_ = 1000;
   int actions_sent_ = 0;
   bool connected_ = false;
+  std::chrono::steady_clock::time_point last_sense_{};  // KAConnectOK, then each KASense
+  std::chrono::steady_clock::time_point last_wait_warning_{};
   Config kernel_config_;
   WorldModel world_;
   AgentExit exit_;

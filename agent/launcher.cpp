@@ -7,10 +7,18 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <boost/asio/io_context.hpp>
-#include <boost/asio/signal_set.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <pthread.h>
+#include <thread>
 
 #include "agent/fire_brigade_agent.h"
 #include "agent/fire_station_agent.h"
@@ -198,30 +206,79 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
   boost::asio::io_context io;
   std::vector<std::unique_ptr<BaseAgent>> agents;
   int next_request_id = 1;
-  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
-  bool signalled = false;
+  bool all_ended = false;
+  boost::asio::steady_timer watchdog(io);
   std::size_t ended = 0;
   auto on_end = [&] {
     ++ended;
     bool all = true;
     for (const auto& a : agents) all = all && a->finished();
-    if (all) signals.cancel();
+    if (all) {
+      all_ended = true;
+      watchdog.cancel();
+    }
   };
   AgentChain fb("brigade", brigades, io, ctx, log, next_request_id, agents, on_end);
   AgentChain fs("station", stations, io, ctx, log, next_request_id, agents, on_end);
-  signals.async_wait([&](const boost::system::error_code& ec, int sig) {
-    if (ec) return;
-    signalled = true;
-    log->warn("launcher: signal {}: stopping every agent", sig);
-    for (auto& a : agents) a->stop("stopped by signal " + std::to_string(sig));
+
+  // The no-sense watchdog: once a second, every connected agent checks how long its kernel has been silent.
+  std::function<void()> arm_watchdog = [&] {
+    watchdog.expires_after(std::chrono::seconds(1));
+    watchdog.async_wait([&](const boost::system::error_code& ec) {
+      if (ec || all_ended) return;
+      const auto now = std::chrono::steady_clock::now();
+      for (auto& a : agents) a->check_sense_wait(now);
+      arm_watchdog();
+    });
+  };
+  arm_watchdog();
+
+  // SIGINT/SIGTERM are taken on their own thread (blocked on this one), so a stop is honoured whatever the
+  // agents' thread is doing: the agents are stopped on their thread, and if it is still busy 800 ms later the
+  // process ends at once (a second signal ends it at once too).
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  sigset_t old_mask;
+  pthread_sigmask(SIG_BLOCK, &stop_signals, &old_mask);
+  std::atomic<bool> run_done{false};
+  std::atomic<int> signalled{0};
+  std::thread signal_thread([&] {
+    const timespec poll{0, 50'000'000};
+    while (!run_done.load()) {
+      const int sig = sigtimedwait(&stop_signals, nullptr, &poll);
+      if (sig <= 0) continue;
+      if (signalled.exchange(sig) != 0) {
+        log->error("launcher: second signal {}: exiting now", sig);
+        log->flush();
+        std::_Exit(kExitAgentFailed);
+      }
+      log->warn("launcher: signal {}: stopping every agent", sig);
+      boost::asio::post(io, [&agents, sig] {
+        for (auto& a : agents) a->stop("stopped by signal " + std::to_string(sig));
+      });
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(800);
+      while (!run_done.load() && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      if (!run_done.load()) {
+        log->error("launcher: signal {}: the agents are still busy after 800 ms; exiting now", sig);
+        log->flush();
+        std::_Exit(kExitAgentFailed);
+      }
+    }
   });
   if (stations != 0) fs.start();
   if (brigades != 0) fb.start();
   // The think budget uses the kernel's think-time once known (the first agent to connect tells it).
   io.run();
+  run_done = true;
+  signal_thread.join();
+  pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
 
   // ---- summary ----
-  bool ok = !signalled;
+  bool ok = signalled.load() == 0;
   int connected_brigades = 0;
   for (const auto& a : agents) {
     const AgentExit& e = a->exit();
@@ -242,9 +299,21 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
   report.cycles = static_cast<int>(think.size());
   report.think_median_ms = median(think);
   report.think_max_ms = think.empty() ? 0 : *std::max_element(think.begin(), think.end());
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  report.peak_rss_kb = ru.ru_maxrss;
+  // VmHWM is this process's own peak; getrusage's ru_maxrss keeps the maximum of whatever ran before exec
+  // (e.g. a big test process that started the launcher).
+  report.peak_rss_kb = -1;
+  {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("VmHWM:", 0) == 0) report.peak_rss_kb = std::stol(line.substr(6));
+    }
+  }
+  if (report.peak_rss_kb < 0) {
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    report.peak_rss_kb = ru.ru_maxrss;
+  }
   int shutdowns = 0;
   for (const auto& e : report.exits) shutdowns += e.end == AgentEnd::kShutdown;
   log->info(

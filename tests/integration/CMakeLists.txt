@@ -34,3 +34,11 @@ target_compile_definitions(fire_team_sakae_tests PRIVATE
   RCRS_FIRE_AGENT_BIN="$<TARGET_FILE:rcrs-fire-agent>" RCRS_MINI_KERNEL_BIN="$<TARGET_FILE:rcrs-mini-kernel>")
 target_include_directories(fire_team_sakae_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(fire_team_sakae_tests rcrs-fire-agent rcrs-mini-kernel)
+
+# ---- hostile and broken kernels (issue 14): the team as a child process against a test kernel ----------------
+rcrs_add_test(hostile_kernel_tests
+  SOURCES hostile_kernel_test.cpp
+  LINKS rcrs::agent_core rcrs::rcrs_protocol nlohmann_json::nlohmann_json Boost::headers)
+target_compile_definitions(hostile_kernel_tests PRIVATE RCRS_FIRE_AGENT_BIN="$<TARGET_FILE:rcrs-fire-agent>")
+target_include_directories(hostile_kernel_tests PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(hostile_kernel_tests rcrs-fire-agent)

@@ -60,6 +60,17 @@ class Child {
 
   /// True when the process was started.
   bool started() const { return pid_ > 0; }
+  /// The process id.
+  pid_t pid() const { return pid_; }
+  /// The process's peak resident set so far, kB (VmHWM of /proc/PID/status; -1 when unreadable).
+  long peak_rss_kb() const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+    }
+    return -1;
+  }
   /// Waits up to `timeout`; the exit code (128 + signal when killed), or nullopt on timeout.
   std::optional<int> wait(std::chrono::milliseconds timeout) {
     if (status_) return status_;
