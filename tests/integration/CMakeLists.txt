@@ -42,3 +42,6 @@ rcrs_add_test(hostile_kernel_tests
 target_compile_definitions(hostile_kernel_tests PRIVATE RCRS_FIRE_AGENT_BIN="$<TARGET_FILE:rcrs-fire-agent>")
 target_include_directories(hostile_kernel_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(hostile_kernel_tests rcrs-fire-agent)
+if(RCRS_ENABLE_SANITIZERS)
+  target_compile_definitions(hostile_kernel_tests PRIVATE RCRS_SANITIZED=1)
+endif()

@@ -307,6 +307,9 @@ TEST(HostileKernel, StopSignalIsHonouredWithinOneSecondWhileWaitingAndWhileBusy)
 }
 
 TEST(HostileKernel, PeakMemoryStaysUnderTenTimesTheConnectOK) {
+#ifdef RCRS_SANITIZED
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine make the peak meaningless; normal build only";
+#endif
   // RCRS_BIG_CONNECT_N=385 gives the ~31 MB message of issue 14; CI uses 150 (~4.7 MB).
   const char* env = std::getenv("RCRS_BIG_CONNECT_N");
   const int n = env ? std::atoi(env) : 150;

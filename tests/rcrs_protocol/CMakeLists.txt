@@ -16,6 +16,9 @@ if(RCRS_BUILD_TESTS)
   rcrs_add_test(rcrs_protocol_fd_limit_tests
     SOURCES fd_limit_test.cpp
     LINKS rcrs::rcrs_protocol)
+  if(RCRS_ENABLE_SANITIZERS)
+    target_compile_definitions(rcrs_protocol_fd_limit_tests PRIVATE RCRS_SANITIZED=1)
+  endif()
 endif()
 
 if(RCRS_BUILD_BENCHMARKS)

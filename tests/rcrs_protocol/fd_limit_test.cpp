@@ -138,6 +138,11 @@ std::optional<Message> read_message(int fd) {
 }
 
 TEST(KernelListenerFdLimit, BacksOffQuietlyAndServesTheConnectionsBehindTheLimit) {
+#ifdef RCRS_SANITIZED
+  // UBSan's vptr check probes memory through a pipe, which fails with EMFILE when every descriptor is taken,
+  // and then reports a false "invalid vptr" (on boost::system::error_category). The normal build runs this.
+  GTEST_SKIP() << "descriptor exhaustion starves the sanitizer runtime itself; run in the normal build";
+#endif
   int p[2];
   ASSERT_EQ(::pipe(p), 0);
   const pid_t pid = ::fork();
