@@ -14,6 +14,10 @@ rcrs_add_library(planner
     spatap_planner.cpp
     spatap_ext_planner.cpp
     optimal_planner.cpp
+    dcop_model.cpp
+    dsa_planner.cpp
+    max_sum_planner.cpp
+    binary_max_sum_planner.cpp
     registry.cpp
     grid_world.cpp
     policy_evaluation.cpp

@@ -2,7 +2,11 @@
 
 #include <stdexcept>
 
+#include "planner/binary_max_sum_planner.h"
+#include "planner/dcop_model.h"
+#include "planner/dsa_planner.h"
 #include "planner/greedy_planner.h"
+#include "planner/max_sum_planner.h"
 #include "planner/optimal_planner.h"
 #include "planner/random_planner.h"
 #include "planner/spatap_ext_planner.h"
@@ -25,6 +29,14 @@ const PlannerRegistry& PlannerRegistry::builtin() {
           [](std::shared_ptr<const World> w) { return std::make_unique<SpatapExtPlanner>(std::move(w)); });
     r.add("optimal", "exact finite-horizon value iteration of the full MMDP",
           [](std::shared_ptr<const World> w) { return std::make_unique<OptimalPlanner>(std::move(w)); });
+    r.add("dcop_greedy", "DCOP allocation, RMASBench's greedy baseline (Kleiner et al. 2013)",
+          [](std::shared_ptr<const World> w) { return std::make_unique<DcopGreedyPlanner>(std::move(w)); });
+    r.add("dsa", "DCOP allocation by DSA A/B/C (Fitzpatrick & Meertens 2003)",
+          [](std::shared_ptr<const World> w) { return std::make_unique<DsaPlanner>(std::move(w)); });
+    r.add("max_sum", "DCOP allocation by Max-Sum (Farinelli et al. 2008)",
+          [](std::shared_ptr<const World> w) { return std::make_unique<MaxSumPlanner>(std::move(w)); });
+    r.add("binary_max_sum", "DCOP allocation by binary Max-Sum, cardinality factors (Pujol-Gonzalez 2015)",
+          [](std::shared_ptr<const World> w) { return std::make_unique<BinaryMaxSumPlanner>(std::move(w)); });
     return r;
   }();
   return registry;

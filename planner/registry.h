@@ -1,7 +1,8 @@
 #pragma once
 /// @file Name -> factory registry of planners, and the names and parameters of the built-in ones.
 ///
-/// Contract: `PlannerRegistry::builtin()` knows "random", "greedy", "sa", "spatap", "spatap_ext", "optimal".
+/// Contract: `PlannerRegistry::builtin()` knows "random", "greedy", "sa", "spatap", "spatap_ext", "optimal",
+/// and the DCOP allocators "dcop_greedy", "dsa", "max_sum", "binary_max_sum".
 /// `create(name, world, overrides)` builds one and applies `name -> value` parameter strings; an unknown
 /// planner or parameter, or an out-of-range value, throws std::invalid_argument naming it. New planners
 /// register with `add` (see README "how to add a planner").
@@ -15,6 +16,10 @@
 ///               priority_order (all true), multi_agent_targets (true)
 ///  optimal:     d (50 m), p (0.05), gamma (1.0), horizon (20), max_joint_states (4,000,000),
 ///  max_fire_buildings (16)
+///  dcop_*:      domain_size (8), travel_discount (0.95), over_penalty (1), under_penalty (0.5),
+///               multi_agent_targets (true); dsa adds variant (1 = B), activation (0.5), iterations (50),
+///               run_to_deadline (false); max_sum, binary_max_sum add iterations (50), damping (0.5),
+///               run_to_deadline (false)
 
 #include <functional>
 #include <map>

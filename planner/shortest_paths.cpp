@@ -132,4 +132,18 @@ int IncrementalDijkstra::first_step_to(int v) const {
   return u;
 }
 
+int IncrementalDijkstra::hops_to(int v) const {
+  if (dist_[static_cast<std::size_t>(v)] == kUnreachable) {
+    return -1;
+  }
+  int hops = 0;
+  for (int u = v; u != source_; u = parent_[static_cast<std::size_t>(u)]) {
+    if (u == -1) {
+      return -1;
+    }
+    ++hops;
+  }
+  return hops;
+}
+
 }  // namespace rcrs::planner

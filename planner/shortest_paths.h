@@ -45,6 +45,8 @@ class IncrementalDijkstra {
   double distance(int v) const;
   /// The first step from the source towards settled vertex v (source when v == source, -1 if unknown).
   int first_step_to(int v) const;
+  /// Edges on the path from the source to settled vertex v (0 for the source, -1 if unknown).
+  int hops_to(int v) const;
   /// Number of vertices settled so far.
   int settled_count() const { return settled_; }
 

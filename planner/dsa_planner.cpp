@@ -1,0 +1,85 @@
+#include "planner/dsa_planner.h"
+
+#include <cmath>
+#include <random>
+
+namespace rcrs::planner {
+
+bool dsa_wants_move(DsaVariant variant, double gain, bool in_conflict) {
+  constexpr double kTie = 1e-12;
+  if (gain > kTie) {
+    return true;
+  }
+  if (gain < -kTie) {
+    return false;
+  }
+  switch (variant) {
+    case DsaVariant::kA:
+      return false;
+    case DsaVariant::kB:
+      return in_conflict;
+    case DsaVariant::kC:
+      return true;
+  }
+  return false;
+}
+
+DcopResult dsa_solve(const DcopModel& model, const DsaOptions& o, const Deadline& deadline,
+                     std::vector<int> start) {
+  DcopResult best;
+  best.slots = start;
+  best.value = model.evaluate(start);
+  best.iterations = 0;
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  std::vector<int> x = std::move(start);
+  std::vector<int> next;
+  const int rounds = o.run_to_deadline ? 100 * o.iterations : o.iterations;
+  for (int it = 0; it < rounds; ++it) {
+    if (deadline.is_expired()) {
+      best.finished = false;
+      return best;
+    }
+    const std::vector<int> n = model.counts(x);
+    next = x;
+    for (int a = 0; a < model.agent_count(); ++a) {
+      const int from = x[static_cast<std::size_t>(a)];
+      const auto [alt, gain] = model.best_alternative(a, from, n);
+      const int fire = model.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(from)].fire;
+      const bool conflict = model.fire_term(fire, n[static_cast<std::size_t>(fire)]) < 0;
+      const double draw = coin(rng);  // drawn for every agent: the sequence does not depend on the values
+      if (alt >= 0 && dsa_wants_move(o.variant, gain, conflict) && draw < o.activation) {
+        next[static_cast<std::size_t>(a)] = alt;
+      }
+    }
+    x.swap(next);
+    best.iterations = it + 1;
+    const double g = model.evaluate(x);
+    if (g > best.value + 1e-15) {
+      best.value = g;
+      best.slots = x;
+    }
+  }
+  return best;
+}
+
+DsaPlanner::DsaPlanner(std::shared_ptr<const World> world) : DcopPlanner(std::move(world)) {
+  auto& p = params();
+  p.declare_int("variant", 1, 0, 2, "DSA move rule: 0 = A, 1 = B, 2 = C (Zhang et al. 2005; ours: B)");
+  p.declare_double("activation", 0.5, 0.0, 1.0, "probability that a brigade allowed to move does (ours: 0.5)");
+  p.declare_int("iterations", 50, 0, 1000000, "rounds per plan (ours: 50)");
+  p.declare_bool("run_to_deadline", false, "iterate until the deadline (at most 100 x iterations)");
+}
+
+DcopResult DsaPlanner::allocate(const DcopModel& model, const Deadline& deadline) {
+  const auto& p = params();
+  DsaOptions o;
+  o.variant = static_cast<DsaVariant>(p.get_int("variant"));
+  o.activation = p.get_double("activation");
+  o.iterations = static_cast<int>(p.get_int("iterations"));
+  o.run_to_deadline = p.get_bool("run_to_deadline");
+  o.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+  return dsa_solve(model, o, deadline, dcop_greedy_assignment(model).slots);
+}
+
+}  // namespace rcrs::planner

@@ -1,0 +1,48 @@
+#pragma once
+/// @file Max-Sum (Farinelli, Rogers, Petcu & Jennings 2008) over the shared DCOP model (`dcop_model.h`), run
+/// synchronously in one process.
+///
+/// Factor graph: one variable per brigade (its domain of fires, with its utility u_i as a unary factor) and
+/// one factor per fire, F_f(n_f), over the brigades whose domain holds f. Messages are vectors over the
+/// receiving variable's domain: variable -> factor q_{i->f}(d) = u_i(d) + sum_{g != f} r_{g->i}(d); factor ->
+/// variable r_{f->i}(d) = max over the others' values of F_f(n_f) + sum_j q_{j->f}(x_j), computed for every
+/// variable by sorting the others (O(n^2 log n) per factor; `binary_max_sum` does it in O(n log n)), then
+/// damped: r <- damping r_old + (1 - damping) r_new. Flooding schedule; value selection x_i = argmax_d u_i(d)
+/// + sum_f r_{f->i}(d), with seeded 1e-6 perturbations of u breaking ties. On a tree-shaped factor graph it
+/// converges to the optimum; on loopy graphs it may not, so it keeps the best assignment seen (starting from
+/// dcop_greedy's): anytime.
+
+#include <cstdint>
+
+#include "planner/dcop_model.h"
+
+namespace rcrs::planner {
+
+/// Settings of both Max-Sum variants.
+struct MaxSumOptions {
+  int iterations = 50;           ///< Message rounds (see run_to_deadline).
+  double damping = 0.5;          ///< Weight of the old message, 0 = none.
+  bool run_to_deadline = false;  ///< Iterate until the deadline (at most 100 x iterations).
+  std::uint64_t seed = 1;        ///< Seed of the tie-breaking perturbations.
+};
+
+/// Runs Max-Sum; returns the best assignment seen.
+DcopResult max_sum_solve(const DcopModel& model, const MaxSumOptions& options, const Deadline& deadline);
+
+/// "max_sum".
+class MaxSumPlanner final : public DcopPlanner {
+ public:
+  /// Declares the DCOP parameters and iterations, damping, run_to_deadline.
+  explicit MaxSumPlanner(std::shared_ptr<const World> world);
+  std::string_view name() const override { return "max_sum"; }
+
+ protected:
+  DcopResult allocate(const DcopModel& model, const Deadline& deadline) override;
+};
+
+/// Declares iterations, damping and run_to_deadline on a Max-Sum planner.
+void declare_max_sum_parameters(ParameterSet& params);
+/// Reads them (and seed).
+MaxSumOptions read_max_sum_parameters(const ParameterSet& params);
+
+}  // namespace rcrs::planner
