@@ -24,6 +24,24 @@ bool dsa_wants_move(DsaVariant variant, double gain, bool in_conflict) {
   return false;
 }
 
+std::vector<int> dsa_round(const DcopModel& model, const DsaOptions& o, std::mt19937_64& rng,
+                           const std::vector<int>& x) {
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  const std::vector<int> n = model.counts(x);
+  std::vector<int> next = x;
+  for (int a = 0; a < model.agent_count(); ++a) {
+    const int from = x[static_cast<std::size_t>(a)];
+    const auto [alt, gain] = model.best_alternative(a, from, n);
+    const int fire = model.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(from)].fire;
+    const bool conflict = model.fire_term(fire, n[static_cast<std::size_t>(fire)]) < 0;
+    const double draw = coin(rng);  // drawn for every agent: the sequence does not depend on the values
+    if (alt >= 0 && dsa_wants_move(o.variant, gain, conflict) && draw < o.activation) {
+      next[static_cast<std::size_t>(a)] = alt;
+    }
+  }
+  return next;
+}
+
 DcopResult dsa_solve(const DcopModel& model, const DsaOptions& o, const Deadline& deadline,
                      std::vector<int> start) {
   DcopResult best;
@@ -31,28 +49,14 @@ DcopResult dsa_solve(const DcopModel& model, const DsaOptions& o, const Deadline
   best.value = model.evaluate(start);
   best.iterations = 0;
   std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> coin(0.0, 1.0);
   std::vector<int> x = std::move(start);
-  std::vector<int> next;
   const int rounds = o.run_to_deadline ? 100 * o.iterations : o.iterations;
   for (int it = 0; it < rounds; ++it) {
     if (deadline.is_expired()) {
       best.finished = false;
       return best;
     }
-    const std::vector<int> n = model.counts(x);
-    next = x;
-    for (int a = 0; a < model.agent_count(); ++a) {
-      const int from = x[static_cast<std::size_t>(a)];
-      const auto [alt, gain] = model.best_alternative(a, from, n);
-      const int fire = model.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(from)].fire;
-      const bool conflict = model.fire_term(fire, n[static_cast<std::size_t>(fire)]) < 0;
-      const double draw = coin(rng);  // drawn for every agent: the sequence does not depend on the values
-      if (alt >= 0 && dsa_wants_move(o.variant, gain, conflict) && draw < o.activation) {
-        next[static_cast<std::size_t>(a)] = alt;
-      }
-    }
-    x.swap(next);
+    x = dsa_round(model, o, rng, x);
     best.iterations = it + 1;
     const double g = model.evaluate(x);
     if (g > best.value + 1e-15) {

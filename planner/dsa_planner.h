@@ -11,6 +11,7 @@
 /// with `run_to_deadline` until the deadline (at most 100 x iterations when there is none).
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "planner/dcop_model.h"
@@ -32,6 +33,10 @@ struct DsaOptions {
 /// True when the variant lets a brigade whose best alternative changes G by `gain` move (before the coin);
 /// `in_conflict`: its current fire is over- or under-assigned. |gain| <= 1e-12 counts as 0.
 bool dsa_wants_move(DsaVariant variant, double gain, bool in_conflict);
+
+/// One synchronous round from x: every brigade decides on the same x; coins from `rng`, one per brigade.
+std::vector<int> dsa_round(const DcopModel& model, const DsaOptions& options, std::mt19937_64& rng,
+                           const std::vector<int>& x);
 
 /// Runs DSA from `start` (slot per model agent); returns the best assignment seen.
 DcopResult dsa_solve(const DcopModel& model, const DsaOptions& options, const Deadline& deadline,

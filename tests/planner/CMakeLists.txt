@@ -8,6 +8,9 @@ rcrs_add_test(planner_known_answer_tests
 rcrs_add_test(planner_suite_tests
   SOURCES test_planner_suite.cpp
   LINKS rcrs::planner)
+rcrs_add_test(planner_dcop_tests
+  SOURCES test_dcop.cpp
+  LINKS rcrs::planner)
 rcrs_add_test(planner_optimal_tests
   SOURCES test_optimal.cpp
   LINKS rcrs::planner)
