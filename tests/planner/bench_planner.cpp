@@ -3,9 +3,13 @@
 //   Town37:   37 buildings, 8 agents, 10 burning           (target <= 1 ms)
 //   City600:  600 buildings, 48 agents, 100 burning        (target <= 10 ms)
 //   City10k:  10,000 buildings, 100 agents, 300 burning    (target <= 100 ms, peak memory <= 500 MB)
+//   DCOP allocators (dcop_greedy, dsa, max_sum, binary_max_sum): City600 (target dsa <= 5 ms, binary_max_sum
+//   <= 10 ms) and City10k under a 100 ms deadline (target <= 100 ms with a valid plan; `fallback_agents`
+//   counts agents the greedy fallback had to plan, `timeouts` plans that did not finish)
 //   District: Optimal on 8 buildings, 2 agents, horizon 20, 30-vertex district, full solve (target <= 2 s)
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 
@@ -37,22 +41,36 @@ const Case& city(int buildings, int agents, int burning) {
   return cache.emplace(buildings, std::move(c)).first->second;
 }
 
-void run(benchmark::State& bs, const Case& c, const std::string& name, bool zero_budget = false) {
+// budget_ms < 0: no deadline; 0: zero budget; > 0: a deadline that far from the start of each plan().
+void run(benchmark::State& bs, const Case& c, const std::string& name, double budget_ms = -1) {
   auto planner = make_planner(name, c.world);
   std::size_t i = 0;
   std::int64_t states = 0;
   int timeouts = 0;
+  int fallback = 0;
   for (auto _ : bs) {
-    const Plan p =
-        planner->plan(c.states[i++ % c.states.size()], zero_budget ? Deadline::expired() : Deadline::never());
+    const Deadline deadline =
+        budget_ms < 0 ? Deadline::never()
+        : budget_ms == 0
+            ? Deadline::expired()
+            : Deadline::in(std::chrono::microseconds(static_cast<std::int64_t>(budget_ms * 1000)));
+    const Plan p = planner->plan(c.states[i++ % c.states.size()], deadline);
     states += p.model_size.states;
     timeouts += p.status == PlannerStatus::kTimeout ? 1 : 0;
+    for (const AgentPlan& a : p.agents) {
+      fallback += a.fallback ? 1 : 0;
+      if (a.next_vertex < 0) {
+        bs.SkipWithError("invalid plan: an agent without a move");
+      }
+    }
     benchmark::DoNotOptimize(p.agents.data());
   }
   bs.counters["model_states"] =
       benchmark::Counter(static_cast<double>(states), benchmark::Counter::kAvgIterations);
   bs.counters["vertices"] = c.world->size();
   bs.counters["timeouts"] = timeouts;
+  bs.counters["fallback_agents"] =
+      benchmark::Counter(static_cast<double>(fallback), benchmark::Counter::kAvgIterations);
 }
 
 void Town37(benchmark::State& bs, const std::string& name) {
@@ -66,7 +84,11 @@ void City10k(benchmark::State& bs, const std::string& name) {
 }
 // Zero budget: the greedy fallback for every agent.
 void City10kZeroBudget(benchmark::State& bs, const std::string& name) {
-  run(bs, city(10000, 100, 300), name, true);
+  run(bs, city(10000, 100, 300), name, 0);
+}
+// A 100 ms deadline per plan (the DCOP allocators' target).
+void City10kDeadline100(benchmark::State& bs, const std::string& name) {
+  run(bs, city(10000, 100, 300), name, 100);
 }
 
 const Case& district() {
@@ -109,6 +131,15 @@ BENCHMARK_CAPTURE(City600, spatap_ext, std::string("spatap_ext"))->Unit(benchmar
 BENCHMARK_CAPTURE(City10k, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kZeroBudget, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600, dcop_greedy, std::string("dcop_greedy"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600, dsa, std::string("dsa"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600, max_sum, std::string("max_sum"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600, binary_max_sum, std::string("binary_max_sum"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City10kDeadline100, dcop_greedy, std::string("dcop_greedy"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City10kDeadline100, dsa, std::string("dsa"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City10kDeadline100, max_sum, std::string("max_sum"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City10kDeadline100, binary_max_sum, std::string("binary_max_sum"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(DistrictOptimal)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(District, greedy, std::string("greedy"))->Unit(benchmark::kMicrosecond);
 
