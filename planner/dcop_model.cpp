@@ -132,7 +132,7 @@ DcopModel DcopModelBuilder::build(const State& state, const DcopOptions& o, cons
       if (fire == -1) {
         fire = m.fire_count();
         m.fire_vertex.push_back(f.vertex);
-        m.value.push_back(task_reward(*world_, state, f.vertex));
+        m.value.push_back(0.0);  // set below
         m.capacity.push_back(target_capacity(state, f.vertex, o.multi_agent_targets, o.water_per_agent_step));
       }
       domain.push_back({fire, f.utility, f.first_step});
@@ -144,6 +144,14 @@ DcopModel DcopModelBuilder::build(const State& state, const DcopOptions& o, cons
     fire_of_vertex_[static_cast<std::size_t>(v)] = -1;
   }
   m.index();
+  // The penalties' scale: the best utility any brigade can earn on the fire (same units as u).
+  for (int f = 0; f < m.fire_count(); ++f) {
+    double best = 0;
+    for (const auto& [a, k] : m.members[static_cast<std::size_t>(f)]) {
+      best = std::max(best, m.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)].utility);
+    }
+    m.value[static_cast<std::size_t>(f)] = best;
+  }
   return m;
 }
 
@@ -263,7 +271,7 @@ DcopPlanner::DcopPlanner(std::shared_ptr<const World> world)
   auto& p = params();
   p.declare_int("seed", 1, 0, std::numeric_limits<std::int32_t>::max(), "random seed");
   p.declare_int("domain_size", 8, 1, 1000, "K: fires in each brigade's domain (ours: 8)");
-  p.declare_double("travel_discount", 0.95, 0.0, 1.0, "utility factor per move to the fire (ours: 0.95)");
+  p.declare_double("travel_discount", 0.5, 0.0, 1.0, "utility factor per move to the fire (ours: 0.5)");
   p.declare_double("over_penalty", 1.0, 0.0, 1e6, "penalty per brigade beyond the need, x fire value");
   p.declare_double("under_penalty", 0.5, 0.0, 1e6, "penalty per missing brigade below the need, x value");
   p.declare_bool("multi_agent_targets", true, "brigades a fire calls for from its water need (off: one each)");

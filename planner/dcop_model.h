@@ -5,9 +5,12 @@
 /// Variables: one per brigade, x_i = the fire it attacks, from a bounded domain D_i (its `domain_size` most
 /// valuable fires among the 2 x domain_size nearest by path length). Objective (maximised):
 ///   G(x) = sum_i u_i(x_i) + sum_f F_f(n_f(x)),
-///   u_i(f) = value_f * travel_discount^hops(i, f),  value_f = confidence_f * area_f / total building area,
-///   F_f(n) = -over_penalty * value_f * max(0, n - c_f) - under_penalty * value_f * (c_f - n) [0 < n < c_f],
-/// where hops(i, f) is the number of moves along i's shortest path (by length) to f, n_f the brigades on f
+///   u_i(f) = w_f * travel_discount^hops(i, f),  w_f = confidence_f * area_f / total building area,
+///   F_f(n) = -over_penalty * v_f * max(0, n - c_f) - under_penalty * v_f * (c_f - n) [0 < n < c_f],
+/// where hops(i, f) is the number of moves along i's shortest path (by length) to f, v_f = max_i u_i(f) the
+/// best utility a brigade can earn on f (so the penalties are in the utilities' units: a brigade beyond c_f
+/// never gains with over_penalty >= 1, the nearest brigade still gains alone with under_penalty < 1), n_f the
+/// brigades on f
 /// and c_f the brigades f's water need calls for (`target_capacity`: 1, or ceil(need / water_per_agent_step)
 /// with `multi_agent_targets`). F_f depends on the count only (a cardinality potential): over-assigning wastes
 /// brigades, under-assigning a big fire wastes the water of the few sent there. An untouched fire costs
@@ -27,9 +30,9 @@ namespace rcrs::planner {
 /// Model parameters, read from the planner's parameters at every plan().
 struct DcopOptions {
   int domain_size = 8;               ///< K: fires per brigade's domain.
-  double travel_discount = 0.95;     ///< Utility factor per move on the way to the fire.
-  double over_penalty = 1.0;         ///< Per brigade beyond c_f, times value_f.
-  double under_penalty = 0.5;        ///< Per missing brigade below c_f (when n_f > 0), times value_f.
+  double travel_discount = 0.5;      ///< Utility factor per move on the way to the fire.
+  double over_penalty = 1.0;         ///< Per brigade beyond c_f, times v_f.
+  double under_penalty = 0.5;        ///< Per missing brigade below c_f (when n_f > 0), times v_f.
   bool multi_agent_targets = true;   ///< c_f from the water need (false: 1 per fire).
   double water_per_agent_step = 3000;  ///< Water one brigade delivers per step.
 };
@@ -44,7 +47,7 @@ struct DcopCandidate {
 /// The DCOP: fires, their cardinality potentials, and the brigades' domains.
 struct DcopModel {
   std::vector<int> fire_vertex;   ///< Per fire, its building vertex.
-  std::vector<double> value;      ///< Per fire, value_f.
+  std::vector<double> value;      ///< Per fire, v_f (the penalties' scale).
   std::vector<int> capacity;      ///< Per fire, c_f >= 1.
   double over_penalty = 1.0;      ///< See the file comment.
   double under_penalty = 0.5;     ///< See the file comment.

@@ -16,7 +16,7 @@
 ///               priority_order (all true), multi_agent_targets (true)
 ///  optimal:     d (50 m), p (0.05), gamma (1.0), horizon (20), max_joint_states (4,000,000),
 ///  max_fire_buildings (16)
-///  dcop_*:      domain_size (8), travel_discount (0.95), over_penalty (1), under_penalty (0.5),
+///  dcop_*:      domain_size (8), travel_discount (0.5), over_penalty (1), under_penalty (0.5),
 ///               multi_agent_targets (true); dsa adds variant (1 = B), activation (0.5), iterations (50),
 ///               run_to_deadline (false); max_sum, binary_max_sum add iterations (50), damping (0.5),
 ///               run_to_deadline (false)

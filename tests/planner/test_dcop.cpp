@@ -54,11 +54,11 @@ TEST(DcopKnownAnswers, EachAgentTakesTheFireNearIt) {
   }
 }
 
-// A big fire B (100 m^2) off road 2, a small S (10 m^2) off road 7; agents on roads 1 and 3.
-// u = value x 0.95^hops: B is 2 moves from both, S 7 and 5 moves.
-//  - B's water need calls for 2 brigades: (B, B) = 2 x 0.9025 vB = 1.64 vB beats (B, S) = 0.9025 vB
-//    + 0.077 x 0.1 vB... - 0.5 vB (under-assigned B) -> both go to B.
-//  - one brigade per fire: (B, B) loses vB (over-assigned): 0.80 vB < (B, S) = 0.98 vB -> they split.
+// A big fire B (100 m^2, w = 10 wS) off road 2, a small S (10 m^2) off road 7; agents on roads 1 and 3.
+// u = w x 0.5^hops: B is 2 moves from both (u = wB / 4 = vB), S 7 and 5 moves (u = wS / 128, wS / 32).
+//  - B's water need calls for 2 brigades: (B, B) = 2 vB beats (B, S) = vB + wS / 32 - vB / 2 (B is
+//    under-assigned) -> both go to B.
+//  - one brigade per fire: (B, B) = 2 vB - vB (over-assigned) = vB < (B, S) = vB + wS / 32 -> they split.
 //  - no over-assignment penalty: both go to B again.
 TEST(DcopKnownAnswers, WaterNeedCallsForTwoBrigadesAndOverAssigningIsPenalised) {
   auto w = corridor(2, 7, 100, 10);
