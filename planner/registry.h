@@ -13,7 +13,8 @@
 ///  (0.1) spatap_ext:  k (3), d_c (30 m), gamma (0.95), tau (0.1), horizon (20, used when dynamic_horizon is
 ///  off),
 ///               horizon_cap (100), switches clustering, pruning, dynamic_horizon, presence_mass,
-///               priority_order (all true), multi_agent_targets (true)
+///               priority_order (all true), multi_agent_targets (true), optimal_assignment (true),
+///               cluster_share (true), score_discount (0.5)
 ///  optimal:     d (50 m), p (0.05), gamma (1.0), horizon (20), max_joint_states (4,000,000),
 ///  max_fire_buildings (16)
 ///  dcop_*:      domain_size (8), travel_discount (0.5), over_penalty (1), under_penalty (0.5),

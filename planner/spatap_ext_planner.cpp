@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <cstdint>
 
 #include "planner/greedy_planner.h"
 #include "planner/shortest_paths.h"
@@ -22,6 +23,9 @@ struct SpatapExtPlanner::Config {
   bool priority_order = true;
   bool multi = true;
   double water = 3000;
+  bool optimal_assignment = true;
+  bool cluster_share = true;
+  double score_discount = 0.5;
 };
 
 struct SpatapExtPlanner::AgentModel {
@@ -68,6 +72,118 @@ std::vector<int> coordinate_targets(const std::vector<std::vector<std::pair<int,
   return assigned;
 }
 
+namespace {
+
+// Residual graph of a min-cost flow (successive shortest paths, SPFA), for assign_targets.
+struct FlowGraph {
+  struct Arc {
+    int to;
+    int cap;
+    double cost;
+  };
+  std::vector<Arc> arcs;
+  std::vector<std::vector<int>> out;
+  explicit FlowGraph(int nodes) : out(static_cast<std::size_t>(nodes)) {}
+  void add(int a, int b, int cap, double cost) {
+    out[static_cast<std::size_t>(a)].push_back(static_cast<int>(arcs.size()));
+    arcs.push_back({b, cap, cost});
+    out[static_cast<std::size_t>(b)].push_back(static_cast<int>(arcs.size()));
+    arcs.push_back({a, 0, -cost});
+  }
+  // One least-cost augmenting path from s to t (ties: the first found in arc order); false when none.
+  bool augment(int s, int t) {
+    const std::size_t n = out.size();
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    std::vector<int> via(n, -1);
+    std::vector<std::uint8_t> queued(n, 0);
+    std::vector<int> queue{s};
+    dist[static_cast<std::size_t>(s)] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const auto u = static_cast<std::size_t>(queue[head]);
+      queued[u] = 0;
+      for (int e : out[u]) {
+        const Arc& a = arcs[static_cast<std::size_t>(e)];
+        const auto v = static_cast<std::size_t>(a.to);
+        if (a.cap > 0 && dist[u] + a.cost < dist[v] - 1e-12) {
+          dist[v] = dist[u] + a.cost;
+          via[v] = e;
+          if (!queued[v]) {
+            queued[v] = 1;
+            queue.push_back(a.to);
+          }
+        }
+      }
+    }
+    if (via[static_cast<std::size_t>(t)] == -1) {
+      return false;
+    }
+    for (int v = t; v != s;) {
+      const int e = via[static_cast<std::size_t>(v)];
+      --arcs[static_cast<std::size_t>(e)].cap;
+      ++arcs[static_cast<std::size_t>(e ^ 1)].cap;
+      v = arcs[static_cast<std::size_t>(e ^ 1)].to;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, double>>>& lists,
+                                const std::vector<int>& capacity, std::vector<int>& load) {
+  const int n = static_cast<int>(lists.size());
+  std::vector<int> task_ids;  // local task index -> task id
+  std::vector<int> local(capacity.size(), -1);
+  double big = 1.0;
+  for (const auto& l : lists) {
+    for (const auto& [task, score] : l) {
+      big += 2.0 * std::abs(score);
+      if (local[static_cast<std::size_t>(task)] == -1) {
+        local[static_cast<std::size_t>(task)] = static_cast<int>(task_ids.size());
+        task_ids.push_back(task);
+      }
+    }
+  }
+  const int tasks = static_cast<int>(task_ids.size());
+  const int source = n + tasks;
+  const int sink = source + 1;
+  FlowGraph g(sink + 1);
+  for (int i = 0; i < n; ++i) {
+    g.add(source, i, 1, 0.0);
+    for (const auto& [task, score] : lists[static_cast<std::size_t>(i)]) {
+      g.add(i, n + local[static_cast<std::size_t>(task)], 1, -(big + score));  // cardinality first
+    }
+  }
+  for (int j = 0; j < tasks; ++j) {
+    const auto t = static_cast<std::size_t>(task_ids[static_cast<std::size_t>(j)]);
+    const int free = capacity[t] - load[t];
+    if (free > 0) {
+      g.add(n + j, sink, free, 0.0);
+    }
+  }
+  while (g.augment(source, sink)) {
+  }
+  std::vector<int> assigned(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    for (int e : g.out[static_cast<std::size_t>(i)]) {
+      const auto& a = g.arcs[static_cast<std::size_t>(e)];
+      if ((e & 1) == 0 && a.to >= n && a.to < source && a.cap == 0) {
+        assigned[static_cast<std::size_t>(i)] = task_ids[static_cast<std::size_t>(a.to - n)];
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    auto& x = assigned[static_cast<std::size_t>(i)];
+    if (x == -1 && !lists[static_cast<std::size_t>(i)].empty()) {
+      x = lists[static_cast<std::size_t>(i)].front().first;  // spare: join the first choice
+    }
+    if (x != -1) {
+      ++load[static_cast<std::size_t>(x)];
+    }
+  }
+  return assigned;
+}
+
 SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
     : Planner(std::move(world)), graph_(this->world()) {
   auto& p = params();
@@ -91,6 +207,13 @@ SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
       "several agents per target up to need / water_per_agent_step (beyond the paper; off: one each)");
   p.declare_double("water_per_agent_step", 3000.0, 1.0, 1e9,
                    "water one agent delivers per step (RCRS fire.extinguish.max-sum)");
+  p.declare_bool("optimal_assignment", true,
+                 "steps 2-3: match agents to clusters/targets by the largest total score (min-cost flow; "
+                 "off: rounds of first choices, higher scores first)");
+  p.declare_bool("cluster_share", true,
+                 "step 2: an agent's score for a cluster is its reward per agent slot (reward / capacity)");
+  p.declare_double("score_discount", 0.5, 0.0, 1.0,
+                   "coordination score of a task = reward x score_discount^moves to it");
 }
 
 bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& agents,
@@ -143,8 +266,15 @@ bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& a
     if (c.priority_order) {
       order = priority_order(m, a.w);
     } else {
-      // Acting on the values: tasks ranked by the value of reaching them (discounted reward).
       order = m.tasks;
+    }
+    if (!c.priority_order) {
+      // Acting on the values: tasks ranked by the value of reaching them (reward discounted by gamma).
+      std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+        const int hx = hops[static_cast<std::size_t>(x)];
+        const int hy = hops[static_cast<std::size_t>(y)];
+        return m.reward[x] * std::pow(c.gamma, hx) > m.reward[y] * std::pow(c.gamma, hy);
+      });
     }
     a.ranked.clear();
     for (int t : order) {
@@ -152,11 +282,8 @@ bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& a
       if (h < 0) {
         continue;
       }
-      a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.gamma, h));
-    }
-    if (!c.priority_order) {
-      std::stable_sort(a.ranked.begin(), a.ranked.end(),
-                       [](const auto& x, const auto& y) { return x.second > y.second; });
+      // The coordination score: reward discounted per move by score_discount.
+      a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.score_discount, h));
     }
   }
   return true;
@@ -178,6 +305,9 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
   c.priority_order = p.get_bool("priority_order");
   c.multi = p.get_bool("multi_agent_targets");
   c.water = p.get_double("water_per_agent_step");
+  c.optimal_assignment = p.get_bool("optimal_assignment");
+  c.score_discount = p.get_double("score_discount");
+  c.cluster_share = p.get_bool("cluster_share");
 
   const int n = state.agent_count();
   Plan plan;
@@ -228,9 +358,16 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
     std::vector<std::vector<std::pair<int, double>>> lists;
     for (const AgentModel& a : level1) {
       lists.push_back(a.ranked);
+      if (c.cluster_share) {
+        // One agent earns one slot's share of a cluster's reward, not all of it.
+        for (auto& [node, score] : lists.back()) {
+          score /= std::max(1, capacity[static_cast<std::size_t>(node)]);
+        }
+      }
     }
     std::vector<int> load(capacity.size(), 0);
-    const std::vector<int> assigned = coordinate_targets(lists, capacity, load);
+    const std::vector<int> assigned =
+        c.optimal_assignment ? assign_targets(lists, capacity, load) : coordinate_targets(lists, capacity, load);
     for (int i = 0; i < n; ++i) {
       const int node = assigned[static_cast<std::size_t>(i)];
       group_of_agent[static_cast<std::size_t>(i)] = node >= base ? node - base : -1;
@@ -274,7 +411,8 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
     for (const AgentModel& a : level2) {
       lists.push_back(a.ranked);
     }
-    const std::vector<int> assigned = coordinate_targets(lists, capacity, load);
+    const std::vector<int> assigned =
+        c.optimal_assignment ? assign_targets(lists, capacity, load) : coordinate_targets(lists, capacity, load);
     for (std::size_t j = 0; j < members.size(); ++j) {
       const auto i = static_cast<std::size_t>(members[j]);
       AgentPlan& out = plan.agents[i];

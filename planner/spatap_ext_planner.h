@@ -4,7 +4,11 @@
 ///  whose
 ///     reward is the members' summed weighted area);
 ///  2. cluster assignment: every agent solves the static-task model over the clustered graph and lists the
-///     clusters by priority; agents are matched to clusters (capacity = members' summed target capacity);
+///     clusters by priority; agents are matched to clusters (capacity = members' summed target capacity).
+///     Score of a task for an agent = reward x `score_discount`^moves (0.5: a near fire also frees the agent
+///     sooner), a cluster's reward divided by its capacity (`cluster_share`: one agent earns one slot of
+///     it). `optimal_assignment` (default) matches by the largest total score among the matchings placing
+///     the most agents (min-cost flow); off: rounds of first choices, higher scores first (former default);
 ///  3. inside its cluster: `pruning` (shortest-path vertices only), `dynamic_horizon` (BFS until `k` burning
 ///     vertices; else fixed `horizon`), value iteration with `gamma`, capped by `horizon_cap`;
 ///  4. `presence_mass`: Boltzmann policies (`tau`) of the other agents of the same level / cluster discount
@@ -12,8 +16,8 @@
 ///  5. `priority_order`: a depth-first walk of the value function orders the agent's targets and it walks
 ///  towards
 ///     the first one (off: it acts on the value function directly, like SPATAP).
-/// Coordination: two agents never share a target unless `multi_agent_targets` is on and the building's water
-/// need calls for more (capacity ceil(need / water_per_agent_step)); beyond the paper. When all capacity is
+/// Targets inside a cluster are matched the same way. Coordination: two agents never share a target unless
+/// `multi_agent_targets` is on and the building's water need calls for more (capacity ceil(need / water_per_agent_step)); beyond the paper. When all capacity is
 /// taken, a spare agent joins its first choice. With clustering off, step 2 is skipped and all agents plan
 /// over all burning buildings at once. Model size = all local models' states and sweeps (both levels).
 
@@ -51,5 +55,11 @@ class SpatapExtPlanner final : public Planner {
 /// order. Returns the task per agent (-1 for an empty list); `load` (per task id) is updated.
 std::vector<int> coordinate_targets(const std::vector<std::vector<std::pair<int, double>>>& lists,
                                     const std::vector<int>& capacity, std::vector<int>& load);
+
+/// Matches agents to tasks with the largest total score among the matchings that place the most agents
+/// (min-cost flow over agent -> listed task arcs, task capacity minus `load`); agents left over join their
+/// first choice. Same inputs and outputs as coordinate_targets.
+std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, double>>>& lists,
+                                const std::vector<int>& capacity, std::vector<int>& load);
 
 }  // namespace rcrs::planner

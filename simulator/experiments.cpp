@@ -194,6 +194,10 @@ std::vector<PlannerSpec> table1_planners(const planner::FireModel& fire, int hor
       {"greedy", "greedy", {{"multi_agent_targets", "false"}}},
       {"spatap", "spatap", {}},
       {"spatap_ext", "spatap_ext", {{"k", std::to_string(k)}, {"multi_agent_targets", "false"}}},
+      {"dcop_greedy", "dcop_greedy", {{"multi_agent_targets", "false"}}},
+      {"dsa", "dsa", {{"multi_agent_targets", "false"}}},
+      {"max_sum", "max_sum", {{"multi_agent_targets", "false"}}},
+      {"binary_max_sum", "binary_max_sum", {{"multi_agent_targets", "false"}}},
       {"optimal", "optimal", {{"d", d.str()}, {"p", p.str()}, {"horizon", h}}},
   };
 }
@@ -268,6 +272,10 @@ std::string format_table1(const std::vector<PlannerSummary>& summary) {
     if (label == "spatap") return "SPATAP";
     if (label == "spatap_ext") return "SPATAP-Ext";
     if (label == "optimal") return "Optimal";
+    if (label == "dcop_greedy") return "DCOP-Greedy";
+    if (label == "dsa") return "DSA";
+    if (label == "max_sum") return "Max-Sum";
+    if (label == "binary_max_sum") return "BinaryMaxSum";
     return label;
   };
   constexpr int w = 15;

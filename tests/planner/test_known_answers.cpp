@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/registry.h"
+#include "planner/spatap_ext_planner.h"
 #include "test_worlds.h"
 
 namespace rcrs::planner {
@@ -146,6 +147,63 @@ TEST(PaperExample, PlannersStepOntoTheShorterPath) {
   // states.
   EXPECT_EQ(ext.model_size.states, 8);
   EXPECT_EQ(ext.model_size.models, 2);
+}
+
+// Target coordination: A lists (t0 0.9, t1 0.85), B lists (t0 0.8, t1 0.1). Rounds of first choices give A
+// t0 (higher score first) and leave B t1: 1.0 in total. The largest total score is A t1, B t0: 1.65.
+TEST(Coordination, OptimalAssignmentMaximisesTheTotalScore) {
+  const std::vector<std::vector<std::pair<int, double>>> lists{{{0, 0.9}, {1, 0.85}}, {{0, 0.8}, {1, 0.1}}};
+  const std::vector<int> capacity{1, 1};
+  std::vector<int> load{0, 0};
+  EXPECT_EQ(coordinate_targets(lists, capacity, load), (std::vector<int>{0, 1}));
+  load = {0, 0};
+  EXPECT_EQ(assign_targets(lists, capacity, load), (std::vector<int>{1, 0}));
+  EXPECT_EQ(load, (std::vector<int>{1, 1}));
+  // Placing more agents beats a larger score: C only lists t0, so A and B share t1 (capacity 2) and C t0.
+  const std::vector<std::vector<std::pair<int, double>>> three{
+      {{0, 0.9}, {1, 0.1}}, {{0, 0.9}, {1, 0.1}}, {{0, 0.05}}};
+  const std::vector<int> cap{1, 2};
+  load = {0, 0};
+  EXPECT_EQ(assign_targets(three, cap, load), (std::vector<int>{1, 1, 0}));
+  // Capacity already taken counts; an agent left over joins its first choice.
+  load = {1, 1};
+  EXPECT_EQ(assign_targets(lists, capacity, load), (std::vector<int>{0, 0}));
+  EXPECT_EQ(load, (std::vector<int>{3, 1}));
+  load = {0, 0};
+  EXPECT_EQ(assign_targets({{}, {{1, 0.5}}}, capacity, load), (std::vector<int>{-1, 1}));
+}
+
+// Step 2 with cluster_share: a 2-building cluster (capacity 2) is worth its reward per agent slot to one agent.
+// Corridor roads 0..9: buildings 10 and 12 (50 m^2 each, 5 m apart: one cluster) off road 2, building 11 (60
+// m^2) off road 8; agents on roads 2 and 5 (B: 4 moves to the cluster and to 11). Scores x 0.5^moves: without
+// the share B rates the cluster at 100 / 16 above 11 at 60 / 16 and both go to the cluster; with the share
+// (50 / 16 per slot) B takes the bigger single fire 11 and steps to road 6.
+TEST(Coordination, ClusterShareCountsOneSlotOfAClusterPerAgent) {
+  std::vector<testing::DrawnVertex> vs;
+  std::vector<std::pair<int, int>> edges;
+  for (int i = 0; i < 10; ++i) {
+    vs.push_back(road(i * 10.0, 0));
+    if (i > 0) {
+      edges.emplace_back(i - 1, i);
+    }
+  }
+  vs.push_back(building(20, 10, 50));
+  vs.push_back(building(80, 10, 60));
+  vs.push_back(building(25, 10, 50));
+  edges.emplace_back(2, 10);
+  edges.emplace_back(8, 11);
+  edges.emplace_back(2, 12);
+  auto w = testing::drawn_world(vs, edges, 30);
+  const State s = State::make(*w, {2, 5}, std::vector<int>{10, 11, 12});
+  const Plan shared = make_planner("spatap_ext", w, {{"multi_agent_targets", "false"}})->plan(s);
+  EXPECT_EQ(shared.next_vertices()[1], 6);
+  EXPECT_EQ(shared.agents[1].targets.front(), 11);
+  EXPECT_NE(shared.agents[0].cluster, shared.agents[1].cluster);
+  const Plan whole =
+      make_planner("spatap_ext", w, {{"multi_agent_targets", "false"}, {"cluster_share", "false"}})->plan(s);
+  EXPECT_EQ(whole.agents[0].cluster, whole.agents[1].cluster);
+  EXPECT_NE(whole.agents[1].targets.front(), 11);
+  EXPECT_EQ(whole.next_vertices()[1], 4);
 }
 
 }  // namespace

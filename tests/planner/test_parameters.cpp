@@ -46,10 +46,10 @@ TEST(ParameterSet, ErrorsNameTheParameter) {
   EXPECT_DOUBLE_EQ(p.get_double("gamma"), 0.95);  // failed sets change nothing
 }
 
-TEST(Registry, KnowsTheSixPlannersAndTheirParameters) {
+TEST(Registry, KnowsTheBuiltinPlannersAndTheirParameters) {
   const auto& r = PlannerRegistry::builtin();
-  EXPECT_EQ(r.names(),
-            (std::vector<std::string>{"random", "greedy", "sa", "spatap", "spatap_ext", "optimal"}));
+  EXPECT_EQ(r.names(), (std::vector<std::string>{"random", "greedy", "sa", "spatap", "spatap_ext", "optimal",
+                                                 "dcop_greedy", "dsa", "max_sum", "binary_max_sum"}));
   auto w = testing::drawn_world({testing::road(0, 0), testing::building(10, 0, 100)}, {{0, 1}});
   for (const std::string& name : r.names()) {
     auto p = r.create(name, w);
@@ -72,6 +72,11 @@ TEST(Registry, KnowsTheSixPlannersAndTheirParameters) {
   EXPECT_FALSE(ext->params().get_bool("clustering"));
   auto opt = r.create("optimal", w, {{"d", "40"}, {"p", "0.1"}, {"horizon", "5"}});
   EXPECT_DOUBLE_EQ(opt->params().get_double("p"), 0.1);
+  auto dsa = r.create("dsa", w, {{"variant", "2"}, {"activation", "0.3"}, {"domain_size", "4"}});
+  EXPECT_EQ(dsa->params().get_int("variant"), 2);
+  EXPECT_THROW(r.create("dsa", w, {{"variant", "3"}}), std::invalid_argument);
+  auto bms = r.create("binary_max_sum", w, {{"damping", "0.7"}, {"run_to_deadline", "true"}});
+  EXPECT_DOUBLE_EQ(bms->params().get_double("damping"), 0.7);
 }
 
 TEST(Registry, UnknownPlannerOrParameterThrowsNamingIt) {
