@@ -90,6 +90,23 @@ std::pair<int, double> DcopModel::best_alternative(int a, int from, const std::v
 DcopModelBuilder::DcopModelBuilder(const World& world)
     : world_(&world), search_(world), fire_of_vertex_(static_cast<std::size_t>(world.size()), -1) {}
 
+void DcopModelBuilder::search(const State& state, int agent, const DcopOptions& o, std::vector<Found>& found) {
+  const auto scan = static_cast<std::size_t>(2 * std::max(1, o.domain_size));
+  found.clear();
+  search_.reset(state.agent_vertex[static_cast<std::size_t>(agent)]);
+  for (int v = search_.next(); v != -1 && found.size() < scan; v = search_.next()) {
+    if (!state.is_burning(v) || state.weight(v) <= 0) {
+      continue;
+    }
+    const double u = task_reward(*world_, state, v) * std::pow(o.travel_discount, search_.hops_to(v));
+    found.push_back({v, u, search_.distance(v), search_.first_step_to(v)});
+  }
+  std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+    return a.utility > b.utility || (a.utility == b.utility && a.distance < b.distance);
+  });
+  found.resize(std::min(found.size(), static_cast<std::size_t>(std::max(1, o.domain_size))));
+}
+
 DcopModel DcopModelBuilder::build(const State& state, const DcopOptions& o, const Deadline& deadline,
                                   std::vector<std::uint8_t>& searched) {
   DcopModel m;
@@ -97,35 +114,13 @@ DcopModel DcopModelBuilder::build(const State& state, const DcopOptions& o, cons
   m.under_penalty = o.under_penalty;
   const int n = state.agent_count();
   searched.assign(static_cast<std::size_t>(n), 0);
-  const auto scan = static_cast<std::size_t>(2 * std::max(1, o.domain_size));
-  struct Found {
-    int vertex;
-    double utility;
-    double distance;
-    int first_step;
-  };
   std::vector<Found> found;
-  for (int i = 0; i < n; ++i) {
-    if (deadline.is_expired()) {
-      break;
-    }
+  for (int i = 0; i < n && !deadline.is_expired(); ++i) {
     searched[static_cast<std::size_t>(i)] = 1;
-    found.clear();
-    search_.reset(state.agent_vertex[static_cast<std::size_t>(i)]);
-    for (int v = search_.next(); v != -1 && found.size() < scan; v = search_.next()) {
-      if (!state.is_burning(v) || state.weight(v) <= 0) {
-        continue;
-      }
-      const double u = task_reward(*world_, state, v) * std::pow(o.travel_discount, search_.hops_to(v));
-      found.push_back({v, u, search_.distance(v), search_.first_step_to(v)});
-    }
+    search(state, i, o, found);
     if (found.empty()) {
       continue;
     }
-    std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
-      return a.utility > b.utility || (a.utility == b.utility && a.distance < b.distance);
-    });
-    found.resize(std::min(found.size(), static_cast<std::size_t>(std::max(1, o.domain_size))));
     std::vector<DcopCandidate> domain;
     for (const Found& f : found) {
       int& fire = fire_of_vertex_[static_cast<std::size_t>(f.vertex)];

@@ -86,6 +86,14 @@ class DcopModelBuilder {
                   std::vector<std::uint8_t>& searched);
 
  private:
+  struct Found {
+    int vertex;
+    double utility;
+    double distance;
+    int first_step;
+  };
+  // The agent's domain: its domain_size best fires of the 2 x domain_size nearest, best first.
+  void search(const State& state, int agent, const DcopOptions& options, std::vector<Found>& found);
   const World* world_;
   IncrementalDijkstra search_;
   std::vector<int> fire_of_vertex_;  // -1 between calls
@@ -128,6 +136,7 @@ class DcopPlanner : public Planner {
   explicit DcopPlanner(std::shared_ptr<const World> world);
 
  protected:
+  /// Builds the model, calls allocate() and turns its assignment into targets and moves.
   Plan solve(const State& state, const Deadline& deadline) final;
   /// Solves the model within the deadline (anytime: the best assignment so far).
   virtual DcopResult allocate(const DcopModel& model, const Deadline& deadline) = 0;
