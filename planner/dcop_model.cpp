@@ -90,7 +90,8 @@ std::pair<int, double> DcopModel::best_alternative(int a, int from, const std::v
 DcopModelBuilder::DcopModelBuilder(const World& world)
     : world_(&world), search_(world), fire_of_vertex_(static_cast<std::size_t>(world.size()), -1) {}
 
-void DcopModelBuilder::search(const State& state, int agent, const DcopOptions& o, std::vector<Found>& found) {
+void DcopModelBuilder::search(const State& state, int agent, const DcopOptions& o,
+                              std::vector<Found>& found) {
   const auto scan = static_cast<std::size_t>(2 * std::max(1, o.domain_size));
   found.clear();
   search_.reset(state.agent_vertex[static_cast<std::size_t>(agent)]);
@@ -161,7 +162,8 @@ DcopResult dcop_greedy_assignment(const DcopModel& model) {
     for (int s = 0; s < static_cast<int>(d.size()); ++s) {
       const int f = d[static_cast<std::size_t>(s)].fire;
       const int c = n[static_cast<std::size_t>(f)];
-      const double g = d[static_cast<std::size_t>(s)].utility + model.fire_term(f, c + 1) - model.fire_term(f, c);
+      const double g =
+          d[static_cast<std::size_t>(s)].utility + model.fire_term(f, c + 1) - model.fire_term(f, c);
       if (g > best_gain + kTie) {
         best = s;
         best_gain = g;
@@ -269,7 +271,8 @@ DcopPlanner::DcopPlanner(std::shared_ptr<const World> world)
   p.declare_double("travel_discount", 0.5, 0.0, 1.0, "utility factor per move to the fire (ours: 0.5)");
   p.declare_double("over_penalty", 1.0, 0.0, 1e6, "penalty per brigade beyond the need, x fire value");
   p.declare_double("under_penalty", 0.5, 0.0, 1e6, "penalty per missing brigade below the need, x value");
-  p.declare_bool("multi_agent_targets", true, "brigades a fire calls for from its water need (off: one each)");
+  p.declare_bool("multi_agent_targets", true,
+                 "brigades a fire calls for from its water need (off: one each)");
   p.declare_double("water_per_agent_step", 3000.0, 1.0, 1e9,
                    "water one agent delivers per step (RCRS fire.extinguish.max-sum)");
 }

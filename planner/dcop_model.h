@@ -12,9 +12,9 @@
 /// never gains with over_penalty >= 1, the nearest brigade still gains alone with under_penalty < 1), n_f the
 /// brigades on f
 /// and c_f the brigades f's water need calls for (`target_capacity`: 1, or ceil(need / water_per_agent_step)
-/// with `multi_agent_targets`). F_f depends on the count only (a cardinality potential): over-assigning wastes
-/// brigades, under-assigning a big fire wastes the water of the few sent there. An untouched fire costs
-/// nothing beyond the utility it does not earn. The model uses dense "model agents" (brigades with a
+/// with `multi_agent_targets`). F_f depends on the count only (a cardinality potential): over-assigning
+/// wastes brigades, under-assigning a big fire wastes the water of the few sent there. An untouched fire
+/// costs nothing beyond the utility it does not earn. The model uses dense "model agents" (brigades with a
 /// non-empty domain) and "fires" (burning buildings that appear in some domain).
 
 #include <cstdint>
@@ -29,29 +29,29 @@ namespace rcrs::planner {
 
 /// Model parameters, read from the planner's parameters at every plan().
 struct DcopOptions {
-  int domain_size = 8;               ///< K: fires per brigade's domain.
-  double travel_discount = 0.5;      ///< Utility factor per move on the way to the fire.
-  double over_penalty = 1.0;         ///< Per brigade beyond c_f, times v_f.
-  double under_penalty = 0.5;        ///< Per missing brigade below c_f (when n_f > 0), times v_f.
-  bool multi_agent_targets = true;   ///< c_f from the water need (false: 1 per fire).
+  int domain_size = 8;                 ///< K: fires per brigade's domain.
+  double travel_discount = 0.5;        ///< Utility factor per move on the way to the fire.
+  double over_penalty = 1.0;           ///< Per brigade beyond c_f, times v_f.
+  double under_penalty = 0.5;          ///< Per missing brigade below c_f (when n_f > 0), times v_f.
+  bool multi_agent_targets = true;     ///< c_f from the water need (false: 1 per fire).
   double water_per_agent_step = 3000;  ///< Water one brigade delivers per step.
 };
 
 /// One value of a brigade's domain.
 struct DcopCandidate {
-  int fire = -1;           ///< Fire index into DcopModel::fire_vertex.
-  double utility = 0;      ///< u_i(f).
-  int first_step = -1;     ///< The brigade's next vertex on its shortest path to f.
+  int fire = -1;        ///< Fire index into DcopModel::fire_vertex.
+  double utility = 0;   ///< u_i(f).
+  int first_step = -1;  ///< The brigade's next vertex on its shortest path to f.
 };
 
 /// The DCOP: fires, their cardinality potentials, and the brigades' domains.
 struct DcopModel {
-  std::vector<int> fire_vertex;   ///< Per fire, its building vertex.
-  std::vector<double> value;      ///< Per fire, v_f (the penalties' scale).
-  std::vector<int> capacity;      ///< Per fire, c_f >= 1.
-  double over_penalty = 1.0;      ///< See the file comment.
-  double under_penalty = 0.5;     ///< See the file comment.
-  std::vector<int> agent;         ///< Per model agent, its index in the State.
+  std::vector<int> fire_vertex;                    ///< Per fire, its building vertex.
+  std::vector<double> value;                       ///< Per fire, v_f (the penalties' scale).
+  std::vector<int> capacity;                       ///< Per fire, c_f >= 1.
+  double over_penalty = 1.0;                       ///< See the file comment.
+  double under_penalty = 0.5;                      ///< See the file comment.
+  std::vector<int> agent;                          ///< Per model agent, its index in the State.
   std::vector<std::vector<DcopCandidate>> domain;  ///< Per model agent, non-empty, best utility first.
   /// Per fire, the (model agent, slot) pairs whose domain holds it; filled by index().
   std::vector<std::vector<std::pair<int, int>>> members;
@@ -101,10 +101,10 @@ class DcopModelBuilder {
 
 /// What an allocator returns: a slot per model agent and how it got there.
 struct DcopResult {
-  std::vector<int> slots;      ///< Best assignment found (slot per model agent).
-  double value = 0;            ///< G(slots).
-  int iterations = 0;          ///< Iterations run.
-  bool finished = true;        ///< False when the deadline cut the iterations short.
+  std::vector<int> slots;  ///< Best assignment found (slot per model agent).
+  double value = 0;        ///< G(slots).
+  int iterations = 0;      ///< Iterations run.
+  bool finished = true;    ///< False when the deadline cut the iterations short.
 };
 
 /// RMASBench's greedy DCOP baseline: agents in index order each take the value of best marginal gain given

@@ -70,7 +70,8 @@ DcopResult dsa_solve(const DcopModel& model, const DsaOptions& o, const Deadline
 DsaPlanner::DsaPlanner(std::shared_ptr<const World> world) : DcopPlanner(std::move(world)) {
   auto& p = params();
   p.declare_int("variant", 1, 0, 2, "DSA move rule: 0 = A, 1 = B, 2 = C (Zhang et al. 2005; ours: B)");
-  p.declare_double("activation", 0.5, 0.0, 1.0, "probability that a brigade allowed to move does (ours: 0.5)");
+  p.declare_double("activation", 0.5, 0.0, 1.0,
+                   "probability that a brigade allowed to move does (ours: 0.5)");
   p.declare_int("iterations", 50, 0, 1000000, "rounds per plan (ours: 50)");
   p.declare_bool("run_to_deadline", false, "iterate until the deadline (at most 100 x iterations)");
 }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
-#include <cstdint>
 
 #include "planner/greedy_planner.h"
 #include "planner/shortest_paths.h"
@@ -366,8 +366,8 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
       }
     }
     std::vector<int> load(capacity.size(), 0);
-    const std::vector<int> assigned =
-        c.optimal_assignment ? assign_targets(lists, capacity, load) : coordinate_targets(lists, capacity, load);
+    const std::vector<int> assigned = c.optimal_assignment ? assign_targets(lists, capacity, load)
+                                                           : coordinate_targets(lists, capacity, load);
     for (int i = 0; i < n; ++i) {
       const int node = assigned[static_cast<std::size_t>(i)];
       group_of_agent[static_cast<std::size_t>(i)] = node >= base ? node - base : -1;
@@ -411,8 +411,8 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
     for (const AgentModel& a : level2) {
       lists.push_back(a.ranked);
     }
-    const std::vector<int> assigned =
-        c.optimal_assignment ? assign_targets(lists, capacity, load) : coordinate_targets(lists, capacity, load);
+    const std::vector<int> assigned = c.optimal_assignment ? assign_targets(lists, capacity, load)
+                                                           : coordinate_targets(lists, capacity, load);
     for (std::size_t j = 0; j < members.size(); ++j) {
       const auto i = static_cast<std::size_t>(members[j]);
       AgentPlan& out = plan.agents[i];

@@ -17,9 +17,10 @@
 ///  towards
 ///     the first one (off: it acts on the value function directly, like SPATAP).
 /// Targets inside a cluster are matched the same way. Coordination: two agents never share a target unless
-/// `multi_agent_targets` is on and the building's water need calls for more (capacity ceil(need / water_per_agent_step)); beyond the paper. When all capacity is
-/// taken, a spare agent joins its first choice. With clustering off, step 2 is skipped and all agents plan
-/// over all burning buildings at once. Model size = all local models' states and sweeps (both levels).
+/// `multi_agent_targets` is on and the building's water need calls for more (capacity ceil(need /
+/// water_per_agent_step)); beyond the paper. When all capacity is taken, a spare agent joins its first
+/// choice. With clustering off, step 2 is skipped and all agents plan over all burning buildings at once.
+/// Model size = all local models' states and sweeps (both levels).
 
 #include <memory>
 #include <vector>

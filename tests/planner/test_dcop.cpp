@@ -124,9 +124,9 @@ TEST(DcopModelTest, ObjectiveAndPenaltiesByHand) {
   DcopModel m = hand_model({1.0, 2.0}, {1, 3}, {{{0, 0.9}, {1, 1.5}}, {{0, 0.8}, {1, 1.4}}});
   EXPECT_DOUBLE_EQ(m.fire_term(0, 0), 0.0);
   EXPECT_DOUBLE_EQ(m.fire_term(0, 1), 0.0);
-  EXPECT_DOUBLE_EQ(m.fire_term(0, 3), -2.0);       // two too many x value 1 x over_penalty 1
-  EXPECT_DOUBLE_EQ(m.fire_term(1, 0), 0.0);        // untouched: no penalty
-  EXPECT_DOUBLE_EQ(m.fire_term(1, 1), -2.0);       // 2 missing x value 2 x under_penalty 0.5
+  EXPECT_DOUBLE_EQ(m.fire_term(0, 3), -2.0);  // two too many x value 1 x over_penalty 1
+  EXPECT_DOUBLE_EQ(m.fire_term(1, 0), 0.0);   // untouched: no penalty
+  EXPECT_DOUBLE_EQ(m.fire_term(1, 1), -2.0);  // 2 missing x value 2 x under_penalty 0.5
   EXPECT_DOUBLE_EQ(m.fire_term(1, 2), -1.0);
   EXPECT_DOUBLE_EQ(m.evaluate({0, 0}), 0.9 + 0.8 - 1.0);
   EXPECT_DOUBLE_EQ(m.evaluate({1, 1}), 1.5 + 1.4 - 1.0);
@@ -167,7 +167,8 @@ TEST(DcopModelTest, BuilderBoundsDomainsAndStepsAlongShortestPaths) {
     }
   }
   for (int f = 0; f < m.fire_count(); ++f) {
-    EXPECT_EQ(m.capacity[static_cast<std::size_t>(f)], m.fire_vertex[static_cast<std::size_t>(f)] == big ? 3 : 1);
+    EXPECT_EQ(m.capacity[static_cast<std::size_t>(f)],
+              m.fire_vertex[static_cast<std::size_t>(f)] == big ? 3 : 1);
   }
   // Zero budget: nobody searched.
   const DcopModel none = builder.build(s, o, Deadline::expired(), searched);
@@ -192,8 +193,8 @@ TEST(Dsa, MoveRulesOfTheVariants) {
 // its alternative fire 1 is worth exactly as much (gain 0). Agent 1 sits on fire 2 with an equal-valued
 // alternative fire 3 and no conflict. A stays put; B moves only the agent in conflict; C moves both.
 TEST(Dsa, VariantsDifferOnTies) {
-  const DcopModel m = hand_model({1.0, 1.0, 1.0, 1.0}, {2, 1, 1, 1},
-                                 {{{0, 1.0}, {1, 0.5}}, {{2, 0.7}, {3, 0.7}}});
+  const DcopModel m =
+      hand_model({1.0, 1.0, 1.0, 1.0}, {2, 1, 1, 1}, {{{0, 1.0}, {1, 0.5}}, {{2, 0.7}, {3, 0.7}}});
   const std::vector<int> x{0, 0};
   ASSERT_DOUBLE_EQ(m.best_alternative(0, 0, m.counts(x)).second, 0.0);
   ASSERT_DOUBLE_EQ(m.best_alternative(1, 0, m.counts(x)).second, 0.0);

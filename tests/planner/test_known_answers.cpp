@@ -173,11 +173,11 @@ TEST(Coordination, OptimalAssignmentMaximisesTheTotalScore) {
   EXPECT_EQ(assign_targets({{}, {{1, 0.5}}}, capacity, load), (std::vector<int>{-1, 1}));
 }
 
-// Step 2 with cluster_share: a 2-building cluster (capacity 2) is worth its reward per agent slot to one agent.
-// Corridor roads 0..9: buildings 10 and 12 (50 m^2 each, 5 m apart: one cluster) off road 2, building 11 (60
-// m^2) off road 8; agents on roads 2 and 5 (B: 4 moves to the cluster and to 11). Scores x 0.5^moves: without
-// the share B rates the cluster at 100 / 16 above 11 at 60 / 16 and both go to the cluster; with the share
-// (50 / 16 per slot) B takes the bigger single fire 11 and steps to road 6.
+// Step 2 with cluster_share: a 2-building cluster (capacity 2) is worth its reward per agent slot to one
+// agent. Corridor roads 0..9: buildings 10 and 12 (50 m^2 each, 5 m apart: one cluster) off road 2, building
+// 11 (60 m^2) off road 8; agents on roads 2 and 5 (B: 4 moves to the cluster and to 11). Scores x 0.5^moves:
+// without the share B rates the cluster at 100 / 16 above 11 at 60 / 16 and both go to the cluster; with the
+// share (50 / 16 per slot) B takes the bigger single fire 11 and steps to road 6.
 TEST(Coordination, ClusterShareCountsOneSlotOfAClusterPerAgent) {
   std::vector<testing::DrawnVertex> vs;
   std::vector<std::pair<int, int>> edges;
