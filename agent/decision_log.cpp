@@ -1,12 +1,25 @@
 #include "agent/decision_log.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "agent/world_model.h"
 
 namespace rcrs::agent {
 
 DecisionLog::DecisionLog(const std::string& path) : out_(path, std::ios::trunc) {
   if (!out_) throw std::runtime_error(path + ": cannot open the decision log for writing");
+}
+
+void note_beliefs(DecisionRecord& r, const WorldModel& world) {
+  r.believed_fires.clear();
+  for (const KnownFire& f : world.fires(0.0)) r.believed_fires.push_back(f.building);
+  std::sort(r.believed_fires.begin(), r.believed_fires.end());
+  if (const Entity* me = world.entity(r.agent)) {
+    r.water = me->water().value_or(-1);
+    r.position = me->position().value_or(0);
+  }
 }
 
 std::string DecisionLog::to_json(const DecisionRecord& r) {
@@ -26,6 +39,9 @@ std::string DecisionLog::to_json(const DecisionRecord& r) {
   j["target"] = r.target;
   j["why"] = r.why;
   j["radio_bytes"] = r.radio_bytes;
+  j["believed_fires"] = r.believed_fires;
+  if (r.water >= 0) j["water"] = r.water;
+  if (r.position != 0) j["position"] = r.position;
   return j.dump();
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// @file The per-cycle decision log: one JSON object per line (cycle, agent, role, mode, planner status and
-/// time, targets, the action taken and why) for replay and plots.
+/// time, targets, the action taken and why, the fires it believes in, its own water and position) for
+/// rcrs-replay and plots.
 
 #include <fstream>
 #include <map>
@@ -27,7 +28,16 @@ struct DecisionRecord {
   EntityId target = 0;                                ///< Extinguish target or 0.
   std::string why;                                    ///< Executor's reason.
   int radio_bytes = 0;                                ///< Bytes spoken this cycle.
+  std::vector<EntityId> believed_fires;               ///< Buildings the agent believes burning, ascending.
+  int water = -1;                                     ///< Own tank as believed (brigades), −1: not written.
+  EntityId position = 0;                              ///< Own area as believed (brigades), 0: not written.
 };
+
+class WorldModel;
+
+/// Fills the record's belief fields from the agent's world model: every building it believes burning (any
+/// confidence) and, when the model has the agent's own entity with them, its water and position.
+void note_beliefs(DecisionRecord& record, const WorldModel& world);
 
 /// A JSON-lines sink shared by the agents of a process (single-threaded use).
 class DecisionLog {

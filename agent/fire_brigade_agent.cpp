@@ -177,6 +177,7 @@ CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
   rec.action = action_name(act.kind);
   rec.target = act.target;
   rec.why = act.why;
+  note_beliefs(rec, world());
   if (radio_.channel > 0) {
     if (!subscribed_) {
       out.extras.push_back(AKSubscribe{.agent_id = 0, .time = 0, .channels = {radio_.channel}});

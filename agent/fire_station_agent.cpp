@@ -53,6 +53,7 @@ CycleOutput FireStationAgent::handle_sense(const KASense& sense) {
   rec.mode = "centre";
   rec.status = "-";
   rec.action = "rest";
+  note_beliefs(rec, world());
   if (!centre_) {
     rec.mode = "idle (decentralised)";
     if (context().decisions) context().decisions->write(rec);

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <array>
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "rcrs_protocol/kernel_session.h"
 #include "rcrs_protocol/logging.h"
@@ -79,6 +81,98 @@ std::string RunSummary::to_json(const RejectCounters& counters) const {
                  {"connect_cpu_ms", timing.connect_cpu_ms}};
   return j.dump(2);
 }
+
+namespace {
+
+/// Writes the game for rcrs-replay (format in kernel_server.h).
+class GameRecorder {
+ public:
+  GameRecorder(const std::filesystem::path& file, const std::filesystem::path& map_dir, const EntityTable& world,
+               int steps)
+      : out_(file, std::ios::trunc) {
+    if (!out_) throw std::runtime_error("cannot write the game record " + file.string());
+    nlohmann::json h;
+    h["format"] = "rcrs-mini-kernel-record";
+    h["version"] = 1;
+    h["map"] = map_dir.string();
+    h["steps"] = steps;
+    h["types"] = nlohmann::json::array();
+    const std::vector<EntityId> ids = sorted_ids(world);
+    for (EntityId id : ids) {
+      const Entity& e = *world.find(id);
+      if (urn::is_area_type(e.urn()) && e.urn() != urn::entity::kBuilding && e.urn() != urn::entity::kRoad)
+        h["types"].push_back({id, e.urn()});
+    }
+    h["buildings"] = changed_buildings(world, ids);
+    h["humans"] = changed_humans(world, ids);
+    out_ << h.dump() << '\n';
+    out_.flush();
+  }
+
+  /// One line for step `t`: what changed, the extinguish commands received, the score.
+  void step(int t, double score, const EntityTable& world, const std::vector<KernelCommand>& commands) {
+    const std::vector<EntityId> ids = sorted_ids(world);
+    nlohmann::json j;
+    j["t"] = t;
+    j["score"] = score;
+    j["buildings"] = changed_buildings(world, ids);
+    j["humans"] = changed_humans(world, ids);
+    j["actions"] = nlohmann::json::array();
+    for (const KernelCommand& c : commands)
+      if (const auto* x = std::get_if<AKExtinguish>(&c.command))
+        j["actions"].push_back({c.from, "extinguish", x->target, x->water});
+    out_ << j.dump() << '\n';
+    out_.flush();
+  }
+
+  /// The end line.
+  void end(int steps) {
+    out_ << nlohmann::json{{"end", true}, {"steps", steps}}.dump() << '\n';
+    out_.flush();
+  }
+
+ private:
+  static std::vector<EntityId> sorted_ids(const EntityTable& world) {
+    std::vector<EntityId> ids;
+    ids.reserve(world.size());
+    for (const auto& [id, e] : world.entities()) ids.push_back(id);
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  }
+  nlohmann::json changed_buildings(const EntityTable& world, const std::vector<EntityId>& ids) {
+    nlohmann::json list = nlohmann::json::array();
+    for (EntityId id : ids) {
+      const Entity& e = *world.find(id);
+      if (!urn::is_building_type(e.urn())) continue;
+      const std::array<int, 2> s{e.fieryness().value_or(0), e.get_int(urn::prop::kTemperature).value_or(0)};
+      auto [it, fresh] = buildings_.try_emplace(id, s);
+      if (!fresh && it->second == s) continue;
+      it->second = s;
+      list.push_back({id, s[0], s[1]});
+    }
+    return list;
+  }
+  nlohmann::json changed_humans(const EntityTable& world, const std::vector<EntityId>& ids) {
+    nlohmann::json list = nlohmann::json::array();
+    for (EntityId id : ids) {
+      const Entity& e = *world.find(id);
+      if (!urn::is_human_type(e.urn())) continue;
+      const std::array<int, 7> s{id, e.urn(), e.position().value_or(0), e.x().value_or(0), e.y().value_or(0),
+                                 e.water().value_or(-1), e.get_int(urn::prop::kHp).value_or(-1)};
+      auto [it, fresh] = humans_.try_emplace(id, s);
+      if (!fresh && it->second == s) continue;
+      it->second = s;
+      list.push_back(s);
+    }
+    return list;
+  }
+
+  std::ofstream out_;
+  std::unordered_map<EntityId, std::array<int, 2>> buildings_;
+  std::unordered_map<EntityId, std::array<int, 7>> humans_;
+};
+
+}  // namespace
 
 struct KernelServer::Impl {
   struct Conn {
@@ -259,6 +353,7 @@ struct KernelServer::Impl {
     cmds.reserve(items.size());
     for (auto& it : items) cmds.push_back({it.from, std::move(it.cmd)});
     StepReport r = engine.end_step(cmds);
+    if (recorder) recorder->step(r.time, r.score, engine.world(), cmds);
     const double cpu = thread_cpu_ms() - step_cpu0;
     const double wall =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - step_wall0).count();
@@ -301,6 +396,8 @@ struct KernelServer::Impl {
   }
 
   RunSummary run() {
+    if (!opt.record.empty())
+      recorder = std::make_unique<GameRecorder>(opt.record, opt.record_map, engine.world(), opt.steps);
     if (opt.score_csv.empty() == false) {
       csv.open(opt.score_csv);
       if (!csv) throw std::runtime_error("cannot write score CSV " + opt.score_csv.string());
@@ -325,6 +422,7 @@ struct KernelServer::Impl {
     io.restart();
     io.poll();
     summary.steps_run = engine.time();
+    if (recorder) recorder->end(engine.time());
     summary.scores = engine.scores();
     summary.final_score = engine.scores().empty() ? engine.score() : engine.scores().back();
     summary.rejected.clear();
@@ -365,6 +463,7 @@ struct KernelServer::Impl {
   std::set<EntityId> acted;
   RunSummary summary;
   std::ofstream csv;
+  std::unique_ptr<GameRecorder> recorder;
   double step_cpu0 = 0;
   std::chrono::steady_clock::time_point step_wall0;
   std::vector<double> cpu_per_step;

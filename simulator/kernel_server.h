@@ -29,6 +29,8 @@ struct ServerOptions {
   int fast_grace_ms = 20;           ///< Fast mode: wait this long after the last action (trailing speaks).
   std::filesystem::path score_csv;  ///< Per-step score CSV ("" = none).
   std::filesystem::path summary;    ///< JSON summary ("" = none).
+  std::filesystem::path record;     ///< The game as JSON lines for rcrs-replay ("" = none; format below).
+  std::filesystem::path record_map; ///< The map folder named in the record's header.
 };
 
 /// Timing of the run (the kernel's own thread CPU time, so agents in other threads do not count).
@@ -60,6 +62,13 @@ struct RunSummary {
   std::string to_json(const RejectCounters& counters) const;
 };
 
+/// The record (`--record FILE`, read by rcrs-replay; replay/mini_record_reader.h): JSON lines, a header
+/// `{"format":"rcrs-mini-kernel-record","version":1,"map":DIR,"steps":T,"types":[[area,urn]...],
+/// "buildings":[[id,fieryness,temperature]...],"humans":[[id,urn,position,x,y,water,hp]...]}` (frame 0;
+/// `types` only for areas that are not a plain Building or Road), one line per step
+/// `{"t":t,"score":s,"buildings":[...],"humans":[...],"actions":[[agent,"extinguish",target,water]...]}`
+/// holding only what changed in step t and the extinguish commands received for it, and `{"end":true,
+/// "steps":T}` when the run ends.
 /// The mini kernel's server: owns the io_context; run() blocks until the run is over.
 class KernelServer {
  public:

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "simulator/kernel_config.h"
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   app.add_option("--score-csv", so.score_csv, "write the score after every step to this CSV");
   app.add_option("--summary", so.summary,
                  "write a JSON summary (score, rejected commands by reason, timing)");
+  app.add_option("--record", so.record,
+                 "write the game (per-step changes, extinguish commands, score) as JSON lines for rcrs-replay");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
   CLI11_PARSE(app, argc, argv);
 
@@ -59,6 +62,7 @@ int main(int argc, char** argv) {
     if (connect_time) config.set("kernel.startup.connect-time", std::to_string(*connect_time));
     if (seed) config.set("random.seed", std::to_string(*seed));
     so.port = static_cast<std::uint16_t>(port);
+    so.record_map = std::filesystem::absolute(map_dir);
     so.steps = static_cast<int>(config.get_int("kernel.timesteps", 300));
     so.think_time_ms = static_cast<int>(config.get_int("kernel.agents.think-time", 1000));
     so.connect_time_ms = static_cast<int>(config.get_int("kernel.startup.connect-time", 300000));
