@@ -37,6 +37,7 @@ add_subdirectory(rcrs_protocol)
 add_subdirectory(planner)
 add_subdirectory(agent)
 add_subdirectory(simulator)
+add_subdirectory(replay)
 
 if(RCRS_BUILD_TESTS OR RCRS_BUILD_BENCHMARKS OR RCRS_BUILD_FUZZERS)
   enable_testing()

@@ -34,6 +34,7 @@ if(RCRS_BUILD_TESTS OR RCRS_BUILD_BENCHMARKS)
   add_subdirectory(agent)
   add_subdirectory(simulator)
   add_subdirectory(integration)
+  add_subdirectory(replay)
 elseif(RCRS_BUILD_FUZZERS)
   # A fuzz-only build (clang, no GoogleTest): only the protocol folder has fuzz targets.
   add_subdirectory(rcrs_protocol)

@@ -1,0 +1,18 @@
+# Writes ${OUT}: a header with the page's assets (page.html, page.css, page.js) as raw string literals.
+# Run as: cmake -DSRC=<replay dir> -DOUT=<header> -P embed_assets.cmake
+set(_delim "rcrs_page")
+set(_text "#pragma once\n// Generated from replay/page.html, page.css, page.js by embed_assets.cmake. Do not edit.\n#include <string_view>\nnamespace rcrs::replay {\n")
+foreach(_pair "kPageHtml;page.html" "kPageCss;page.css" "kPageJs;page.js")
+  list(GET _pair 0 _name)
+  list(GET _pair 1 _file)
+  file(READ "${SRC}/${_file}" _content)
+  string(FIND "${_content}" ")${_delim}\"" _clash)
+  if(NOT _clash EQUAL -1)
+    message(FATAL_ERROR "${SRC}/${_file} contains the raw-string delimiter )${_delim}\"")
+  endif()
+  string(APPEND _text "/// ${_file}, verbatim.\ninline constexpr std::string_view ${_name} = R\"${_delim}(${_content})${_delim}\";\n")
+endforeach()
+string(APPEND _text "}  // namespace rcrs::replay\n")
+file(WRITE "${OUT}.tmp" "${_text}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUT}.tmp")
