@@ -63,7 +63,11 @@ int main(int argc, char** argv) {
       game = rcrs::replay::read_mini_record(record, map);
       if (!scores.empty()) rcrs::replay::read_scores_tsv(scores, game);
     }
+    const auto read_done = std::chrono::steady_clock::now();
+    log->info("read the game in {:.0f} ms", std::chrono::duration<double, std::milli>(read_done - start).count());
     for (const auto& d : decisions) rcrs::replay::read_decisions(d, game);
+    log->info("read the decisions in {:.0f} ms",
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_done).count());
     if (title.empty()) title = "rcrs-replay: " + fs::path(game.source).filename().string();
     for (int step : print_burning) {
       if (step < 0 || step > static_cast<int>(game.frames.size())) {
