@@ -112,7 +112,7 @@
       if (u === 4357) cls += ' refuge';
       if (u === 4360) cls += ' station';
       buildingEls[i] = el('path', { d: d + 'Z', class: cls, 'data-id': A.id[i] }, $('buildings'));
-      buildingEls[i].baseClass = cls.slice(5);  // the classes after "b fN"
+      buildingEls[i].baseClass = cls.slice(4);  // the classes after "b f0", with their leading space
     } else {
       el('path', { d: d + 'Z', class: u === 4358 ? 'road hydrant' : 'road', 'data-id': A.id[i] }, $('roads'));
     }

@@ -38,6 +38,13 @@ const check = (ok, what) => { console.log((ok ? 'ok   ' : 'FAIL ') + what); if (
     check(JSON.stringify(drawn) === JSON.stringify(expected),
       `the buildings drawn burning at step ${step} are the kernel's: drawn [${drawn}] expected [${expected}]`);
     check(expected.length > 0, 'some building burns at that step (the check is not vacuous)');
+    const unclassed = await page.evaluate(() => [...document.querySelectorAll('#buildings path')]
+      .filter((e) => !/(^| )f[0-8]( |$)/.test(e.getAttribute('class'))).map((e) => e.getAttribute('data-id')));
+    check(unclassed.length === 0, 'every building (refuges and the station too) has its fieryness colour' +
+      (unclassed.length ? ': not ' + unclassed.join(' ') : ''));
+    const special = await page.evaluate(() => [document.querySelectorAll('#buildings path.refuge').length,
+      document.querySelectorAll('#buildings path.station').length, document.querySelectorAll('#roads path.hydrant').length]);
+    check(JSON.stringify(special) === '[2,1,1]', `the 2 refuges, the fire station and the hydrant are marked: ${special}`);
 
     // Keyboard.
     await page.keyboard.press('ArrowRight');
