@@ -7,6 +7,7 @@ if(RCRS_BUILD_TESTS)
       kernel_log_reader_test.cpp
       mini_record_reader_test.cpp
       page_writer_test.cpp
+      truth_tracker_test.cpp
       replay_cli_test.cpp
     LINKS rcrs::replay LibArchive::LibArchive nlohmann_json::nlohmann_json)
   target_compile_definitions(replay_test PRIVATE
