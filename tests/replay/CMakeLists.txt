@@ -13,9 +13,8 @@ if(RCRS_BUILD_TESTS)
   target_compile_definitions(replay_test PRIVATE
     RCRS_REPLAY_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     RCRS_REPLAY_EXE="$<TARGET_FILE:rcrs-replay>"
-    RCRS_MINI_KERNEL_EXE="$<TARGET_FILE:rcrs-mini-kernel>"
-    RCRS_FIRE_AGENT_EXE="$<TARGET_FILE:rcrs-fire-agent>")
-  add_dependencies(replay_test rcrs-replay rcrs-mini-kernel rcrs-fire-agent)
+    RCRS_MINI_KERNEL_EXE="$<TARGET_FILE:rcrs-mini-kernel>")
+  add_dependencies(replay_test rcrs-replay rcrs-mini-kernel)
 
   # The page of a recorded real-kernel game in headless Chromium (Node + puppeteer-core from
   # tests/replay/browser/package.json); exits 77 (skipped) without node, the module or chromium.

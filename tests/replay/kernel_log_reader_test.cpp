@@ -189,3 +189,25 @@ TEST(KernelLogReader, ScoresFileErrorsNameTheLine) {
 
 }  // namespace
 }  // namespace rcrs::replay
+
+namespace rcrs::replay {
+namespace {
+
+TEST(KernelLogReader, ReadsBlockades) {
+  const Game g = read_kernel_log(std::filesystem::path(RCRS_REPLAY_DATA) / "test-map-blockades" / "rescue.log.7z");
+  ASSERT_EQ(g.frames.size(), 20u);
+  EXPECT_TRUE(g.initial_blockades.empty());
+  // The collapse simulator blocks the roads at step 1; every blockade lies on a road and has a polygon.
+  ASSERT_EQ(g.frames[0].blockades.size(), 89u);
+  std::set<EntityId> roads;
+  for (const Area& a : g.areas)
+    if (a.urn == urn::entity::kRoad || a.urn == urn::entity::kHydrant) roads.insert(a.id);
+  for (const Blockade& b : g.frames[0].blockades) {
+    EXPECT_TRUE(roads.count(b.position)) << "blockade " << b.id << " on " << b.position;
+    EXPECT_GE(b.apexes.size(), 6u) << "blockade " << b.id;
+    EXPECT_GT(b.repair_cost, 0) << "blockade " << b.id;
+  }
+}
+
+}  // namespace
+}  // namespace rcrs::replay

@@ -67,6 +67,16 @@ TEST(ReplayCli, TruncatedLogExitsTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir / "p.html"));
 }
 
+TEST(ReplayCli, TheGamesOwnMapIsAccepted) {
+  const std::filesystem::path map = std::filesystem::path(RCRS_SHARED_DIR) / "rcrs-maps" / "test" / "map";
+  if (!std::filesystem::exists(map / "map.gml")) GTEST_SKIP() << "needs the shared RCRS maps at " << map;
+  const auto dir = test::scratch("ownmap");
+  const RunResult r = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --map " + map.string() + " --out " +
+                        (dir / "p.html").string(),
+                    dir);
+  EXPECT_EQ(r.code, 0) << "the project's GML reader and the kernel agree on the test map's areas: " << r.err;
+}
+
 TEST(ReplayCli, MapOfAnotherGameIsRefused) {
   const auto dir = test::scratch("map");
   const RunResult r = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --map " + RCRS_SOURCE_DIR +
