@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <map>
 
 #include "replay/decisions_reader.h"
@@ -45,13 +46,20 @@ int main(int argc, char** argv) {
   log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   const auto start = std::chrono::steady_clock::now();
   try {
+    // The decision logs (and a kernel log's map) are read on a second thread while the game is decompressed.
+    auto team = std::async(std::launch::async, [&] {
+      rcrs::replay::Game t;
+      for (const auto& d : decisions) rcrs::replay::read_decisions(d, t);
+      return t;
+    });
+    std::future<std::vector<rcrs::replay::Area>> map_areas;
+    if (!kernel_log.empty() && !map.empty())
+      map_areas = std::async(std::launch::async, [&] { return rcrs::replay::load_map_areas(map); });
     rcrs::replay::Game game;
     if (!kernel_log.empty()) {
       game = rcrs::replay::read_kernel_log(kernel_log, log);
-      if (!map.empty()) {
-        const auto gml = rcrs::replay::find_map_gml(map);
-        rcrs::replay::check_map_matches(rcrs::replay::load_map_areas(gml), gml.string(), game);
-      }
+      if (map_areas.valid())
+        rcrs::replay::check_map_matches(map_areas.get(), rcrs::replay::find_map_gml(map).string(), game);
       fs::path score_file = scores;
       if (score_file.empty() && !no_scores) {
         const fs::path beside = fs::path(kernel_log).parent_path() / "scores.tsv";
@@ -65,8 +73,12 @@ int main(int argc, char** argv) {
     }
     const auto read_done = std::chrono::steady_clock::now();
     log->info("read the game in {:.0f} ms", std::chrono::duration<double, std::milli>(read_done - start).count());
-    for (const auto& d : decisions) rcrs::replay::read_decisions(d, game);
-    log->info("read the decisions in {:.0f} ms",
+    {
+      rcrs::replay::Game t = team.get();
+      game.decisions = std::move(t.decisions);
+      game.decisions_source = std::move(t.decisions_source);
+    }
+    log->info("waited {:.0f} ms more for the decisions",
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_done).count());
     if (title.empty()) title = "rcrs-replay: " + fs::path(game.source).filename().string();
     for (int step : print_burning) {
