@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <unordered_set>
 
 namespace rcrs::replay {
 namespace {
@@ -89,6 +90,23 @@ void read_decisions(const std::filesystem::path& file, Game& game) {
   }
   if (!game.decisions_source.empty()) game.decisions_source += ", ";
   game.decisions_source += file.string();
+}
+
+void check_decisions_match(const Game& game) {
+  std::unordered_set<EntityId> known;
+  for (const HumanState& h : game.initial_humans) known.insert(h.id);
+  for (const Frame& f : game.frames)
+    for (const HumanState& h : f.humans) known.insert(h.id);
+  for (const Area& a : game.areas) known.insert(a.id);
+  const int steps = static_cast<int>(game.frames.size());
+  for (const Decision& d : game.decisions) {
+    if (!known.count(d.agent))
+      throw ReplayError(fmt::format("{}: agent {} (cycle {}) is not in the game {}: the decisions are of another game",
+                                    game.decisions_source, d.agent, d.cycle, game.source));
+    if (d.cycle < 0 || d.cycle > steps)
+      throw ReplayError(fmt::format("{}: agent {} decided at cycle {}, but the game {} has steps 1..{}",
+                                    game.decisions_source, d.agent, d.cycle, game.source, steps));
+  }
 }
 
 }  // namespace rcrs::replay

@@ -12,4 +12,8 @@ namespace rcrs::replay {
 /// of the wrong type). An empty last line (a log cut mid-write leaves none) is fine; a cut line is not.
 void read_decisions(const std::filesystem::path& file, Game& game);
 
+/// Checks that the decisions belong to the game: every agent is one of its humans or buildings (a station),
+/// every cycle within its steps; throws ReplayError naming the decision log and the first that is not.
+void check_decisions_match(const Game& game);
+
 }  // namespace rcrs::replay

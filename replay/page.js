@@ -233,6 +233,9 @@
       if (selected && selected.kind === 'agent' && selected.id === h.id) cls += ' sel';
       c.setAttribute('cx', sx(h.x)); c.setAttribute('cy', sy(h.y));
       if (c.cls !== cls) { c.setAttribute('class', cls); c.cls = cls; }
+      // A brigade's fill fades with its tank.
+      const fill = h.urn === 4364 && tankMax > 0 && h.water > 0 ? (0.3 + 0.7 * Math.min(1, h.water / tankMax)).toFixed(2) : '1';
+      if (c.fill !== fill) { c.setAttribute('fill-opacity', fill); c.fill = fill; }
     }
     for (const [id, c] of agentEls) if (!seen.has(id)) { c.remove(); agentEls.delete(id); }
 

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
       game.decisions = std::move(t.decisions);
       game.decisions_source = std::move(t.decisions_source);
     }
+    rcrs::replay::check_decisions_match(game);
     log->info("waited {:.0f} ms more for the decisions",
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read_done).count());
     if (title.empty()) title = "rcrs-replay: " + fs::path(game.source).filename().string();

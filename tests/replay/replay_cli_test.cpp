@@ -86,6 +86,23 @@ TEST(ReplayCli, MapOfAnotherGameIsRefused) {
   EXPECT_NE(r.err.find("not the same map"), std::string::npos) << r.err;
 }
 
+TEST(ReplayCli, DecisionsOfAnotherGameAreRefused) {
+  const auto dir = test::scratch("otherdecisions");
+  std::ofstream(dir / "d.jsonl") << R"({"cycle":3,"agent":424242,"role":"brigade"})" << "\n";
+  const RunResult r = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --decisions " +
+                              (dir / "d.jsonl").string() + " --out " + (dir / "p.html").string(),
+                          dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("agent 424242 (cycle 3) is not in the game"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.html"));
+  std::ofstream(dir / "late.jsonl") << R"({"cycle":61,"agent":254,"role":"station"})" << "\n";
+  const RunResult late = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --decisions " +
+                                 (dir / "late.jsonl").string() + " --out " + (dir / "p.html").string(),
+                             dir);
+  EXPECT_EQ(late.code, 2);
+  EXPECT_NE(late.err.find("cycle 61"), std::string::npos) << late.err;
+}
+
 TEST(ReplayCli, NeedsExactlyOneGame) {
   const auto dir = test::scratch("usage");
   EXPECT_EQ(run(kReplay + " --out " + (dir / "p.html").string(), dir).code, 2);
