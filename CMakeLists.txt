@@ -39,6 +39,7 @@ add_subdirectory(rcrs_map)
 add_subdirectory(agent)
 add_subdirectory(mini_kernel)
 add_subdirectory(experiments)
+add_subdirectory(replay)
 
 if(RCRS_BUILD_TESTS OR RCRS_BUILD_BENCHMARKS OR RCRS_BUILD_FUZZERS)
   enable_testing()

@@ -37,6 +37,7 @@ if(RCRS_BUILD_TESTS OR RCRS_BUILD_BENCHMARKS)
   add_subdirectory(experiments)
   add_subdirectory(integration)
   add_subdirectory(real_kernel)
+  add_subdirectory(replay)
 elseif(RCRS_BUILD_FUZZERS)
   # A fuzz-only build (clang, no GoogleTest): only the protocol folder has fuzz targets.
   add_subdirectory(rcrs_protocol)
