@@ -36,6 +36,7 @@ def load_arena():
     loader = importlib.machinery.SourceFileLoader("arena", str(path))
     spec = importlib.util.spec_from_loader("arena", loader)
     mod = importlib.util.module_from_spec(spec)
+    sys.modules["arena"] = mod  # dataclasses look their module up there
     loader.exec_module(mod)
     return mod
 
