@@ -19,6 +19,19 @@ bool in_extinguish_range(const WorldModel& world, std::pair<std::int64_t, std::i
   return dx * dx + dy * dy <= md * md;
 }
 
+namespace {
+
+FireAction spray(EntityId target, int water, const char* why) {
+  FireAction a;
+  a.kind = FireAction::Kind::kExtinguish;
+  a.target = target;
+  a.water = water;
+  a.why = why;
+  return a;
+}
+
+}  // namespace
+
 FireExecutor::FireExecutor(const AreaRouter* router, FireRules rules, ExecutorSettings settings)
     : router_(router), rules_(rules), settings_(settings) {}
 
@@ -126,21 +139,11 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
   // A target in range gets water whenever there is some, even while refilling (refill happens whatever the
   // action, §10.3, and the last water in the tank is best spent before the trip).
   if (target_ok && shot > 0 && in_extinguish_range(world, *xy, target, rules_.max_distance)) {
-    FireAction a;
-    a.kind = FireAction::Kind::kExtinguish;
-    a.target = target;
-    a.water = shot;
-    a.why = refilling_ ? "extinguish (then refill)" : "extinguish";
-    return a;
+    return spray(target, shot, refilling_ ? "extinguish (then refill)" : "extinguish");
   }
   if (shot > 0 && !refilling_ && !(target_ok && in_extinguish_range(world, *xy, target, rules_.max_distance))) {
     if (const EntityId near = fire_in_range(world, *xy, &planned); near != 0) {
-      FireAction a;
-      a.kind = FireAction::Kind::kExtinguish;
-      a.target = near;
-      a.water = shot;
-      a.why = "extinguish in range";
-      return a;
+      return spray(near, shot, "extinguish in range");
     }
   }
   if (refilling_) {
@@ -163,12 +166,7 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     }
     // The target cannot be reached (blocked, trapped): spray what burns within range instead.
     if (const EntityId near = fire_in_range(world, *xy); near != 0 && shot > 0) {
-      FireAction a;
-      a.kind = FireAction::Kind::kExtinguish;
-      a.target = near;
-      a.water = shot;
-      a.why = "extinguish in range (target unreachable)";
-      return a;
+      return spray(near, shot, "extinguish in range (target unreachable)");
     }
   }
   if (search_goal != 0 && router_ != nullptr && !trapped) {
