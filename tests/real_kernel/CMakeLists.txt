@@ -8,14 +8,16 @@ endif()
 set(_rk ${CMAKE_CURRENT_SOURCE_DIR}/real_kernel_games.py)
 set(_env "RCRS_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "RCRS_BUILD=${PROJECT_BINARY_DIR}" "RCRS_SHARED=${RCRS_SHARED_DIR}")
 
-# name | arguments: two scenarios x two settings; scenario 11 in fire plays 300 steps, scenario 12 in fire
+# name | arguments: two scenarios x two settings. Seeds 204 and 205 are paper-recipe scenarios the game can be
+# won in (on some seeds, 202 say, every team ends at the all-burnt floor of 0.021 and "above do-nothing" says
+# nothing); scenario 204 in fire plays 300 steps, scenario 205 in fire
 # plays decentralised (centre is the default elsewhere).
 set(_games
-  "fire_s11_centre_300|game --seed 11 --setting fire --steps 300 --port 31000"
-  "fire_s12_decentralised|game --seed 12 --setting fire --mode decentralised --port 31100"
-  "stock_s11_centre|game --seed 11 --setting stock --port 31200"
-  "stock_s12_centre|game --seed 12 --setting stock --port 31300"
-  "kernel_killed|kill --seed 13 --port 31400")
+  "fire_s204_centre_300|game --seed 204 --setting fire --steps 300 --port 31000"
+  "fire_s205_decentralised|game --seed 205 --setting fire --mode decentralised --port 31100"
+  "stock_s204_centre|game --seed 204 --setting stock --port 31200"
+  "stock_s205_centre|game --seed 205 --setting stock --port 31300"
+  "kernel_killed|kill --seed 206 --port 31400")
 foreach(g IN LISTS _games)
   string(REPLACE "|" ";" parts "${g}")
   list(GET parts 0 name)
