@@ -128,8 +128,12 @@ class Archive {
   explicit Archive(const std::filesystem::path& file) : file_(file.string()), a_(archive_read_new()) {
     if (a_ == nullptr) throw ReplayError(file_ + ": cannot allocate an archive reader");
     archive_read_support_format_7zip(a_);
-    if (archive_read_open_filename(a_, file_.c_str(), 1 << 16) != ARCHIVE_OK)
-      throw ReplayError(fmt::format("{}: not a readable 7z game log (archive header): {}", file_, error()));
+    if (archive_read_open_filename(a_, file_.c_str(), 1 << 16) != ARCHIVE_OK) {
+      // A constructor that throws runs no destructor: free the reader here.
+      const std::string why = fmt::format("{}: not a readable 7z game log (archive header): {}", file_, error());
+      archive_read_free(a_);
+      throw ReplayError(why);
+    }
   }
   ~Archive() { archive_read_free(a_); }
   Archive(const Archive&) = delete;
