@@ -99,8 +99,7 @@ void FireBrigadeAgent::hear(const KASense& sense) {
   }
 }
 
-void FireBrigadeAgent::plan_own(DecisionRecord& rec, EntityId& target, std::vector<EntityId>& searchers,
-                                const char* mode) {
+void FireBrigadeAgent::plan_own(DecisionRecord& rec, EntityId& target, std::vector<EntityId>& searchers) {
   const int t = world().now();
   const TeamPlan p = planner_->plan(world(), world().active_brigades(), context().budget.next(t));
   target = p.target_of(id());
@@ -111,8 +110,6 @@ void FireBrigadeAgent::plan_own(DecisionRecord& rec, EntityId& target, std::vect
     rec.targets[fb] = list;
     if (list.empty()) searchers.push_back(fb);
   }
-  rec.mode = mode;
-  if (centre_ && std::string_view(mode) == "fallback") ++fallback_cycles_;
   if (p.status == planner::PlannerStatus::kInvalidInput) {
     log().warn("{}: planner: invalid input: {}", prefix(), p.message);
   }
@@ -143,7 +140,8 @@ CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
     if (centre_ && s.own_plan_first && !context().budget.exhausted(t)) {
       // The station's assignment rests on reports two cycles old; a brigade whose own (same-rule) plan gives
       // it a fire acts on the fresher picture, and the assignment serves those the own plan leaves idle.
-      plan_own(rec, target, searchers, "own plan (centre)");
+      plan_own(rec, target, searchers);
+      rec.mode = "own plan (centre)";
       own_done = true;
       planned = target != 0;
     }
@@ -177,11 +175,12 @@ CycleOutput FireBrigadeAgent::handle_sense(const KASense& sense) {
         planned = true;
       }
     }
-    if (!planned && own_done) {
-      rec.mode = "fallback";  // no fire of its own and no fresh assignment: the own plan's search goal
-      ++fallback_cycles_;
+    if (!planned) {
+      // No fire from the own plan and no fresh assignment (centre), or decentralised: the own plan decides.
+      if (!own_done) plan_own(rec, target, searchers);
+      rec.mode = centre_ ? "fallback" : "decentralised";
+      if (centre_) ++fallback_cycles_;
     }
-    if (!planned && !own_done) plan_own(rec, target, searchers, centre_ ? "fallback" : "decentralised");
     EntityId goal = 0;
     if (target == 0) {
       if (std::find(searchers.begin(), searchers.end(), id()) == searchers.end()) searchers.push_back(id());

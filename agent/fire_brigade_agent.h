@@ -37,7 +37,7 @@ class FireBrigadeAgent : public BaseAgent {
 
  private:
   void hear(const KASense& sense);
-  void plan_own(DecisionRecord& rec, EntityId& target, std::vector<EntityId>& searchers, const char* mode);
+  void plan_own(DecisionRecord& rec, EntityId& target, std::vector<EntityId>& searchers);
 
   std::shared_ptr<const MapData> map_;
   std::unique_ptr<TeamPlanner> planner_;

@@ -141,7 +141,7 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
   if (target_ok && shot > 0 && in_extinguish_range(world, *xy, target, rules_.max_distance)) {
     return spray(target, shot, refilling_ ? "extinguish (then refill)" : "extinguish");
   }
-  if (shot > 0 && !refilling_ && !(target_ok && in_extinguish_range(world, *xy, target, rules_.max_distance))) {
+  if (shot > 0 && !refilling_) {  // (a target in range was sprayed above)
     if (const EntityId near = fire_in_range(world, *xy, &planned); near != 0) {
       return spray(near, shot, "extinguish in range");
     }

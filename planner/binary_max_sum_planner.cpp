@@ -104,11 +104,7 @@ DcopResult binary_max_sum_solve(const DcopModel& model, const MaxSumOptions& o, 
       }
     }
     best.iterations = it + 1;
-    const double g = model.evaluate(x);
-    if (g > best.value + 1e-15) {
-      best.value = g;
-      best.slots = x;
-    }
+    best.offer(x, model.evaluate(x));
   }
   return best;
 }

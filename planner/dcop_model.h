@@ -105,6 +105,13 @@ struct DcopResult {
   double value = 0;        ///< G(slots).
   int iterations = 0;      ///< Iterations run.
   bool finished = true;    ///< False when the deadline cut the iterations short.
+  /// Keeps `candidate` when its value `g` beats the best so far (the anytime rule of every DCOP solver).
+  void offer(const std::vector<int>& candidate, double g) {
+    if (g > value + 1e-15) {
+      value = g;
+      slots = candidate;
+    }
+  }
 };
 
 /// RMASBench's greedy DCOP baseline: agents in index order each take the value of best marginal gain given

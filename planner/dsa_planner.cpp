@@ -58,11 +58,7 @@ DcopResult dsa_solve(const DcopModel& model, const DsaOptions& o, const Deadline
     }
     x = dsa_round(model, o, rng, x);
     best.iterations = it + 1;
-    const double g = model.evaluate(x);
-    if (g > best.value + 1e-15) {
-      best.value = g;
-      best.slots = x;
-    }
+    best.offer(x, model.evaluate(x));
   }
   return best;
 }

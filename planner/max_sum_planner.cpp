@@ -92,11 +92,7 @@ DcopResult max_sum_solve(const DcopModel& model, const MaxSumOptions& o, const D
     }
     const std::vector<int> x = variable_messages(u, r, q);
     best.iterations = it + 1;
-    const double g = model.evaluate(x);
-    if (g > best.value + 1e-15) {
-      best.value = g;
-      best.slots = x;
-    }
+    best.offer(x, model.evaluate(x));
   }
   return best;
 }
