@@ -335,6 +335,7 @@ void BaseAgent::sense(const KASense& s) {
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   context_->add_think(s.time, ms);
+  context_->budget.end();
 }
 
 void BaseAgent::stamp_and_send(Message m, int t) {

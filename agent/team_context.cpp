@@ -39,27 +39,35 @@ void CycleBudget::begin(int t) {
   if (t != cycle_) {
     cycle_ = t;
     used_ = 0;
-    start_ = std::chrono::steady_clock::now();
+    charged_ms_ = 0;
+  }
+  running_ = Clock::now();
+}
+
+void CycleBudget::end() {
+  if (running_) {
+    charged_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - *running_).count();
+    running_.reset();
   }
 }
 
-bool CycleBudget::exhausted(int t) const {
-  if (t != cycle_) return false;
-  return std::chrono::steady_clock::now() >=
-         start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                      std::chrono::duration<double, std::milli>(budget_ms_));
+double CycleBudget::spent_ms(int t) const {
+  if (t != cycle_) return 0;
+  double ms = charged_ms_;
+  if (running_) ms += std::chrono::duration<double, std::milli>(Clock::now() - *running_).count();
+  return ms;
 }
 
+bool CycleBudget::exhausted(int t) const { return spent_ms(t) >= budget_ms_; }
+
 planner::Deadline CycleBudget::next(int t) {
-  begin(t);
-  const auto now = std::chrono::steady_clock::now();
-  const auto end = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                std::chrono::duration<double, std::milli>(budget_ms_));
+  if (t != cycle_ || !running_) begin(t);
+  const double left_ms = budget_ms_ - spent_ms(t);
   const int left = std::max(1, planners_ - used_);
   ++used_;
-  if (now >= end) return planner::Deadline::expired();
-  const auto slice = (end - now) / left;
-  return planner::Deadline::at(now + slice);
+  if (left_ms <= 0) return planner::Deadline::expired();
+  return planner::Deadline::in(std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double, std::milli>(left_ms / left)));
 }
 
 }  // namespace rcrs::agent

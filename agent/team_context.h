@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "agent/agent_config.h"
@@ -40,26 +41,35 @@ class MapCache {
 };
 
 /// Splits one cycle's planning budget over the agents of a process that plan in that cycle (they run one
-/// after the other on one thread): the cycle's budget starts with its first sense.
+/// after the other on one thread). The budget is charged with this process's own handling time only: the
+/// time the kernel takes between the senses of one cycle is not ours to spend, and charging it made a plan's
+/// outcome depend on the kernel's timing (the same game scored 0.845 and 0.619). An agent's handling runs
+/// from begin() to end(); its planner's deadline is a share of what the cycle has left.
 class CycleBudget {
  public:
   /// Total planning share per cycle (ms) and the number of agents that will plan per cycle.
   void configure(double budget_ms, int planners);
-  /// Marks the arrival of a sense of cycle `t` (the first one of a cycle starts its budget).
+  /// An agent starts handling its sense of cycle `t` (the first one of a cycle starts a new budget).
   void begin(int t);
+  /// The agent that called begin() has finished handling its sense: its time is charged to the cycle.
+  void end();
   /// The deadline for the next planner in cycle `t` (call just before planning).
   planner::Deadline next(int t);
   /// True when cycle `t`'s budget is spent: planning now would only delay the cycle's commands.
   bool exhausted(int t) const;
   /// The cycle's budget in ms.
   double budget_ms() const { return budget_ms_; }
+  /// Handling time charged to cycle `t` so far, ms (the running agent's included).
+  double spent_ms(int t) const;
 
  private:
+  using Clock = std::chrono::steady_clock;
   double budget_ms_ = 500;
   int planners_ = 1;
   int cycle_ = -1;
   int used_ = 0;
-  std::chrono::steady_clock::time_point start_;
+  double charged_ms_ = 0;          // finished handlings of cycle_
+  std::optional<Clock::time_point> running_;  // the handling in progress, if any
 };
 
 /// Everything the agents of one process share.

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <boost/asio/io_context.hpp>
 
 #include "agent/fire_brigade_agent.h"
@@ -340,13 +343,38 @@ TEST(CycleBudget, SplitsTheCycleOverThePlanners) {
   CycleBudget b;
   b.configure(100, 4);
   const auto t0 = std::chrono::steady_clock::now();
+  b.begin(5);
   const auto d1 = b.next(5);
   EXPECT_LE(d1.when() - t0, std::chrono::milliseconds(30));
   b.next(5);
   b.next(5);
   const auto d4 = b.next(5);
   EXPECT_LE(d4.when() - t0, std::chrono::milliseconds(101));
+  b.end();
+  b.begin(6);
   EXPECT_GT(b.next(6).when() - t0, std::chrono::milliseconds(10));  // a new cycle starts a new budget
+}
+
+TEST(CycleBudget, ChargesOnlyTheProcesssOwnHandlingTime) {
+  // The gap between two agents' senses of one cycle (the kernel's time) is not charged: the second agent
+  // still gets its share, so a plan does not depend on when the kernel sends.
+  CycleBudget b;
+  b.configure(20, 2);
+  b.begin(7);
+  (void)b.next(7);
+  b.end();
+  std::this_thread::sleep_for(std::chrono::milliseconds(40));  // longer than the whole budget
+  b.begin(7);
+  EXPECT_FALSE(b.exhausted(7));
+  EXPECT_LT(b.spent_ms(7), 20.0);
+  EXPECT_FALSE(b.next(7).is_expired());
+  b.end();
+  // Handling itself is charged: spending past the budget exhausts the cycle.
+  b.begin(7);
+  std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  EXPECT_TRUE(b.exhausted(7));
+  EXPECT_TRUE(b.next(7).is_expired());
+  b.end();
 }
 
 }  // namespace
