@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <numeric>
 
@@ -74,37 +75,47 @@ std::vector<int> coordinate_targets(const std::vector<std::vector<std::pair<int,
 
 namespace {
 
-// Residual graph of a min-cost flow (successive shortest paths, SPFA), for assign_targets.
+// Residual graph of a min-cost flow (successive shortest paths, SPFA), for assign_targets. Costs are integers:
+// with floating-point costs, a zero-cost cycle of the residual graph (two agents with equal scores swapping
+// tasks) can add up to a tiny negative number, SPFA then relaxes around it forever and its queue grew to
+// gigabytes on Sakae (48 brigades, 1,810 nodes).
 struct FlowGraph {
   struct Arc {
     int to;
     int cap;
-    double cost;
+    std::int64_t cost;
   };
   std::vector<Arc> arcs;
   std::vector<std::vector<int>> out;
   explicit FlowGraph(int nodes) : out(static_cast<std::size_t>(nodes)) {}
-  void add(int a, int b, int cap, double cost) {
+  void add(int a, int b, int cap, std::int64_t cost) {
     out[static_cast<std::size_t>(a)].push_back(static_cast<int>(arcs.size()));
     arcs.push_back({b, cap, cost});
     out[static_cast<std::size_t>(b)].push_back(static_cast<int>(arcs.size()));
     arcs.push_back({a, 0, -cost});
   }
-  // One least-cost augmenting path from s to t (ties: the first found in arc order); false when none.
+  // One least-cost augmenting path from s to t (ties: the first found in arc order); false when none. The
+  // queue holds each node at most once (memory O(nodes)); the relaxation count is capped at nodes x arcs
+  // (Bellman-Ford's bound), so even a broken invariant cannot make it run forever.
   bool augment(int s, int t) {
     const std::size_t n = out.size();
-    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
+    std::vector<std::int64_t> dist(n, kInf);
     std::vector<int> via(n, -1);
     std::vector<std::uint8_t> queued(n, 0);
-    std::vector<int> queue{s};
+    std::deque<int> queue{s};
     dist[static_cast<std::size_t>(s)] = 0;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const auto u = static_cast<std::size_t>(queue[head]);
+    queued[static_cast<std::size_t>(s)] = 1;
+    std::size_t budget = n * (arcs.size() + 1);
+    while (!queue.empty()) {
+      const auto u = static_cast<std::size_t>(queue.front());
+      queue.pop_front();
       queued[u] = 0;
       for (int e : out[u]) {
         const Arc& a = arcs[static_cast<std::size_t>(e)];
         const auto v = static_cast<std::size_t>(a.to);
-        if (a.cap > 0 && dist[u] + a.cost < dist[v] - 1e-12) {
+        if (a.cap > 0 && dist[u] + a.cost < dist[v]) {
+          if (budget-- == 0) return false;
           dist[v] = dist[u] + a.cost;
           via[v] = e;
           if (!queued[v]) {
@@ -127,6 +138,10 @@ struct FlowGraph {
   }
 };
 
+// A score as an integer cost unit: 2^32 units for the largest score (scores closer than 2.3e-10 of the largest
+// count as equal; ties go to arc order, i.e. list order).
+constexpr double kScoreUnits = 4294967296.0;
+
 }  // namespace
 
 std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, double>>>& lists,
@@ -134,31 +149,37 @@ std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, dou
   const int n = static_cast<int>(lists.size());
   std::vector<int> task_ids;  // local task index -> task id
   std::vector<int> local(capacity.size(), -1);
-  double big = 1.0;
+  double top = 0.0;
   for (const auto& l : lists) {
     for (const auto& [task, score] : l) {
-      big += 2.0 * std::abs(score);
+      top = std::max(top, std::abs(score));
       if (local[static_cast<std::size_t>(task)] == -1) {
         local[static_cast<std::size_t>(task)] = static_cast<int>(task_ids.size());
         task_ids.push_back(task);
       }
     }
   }
+  const double unit = top > 0 && std::isfinite(top) ? kScoreUnits / top : 0.0;
+  const auto cost_of = [&](double score) {
+    return std::isfinite(score) ? static_cast<std::int64_t>(std::llround(score * unit)) : std::int64_t{0};
+  };
+  // Cardinality first: one more placed agent outweighs any sum of score differences.
+  const std::int64_t big = (static_cast<std::int64_t>(n) + 1) * 2 * static_cast<std::int64_t>(kScoreUnits) + 1;
   const int tasks = static_cast<int>(task_ids.size());
   const int source = n + tasks;
   const int sink = source + 1;
   FlowGraph g(sink + 1);
   for (int i = 0; i < n; ++i) {
-    g.add(source, i, 1, 0.0);
+    g.add(source, i, 1, 0);
     for (const auto& [task, score] : lists[static_cast<std::size_t>(i)]) {
-      g.add(i, n + local[static_cast<std::size_t>(task)], 1, -(big + score));  // cardinality first
+      g.add(i, n + local[static_cast<std::size_t>(task)], 1, -(big + cost_of(score)));
     }
   }
   for (int j = 0; j < tasks; ++j) {
     const auto t = static_cast<std::size_t>(task_ids[static_cast<std::size_t>(j)]);
     const int free = capacity[t] - load[t];
     if (free > 0) {
-      g.add(n + j, sink, free, 0.0);
+      g.add(n + j, sink, free, 0);
     }
   }
   while (g.augment(source, sink)) {

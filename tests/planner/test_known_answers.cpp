@@ -1,6 +1,12 @@
 // Whole planners on hand-drawn graphs whose right answer is known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <string>
+
 #include "planner/registry.h"
 #include "planner/spatap_ext_planner.h"
 #include "test_worlds.h"
@@ -171,6 +177,136 @@ TEST(Coordination, OptimalAssignmentMaximisesTheTotalScore) {
   EXPECT_EQ(load, (std::vector<int>{3, 1}));
   load = {0, 0};
   EXPECT_EQ(assign_targets({{}, {{1, 0.5}}}, capacity, load), (std::vector<int>{-1, 1}));
+}
+
+// The instance that hung the team on Sakae (48 brigades, no station, cycle 11): two clusters of capacity 30
+// and 23, scores from 1e-18 to 1e-5. With floating-point costs the flow's residual graph got a negative cycle
+// from rounding and the shortest-path search grew its queue to gigabytes; with integer costs it ends at once
+// and places every agent.
+TEST(Coordination, OptimalAssignmentEndsOnTheSakaeInstance) {
+  const std::vector<std::vector<std::pair<int, double>>> lists{
+      {{0, 6.9801372875412044e-14}, {1, 7.4490747823408077e-13}},
+      {{1, 1.2497473662348472e-05}, {0, 2.8590642329768773e-10}},
+      {{0, 7.1476605824421933e-11}, {1, 1.8622686955852019e-13}},
+      {{0, 7.1476605824421933e-11}, {1, 7.274487092129695e-16}},
+      {{0, 1.3960274575082409e-13}, {1, 2.8415965203631621e-18}},
+      {{0, 9.1490055455260074e-09}, {1, 9.3113434779260096e-14}},
+      {{0, 7.3192044364208059e-08}, {1, 7.4490747823408077e-13}},
+      {{0, 2.2872513863815018e-09}, {1, 5.9592598258726462e-12}},
+      {{1, 4.8818256493548717e-08}, {0, 8.9345757280527416e-12}},
+      {{0, 3.5738302912210966e-11}, {1, 7.274487092129695e-16}},
+      {{1, 3.0511410308467948e-09}, {0, 5.5841098300329635e-13}},
+      {{0, 1.4295321164884387e-10}, {1, 3.7245373911704038e-13}},
+      {{1, 1.5255705154233974e-09}, {0, 5.7181284659537546e-10}},
+      {{0, 9.1490055455260074e-09}, {1, 2.3837039303490585e-11}},
+      {{0, 4.5745027727630037e-09}, {1, 4.6556717389630048e-14}},
+      {{1, 7.6278525771169871e-10}, {0, 8.9345757280527416e-12}},
+      {{0, 7.3192044364208059e-08}, {1, 7.4490747823408077e-13}},
+      {{0, 1.7869151456105483e-11}, {1, 3.6372435460648475e-16}},
+      {{1, 9.7636512987097435e-08}, {0, 7.1476605824421933e-11}},
+      {{0, 9.1490055455260074e-09}, {1, 9.3113434779260096e-14}},
+      {{1, 1.1918519651745292e-11}, {0, 1.1168219660065927e-12}},
+      {{0, 3.7474326714474526e-05}, {1, 9.5348157213962339e-11}},
+      {{1, 1.2204564123387179e-08}, {0, 1.4295321164884387e-10}},
+      {{1, 3.1243684155871179e-06}, {0, 1.1436256931907509e-09}},
+      {{0, 2.9276817745683224e-07}, {1, 1.9069631442792468e-10}},
+      {{1, 9.5348157213962339e-11}, {0, 8.9345757280527416e-12}},
+      {{0, 1.4295321164884387e-10}, {1, 2.909794836851878e-15}},
+      {{0, 5.7181284659537546e-10}, {1, 5.819589673703756e-15}},
+      {{1, 2.9796299129363231e-12}, {0, 2.7920549150164817e-13}},
+      {{0, 5.7181284659537546e-10}, {1, 1.1639179347407512e-14}},
+      {{0, 5.7181284659537546e-10}, {1, 1.4898149564681615e-12}},
+      {{0, 4.4672878640263708e-12}, {1, 9.5348157213962339e-11}},
+      {{0, 9.1490055455260074e-09}, {1, 4.7674078606981169e-11}},
+      {{0, 1.3960274575082409e-13}, {1, 1.4898149564681615e-12}},
+      {{0, 3.659602218210403e-08}, {1, 2.3837039303490585e-11}},
+      {{0, 2.9276817745683224e-07}, {1, 1.2204564123387179e-08}},
+      {{0, 3.5738302912210966e-11}, {1, 3.6372435460648475e-16}},
+      {{0, 8.7251716094265055e-15}, {1, 1.8622686955852019e-13}},
+      {{0, 1.1436256931907509e-09}, {1, 3.7245373911704038e-13}},
+      {{0, 2.7920549150164817e-13}, {1, 5.6831930407263242e-18}},
+      {{0, 6.9801372875412044e-14}, {1, 5.819589673703756e-15}},
+      {{0, 1.7869151456105483e-11}, {1, 4.6556717389630048e-14}},
+      {{0, 4.5745027727630037e-09}, {1, 6.1022820616935897e-09}},
+      {{0, 2.2872513863815018e-09}, {1, 9.3113434779260096e-14}},
+      {{0, 5.7181284659537546e-10}, {1, 5.819589673703756e-15}},
+      {{0, 5.5841098300329635e-13}, {1, 1.1366386081452648e-17}},
+      {{0, 8.9345757280527416e-12}, {1, 2.3278358694815024e-14}},
+      {{0, 1.4638408872841612e-07}, {1, 1.1918519651745292e-11}}};
+  const std::vector<int> capacity{30, 23};
+  std::vector<int> load{0, 0};
+  const std::vector<int> got = assign_targets(lists, capacity, load);
+  ASSERT_EQ(got.size(), 48u);
+  for (const int t : got) EXPECT_TRUE(t == 0 || t == 1);
+  EXPECT_EQ(load[0] + load[1], 48);  // nobody left over: 53 slots for 48 agents
+  EXPECT_LE(load[0], 30);
+  EXPECT_LE(load[1], 23);
+}
+
+// On small random instances the flow's total score equals the best over every assignment that places the
+// most agents (brute force), whatever the scores' magnitudes.
+TEST(Coordination, OptimalAssignmentMatchesBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int round = 0; round < 300; ++round) {
+    const int n = 1 + static_cast<int>(rng() % 4);
+    const int tasks = 1 + static_cast<int>(rng() % 3);
+    std::vector<int> capacity(static_cast<std::size_t>(tasks));
+    for (int& c : capacity) c = static_cast<int>(rng() % 3);
+    std::vector<std::vector<std::pair<int, double>>> lists(static_cast<std::size_t>(n));
+    const double scale = std::pow(10.0, -15.0 + 20.0 * u(rng));
+    for (auto& l : lists) {
+      for (int t = 0; t < tasks; ++t) {
+        if (u(rng) < 0.8) l.emplace_back(t, scale * (rng() % 4 == 0 ? 0.5 : u(rng)));
+      }
+    }
+    // Brute force over every choice (task or none) per agent within capacity.
+    int best_placed = -1;
+    double best_score = 0.0;
+    std::vector<int> pick(static_cast<std::size_t>(n), -1);
+    const auto total = static_cast<int>(std::pow(tasks + 1, n));
+    for (int code = 0; code < total; ++code) {
+      int c = code, placed = 0;
+      double score = 0.0;
+      std::vector<int> used(static_cast<std::size_t>(tasks), 0);
+      bool ok = true;
+      for (int i = 0; i < n && ok; ++i, c /= tasks + 1) {
+        const int choice = c % (tasks + 1) - 1;
+        if (choice < 0) continue;
+        const auto& l = lists[static_cast<std::size_t>(i)];
+        const auto it = std::find_if(l.begin(), l.end(), [&](const auto& e) { return e.first == choice; });
+        ok = it != l.end() && ++used[static_cast<std::size_t>(choice)] <= capacity[static_cast<std::size_t>(choice)];
+        score += ok ? it->second : 0.0;
+        ++placed;
+      }
+      if (ok && (placed > best_placed || (placed == best_placed && score > best_score))) {
+        best_placed = placed;
+        best_score = score;
+      }
+    }
+    std::vector<int> load(static_cast<std::size_t>(tasks), 0);
+    const std::vector<int> got = assign_targets(lists, capacity, load);
+    // Agents left over join their first choice beyond its capacity; in an optimal matching the agents a task
+    // keeps are its best-scoring ones, so each task counts its `capacity` best scores.
+    int placed = 0;
+    double score = 0.0;
+    for (int t = 0; t < tasks; ++t) {
+      std::vector<double> on;
+      for (int i = 0; i < n; ++i) {
+        if (got[static_cast<std::size_t>(i)] != t) continue;
+        const auto& l = lists[static_cast<std::size_t>(i)];
+        on.push_back(std::find_if(l.begin(), l.end(), [&](const auto& e) { return e.first == t; })->second);
+      }
+      std::sort(on.begin(), on.end(), std::greater<>());
+      for (std::size_t k = 0; k < on.size() && k < static_cast<std::size_t>(capacity[static_cast<std::size_t>(t)]); ++k) {
+        score += on[k];
+        ++placed;
+      }
+    }
+    SCOPED_TRACE("round " + std::to_string(round));
+    EXPECT_EQ(placed, best_placed);
+    EXPECT_NEAR(score, best_score, 1e-9 * scale);
+  }
 }
 
 // Step 2 with cluster_share: a 2-building cluster (capacity 2) is worth its reward per agent slot to one
