@@ -109,12 +109,7 @@ DcopResult binary_max_sum_solve(const DcopModel& model, const MaxSumOptions& o, 
   return best;
 }
 
-BinaryMaxSumPlanner::BinaryMaxSumPlanner(std::shared_ptr<const World> world) : DcopPlanner(std::move(world)) {
-  declare_max_sum_parameters(params());
-}
-
-DcopResult BinaryMaxSumPlanner::allocate(const DcopModel& model, const Deadline& deadline) {
-  return binary_max_sum_solve(model, read_max_sum_parameters(params()), deadline);
-}
+BinaryMaxSumPlanner::BinaryMaxSumPlanner(std::shared_ptr<const World> world)
+    : MaxSumFamilyPlanner(std::move(world), binary_max_sum_solve) {}
 
 }  // namespace rcrs::planner

@@ -19,14 +19,10 @@ DcopResult binary_max_sum_solve(const DcopModel& model, const MaxSumOptions& opt
                                 const Deadline& deadline);
 
 /// "binary_max_sum".
-class BinaryMaxSumPlanner final : public DcopPlanner {
+class BinaryMaxSumPlanner final : public MaxSumFamilyPlanner {
  public:
-  /// Declares the DCOP parameters and iterations, damping, run_to_deadline.
   explicit BinaryMaxSumPlanner(std::shared_ptr<const World> world);
   std::string_view name() const override { return "binary_max_sum"; }
-
- protected:
-  DcopResult allocate(const DcopModel& model, const Deadline& deadline) override;
 };
 
 }  // namespace rcrs::planner

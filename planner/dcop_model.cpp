@@ -264,17 +264,12 @@ std::vector<std::vector<double>> perturbed_utilities(const DcopModel& model, std
 }
 
 DcopPlanner::DcopPlanner(std::shared_ptr<const World> world)
-    : Planner(std::move(world)), builder_(this->world()) {
+    : Planner(std::move(world), {.multi_agent_targets = true}), builder_(this->world()) {
   auto& p = params();
-  p.declare_int("seed", 1, 0, std::numeric_limits<std::int32_t>::max(), "random seed");
   p.declare_int("domain_size", 8, 1, 1000, "K: fires in each brigade's domain (ours: 8)");
   p.declare_double("travel_discount", 0.5, 0.0, 1.0, "utility factor per move to the fire (ours: 0.5)");
   p.declare_double("over_penalty", 1.0, 0.0, 1e6, "penalty per brigade beyond the need, x fire value");
   p.declare_double("under_penalty", 0.5, 0.0, 1e6, "penalty per missing brigade below the need, x value");
-  p.declare_bool("multi_agent_targets", true,
-                 "brigades a fire calls for from its water need (off: one each)");
-  p.declare_double("water_per_agent_step", 3000.0, 1.0, 1e9,
-                   "water one agent delivers per step (RCRS fire.extinguish.max-sum)");
 }
 
 Plan DcopPlanner::solve(const State& state, const Deadline& deadline) {
@@ -284,8 +279,8 @@ Plan DcopPlanner::solve(const State& state, const Deadline& deadline) {
   o.travel_discount = p.get_double("travel_discount");
   o.over_penalty = p.get_double("over_penalty");
   o.under_penalty = p.get_double("under_penalty");
-  o.multi_agent_targets = p.get_bool("multi_agent_targets");
-  o.water_per_agent_step = p.get_double("water_per_agent_step");
+  o.multi_agent_targets = common().multi_agent_targets;
+  o.water_per_agent_step = common().water_per_agent_step;
   Plan plan;
   plan.status = PlannerStatus::kApproximate;
   plan.agents.resize(state.agent_vertex.size());

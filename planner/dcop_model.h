@@ -10,9 +10,8 @@
 /// where hops(i, f) is the number of moves along i's shortest path (by length) to f, v_f = max_i u_i(f) the
 /// best utility a brigade can earn on f (so the penalties are in the utilities' units: a brigade beyond c_f
 /// never gains with over_penalty >= 1, the nearest brigade still gains alone with under_penalty < 1), n_f the
-/// brigades on f
-/// and c_f the brigades f's water need calls for (`target_capacity`: 1, or ceil(need / water_per_agent_step)
-/// with `multi_agent_targets`). F_f depends on the count only (a cardinality potential): over-assigning
+/// brigades on f and c_f the brigades f's water need calls for (`target_capacity`: 1, or
+/// ceil(need / water_per_agent_step) with `multi_agent_targets`). F_f depends on the count only (a cardinality potential): over-assigning
 /// wastes brigades, under-assigning a big fire wastes the water of the few sent there. An untouched fire
 /// costs nothing beyond the utility it does not earn. The model uses dense "model agents" (brigades with a
 /// non-empty domain) and "fires" (burning buildings that appear in some domain).
@@ -34,7 +33,7 @@ struct DcopOptions {
   double over_penalty = 1.0;           ///< Per brigade beyond c_f, times v_f.
   double under_penalty = 0.5;          ///< Per missing brigade below c_f (when n_f > 0), times v_f.
   bool multi_agent_targets = true;     ///< c_f from the water need (false: 1 per fire).
-  double water_per_agent_step = 3000;  ///< Water one brigade delivers per step.
+  double water_per_agent_step = kRcrsWaterPerAgentStep;  ///< Water one brigade delivers per step.
 };
 
 /// One value of a brigade's domain.
@@ -138,8 +137,7 @@ std::vector<std::vector<double>> perturbed_utilities(const DcopModel& model, std
 /// allocate(); the best assignment is turned into targets and one move along the shortest path.
 class DcopPlanner : public Planner {
  public:
-  /// Declares seed, domain_size, travel_discount, over_penalty, under_penalty, multi_agent_targets,
-  /// water_per_agent_step.
+  /// Declares domain_size, travel_discount, over_penalty, under_penalty (multi_agent_targets on by default).
   explicit DcopPlanner(std::shared_ptr<const World> world);
 
  protected:

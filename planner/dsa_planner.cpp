@@ -79,7 +79,7 @@ DcopResult DsaPlanner::allocate(const DcopModel& model, const Deadline& deadline
   o.activation = p.get_double("activation");
   o.iterations = static_cast<int>(p.get_int("iterations"));
   o.run_to_deadline = p.get_bool("run_to_deadline");
-  o.seed = static_cast<std::uint64_t>(p.get_int("seed"));
+  o.seed = common().seed;
   return dsa_solve(model, o, deadline, dcop_greedy_assignment(model).slots);
 }
 

@@ -90,15 +90,25 @@ State Dynamics::successor(const State& s, std::span<const int> next, std::vector
   return out;
 }
 
+namespace {
+
+// 1 for every vertex an agent moves to (its building is being put out, so it does not burn next step).
+std::vector<std::uint8_t> occupied_vertices(const World& world, std::span<const int> next) {
+  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(world.size()), 0);
+  for (int v : next) {
+    occupied[static_cast<std::size_t>(v)] = 1;
+  }
+  return occupied;
+}
+
+}  // namespace
+
 State Dynamics::sample(const State& s, std::span<const int> next, std::mt19937_64& rng) const {
   if (!valid_joint_move(s, next)) {
     throw std::invalid_argument("Dynamics::sample: invalid joint move");
   }
   const std::vector<double> q = ignition_probabilities(s.burning);
-  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(world_->size()), 0);
-  for (int v : next) {
-    occupied[static_cast<std::size_t>(v)] = 1;
-  }
+  const std::vector<std::uint8_t> occupied = occupied_vertices(*world_, next);
   std::vector<std::uint8_t> burning(s.burning.size(), 0);
   // Buildings in ascending order; one uniform draw per candidate (deterministic for a seed).
   for (int b : world_->buildings()) {
@@ -121,10 +131,7 @@ std::vector<FireOutcome> Dynamics::distribution(const State& s, std::span<const 
     throw std::invalid_argument("Dynamics::distribution: invalid joint move");
   }
   const std::vector<double> q = ignition_probabilities(s.burning);
-  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(world_->size()), 0);
-  for (int v : next) {
-    occupied[static_cast<std::size_t>(v)] = 1;
-  }
+  const std::vector<std::uint8_t> occupied = occupied_vertices(*world_, next);
   std::vector<std::uint8_t> base(s.burning.size(), 0);
   std::vector<int> random;
   for (int b : world_->buildings()) {

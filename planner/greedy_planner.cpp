@@ -66,34 +66,28 @@ void GreedyAssigner::assign(const State& s, std::span<const int> agents, std::ve
     p.next_vertex = searches_[static_cast<std::size_t>(slot)]->first_step_to(v);
   }
   for (std::size_t slot = 0; slot < agents.size(); ++slot) {
-    if (done[slot]) {
-      continue;
+    if (!done[slot]) {
+      join_nearest(s, agents[slot], *searches_[slot], nearest[slot], load, plans);
     }
-    AgentPlan& p = plans[static_cast<std::size_t>(agents[slot])];
-    const int here = s.agent_vertex[static_cast<std::size_t>(agents[slot])];
-    const int v = nearest[slot];
-    if (v == -1) {
-      p.targets.clear();
-      p.next_vertex = here;  // no reachable fire: stay
-      continue;
-    }
-    // Overflow: join the nearest burning building (its search has settled v).
-    ++load[static_cast<std::size_t>(v)];
-    p.targets = {v};
-    p.next_vertex = searches_[slot]->first_step_to(v);
   }
 }
 
-GreedyPlanner::GreedyPlanner(std::shared_ptr<const World> world)
-    : Planner(std::move(world)), assigner_(this->world()) {
-  params().declare_int("seed", 1, 0, std::numeric_limits<std::int32_t>::max(),
-                       "random seed (unused by greedy)");
-  params().declare_bool(
-      "multi_agent_targets", false,
-      "several agents per target up to need / water_per_agent_step (paper: one per target)");
-  params().declare_double("water_per_agent_step", 3000.0, 1.0, 1e9,
-                          "water one agent delivers per step (RCRS fire.extinguish.max-sum)");
+void GreedyAssigner::join_nearest(const State& s, int agent, const IncrementalDijkstra& search, int nearest,
+                                  std::vector<int>& load, std::vector<AgentPlan>& plans) {
+  AgentPlan& p = plans[static_cast<std::size_t>(agent)];
+  if (nearest == -1) {
+    p.targets.clear();
+    p.next_vertex = s.agent_vertex[static_cast<std::size_t>(agent)];  // no reachable fire: stay
+    return;
+  }
+  // Overflow: join the nearest burning building (its search has settled it).
+  ++load[static_cast<std::size_t>(nearest)];
+  p.targets = {nearest};
+  p.next_vertex = search.first_step_to(nearest);
 }
+
+GreedyPlanner::GreedyPlanner(std::shared_ptr<const World> world)
+    : Planner(std::move(world)), assigner_(this->world()) {}
 
 Plan GreedyPlanner::solve(const State& state, const Deadline& /*deadline*/) {
   Plan plan;
@@ -103,8 +97,7 @@ Plan GreedyPlanner::solve(const State& state, const Deadline& /*deadline*/) {
   for (std::size_t i = 0; i < all.size(); ++i) {
     all[i] = static_cast<int>(i);
   }
-  assigner_.assign(state, all, load, params().get_bool("multi_agent_targets"),
-                   params().get_double("water_per_agent_step"), plan.agents);
+  assigner_.assign(state, all, load, common().multi_agent_targets, common().water_per_agent_step, plan.agents);
   plan.status = PlannerStatus::kApproximate;
   return plan;
 }

@@ -31,6 +31,9 @@ class GreedyAssigner {
               double water_per_agent_step, std::vector<AgentPlan>& plans);
 
  private:
+  // An agent that got no free target joins its nearest burning building (or stays when none is reachable).
+  static void join_nearest(const State& s, int agent, const IncrementalDijkstra& search, int nearest,
+                           std::vector<int>& load, std::vector<AgentPlan>& plans);
   const World* world_;
   std::vector<std::unique_ptr<IncrementalDijkstra>> searches_;
 };
@@ -38,7 +41,7 @@ class GreedyAssigner {
 /// The Greedy baseline.
 class GreedyPlanner final : public Planner {
  public:
-  /// Declares seed, multi_agent_targets (false: paper), water_per_agent_step.
+  /// The shared parameters only (multi_agent_targets off: the paper's one agent per target).
   explicit GreedyPlanner(std::shared_ptr<const World> world);
   std::string_view name() const override { return "greedy"; }
 

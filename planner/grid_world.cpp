@@ -9,7 +9,9 @@
 
 namespace rcrs::planner {
 
-World make_grid_world(const GridWorldSpec& spec) {
+namespace {
+
+void validate(const GridWorldSpec& spec) {
   if (spec.buildings < 0) {
     throw std::invalid_argument("GridWorldSpec.buildings must be >= 0");
   }
@@ -25,13 +27,14 @@ World make_grid_world(const GridWorldSpec& spec) {
   if (!(spec.area_min_m2 > 0) || spec.area_max_m2 < spec.area_min_m2) {
     throw std::invalid_argument("GridWorldSpec: need 0 < area_min_m2 <= area_max_m2");
   }
-  std::mt19937_64 rng(spec.seed);
-  const int blocks = std::max(1, (spec.buildings + spec.buildings_per_block - 1) / spec.buildings_per_block);
-  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(blocks))));
-  const int rows = (blocks + cols - 1) / cols;
+}
+
+// The vertex of road intersection (i, j) (intersections are added first, row by row).
+int intersection(int cols, int i, int j) { return j * (cols + 1) + i; }
+
+// The (cols + 1) x (rows + 1) intersections and the roads between them, each cut into road_subdivisions + 1.
+void add_roads(const GridWorldSpec& spec, int cols, int rows, World& w) {
   const double b = spec.block_m * 1000.0;
-  World w;
-  auto intersection = [&](int i, int j) { return j * (cols + 1) + i; };
   for (int j = 0; j <= rows; ++j) {
     for (int i = 0; i <= cols; ++i) {
       Vertex v;
@@ -58,13 +61,18 @@ World make_grid_world(const GridWorldSpec& spec) {
   for (int j = 0; j <= rows; ++j) {
     for (int i = 0; i <= cols; ++i) {
       if (i < cols) {
-        road_line(intersection(i, j), intersection(i + 1, j));
+        road_line(intersection(cols, i, j), intersection(cols, i + 1, j));
       }
       if (j < rows) {
-        road_line(intersection(i, j), intersection(i, j + 1));
+        road_line(intersection(cols, i, j), intersection(cols, i, j + 1));
       }
     }
   }
+}
+
+// Up to buildings_per_block square buildings per block, each linked to the block's nearest corner.
+void add_buildings(const GridWorldSpec& spec, int cols, int blocks, std::mt19937_64& rng, World& w) {
+  const double b = spec.block_m * 1000.0;
   const double half = spec.building_side_m * 500.0;
   int placed = 0;
   for (int blk = 0; blk < blocks && placed < spec.buildings; ++blk) {
@@ -82,9 +90,13 @@ World make_grid_world(const GridWorldSpec& spec) {
                      {v.centroid.x - half, v.centroid.y + half}};
       v.area_m2 = spec.area_min_m2 + uniform01(rng) * (spec.area_max_m2 - spec.area_min_m2);
       const int id = w.add_vertex(v);
-      w.add_edge(id, intersection(bi + qx, bj + qy));
+      w.add_edge(id, intersection(cols, bi + qx, bj + qy));
     }
   }
+}
+
+// A deterministic random subset of non_flammable_fraction of the buildings is made non-flammable.
+void add_refuges(const GridWorldSpec& spec, std::mt19937_64& rng, World& w) {
   // Refuges: a deterministic random subset is non-flammable.
   const auto refuges = static_cast<int>(std::lround(spec.non_flammable_fraction * spec.buildings));
   if (refuges > 0) {
@@ -118,6 +130,20 @@ World make_grid_world(const GridWorldSpec& spec) {
     }
     w = std::move(copy);
   }
+}
+
+}  // namespace
+
+World make_grid_world(const GridWorldSpec& spec) {
+  validate(spec);
+  std::mt19937_64 rng(spec.seed);
+  const int blocks = std::max(1, (spec.buildings + spec.buildings_per_block - 1) / spec.buildings_per_block);
+  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(blocks))));
+  const int rows = (blocks + cols - 1) / cols;
+  World w;
+  add_roads(spec, cols, rows, w);
+  add_buildings(spec, cols, blocks, rng, w);
+  add_refuges(spec, rng, w);
   w.compute_near_buildings(spec.near_radius_m);
   return w;
 }

@@ -97,27 +97,25 @@ DcopResult max_sum_solve(const DcopModel& model, const MaxSumOptions& o, const D
   return best;
 }
 
-void declare_max_sum_parameters(ParameterSet& p) {
+MaxSumFamilyPlanner::MaxSumFamilyPlanner(std::shared_ptr<const World> world, Solver solver)
+    : DcopPlanner(std::move(world)), solver_(solver) {
+  auto& p = params();
   p.declare_int("iterations", 50, 0, 1000000, "message rounds per plan (ours: 50)");
   p.declare_double("damping", 0.5, 0.0, 0.99, "weight of the previous message (ours: 0.5)");
   p.declare_bool("run_to_deadline", false, "iterate until the deadline (at most 100 x iterations)");
 }
 
-MaxSumOptions read_max_sum_parameters(const ParameterSet& p) {
+DcopResult MaxSumFamilyPlanner::allocate(const DcopModel& model, const Deadline& deadline) {
+  const auto& p = params();
   MaxSumOptions o;
   o.iterations = static_cast<int>(p.get_int("iterations"));
   o.damping = p.get_double("damping");
   o.run_to_deadline = p.get_bool("run_to_deadline");
-  o.seed = static_cast<std::uint64_t>(p.get_int("seed"));
-  return o;
+  o.seed = common().seed;
+  return solver_(model, o, deadline);
 }
 
-MaxSumPlanner::MaxSumPlanner(std::shared_ptr<const World> world) : DcopPlanner(std::move(world)) {
-  declare_max_sum_parameters(params());
-}
-
-DcopResult MaxSumPlanner::allocate(const DcopModel& model, const Deadline& deadline) {
-  return max_sum_solve(model, read_max_sum_parameters(params()), deadline);
-}
+MaxSumPlanner::MaxSumPlanner(std::shared_ptr<const World> world)
+    : MaxSumFamilyPlanner(std::move(world), max_sum_solve) {}
 
 }  // namespace rcrs::planner

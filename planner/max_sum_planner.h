@@ -29,20 +29,27 @@ struct MaxSumOptions {
 /// Runs Max-Sum; returns the best assignment seen.
 DcopResult max_sum_solve(const DcopModel& model, const MaxSumOptions& options, const Deadline& deadline);
 
-/// "max_sum".
-class MaxSumPlanner final : public DcopPlanner {
+/// Base of "max_sum" and "binary_max_sum": the DCOP parameters and iterations, damping, run_to_deadline;
+/// allocates with `solver`.
+class MaxSumFamilyPlanner : public DcopPlanner {
  public:
-  /// Declares the DCOP parameters and iterations, damping, run_to_deadline.
-  explicit MaxSumPlanner(std::shared_ptr<const World> world);
-  std::string_view name() const override { return "max_sum"; }
+  /// A Max-Sum solver (max_sum_solve or binary_max_sum_solve).
+  using Solver = DcopResult (*)(const DcopModel&, const MaxSumOptions&, const Deadline&);
+  /// Declares the parameters.
+  MaxSumFamilyPlanner(std::shared_ptr<const World> world, Solver solver);
 
  protected:
-  DcopResult allocate(const DcopModel& model, const Deadline& deadline) override;
+  DcopResult allocate(const DcopModel& model, const Deadline& deadline) final;
+
+ private:
+  Solver solver_;
 };
 
-/// Declares iterations, damping and run_to_deadline on a Max-Sum planner.
-void declare_max_sum_parameters(ParameterSet& params);
-/// Reads them (and seed).
-MaxSumOptions read_max_sum_parameters(const ParameterSet& params);
+/// "max_sum".
+class MaxSumPlanner final : public MaxSumFamilyPlanner {
+ public:
+  explicit MaxSumPlanner(std::shared_ptr<const World> world);
+  std::string_view name() const override { return "max_sum"; }
+};
 
 }  // namespace rcrs::planner

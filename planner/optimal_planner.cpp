@@ -53,12 +53,68 @@ struct OptimalPlanner::Model {
   Eigen::VectorXd reward;          // per fire state
   std::vector<Eigen::MatrixXd> v;  // v[k], k = 0..sweeps done
   std::int64_t states() const { return positions << bits; }
+
+  /// The column of a joint position (one vertex per agent).
+  int column_of(const std::vector<int>& position) const {
+    std::int64_t jp = 0;
+    std::int64_t scale = 1;
+    for (int vertex : position) {
+      jp += scale * vertex;
+      scale *= vertices;
+    }
+    return col_of[static_cast<std::size_t>(jp)];
+  }
+  /// The joint position (one vertex per agent) of a column.
+  std::vector<int> position_of(int col) const {
+    std::vector<int> pos(static_cast<std::size_t>(agents));
+    std::int64_t x = position_of_col[static_cast<std::size_t>(col)];
+    for (int i = 0; i < agents; ++i) {
+      pos[static_cast<std::size_t>(i)] = static_cast<int>(x % vertices);
+      x /= vertices;
+    }
+    return pos;
+  }
+  /// The fire state (bit mask of burning flammable buildings) of a State.
+  std::uint32_t fire_state(const State& s) const {
+    std::uint32_t f = 0;
+    for (int bit = 0; bit < bits; ++bit) {
+      if (s.is_burning(fire_vertex[static_cast<std::size_t>(bit)])) {
+        f |= 1U << bit;
+      }
+    }
+    return f;
+  }
+  /// Q(f, c') of the joint action leading to column `next_col` with `steps` to go, from the sparse row.
+  double q_value(std::uint32_t f, int next_col, int steps) const {
+    const Group& g = groups[static_cast<std::size_t>(group_of_col[static_cast<std::size_t>(next_col)])];
+    double q = 0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(g.t, static_cast<Eigen::Index>(f)); it;
+         ++it) {
+      q += it.value() * (reward[it.col()] + gamma * v[static_cast<std::size_t>(steps - 1)](it.col(), next_col));
+    }
+    return q;
+  }
+  /// The best joint action's column from `col` in fire state `f` with `steps` to go (first of equals); its
+  /// value into `value` when given.
+  int best_action(int col, std::uint32_t f, int steps, double* value) const {
+    int best = -1;
+    double best_q = -std::numeric_limits<double>::infinity();
+    for (const int next : joint_actions(col)) {
+      const double q = q_value(f, next, steps);
+      if (q > best_q + 1e-12) {
+        best_q = q;
+        best = next;
+      }
+    }
+    if (value) {
+      *value = best_q;
+    }
+    return best;
+  }
 };
 
 OptimalPlanner::OptimalPlanner(std::shared_ptr<const World> world) : Planner(std::move(world)) {
   auto& p = params();
-  p.declare_int("seed", 1, 0, std::numeric_limits<std::int32_t>::max(),
-                "random seed (unused: deterministic)");
   p.declare_double("d", 50.0, 0.0, 10000.0, "fire spread distance of the model, m (paper: 50)");
   p.declare_double("p", 0.05, 0.0, 1.0, "ignition probability per burning neighbour (paper: 0.05)");
   p.declare_double("gamma", 1.0, 0.0, 1.0, "discount (1: total reward over the horizon, the paper's metric)");
@@ -66,47 +122,78 @@ OptimalPlanner::OptimalPlanner(std::shared_ptr<const World> world) : Planner(std
   p.declare_int("max_joint_states", 1000000, 1, 1000000000, "largest |V|^n x 2^B solved");
   p.declare_int("max_fire_buildings", 16, 0, 24, "largest number of flammable buildings B");
   p.declare_int("max_memory_mb", 1024, 1, 65536, "largest memory for the kept value functions, MB");
-  p.declare_bool("multi_agent_targets", false, "fallback: several agents per target up to the water need");
-  p.declare_double("water_per_agent_step", 3000.0, 1.0, 1e9, "fallback: water per agent and step");
 }
 
 OptimalPlanner::~OptimalPlanner() = default;
+
+namespace {
+
+// Digit i of a joint position is agent i's vertex (base |V|).
+int agent_vertex_of(std::int64_t jp, int agent, int vertices) {
+  for (int i = 0; i < agent; ++i) {
+    jp /= vertices;
+  }
+  return static_cast<int>(jp % vertices);
+}
+
+}  // namespace
 
 std::string OptimalPlanner::prepare(int agents) {
   if (model_ && model_->agents == agents && model_->params_version == params().version()) {
     return {};
   }
   model_.reset();
+  auto m = std::make_unique<Model>();
+  m->agents = agents;
+  m->params_version = params().version();
+  m->vertices = world().size();
+  m->gamma = params().get_double("gamma");
+  index_fire_buildings(*m);
+  const std::string too_large = check_size(*m);
+  if (!too_large.empty()) {
+    return too_large;
+  }
+  m->positions = static_cast<std::int64_t>(std::pow(static_cast<double>(m->vertices), agents));
+  group_columns(*m);
+  build_transitions(*m, ignition_probabilities(*m));
+  build_moves(*m);
+  build_rewards(*m);
+  const auto fire_states = static_cast<Eigen::Index>(1U << m->bits);
+  m->v.push_back(Eigen::MatrixXd::Zero(fire_states, static_cast<Eigen::Index>(m->positions)));
+  model_ = std::move(m);
+  return {};
+}
+
+void OptimalPlanner::index_fire_buildings(Model& m) const {
+  const World& w = world();
+  m.bit_of_vertex.assign(static_cast<std::size_t>(w.size()), -1);
+  for (int b : w.buildings()) {
+    if (w.vertex(b).flammable) {
+      m.bit_of_vertex[static_cast<std::size_t>(b)] = static_cast<int>(m.fire_vertex.size());
+      m.fire_vertex.push_back(b);
+    }
+  }
+  m.bits = static_cast<int>(m.fire_vertex.size());
+}
+
+std::string OptimalPlanner::check_size(const Model& m) const {
   const World& w = world();
   const double d = params().get_double("d");
   const double p = params().get_double("p");
   const int horizon = static_cast<int>(params().get_int("horizon"));
-  auto m = std::make_unique<Model>();
-  m->agents = agents;
-  m->params_version = params().version();
-  m->vertices = w.size();
-  m->gamma = params().get_double("gamma");
-  m->bit_of_vertex.assign(static_cast<std::size_t>(w.size()), -1);
-  for (int b : w.buildings()) {
-    if (w.vertex(b).flammable) {
-      m->bit_of_vertex[static_cast<std::size_t>(b)] = static_cast<int>(m->fire_vertex.size());
-      m->fire_vertex.push_back(b);
-    }
-  }
-  m->bits = static_cast<int>(m->fire_vertex.size());
-  const double positions = std::pow(static_cast<double>(w.size()), agents);
-  const double states = positions * std::ldexp(1.0, m->bits);
+  const double positions = std::pow(static_cast<double>(w.size()), m.agents);
+  const double states = positions * std::ldexp(1.0, m.bits);
   std::ostringstream size;
-  size << "optimal: joint state space " << w.size() << "^" << agents << " positions x 2^" << m->bits
+  size << "optimal: joint state space " << w.size() << "^" << m.agents << " positions x 2^" << m.bits
        << " fire states = " << states << " states";
-  if (m->bits > params().get_int("max_fire_buildings")) {
-    return size.str() + ": " + std::to_string(m->bits) +
+  if (m.bits > params().get_int("max_fire_buildings")) {
+    return size.str() + ": " + std::to_string(m.bits) +
            " flammable buildings exceed max_fire_buildings = " + params().get_string("max_fire_buildings");
   }
   if (states > static_cast<double>(params().get_int("max_joint_states"))) {
     return size.str() + " exceeds max_joint_states = " + params().get_string("max_joint_states");
   }
-  if (d > w.near_radius_m() && p > 0 && m->bits > 1) {
+  if (d > w.near_radius_m() && p > 0 && m.bits > 1) {
     return "optimal: d = " + params().get_string("d") + " m exceeds the world's near radius";
   }
   const double memory_mb = states * 8.0 * (horizon + 3) / (1024.0 * 1024.0);
@@ -116,94 +203,104 @@ std::string OptimalPlanner::prepare(int agents) {
        << " MB, more than max_memory_mb = " << params().get_int("max_memory_mb");
     return os.str();
   }
-  m->positions = static_cast<std::int64_t>(positions);
-  const auto fire_states = static_cast<std::uint32_t>(1U << m->bits);
+  return {};
+}
+
+void OptimalPlanner::group_columns(Model& m) {
   // Occupancy mask per joint position; columns sorted by mask so each group is a contiguous block.
-  std::vector<std::uint32_t> mask_of(static_cast<std::size_t>(m->positions), 0);
-  for (std::int64_t jp = 0; jp < m->positions; ++jp) {
-    std::int64_t x = jp;
+  std::vector<std::uint32_t> mask_of(static_cast<std::size_t>(m.positions), 0);
+  for (std::int64_t jp = 0; jp < m.positions; ++jp) {
     std::uint32_t mask = 0;
-    for (int i = 0; i < agents; ++i) {
-      const int v = static_cast<int>(x % w.size());
-      x /= w.size();
-      const int bit = m->bit_of_vertex[static_cast<std::size_t>(v)];
+    for (int i = 0; i < m.agents; ++i) {
+      const int bit = m.bit_of_vertex[static_cast<std::size_t>(agent_vertex_of(jp, i, m.vertices))];
       if (bit >= 0) {
         mask |= 1U << bit;
       }
     }
     mask_of[static_cast<std::size_t>(jp)] = mask;
   }
-  m->position_of_col.resize(static_cast<std::size_t>(m->positions));
-  for (std::int64_t jp = 0; jp < m->positions; ++jp) {
-    m->position_of_col[static_cast<std::size_t>(jp)] = static_cast<int>(jp);
+  m.position_of_col.resize(static_cast<std::size_t>(m.positions));
+  for (std::int64_t jp = 0; jp < m.positions; ++jp) {
+    m.position_of_col[static_cast<std::size_t>(jp)] = static_cast<int>(jp);
   }
-  std::stable_sort(m->position_of_col.begin(), m->position_of_col.end(), [&](int a, int b) {
+  std::stable_sort(m.position_of_col.begin(), m.position_of_col.end(), [&](int a, int b) {
     return mask_of[static_cast<std::size_t>(a)] < mask_of[static_cast<std::size_t>(b)];
   });
-  m->col_of.resize(static_cast<std::size_t>(m->positions));
-  m->group_of_col.resize(static_cast<std::size_t>(m->positions));
-  for (int c = 0; c < static_cast<int>(m->positions); ++c) {
-    const int jp = m->position_of_col[static_cast<std::size_t>(c)];
-    m->col_of[static_cast<std::size_t>(jp)] = c;
+  m.col_of.resize(static_cast<std::size_t>(m.positions));
+  m.group_of_col.resize(static_cast<std::size_t>(m.positions));
+  for (int c = 0; c < static_cast<int>(m.positions); ++c) {
+    const int jp = m.position_of_col[static_cast<std::size_t>(c)];
+    m.col_of[static_cast<std::size_t>(jp)] = c;
     const std::uint32_t mask = mask_of[static_cast<std::size_t>(jp)];
-    if (m->groups.empty() || m->groups.back().mask != mask) {
-      m->groups.push_back({mask, c, 0, {}});
+    if (m.groups.empty() || m.groups.back().mask != mask) {
+      m.groups.push_back({mask, c, 0, {}});
     }
-    ++m->groups.back().count;
-    m->group_of_col[static_cast<std::size_t>(c)] = static_cast<int>(m->groups.size()) - 1;
+    ++m.groups.back().count;
+    m.group_of_col[static_cast<std::size_t>(c)] = static_cast<int>(m.groups.size()) - 1;
   }
-  // Fire neighbours as bit masks, ignition probabilities per fire state.
-  std::vector<std::uint32_t> near_mask(static_cast<std::size_t>(m->bits), 0);
-  for (int bit = 0; bit < m->bits; ++bit) {
-    for (const NearBuilding& nb : w.near_buildings(m->fire_vertex[static_cast<std::size_t>(bit)])) {
+}
+
+std::vector<double> OptimalPlanner::ignition_probabilities(const Model& m) const {
+  // Fire neighbours as bit masks, then q[f * bits + b] = Pr(b ignites | fire state f) for unburnt b.
+  const double d = params().get_double("d");
+  const double p = params().get_double("p");
+  std::vector<std::uint32_t> near_mask(static_cast<std::size_t>(m.bits), 0);
+  for (int bit = 0; bit < m.bits; ++bit) {
+    for (const NearBuilding& nb : world().near_buildings(m.fire_vertex[static_cast<std::size_t>(bit)])) {
       if (nb.distance_m > d) {
         break;
       }
-      const int other = m->bit_of_vertex[static_cast<std::size_t>(nb.vertex)];
+      const int other = m.bit_of_vertex[static_cast<std::size_t>(nb.vertex)];
       if (other >= 0) {
         near_mask[static_cast<std::size_t>(bit)] |= 1U << other;
       }
     }
   }
-  std::vector<double> q(
-      static_cast<std::size_t>(fire_states) * static_cast<std::size_t>(std::max(1, m->bits)), 0.0);
+  const auto fire_states = static_cast<std::uint32_t>(1U << m.bits);
+  std::vector<double> q(static_cast<std::size_t>(fire_states) * static_cast<std::size_t>(std::max(1, m.bits)),
+                        0.0);
   for (std::uint32_t f = 0; f < fire_states; ++f) {
-    for (int bit = 0; bit < m->bits; ++bit) {
+    for (int bit = 0; bit < m.bits; ++bit) {
       if (f >> bit & 1U) {
         continue;
       }
       const int burning_near = std::popcount(f & near_mask[static_cast<std::size_t>(bit)]);
-      q[f * static_cast<std::size_t>(m->bits) + static_cast<std::size_t>(bit)] =
-          std::min(1.0, p * burning_near);
+      q[f * static_cast<std::size_t>(m.bits) + static_cast<std::size_t>(bit)] = std::min(1.0, p * burning_near);
     }
   }
+  return q;
+}
+
+void OptimalPlanner::build_transitions(Model& m, const std::vector<double>& q) {
+  // Per group, T_M(f, f'): the fire course when the buildings of mask M are being put out.
+  const auto fire_states = static_cast<std::uint32_t>(1U << m.bits);
+  const auto q_of = [&](std::uint32_t f, int bit) {
+    return q[f * static_cast<std::size_t>(m.bits) + static_cast<std::size_t>(bit)];
+  };
   std::vector<Eigen::Triplet<double>> triplets;
   std::vector<int> random_bits;
-  for (Model::Group& g : m->groups) {
+  for (Model::Group& g : m.groups) {
     triplets.clear();
     for (std::uint32_t f = 0; f < fire_states; ++f) {
       std::uint32_t base = f & ~g.mask;
       random_bits.clear();
-      for (int bit = 0; bit < m->bits; ++bit) {
+      for (int bit = 0; bit < m.bits; ++bit) {
         if ((f >> bit & 1U) || (g.mask >> bit & 1U)) {
           continue;
         }
-        const double qb = q[f * static_cast<std::size_t>(m->bits) + static_cast<std::size_t>(bit)];
-        if (qb >= 1.0) {
+        if (q_of(f, bit) >= 1.0) {
           base |= 1U << bit;
-        } else if (qb > 0) {
+        } else if (q_of(f, bit) > 0) {
           random_bits.push_back(bit);
         }
       }
-      const std::uint32_t outcomes = 1U << random_bits.size();
-      for (std::uint32_t s = 0; s < outcomes; ++s) {
+      for (std::uint32_t s = 0; s < (1U << random_bits.size()); ++s) {
         std::uint32_t next = base;
         double prob = 1.0;
         for (std::size_t k = 0; k < random_bits.size(); ++k) {
-          const int bit = random_bits[k];
-          const double qb = q[f * static_cast<std::size_t>(m->bits) + static_cast<std::size_t>(bit)];
+          const double qb = q_of(f, random_bits[k]);
           if (s >> k & 1U) {
-            next |= 1U << bit;
+            next |= 1U << random_bits[k];
             prob *= qb;
           } else {
             prob *= 1.0 - qb;
@@ -216,43 +313,46 @@ std::string OptimalPlanner::prepare(int agents) {
     g.t.setFromTriplets(triplets.begin(), triplets.end());
     g.t.makeCompressed();
   }
+}
+
+void OptimalPlanner::build_moves(Model& m) const {
   // Single-agent moves per column and agent: stay first, then the neighbours.
-  m->move_offset.assign(static_cast<std::size_t>(agents),
-                        std::vector<int>(static_cast<std::size_t>(m->positions) + 1, 0));
-  m->move_col.assign(static_cast<std::size_t>(agents), {});
-  for (int c = 0; c < static_cast<int>(m->positions); ++c) {
-    const std::int64_t jp = m->position_of_col[static_cast<std::size_t>(c)];
+  const World& w = world();
+  m.move_offset.assign(static_cast<std::size_t>(m.agents),
+                       std::vector<int>(static_cast<std::size_t>(m.positions) + 1, 0));
+  m.move_col.assign(static_cast<std::size_t>(m.agents), {});
+  for (int c = 0; c < static_cast<int>(m.positions); ++c) {
+    const std::int64_t jp = m.position_of_col[static_cast<std::size_t>(c)];
     std::int64_t x = jp;
     std::int64_t stride = 1;
-    for (int i = 0; i < agents; ++i) {
+    for (int i = 0; i < m.agents; ++i) {
       const int v = static_cast<int>(x % w.size());
       x /= w.size();
-      auto& cols = m->move_col[static_cast<std::size_t>(i)];
+      auto& cols = m.move_col[static_cast<std::size_t>(i)];
       cols.push_back(c);
       for (const Neighbour& nb : w.neighbours(v)) {
-        cols.push_back(m->col_of[static_cast<std::size_t>(jp + stride * (nb.vertex - v))]);
+        cols.push_back(m.col_of[static_cast<std::size_t>(jp + stride * (nb.vertex - v))]);
       }
-      m->move_offset[static_cast<std::size_t>(i)][static_cast<std::size_t>(c) + 1] =
-          static_cast<int>(cols.size());
+      m.move_offset[static_cast<std::size_t>(i)][static_cast<std::size_t>(c) + 1] = static_cast<int>(cols.size());
       stride *= w.size();
     }
   }
+}
+
+void OptimalPlanner::build_rewards(Model& m) const {
   // Reward of each fire state: 1 - burning area / total area.
-  m->reward.resize(static_cast<Eigen::Index>(fire_states));
-  const double total = w.total_building_area_m2();
+  const auto fire_states = static_cast<std::uint32_t>(1U << m.bits);
+  m.reward.resize(static_cast<Eigen::Index>(fire_states));
+  const double total = world().total_building_area_m2();
   for (std::uint32_t f = 0; f < fire_states; ++f) {
     double area = 0;
-    for (int bit = 0; bit < m->bits; ++bit) {
+    for (int bit = 0; bit < m.bits; ++bit) {
       if (f >> bit & 1U) {
-        area += w.vertex(m->fire_vertex[static_cast<std::size_t>(bit)]).area_m2;
+        area += world().vertex(m.fire_vertex[static_cast<std::size_t>(bit)]).area_m2;
       }
     }
-    m->reward[static_cast<Eigen::Index>(f)] = total > 0 ? 1.0 - area / total : 1.0;
+    m.reward[static_cast<Eigen::Index>(f)] = total > 0 ? 1.0 - area / total : 1.0;
   }
-  m->v.push_back(
-      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(fire_states), static_cast<Eigen::Index>(m->positions)));
-  model_ = std::move(m);
-  return {};
 }
 
 int OptimalPlanner::sweep_to(int k, const Deadline& deadline) {
@@ -299,20 +399,8 @@ double OptimalPlanner::optimal_value(const State& state, int horizon, std::strin
   }
   sweep_to(horizon, Deadline::never());
   const Model& m = *model_;
-  std::int64_t jp = 0;
-  std::int64_t scale = 1;
-  for (int v : state.agent_vertex) {
-    jp += scale * v;
-    scale *= m.vertices;
-  }
-  std::uint32_t f = 0;
-  for (int bit = 0; bit < m.bits; ++bit) {
-    if (state.is_burning(m.fire_vertex[static_cast<std::size_t>(bit)])) {
-      f |= 1U << bit;
-    }
-  }
-  return m.v[static_cast<std::size_t>(horizon)](static_cast<Eigen::Index>(f),
-                                                m.col_of[static_cast<std::size_t>(jp)]);
+  return m.v[static_cast<std::size_t>(horizon)](static_cast<Eigen::Index>(m.fire_state(state)),
+                                                m.column_of(state.agent_vertex));
 }
 
 Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
@@ -326,12 +414,10 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
   }
   const int horizon = static_cast<int>(params().get_int("horizon"));
   const int wanted = state.steps_left > 0 ? std::min(state.steps_left, horizon) : horizon;
-  const int had = static_cast<int>(model_->v.size()) - 1;
   const int available = sweep_to(wanted, deadline);
   const Model& m = *model_;
   plan.model_size.states = m.states();
-  plan.model_size.sweeps = available;  // sweeps of the model used (this call ran available - had of them)
-  (void)had;
+  plan.model_size.sweeps = available;  // sweeps of the model used (this call may have run fewer)
   plan.model_size.models = 1;
   if (available < 1) {
     plan.status = PlannerStatus::kTimeout;
@@ -343,71 +429,22 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
   if (k < wanted) {
     plan.message = "optimal: acted on a " + std::to_string(k) + "-step horizon, deadline passed";
   }
-  auto position_col = [&](const std::vector<int>& pos) {
-    std::int64_t jp = 0;
-    std::int64_t scale = 1;
-    for (int v : pos) {
-      jp += scale * v;
-      scale *= m.vertices;
-    }
-    return m.col_of[static_cast<std::size_t>(jp)];
-  };
-  auto fire_of = [&](const State& s) {
-    std::uint32_t f = 0;
-    for (int bit = 0; bit < m.bits; ++bit) {
-      if (s.is_burning(m.fire_vertex[static_cast<std::size_t>(bit)])) {
-        f |= 1U << bit;
-      }
-    }
-    return f;
-  };
-  // Q(f, c') of a joint action with k steps to go, straight from the sparse row.
-  auto q_value = [&](std::uint32_t f, int next_col, int steps) {
-    const Model::Group& g =
-        m.groups[static_cast<std::size_t>(m.group_of_col[static_cast<std::size_t>(next_col)])];
-    double q = 0;
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(g.t, static_cast<Eigen::Index>(f));
-         it; ++it) {
-      q += it.value() *
-           (m.reward[it.col()] + m.gamma * m.v[static_cast<std::size_t>(steps - 1)](it.col(), next_col));
-    }
-    return q;
-  };
-  auto best_action = [&](int col, std::uint32_t f, int steps, double* value) {
-    int best = -1;
-    double best_q = -std::numeric_limits<double>::infinity();
-    for (const int next : m.joint_actions(col)) {
-      const double q = q_value(f, next, steps);
-      if (q > best_q + 1e-12) {
-        best_q = q;
-        best = next;
-      }
-    }
-    if (value) {
-      *value = best_q;
-    }
-    return best;
-  };
-  auto decode = [&](int col) {
-    std::vector<int> pos(static_cast<std::size_t>(m.agents));
-    std::int64_t x = m.position_of_col[static_cast<std::size_t>(col)];
-    for (int i = 0; i < m.agents; ++i) {
-      pos[static_cast<std::size_t>(i)] = static_cast<int>(x % m.vertices);
-      x /= m.vertices;
-    }
-    return pos;
-  };
-  int col = position_col(state.agent_vertex);
-  std::uint32_t f = fire_of(state);
-  const int first = best_action(col, f, k, &plan.expected_value);
-  const std::vector<int> next = decode(first);
+  const int col = m.column_of(state.agent_vertex);
+  const std::uint32_t f = m.fire_state(state);
+  const std::vector<int> next = m.position_of(m.best_action(col, f, k, &plan.expected_value));
   for (std::size_t i = 0; i < next.size(); ++i) {
     plan.agents[i].next_vertex = next[i];
   }
+  roll_out_targets(col, f, k, plan);
+  return plan;
+}
+
+void OptimalPlanner::roll_out_targets(int col, std::uint32_t f, int steps, Plan& plan) const {
   // Targets: roll the policy out on the most likely fire course (no new ignitions).
-  for (int step = k; step >= 1; --step) {
-    const int chosen = best_action(col, f, step, nullptr);
-    const std::vector<int> pos = decode(chosen);
+  const Model& m = *model_;
+  for (int step = steps; step >= 1; --step) {
+    const int chosen = m.best_action(col, f, step, nullptr);
+    const std::vector<int> pos = m.position_of(chosen);
     for (std::size_t i = 0; i < pos.size(); ++i) {
       const int bit = m.bit_of_vertex[static_cast<std::size_t>(pos[i])];
       if (bit >= 0 && (f >> bit & 1U)) {
@@ -417,15 +454,12 @@ Plan OptimalPlanner::solve(const State& state, const Deadline& deadline) {
         }
       }
     }
-    std::uint32_t mask =
-        m.groups[static_cast<std::size_t>(m.group_of_col[static_cast<std::size_t>(chosen)])].mask;
-    f &= ~mask;
+    f &= ~m.groups[static_cast<std::size_t>(m.group_of_col[static_cast<std::size_t>(chosen)])].mask;
     col = chosen;
     if (f == 0) {
       break;
     }
   }
-  return plan;
 }
 
 }  // namespace rcrs::planner

@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ namespace rcrs::planner {
 /// The Optimal planner "optimal".
 class OptimalPlanner final : public Planner {
  public:
-  /// Declares d, p, gamma, horizon, max_joint_states, max_fire_buildings, max_memory_mb, seed.
+  /// Declares d, p, gamma, horizon, max_joint_states, max_fire_buildings, max_memory_mb.
   explicit OptimalPlanner(std::shared_ptr<const World> world);
   ~OptimalPlanner() override;
   std::string_view name() const override { return "optimal"; }
@@ -42,6 +43,19 @@ class OptimalPlanner final : public Planner {
   std::string prepare(int agents);
   /// Runs sweeps until `k` are done or the deadline passes; returns sweeps available.
   int sweep_to(int k, const Deadline& deadline);
+  // The steps of prepare(): flammable buildings as fire bits, the size check, columns grouped by the mask of
+  // occupied buildings, fire transitions per group, single-agent moves, rewards per fire state.
+  void index_fire_buildings(Model& m) const;
+  std::string check_size(const Model& m) const;
+  static void group_columns(Model& m);
+  std::vector<double> ignition_probabilities(const Model& m) const;
+  static void build_transitions(Model& m, const std::vector<double>& q);
+  void build_moves(Model& m) const;
+  void build_rewards(Model& m) const;
+  /// Adds the targets of the policy's roll-out on the most likely fire course (no new ignitions).
+  void roll_out_targets(int col, std::uint32_t fire_state, int steps, Plan& plan) const;
+  // The solved model (the value functions of every horizon so far), rebuilt when the agent count or a
+  // parameter changes; later calls only add sweeps, so no call's result depends on the calls before it.
   std::unique_ptr<Model> model_;
 };
 

@@ -14,6 +14,9 @@
 
 namespace rcrs::planner {
 
+/// The RCRS fire rule `fire.extinguish.max-sum`: the water one brigade delivers per step (kernel default).
+inline constexpr int kRcrsWaterPerAgentStep = 3000;
+
 /// The type of a parameter.
 enum class ParameterType : std::uint8_t { kDouble, kInt, kBool };
 

@@ -1,6 +1,8 @@
 #include "planner/planner.h"
 
+#include <cstdint>
 #include <exception>
+#include <limits>
 #include <stdexcept>
 
 #include "planner/greedy_planner.h"
@@ -30,10 +32,18 @@ std::vector<int> Plan::next_vertices() const {
   return out;
 }
 
-Planner::Planner(std::shared_ptr<const World> world) : world_(std::move(world)) {
+Planner::Planner(std::shared_ptr<const World> world, const CommonParams& defaults)
+    : world_(std::move(world)), common_(defaults) {
   if (!world_) {
     throw std::invalid_argument("Planner: null world");
   }
+  params_.declare_int("seed", static_cast<std::int64_t>(defaults.seed), 0,
+                      std::numeric_limits<std::int32_t>::max(), "random seed (deterministic planners ignore it)");
+  params_.declare_bool("multi_agent_targets", defaults.multi_agent_targets,
+                       "several agents per target up to need / water_per_agent_step (off: one each; planners "
+                       "without target coordination: in the greedy fallback)");
+  params_.declare_double("water_per_agent_step", defaults.water_per_agent_step, 1.0, 1e9,
+                         "water one agent delivers per step (RCRS fire.extinguish.max-sum)");
 }
 
 Planner::~Planner() = default;
@@ -44,21 +54,32 @@ void Planner::log(LogLevel level, const std::string& line) const {
   }
 }
 
+namespace {
+
+// The plan for a state that does not fit the world: agents on valid vertices stay, the others get -1.
+Plan invalid_input_plan(const World& world, const State& state, const std::string& error) {
+  Plan p;
+  p.status = PlannerStatus::kInvalidInput;
+  p.message = error;
+  p.agents.resize(state.agent_vertex.size());
+  for (std::size_t i = 0; i < p.agents.size(); ++i) {
+    p.agents[i].next_vertex = world.valid(state.agent_vertex[i]) ? state.agent_vertex[i] : -1;
+  }
+  return p;
+}
+
+}  // namespace
+
 Plan Planner::plan(const State& state, const Deadline& deadline) {
-  const std::size_t n = state.agent_vertex.size();
   const std::string error = state.validate(*world_);
   if (!error.empty()) {
-    Plan p;
-    p.status = PlannerStatus::kInvalidInput;
-    p.message = error;
-    p.agents.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      p.agents[i].next_vertex = world_->valid(state.agent_vertex[i]) ? state.agent_vertex[i] : -1;
-    }
     log(LogLevel::kWarn,
         "cycle " + std::to_string(state.cycle) + " " + std::string(name()) + ": invalid input: " + error);
-    return p;
+    return invalid_input_plan(*world_, state, error);
   }
+  common_.seed = static_cast<std::uint64_t>(params_.get_int("seed"));
+  common_.multi_agent_targets = params_.get_bool("multi_agent_targets");
+  common_.water_per_agent_step = params_.get_double("water_per_agent_step");
   Plan p;
   try {
     p = solve(state, deadline);
@@ -67,11 +88,27 @@ Plan Planner::plan(const State& state, const Deadline& deadline) {
     p.status = PlannerStatus::kInvalidInput;
     p.message = std::string(name()) + ": " + e.what();
   }
-  p.agents.resize(n);
+  p.agents.resize(state.agent_vertex.size());
+  const std::size_t fallbacks = complete_with_fallback(state, p);
+  if (p.status != PlannerStatus::kInvalidInput && p.status != PlannerStatus::kTimeout &&
+      deadline.is_expired() && fallbacks > 0) {
+    p.status = PlannerStatus::kTimeout;
+    if (p.message.empty()) {
+      p.message = std::to_string(fallbacks) + " agents planned by the greedy fallback";
+    }
+  }
+  if (p.status == PlannerStatus::kTimeout || p.status == PlannerStatus::kInvalidInput) {
+    log(LogLevel::kInfo, "cycle " + std::to_string(state.cycle) + " " + std::string(name()) + ": " +
+                             std::string(to_string(p.status)) + ": " + p.message);
+  }
+  return p;
+}
+
+std::size_t Planner::complete_with_fallback(const State& state, Plan& p) {
   // Every agent whose move is missing or invalid gets the greedy fallback, respecting the others' targets.
   std::vector<int> load(static_cast<std::size_t>(world_->size()), 0);
   std::vector<int> missing;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < p.agents.size(); ++i) {
     AgentPlan& a = p.agents[i];
     const int from = state.agent_vertex[i];
     const bool ok =
@@ -82,30 +119,17 @@ Plan Planner::plan(const State& state, const Deadline& deadline) {
       ++load[static_cast<std::size_t>(a.targets.front())];
     }
   }
-  if (!missing.empty()) {
-    if (!fallback_) {
-      fallback_ = std::make_unique<GreedyAssigner>(*world_);
-    }
-    const bool multi = params_.has("multi_agent_targets") && params_.get_bool("multi_agent_targets");
-    const double water =
-        params_.has("water_per_agent_step") ? params_.get_double("water_per_agent_step") : 3000.0;
-    fallback_->assign(state, missing, load, multi, water, p.agents);
-    for (int i : missing) {
-      p.agents[static_cast<std::size_t>(i)].fallback = true;
-    }
+  if (missing.empty()) {
+    return 0;
   }
-  if (p.status != PlannerStatus::kInvalidInput && p.status != PlannerStatus::kTimeout &&
-      deadline.is_expired() && !missing.empty()) {
-    p.status = PlannerStatus::kTimeout;
-    if (p.message.empty()) {
-      p.message = std::to_string(missing.size()) + " agents planned by the greedy fallback";
-    }
+  if (!fallback_) {
+    fallback_ = std::make_unique<GreedyAssigner>(*world_);
   }
-  if (p.status == PlannerStatus::kTimeout || p.status == PlannerStatus::kInvalidInput) {
-    log(LogLevel::kInfo, "cycle " + std::to_string(state.cycle) + " " + std::string(name()) + ": " +
-                             std::string(to_string(p.status)) + ": " + p.message);
+  fallback_->assign(state, missing, load, common_.multi_agent_targets, common_.water_per_agent_step, p.agents);
+  for (int i : missing) {
+    p.agents[static_cast<std::size_t>(i)].fallback = true;
   }
-  return p;
+  return missing.size();
 }
 
 }  // namespace rcrs::planner

@@ -7,8 +7,7 @@
 ///  - kExact: the plan is optimal for the full Rescue-SPATAP MMDP (Optimal only);
 ///  - kApproximate: a complete plan of an approximate method (every other planner, finished in time);
 ///  - kTimeout: the deadline passed; agents not yet planned got the greedy fallback (so a zero budget still
-///  gives
-///    a valid plan);
+///    gives a valid plan);
 ///  - kInvalidInput: the state does not fit the world, or the model is too large (Optimal: message names the
 ///    joint state-space size and the limit); agents on valid vertices still get a valid (greedy or stay)
 ///    move, agents on invalid vertices get next_vertex = -1.
@@ -17,6 +16,9 @@
 /// Misconfiguration (unknown parameter, out of range) throws std::invalid_argument at set-up. A planner is
 /// deterministic for its `seed` parameter and the sequence of calls. Planners are not thread-safe (each
 /// thread uses its own instance). Logging goes to an optional injected sink (silent by default).
+///
+/// Every planner has the shared parameters of CommonParams (declared by the base, read once per plan() into
+/// common()); a planner adds its own in its constructor and reads them in solve().
 
 #include <chrono>
 #include <cstdint>
@@ -101,11 +103,21 @@ using LogSink = std::function<void(LogLevel, const std::string&)>;
 
 class GreedyAssigner;
 
+/// The parameters every planner has ("seed", "multi_agent_targets", "water_per_agent_step"), read once per
+/// plan() call. Planners that plan no targets themselves (random, sa, spatap, optimal) use the last two for
+/// the greedy fallback only.
+struct CommonParams {
+  std::uint64_t seed = 1;  ///< Random seed (deterministic planners ignore it).
+  /// Several agents per target up to the building's need / water_per_agent_step (false: one each).
+  bool multi_agent_targets = false;
+  double water_per_agent_step = kRcrsWaterPerAgentStep;  ///< Water one agent delivers per step.
+};
+
 /// Base of all planners: validates the state, calls solve(), guarantees a valid plan.
 class Planner {
  public:
-  /// Throws std::invalid_argument on a null world.
-  explicit Planner(std::shared_ptr<const World> world);
+  /// Declares the CommonParams parameters with `defaults`; throws std::invalid_argument on a null world.
+  explicit Planner(std::shared_ptr<const World> world, const CommonParams& defaults = {});
   virtual ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
@@ -126,15 +138,20 @@ class Planner {
   void set_log_sink(LogSink sink) { log_ = std::move(sink); }
 
  protected:
-  /// Planner-specific work; `state` is valid. Must fill one AgentPlan per agent (next_vertex -1 =
-  /// "fallback").
+  /// Planner-specific work; `state` is valid. Must fill one AgentPlan per agent (next_vertex -1 = "fallback").
   virtual Plan solve(const State& state, const Deadline& deadline) = 0;
+  /// The shared parameters as read at the start of the current plan() call.
+  const CommonParams& common() const { return common_; }
   /// Logs through the sink, if any.
   void log(LogLevel level, const std::string& line) const;
 
  private:
+  /// Gives every agent without a valid move the greedy fallback; returns how many got it.
+  std::size_t complete_with_fallback(const State& state, Plan& plan);
+
   std::shared_ptr<const World> world_;
   ParameterSet params_;
+  CommonParams common_;
   LogSink log_;
   std::unique_ptr<GreedyAssigner> fallback_;  // scratch of the greedy fallback, built on first use
 };

@@ -1,18 +1,14 @@
 #include "planner/random_planner.h"
 
-#include <limits>
-
 #include "planner/dynamics.h"
 
 namespace rcrs::planner {
 
-RandomPlanner::RandomPlanner(std::shared_ptr<const World> world) : Planner(std::move(world)) {
-  params().declare_int("seed", 1, 0, std::numeric_limits<std::int32_t>::max(), "random seed");
-}
+RandomPlanner::RandomPlanner(std::shared_ptr<const World> world) : Planner(std::move(world)) {}
 
 Plan RandomPlanner::solve(const State& state, const Deadline& /*deadline*/) {
   if (seeded_version_ != params().version()) {
-    rng_.seed(static_cast<std::uint64_t>(params().get_int("seed")));
+    rng_.seed(common().seed);
     seeded_version_ = params().version();
   }
   Plan plan;

@@ -11,7 +11,7 @@ namespace rcrs::planner {
 /// The Random baseline "random" (deterministic for its `seed` and the call sequence).
 class RandomPlanner final : public Planner {
  public:
-  /// Declares seed.
+  /// The shared parameters only (seed).
   explicit RandomPlanner(std::shared_ptr<const World> world);
   std::string_view name() const override { return "random"; }
 

@@ -8,19 +8,18 @@
 /// register with `add` (see README "how to add a planner").
 ///
 /// Parameters of the built-ins (defaults; "(ours)" = project choice, paper.md):
-///  all:         seed (1), multi_agent_targets (false), water_per_agent_step (3000, RCRS
-///  fire.extinguish.max-sum) sa, spatap:  gamma (0.95), horizon (20)                       spatap adds tau
-///  (0.1) spatap_ext:  k (3), d_c (30 m), gamma (0.95), tau (0.1), horizon (20, used when dynamic_horizon is
-///  off),
+///  all:         seed (1), multi_agent_targets (false; true for spatap_ext and dcop_*), water_per_agent_step
+///               (3000, RCRS fire.extinguish.max-sum): the base's CommonParams
+///  sa, spatap:  gamma (0.95), horizon (20); spatap adds tau (0.1)
+///  spatap_ext:  k (3), d_c (30 m), gamma (0.95), tau (0.1), horizon (20, used when dynamic_horizon is off),
 ///               horizon_cap (100), switches clustering, pruning, dynamic_horizon, presence_mass,
-///               priority_order (all true), multi_agent_targets (true), optimal_assignment (true),
-///               cluster_share (true), score_discount (0.5)
-///  optimal:     d (50 m), p (0.05), gamma (1.0), horizon (20), max_joint_states (4,000,000),
-///  max_fire_buildings (16)
-///  dcop_*:      domain_size (8), travel_discount (0.5), over_penalty (1), under_penalty (0.5),
-///               multi_agent_targets (true); dsa adds variant (1 = B), activation (0.5), iterations (50),
-///               run_to_deadline (false); max_sum, binary_max_sum add iterations (50), damping (0.5),
-///               run_to_deadline (false)
+///               priority_order (all true), optimal_assignment (true), cluster_share (true),
+///               score_discount (0.5)
+///  optimal:     d (50 m), p (0.05), gamma (1.0), horizon (20), max_joint_states (1,000,000),
+///               max_fire_buildings (16), max_memory_mb (1024)
+///  dcop_*:      domain_size (8), travel_discount (0.5), over_penalty (1), under_penalty (0.5); dsa adds
+///               variant (1 = B), activation (0.5), iterations (50), run_to_deadline (false); max_sum,
+///               binary_max_sum add iterations (50), damping (0.5), run_to_deadline (false)
 
 #include <functional>
 #include <map>
@@ -40,7 +39,7 @@ using PlannerFactory = std::function<std::unique_ptr<Planner>(std::shared_ptr<co
 /// Name -> factory.
 class PlannerRegistry {
  public:
-  /// The registry with the six built-in planners.
+  /// The registry with the ten built-in planners.
   static const PlannerRegistry& builtin();
   /// Registers a planner (throws std::logic_error on a duplicate name).
   void add(std::string name, std::string description, PlannerFactory factory);

@@ -22,10 +22,16 @@ struct SpatapExtPlanner::Config {
   bool presence_mass = true;
   bool priority_order = true;
   bool multi = true;
-  double water = 3000;
+  double water = kRcrsWaterPerAgentStep;
   bool optimal_assignment = true;
   bool cluster_share = true;
   double score_discount = 0.5;
+};
+
+struct SpatapExtPlanner::TargetSlots {
+  std::vector<int> capacity;   // per building, agents its water need calls for
+  std::vector<int> load;       // per building, agents matched to it so far
+  std::vector<double> reward;  // per vertex, the current cluster's task rewards (0 elsewhere)
 };
 
 struct SpatapExtPlanner::AgentModel {
@@ -185,10 +191,8 @@ std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, dou
 }
 
 SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
-    : Planner(std::move(world)), graph_(this->world()) {
+    : Planner(std::move(world), {.multi_agent_targets = true}), graph_(this->world()) {
   auto& p = params();
-  p.declare_int("seed", 1, 0, std::numeric_limits<std::int32_t>::max(),
-                "random seed (unused: deterministic)");
   p.declare_int("k", 3, 1, 1000, "dynamic horizon: burning vertices the BFS looks for (paper: 3)");
   p.declare_double("d_c", 30.0, 0.0, 10000.0, "clustering distance, m (ours: 30)");
   p.declare_double("gamma", 0.95, 0.0, 1.0, "discount of the static-task value iteration (ours: 0.95)");
@@ -202,11 +206,6 @@ SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
   p.declare_bool("presence_mass", true, "step 4: presence mass of the other agents");
   p.declare_bool("priority_order", true,
                  "step 5: act on a DFS priority order of targets (off: on the values)");
-  p.declare_bool(
-      "multi_agent_targets", true,
-      "several agents per target up to need / water_per_agent_step (beyond the paper; off: one each)");
-  p.declare_double("water_per_agent_step", 3000.0, 1.0, 1e9,
-                   "water one agent delivers per step (RCRS fire.extinguish.max-sum)");
   p.declare_bool("optimal_assignment", true,
                  "steps 2-3: match agents to clusters/targets by the largest total score (min-cost flow; "
                  "off: rounds of first choices, higher scores first)");
@@ -216,80 +215,7 @@ SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
                    "coordination score of a task = reward x score_discount^moves to it");
 }
 
-bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& agents,
-                                   const std::vector<double>& reward, const Config& c,
-                                   const Deadline& deadline, std::vector<AgentModel>& out, ModelSize& size) {
-  out.clear();
-  out.resize(agents.size());
-  int max_h = 0;
-  for (std::size_t j = 0; j < agents.size(); ++j) {
-    if (deadline.is_expired()) {
-      return false;
-    }
-    AgentModel& a = out[j];
-    const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(agents[j])]);
-    a.model = build_local_model(graph_, start, reward, c.local, scratch_);
-    a.values = solve_static_tasks(a.model, c.gamma, nullptr);
-    size.states += a.model.size();
-    size.sweeps += a.model.horizon;
-    ++size.models;
-    max_h = std::max(max_h, a.model.horizon);
-  }
-  if (c.presence_mass && agents.size() > 1) {
-    field_.reset(graph_.node_count(), max_h);
-    std::vector<Eigen::MatrixXd> occupancy(agents.size());
-    for (std::size_t j = 0; j < agents.size(); ++j) {
-      if (deadline.is_expired()) {
-        return false;
-      }
-      occupancy[j] = boltzmann_occupancy(out[j].model, out[j].values, c.gamma, c.tau);
-      field_.add(out[j].model, occupancy[j]);
-    }
-    for (std::size_t j = 0; j < agents.size(); ++j) {
-      if (deadline.is_expired()) {
-        return false;
-      }
-      AgentModel& a = out[j];
-      const double f = presence_scale(a.model, a.values);
-      a.factor = presence_factor(a.model, occupancy[j], field_, f);
-      a.has_factor = true;
-      a.values = solve_static_tasks(a.model, c.gamma, &a.factor);
-      size.sweeps += a.model.horizon;
-    }
-  }
-  for (AgentModel& a : out) {
-    const LocalModel& m = a.model;
-    a.w = m.horizon > 0 ? move_values(m, a.values, m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
-                        : m.reward;
-    const std::vector<int> hops = hop_distances(m);
-    std::vector<int> order;
-    if (c.priority_order) {
-      order = priority_order(m, a.w);
-    } else {
-      order = m.tasks;
-    }
-    if (!c.priority_order) {
-      // Acting on the values: tasks ranked by the value of reaching them (reward discounted by gamma).
-      std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-        const int hx = hops[static_cast<std::size_t>(x)];
-        const int hy = hops[static_cast<std::size_t>(y)];
-        return m.reward[x] * std::pow(c.gamma, hx) > m.reward[y] * std::pow(c.gamma, hy);
-      });
-    }
-    a.ranked.clear();
-    for (int t : order) {
-      const int h = hops[static_cast<std::size_t>(t)];
-      if (h < 0) {
-        continue;
-      }
-      // The coordination score: reward discounted per move by score_discount.
-      a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.score_discount, h));
-    }
-  }
-  return true;
-}
-
-Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
+SpatapExtPlanner::Config SpatapExtPlanner::read_config() const {
   const auto& p = params();
   Config c;
   c.local.k = static_cast<int>(p.get_int("k"));
@@ -303,41 +229,155 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
   c.clustering = p.get_bool("clustering");
   c.presence_mass = p.get_bool("presence_mass");
   c.priority_order = p.get_bool("priority_order");
-  c.multi = p.get_bool("multi_agent_targets");
-  c.water = p.get_double("water_per_agent_step");
+  c.multi = common().multi_agent_targets;
+  c.water = common().water_per_agent_step;
   c.optimal_assignment = p.get_bool("optimal_assignment");
   c.score_discount = p.get_double("score_discount");
   c.cluster_share = p.get_bool("cluster_share");
+  return c;
+}
 
-  const int n = state.agent_count();
-  Plan plan;
-  plan.status = PlannerStatus::kApproximate;
-  plan.agents.resize(static_cast<std::size_t>(n));
+namespace {
+
+using RankedLists = std::vector<std::vector<std::pair<int, double>>>;
+
+// The tasks: burning buildings of positive weight.
+std::vector<int> burning_tasks(const World& world, const State& state) {
   std::vector<int> tasks;
-  for (int b : world().buildings()) {
+  for (int b : world.buildings()) {
     if (state.is_burning(b) && state.weight(b) > 0) {
       tasks.push_back(b);
     }
   }
-  if (tasks.empty()) {
-    for (int i = 0; i < n; ++i) {
-      plan.agents[static_cast<std::size_t>(i)].next_vertex = state.agent_vertex[static_cast<std::size_t>(i)];
-    }
-    return plan;
-  }
-  if (deadline.is_expired()) {
-    return plan;  // every agent gets the greedy fallback
-  }
+  return tasks;
+}
 
-  // Steps 1-2: clusters and cluster assignment.
-  std::vector<std::vector<int>> clusters;
-  std::vector<int> group_of_agent(static_cast<std::size_t>(n), 0);
-  if (c.clustering) {
-    clusters = cluster_tasks(world(), tasks, c.d_c);
+// Matches agents to tasks by the configured rule (steps 2 and 3).
+std::vector<int> match(const RankedLists& lists, const std::vector<int>& capacity, std::vector<int>& load,
+                       bool optimal) {
+  return optimal ? assign_targets(lists, capacity, load) : coordinate_targets(lists, capacity, load);
+}
+
+// Undoes a NodeGraph's cluster contraction when it goes out of scope (also when a step throws), so no call
+// leaves the graph contracted for the next.
+class ContractedGraph {
+ public:
+  ContractedGraph(NodeGraph& graph, const std::vector<std::vector<int>>& clusters) : graph_(graph) {
     graph_.set_clusters(clusters);
-    const int base = world().size();
+  }
+  ~ContractedGraph() { graph_.set_clusters({}); }
+  ContractedGraph(const ContractedGraph&) = delete;
+  ContractedGraph& operator=(const ContractedGraph&) = delete;
+
+ private:
+  NodeGraph& graph_;
+};
+
+}  // namespace
+
+bool SpatapExtPlanner::build_models(const State& state, const std::vector<int>& agents,
+                                    const std::vector<double>& reward, const Config& c,
+                                    const Deadline& deadline, std::vector<AgentModel>& out, ModelSize& size) {
+  out.clear();
+  out.resize(agents.size());
+  for (std::size_t j = 0; j < agents.size(); ++j) {
+    if (deadline.is_expired()) {
+      return false;
+    }
+    AgentModel& a = out[j];
+    const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(agents[j])]);
+    a.model = build_local_model(graph_, start, reward, c.local, scratch_);
+    a.values = solve_static_tasks(a.model, c.gamma, nullptr);
+    size.states += a.model.size();
+    size.sweeps += a.model.horizon;
+    ++size.models;
+  }
+  return true;
+}
+
+bool SpatapExtPlanner::apply_presence_mass(const Config& c, const Deadline& deadline,
+                                           std::vector<AgentModel>& models, ModelSize& size) {
+  int max_h = 0;
+  for (const AgentModel& a : models) {
+    max_h = std::max(max_h, a.model.horizon);
+  }
+  field_.reset(graph_.node_count(), max_h);
+  std::vector<Eigen::MatrixXd> occupancy(models.size());
+  for (std::size_t j = 0; j < models.size(); ++j) {
+    if (deadline.is_expired()) {
+      return false;
+    }
+    occupancy[j] = boltzmann_occupancy(models[j].model, models[j].values, c.gamma, c.tau);
+    field_.add(models[j].model, occupancy[j]);
+  }
+  for (std::size_t j = 0; j < models.size(); ++j) {
+    if (deadline.is_expired()) {
+      return false;
+    }
+    AgentModel& a = models[j];
+    const double f = presence_scale(a.model, a.values);
+    a.factor = presence_factor(a.model, occupancy[j], field_, f);
+    a.has_factor = true;
+    a.values = solve_static_tasks(a.model, c.gamma, &a.factor);
+    size.sweeps += a.model.horizon;
+  }
+  return true;
+}
+
+void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) {
+  const LocalModel& m = a.model;
+  a.w = m.horizon > 0 ? move_values(m, a.values, m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
+                      : m.reward;
+  const std::vector<int> hops = hop_distances(m);
+  std::vector<int> order;
+  if (c.priority_order) {
+    order = priority_order(m, a.w);
+  } else {
+    // Acting on the values: tasks ranked by the value of reaching them (reward discounted by gamma).
+    order = m.tasks;
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+      const int hx = hops[static_cast<std::size_t>(x)];
+      const int hy = hops[static_cast<std::size_t>(y)];
+      return m.reward[x] * std::pow(c.gamma, hx) > m.reward[y] * std::pow(c.gamma, hy);
+    });
+  }
+  a.ranked.clear();
+  for (int t : order) {
+    const int h = hops[static_cast<std::size_t>(t)];
+    if (h < 0) {
+      continue;
+    }
+    // The coordination score: reward discounted per move by score_discount.
+    a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.score_discount, h));
+  }
+}
+
+bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& agents,
+                                   const std::vector<double>& reward, const Config& c,
+                                   const Deadline& deadline, std::vector<AgentModel>& out, ModelSize& size) {
+  if (!build_models(state, agents, reward, c, deadline, out, size)) {
+    return false;
+  }
+  if (c.presence_mass && agents.size() > 1 && !apply_presence_mass(c, deadline, out, size)) {
+    return false;
+  }
+  for (AgentModel& a : out) {
+    rank_tasks(c, a);
+  }
+  return true;
+}
+
+bool SpatapExtPlanner::assign_clusters(const State& state, const std::vector<std::vector<int>>& clusters,
+                                       const Config& c, const Deadline& deadline, Plan& plan,
+                                       std::vector<int>& cluster_of_agent) {
+  const int n = state.agent_count();
+  const int base = world().size();
+  std::vector<AgentModel> level1;
+  std::vector<int> capacity;
+  {
+    const ContractedGraph contracted(graph_, clusters);
     std::vector<double> reward(static_cast<std::size_t>(graph_.node_count()), 0.0);
-    std::vector<int> capacity(static_cast<std::size_t>(graph_.node_count()), 0);
+    capacity.assign(static_cast<std::size_t>(graph_.node_count()), 0);
     for (std::size_t ci = 0; ci < clusters.size(); ++ci) {
       const auto node = static_cast<std::size_t>(base) + ci;
       for (int b : clusters[ci]) {
@@ -347,122 +387,149 @@ Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
     }
     std::vector<int> all(static_cast<std::size_t>(n));
     std::iota(all.begin(), all.end(), 0);
-    std::vector<AgentModel> level1;
     Config c1 = c;
     c1.local.total_tasks = static_cast<int>(clusters.size());
-    const bool done = solve_level(state, all, reward, c1, deadline, level1, plan.model_size);
-    graph_.set_clusters({});
-    if (!done) {
-      return plan;
+    if (!solve_level(state, all, reward, c1, deadline, level1, plan.model_size)) {
+      return false;
     }
-    std::vector<std::vector<std::pair<int, double>>> lists;
-    for (const AgentModel& a : level1) {
-      lists.push_back(a.ranked);
-      if (c.cluster_share) {
-        // One agent earns one slot's share of a cluster's reward, not all of it.
-        for (auto& [node, score] : lists.back()) {
-          score /= std::max(1, capacity[static_cast<std::size_t>(node)]);
-        }
+  }
+  RankedLists lists;
+  for (const AgentModel& a : level1) {
+    lists.push_back(a.ranked);
+    if (c.cluster_share) {
+      // One agent earns one slot's share of a cluster's reward, not all of it.
+      for (auto& [node, score] : lists.back()) {
+        score /= std::max(1, capacity[static_cast<std::size_t>(node)]);
       }
     }
-    std::vector<int> load(capacity.size(), 0);
-    const std::vector<int> assigned = c.optimal_assignment ? assign_targets(lists, capacity, load)
-                                                           : coordinate_targets(lists, capacity, load);
-    for (int i = 0; i < n; ++i) {
-      const int node = assigned[static_cast<std::size_t>(i)];
-      group_of_agent[static_cast<std::size_t>(i)] = node >= base ? node - base : -1;
-      plan.agents[static_cast<std::size_t>(i)].cluster = group_of_agent[static_cast<std::size_t>(i)];
-    }
-  } else {
-    clusters = {tasks};
-  }
-
-  // Step 3-5 inside each cluster.
-  std::vector<int> capacity(static_cast<std::size_t>(world().size()), 0);
-  for (int b : tasks) {
-    capacity[static_cast<std::size_t>(b)] = target_capacity(state, b, c.multi, c.water);
   }
   std::vector<int> load(capacity.size(), 0);
-  std::vector<double> reward(static_cast<std::size_t>(world().size()), 0.0);
+  const std::vector<int> assigned = match(lists, capacity, load, c.optimal_assignment);
+  for (std::size_t i = 0; i < assigned.size(); ++i) {
+    cluster_of_agent[i] = assigned[i] >= base ? assigned[i] - base : -1;
+    plan.agents[i].cluster = cluster_of_agent[i];
+  }
+  return true;
+}
+
+bool SpatapExtPlanner::plan_cluster(const State& state, const std::vector<int>& cluster,
+                                    const std::vector<int>& members, const Config& c, const Deadline& deadline,
+                                    TargetSlots& slots, Plan& plan) {
+  for (int b : cluster) {
+    slots.reward[static_cast<std::size_t>(b)] = task_reward(world(), state, b);
+  }
+  Config c2 = c;
+  c2.local.total_tasks = static_cast<int>(cluster.size());
   std::vector<AgentModel> level2;
+  const bool done = solve_level(state, members, slots.reward, c2, deadline, level2, plan.model_size);
+  for (int b : cluster) {
+    slots.reward[static_cast<std::size_t>(b)] = 0.0;
+  }
+  if (!done) {
+    return false;
+  }
+  RankedLists lists;
+  for (const AgentModel& a : level2) {
+    lists.push_back(a.ranked);
+  }
+  const std::vector<int> assigned = match(lists, slots.capacity, slots.load, c.optimal_assignment);
+  for (std::size_t j = 0; j < members.size(); ++j) {
+    AgentPlan& out = plan.agents[static_cast<std::size_t>(members[j])];
+    if (assigned[j] < 0) {
+      head_for_cluster(state.agent_vertex[static_cast<std::size_t>(members[j])], cluster, out);
+    } else {
+      act_on_target(level2[j], assigned[j], c, out);
+    }
+  }
+  return true;
+}
+
+void SpatapExtPlanner::head_for_cluster(int from, const std::vector<int>& cluster, AgentPlan& out) const {
+  // The cluster lies beyond the horizon cap: head for its nearest member (shortest path). An unreachable
+  // cluster leaves next_vertex -1: the greedy fallback.
+  IncrementalDijkstra search(world());
+  search.reset(from);
+  for (int v = search.next(); v != -1; v = search.next()) {
+    if (std::find(cluster.begin(), cluster.end(), v) != cluster.end()) {
+      out.targets = {v};
+      out.next_vertex = search.first_step_to(v);
+      return;
+    }
+  }
+}
+
+void SpatapExtPlanner::act_on_target(const AgentModel& a, int target, const Config& c, AgentPlan& out) {
+  const LocalModel& m = a.model;
+  out.targets.push_back(target);
+  for (const auto& [node, score] : a.ranked) {
+    if (node != target) {
+      out.targets.push_back(node);
+    }
+  }
+  const auto local_target = static_cast<int>(std::find(m.node.begin(), m.node.end(), target) - m.node.begin());
+  int step = first_step_towards(m, local_target, a.w);
+  if (!c.priority_order) {
+    // Act on the value function; ties towards the target.
+    const int toward = step;
+    std::vector<int> options{m.start};
+    for (const auto& [s, len] : m.adj[static_cast<std::size_t>(m.start)]) {
+      options.push_back(s);
+    }
+    step = options.front();
+    for (int o : options) {
+      if (a.w[o] > a.w[step] || (a.w[o] == a.w[step] && o == toward)) {
+        step = o;
+      }
+    }
+    if (a.w[step] <= 0) {
+      step = toward;
+    }
+  }
+  if (step >= 0) {
+    out.next_vertex = m.node[static_cast<std::size_t>(step)];
+  }
+}
+
+Plan SpatapExtPlanner::solve(const State& state, const Deadline& deadline) {
+  const Config c = read_config();
+  const int n = state.agent_count();
+  Plan plan;
+  plan.status = PlannerStatus::kApproximate;
+  plan.agents.resize(static_cast<std::size_t>(n));
+  const std::vector<int> tasks = burning_tasks(world(), state);
+  if (tasks.empty()) {
+    for (int i = 0; i < n; ++i) {
+      plan.agents[static_cast<std::size_t>(i)].next_vertex = state.agent_vertex[static_cast<std::size_t>(i)];
+    }
+    return plan;
+  }
+  if (deadline.is_expired()) {
+    return plan;  // every agent gets the greedy fallback
+  }
+  // Steps 1-2: clusters and the cluster of every agent (without clustering: one cluster of all tasks).
+  const std::vector<std::vector<int>> clusters =
+      c.clustering ? cluster_tasks(world(), tasks, c.d_c) : std::vector<std::vector<int>>{tasks};
+  std::vector<int> cluster_of_agent(static_cast<std::size_t>(n), 0);
+  if (c.clustering && !assign_clusters(state, clusters, c, deadline, plan, cluster_of_agent)) {
+    return plan;
+  }
+  // Steps 3-5 inside each cluster; target capacities are shared by all clusters' matchings.
+  TargetSlots slots;
+  slots.capacity.assign(static_cast<std::size_t>(world().size()), 0);
+  for (int b : tasks) {
+    slots.capacity[static_cast<std::size_t>(b)] = target_capacity(state, b, c.multi, c.water);
+  }
+  slots.load.assign(slots.capacity.size(), 0);
+  slots.reward.assign(slots.capacity.size(), 0.0);
   for (std::size_t g = 0; g < clusters.size(); ++g) {
     std::vector<int> members;
     for (int i = 0; i < n; ++i) {
-      if (group_of_agent[static_cast<std::size_t>(i)] == static_cast<int>(g)) {
+      if (cluster_of_agent[static_cast<std::size_t>(i)] == static_cast<int>(g)) {
         members.push_back(i);
       }
     }
-    if (members.empty()) {
-      continue;
-    }
-    for (int b : clusters[g]) {
-      reward[static_cast<std::size_t>(b)] = task_reward(world(), state, b);
-    }
-    Config c2 = c;
-    c2.local.total_tasks = static_cast<int>(clusters[g].size());
-    const bool done = solve_level(state, members, reward, c2, deadline, level2, plan.model_size);
-    for (int b : clusters[g]) {
-      reward[static_cast<std::size_t>(b)] = 0.0;
-    }
-    if (!done) {
+    if (!members.empty() && !plan_cluster(state, clusters[g], members, c, deadline, slots, plan)) {
       return plan;
-    }
-    std::vector<std::vector<std::pair<int, double>>> lists;
-    for (const AgentModel& a : level2) {
-      lists.push_back(a.ranked);
-    }
-    const std::vector<int> assigned = c.optimal_assignment ? assign_targets(lists, capacity, load)
-                                                           : coordinate_targets(lists, capacity, load);
-    for (std::size_t j = 0; j < members.size(); ++j) {
-      const auto i = static_cast<std::size_t>(members[j]);
-      AgentPlan& out = plan.agents[i];
-      const AgentModel& a = level2[j];
-      const LocalModel& m = a.model;
-      const int target = assigned[j];
-      if (target < 0) {
-        // The cluster lies beyond the horizon cap: head for its nearest member (shortest path).
-        IncrementalDijkstra search(world());
-        search.reset(state.agent_vertex[i]);
-        for (int v = search.next(); v != -1; v = search.next()) {
-          if (std::find(clusters[g].begin(), clusters[g].end(), v) != clusters[g].end()) {
-            out.targets = {v};
-            out.next_vertex = search.first_step_to(v);
-            break;
-          }
-        }
-        continue;  // unreachable cluster: next_vertex stays -1 -> greedy fallback
-      }
-      out.targets.push_back(target);
-      for (const auto& [node, score] : a.ranked) {
-        if (node != target) {
-          out.targets.push_back(node);
-        }
-      }
-      const auto local_target =
-          static_cast<int>(std::find(m.node.begin(), m.node.end(), target) - m.node.begin());
-      int step = -1;
-      if (!c.priority_order) {
-        // Act on the value function; ties towards the target.
-        std::vector<int> options{m.start};
-        for (const auto& [s, len] : m.adj[static_cast<std::size_t>(m.start)]) {
-          options.push_back(s);
-        }
-        const int toward = first_step_towards(m, local_target, a.w);
-        step = options.front();
-        for (int o : options) {
-          if (a.w[o] > a.w[step] || (a.w[o] == a.w[step] && o == toward)) {
-            step = o;
-          }
-        }
-        if (a.w[step] <= 0) {
-          step = toward;
-        }
-      } else {
-        step = first_step_towards(m, local_target, a.w);
-      }
-      if (step >= 0) {
-        out.next_vertex = m.node[static_cast<std::size_t>(step)];
-      }
     }
   }
   return plan;

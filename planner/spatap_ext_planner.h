@@ -1,8 +1,7 @@
 #pragma once
 /// @file SPATAP-Ext (Aşık & Akın 2016), per decision step, each approximation a switchable parameter:
 ///  1. `clustering`: burning buildings closer than `d_c` join one task cluster (contracted into one node
-///  whose
-///     reward is the members' summed weighted area);
+///     whose reward is the members' summed weighted area);
 ///  2. cluster assignment: every agent solves the static-task model over the clustered graph and lists the
 ///     clusters by priority; agents are matched to clusters (capacity = members' summed target capacity).
 ///     Score of a task for an agent = reward x `score_discount`^moves (0.5: a near fire also frees the agent
@@ -12,10 +11,9 @@
 ///  3. inside its cluster: `pruning` (shortest-path vertices only), `dynamic_horizon` (BFS until `k` burning
 ///     vertices; else fixed `horizon`), value iteration with `gamma`, capped by `horizon_cap`;
 ///  4. `presence_mass`: Boltzmann policies (`tau`) of the other agents of the same level / cluster discount
-///  values;
+///     values;
 ///  5. `priority_order`: a depth-first walk of the value function orders the agent's targets and it walks
-///  towards
-///     the first one (off: it acts on the value function directly, like SPATAP).
+///     towards the first one (off: it acts on the value function directly, like SPATAP).
 /// Targets inside a cluster are matched the same way. Coordination: two agents never share a target unless
 /// `multi_agent_targets` is on and the building's water need calls for more (capacity ceil(need /
 /// water_per_agent_step)); beyond the paper. When all capacity is taken, a spare agent joins its first
@@ -43,10 +41,35 @@ class SpatapExtPlanner final : public Planner {
  private:
   struct Config;
   struct AgentModel;
+  struct TargetSlots;
+  /// The parameters of this call.
+  Config read_config() const;
+  /// Steps 1-2 (clusters contracted): every agent's cluster (-1: none) into `cluster_of_agent` and the plan.
+  bool assign_clusters(const State& state, const std::vector<std::vector<int>>& clusters, const Config& config,
+                       const Deadline& deadline, Plan& plan, std::vector<int>& cluster_of_agent);
+  /// Steps 3-5 for the `members` of one cluster: local models, target matching, moves.
+  bool plan_cluster(const State& state, const std::vector<int>& cluster, const std::vector<int>& members,
+                    const Config& config, const Deadline& deadline, TargetSlots& slots, Plan& plan);
+  /// Local models, presence mass and ranked tasks of `agents` over `reward` (one level); false on deadline.
   bool solve_level(const State& state, const std::vector<int>& agents, const std::vector<double>& reward,
                    const Config& config, const Deadline& deadline, std::vector<AgentModel>& out,
                    ModelSize& size);
-  NodeGraph graph_;
+  /// Step 3: every agent's local model and its values without presence mass.
+  bool build_models(const State& state, const std::vector<int>& agents, const std::vector<double>& reward,
+                    const Config& config, const Deadline& deadline, std::vector<AgentModel>& out,
+                    ModelSize& size);
+  /// Step 4: the others' presence mass discounts every agent's values.
+  bool apply_presence_mass(const Config& config, const Deadline& deadline, std::vector<AgentModel>& models,
+                           ModelSize& size);
+  /// Step 5: the agent's tasks in priority order (or by value) with their coordination scores.
+  static void rank_tasks(const Config& config, AgentModel& model);
+  /// The target list and first move of an agent matched to `target`.
+  static void act_on_target(const AgentModel& model, int target, const Config& config, AgentPlan& out);
+  /// An agent whose cluster lies beyond its horizon heads for the cluster's nearest member.
+  void head_for_cluster(int from, const std::vector<int>& cluster, AgentPlan& out) const;
+
+  // Scratch reused between calls; no call's result depends on what the previous one left in them.
+  NodeGraph graph_;  // contracted only inside assign_clusters
   LocalModelScratch scratch_;
   PresenceField field_;
 };

@@ -8,6 +8,7 @@
 /// with no task inside its horizon gets the greedy fallback.
 
 #include <memory>
+#include <vector>
 
 #include "planner/planner.h"
 #include "planner/static_task_model.h"
@@ -24,6 +25,15 @@ class ValueFunctionPlanner : public Planner {
   Plan solve(const State& state, const Deadline& deadline) override;
 
  private:
+  struct Models;
+  /// Every agent's model and values without presence mass, until the deadline; returns how many.
+  int build_models(const State& state, const std::vector<double>& reward, const Deadline& deadline, Models& m,
+                   ModelSize& size);
+  /// SPATAP: the others' presence mass discounts the values; returns the agents planned in time.
+  int apply_presence_mass(const Deadline& deadline, Models& m, ModelSize& size);
+  /// The first `solved` agents act on their value functions.
+  static void act_on_values(const State& state, const Models& m, int solved, Plan& plan);
+
   bool presence_mass_;
   NodeGraph graph_;
   LocalModelScratch scratch_;
@@ -33,7 +43,7 @@ class ValueFunctionPlanner : public Planner {
 /// The single-agent baseline "sa".
 class SingleAgentPlanner final : public ValueFunctionPlanner {
  public:
-  /// Declares seed, gamma, horizon, multi_agent_targets, water_per_agent_step.
+  /// Declares gamma and horizon (besides the shared parameters).
   explicit SingleAgentPlanner(std::shared_ptr<const World> world)
       : ValueFunctionPlanner(std::move(world), false) {}
   std::string_view name() const override { return "sa"; }
@@ -42,7 +52,7 @@ class SingleAgentPlanner final : public ValueFunctionPlanner {
 /// The SPATAP baseline "spatap" (single agent + presence mass + static tasks, fixed horizon).
 class SpatapPlanner final : public ValueFunctionPlanner {
  public:
-  /// Declares seed, gamma, horizon, tau, multi_agent_targets, water_per_agent_step.
+  /// Declares gamma, horizon and tau (besides the shared parameters).
   explicit SpatapPlanner(std::shared_ptr<const World> world) : ValueFunctionPlanner(std::move(world), true) {}
   std::string_view name() const override { return "spatap"; }
 };

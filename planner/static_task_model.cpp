@@ -164,21 +164,33 @@ LocalModel compact(const LocalModel& m, const std::vector<std::uint8_t>& keep) {
 
 }  // namespace
 
-LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<const double> task_reward,
-                             const LocalModelOptions& options, LocalModelScratch& scratch) {
-  const auto n_nodes = static_cast<std::size_t>(graph.node_count());
-  if (scratch.local_of.size() < n_nodes) {
-    scratch.local_of.assign(n_nodes, -1);
-    scratch.depth.assign(n_nodes, -1);
+namespace {
+
+// Clears the scratch entries of a model's nodes on scope exit (also when a step throws), so the scratch is
+// all -1 between calls.
+class ScratchReset {
+ public:
+  ScratchReset(LocalModelScratch& scratch, const LocalModel& m) : scratch_(scratch), m_(m) {}
+  ~ScratchReset() {
+    for (int node : m_.node) {
+      scratch_.local_of[static_cast<std::size_t>(node)] = -1;
+    }
   }
-  const int cap = std::max(0, options.horizon_cap);
-  const int limit = options.dynamic_horizon ? cap : std::min(std::max(0, options.horizon), cap);
-  LocalModel m;
-  // Breadth-first search by hops (the static-task model moves one edge per step).
+  ScratchReset(const ScratchReset&) = delete;
+  ScratchReset& operator=(const ScratchReset&) = delete;
+
+ private:
+  LocalModelScratch& scratch_;
+  const LocalModel& m_;
+};
+
+// Breadth-first search by hops from the start (the static-task model moves one edge per step), to depth
+// `limit` or until the wanted number of task nodes is found; fills node, tasks and horizon.
+void breadth_first_ball(const NodeGraph& graph, int start_node, std::span<const double> task_reward,
+                        const LocalModelOptions& options, int limit, LocalModelScratch& scratch, LocalModel& m) {
   std::vector<int> depth_of_local;
   auto discover = [&](int node, int depth) {
     scratch.local_of[static_cast<std::size_t>(node)] = static_cast<int>(m.node.size());
-    scratch.depth[static_cast<std::size_t>(node)] = depth;
     m.node.push_back(node);
     depth_of_local.push_back(depth);
     if (task_reward[static_cast<std::size_t>(node)] > 0) {
@@ -213,7 +225,11 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
     });
   }
   m.horizon = options.dynamic_horizon ? std::max(0, deepest_task) : limit;
-  // Local adjacency among the visited nodes (shortest parallel edge kept).
+}
+
+// Local adjacency among the visited nodes (shortest parallel edge kept) and the rewards.
+void link_ball(const NodeGraph& graph, std::span<const double> task_reward, const LocalModelScratch& scratch,
+               LocalModel& m) {
   m.adj.resize(m.node.size());
   m.reward.resize(static_cast<Eigen::Index>(m.node.size()));
   for (std::size_t i = 0; i < m.node.size(); ++i) {
@@ -232,40 +248,60 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
       }
     });
   }
-  for (int node : m.node) {
-    scratch.local_of[static_cast<std::size_t>(node)] = -1;
-    scratch.depth[static_cast<std::size_t>(node)] = -1;
+}
+
+// Step 3's pruning: keeps the states on shortest paths agent -> task and task -> later task. One Dijkstra
+// from the agent (until every task is settled) and one from each task (until the later tasks are settled);
+// the shortest-path DAGs are then walked back from each target.
+LocalModel prune_to_shortest_paths(const LocalModel& m, int cap) {
+  std::vector<std::uint8_t> keep(static_cast<std::size_t>(m.size()), 0);
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(m.size()), 0);
+  std::vector<int> stack;
+  keep[static_cast<std::size_t>(m.start)] = 1;
+  const std::vector<double> from_start = local_dijkstra(m, m.start, m.tasks);
+  for (int t : m.tasks) {
+    mark_shortest_paths(m, from_start, t, keep, seen, stack);
+  }
+  for (std::size_t a = 0; a + 1 < m.tasks.size(); ++a) {
+    const std::span<const int> later(m.tasks.data() + a + 1, m.tasks.size() - a - 1);
+    const std::vector<double> from_task = local_dijkstra(m, m.tasks[a], later);
+    for (int b : later) {
+      mark_shortest_paths(m, from_task, b, keep, seen, stack);
+    }
+  }
+  for (int t : m.tasks) {
+    keep[static_cast<std::size_t>(t)] = 1;
+  }
+  LocalModel out = compact(m, keep);
+  // The pruned graph may need more hops than the BFS depth to reach a kept task.
+  const std::vector<int> hops = hop_distances(out);
+  int needed = 0;
+  for (int t : out.tasks) {
+    needed = std::max(needed, hops[static_cast<std::size_t>(t)]);
+  }
+  out.horizon = std::min(cap, std::max(out.horizon, needed));
+  return out;
+}
+
+}  // namespace
+
+LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<const double> task_reward,
+                             const LocalModelOptions& options, LocalModelScratch& scratch) {
+  const auto n_nodes = static_cast<std::size_t>(graph.node_count());
+  if (scratch.local_of.size() < n_nodes) {
+    scratch.local_of.assign(n_nodes, -1);
+  }
+  const int cap = std::max(0, options.horizon_cap);
+  const int limit = options.dynamic_horizon ? cap : std::min(std::max(0, options.horizon), cap);
+  LocalModel m;
+  {
+    const ScratchReset reset(scratch, m);
+    breadth_first_ball(graph, start_node, task_reward, options, limit, scratch, m);
+    link_ball(graph, task_reward, scratch, m);
   }
   m.start = 0;
   if (options.pruning && !m.tasks.empty()) {
-    // One Dijkstra from the agent (until every task is settled) and one from each task (until the later tasks
-    // are settled); the shortest-path DAGs are then walked back from each target.
-    std::vector<std::uint8_t> keep(static_cast<std::size_t>(m.size()), 0);
-    std::vector<std::uint8_t> seen(static_cast<std::size_t>(m.size()), 0);
-    std::vector<int> stack;
-    keep[static_cast<std::size_t>(m.start)] = 1;
-    const std::vector<double> from_start = local_dijkstra(m, m.start, m.tasks);
-    for (int t : m.tasks) {
-      mark_shortest_paths(m, from_start, t, keep, seen, stack);
-    }
-    for (std::size_t a = 0; a + 1 < m.tasks.size(); ++a) {
-      const std::span<const int> later(m.tasks.data() + a + 1, m.tasks.size() - a - 1);
-      const std::vector<double> from_task = local_dijkstra(m, m.tasks[a], later);
-      for (int b : later) {
-        mark_shortest_paths(m, from_task, b, keep, seen, stack);
-      }
-    }
-    for (int t : m.tasks) {
-      keep[static_cast<std::size_t>(t)] = 1;
-    }
-    m = compact(m, keep);
-    // The pruned graph may need more hops than the BFS depth to reach a kept task.
-    const std::vector<int> hops = hop_distances(m);
-    int needed = 0;
-    for (int t : m.tasks) {
-      needed = std::max(needed, hops[static_cast<std::size_t>(t)]);
-    }
-    m.horizon = std::min(cap, std::max(m.horizon, needed));
+    return prune_to_shortest_paths(m, cap);
   }
   return m;
 }

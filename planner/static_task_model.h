@@ -4,11 +4,10 @@
 /// Each step is a separate function so planners switch them on and off (paper.md, SPATAP-Ext 1-5):
 ///  - NodeGraph: the area graph, optionally with task clusters contracted into single nodes (step 1/2);
 ///  - build_local_model: breadth-first search from the agent, to a fixed depth or until `k` task nodes are
-///  found
-///    (dynamic horizon), then optional shortest-path pruning (step 3);
+///    found (dynamic horizon), then optional shortest-path pruning (step 3);
 ///  - solve_static_tasks: h sweeps of V(s) = max_{s' in N(s) u {s}} R(s') + gamma c_t(s') V(s') from V = 0,
-///  where
-///    c_t(s') = clip(1 - f pm_t(s'), 0, 1) is the presence-mass factor (1 without presence mass) (steps 3/4);
+///    where c_t(s') = clip(1 - f pm_t(s'), 0, 1) is the presence-mass factor (1 without presence mass)
+///    (steps 3/4);
 ///  - boltzmann_occupancy + PresenceField: the other agents' presence mass (step 4);
 ///  - priority_order: depth-first walk of the value function from the agent (step 5).
 /// Rewards are per node: R(s') > 0 only on task nodes (burning buildings or clusters), the node's (weighted)
@@ -83,10 +82,9 @@ struct LocalModel {
   int size() const { return static_cast<int>(node.size()); }
 };
 
-/// Reusable scratch for build_local_model (dense node -> local map).
+/// Reusable scratch for build_local_model (dense node -> local map, all -1 between calls).
 struct LocalModelScratch {
   std::vector<int> local_of;  ///< Per node, local index or -1.
-  std::vector<int> depth;     ///< Per node, BFS depth or -1.
 };
 
 /// Builds the agent's local model. `task_reward[node]` > 0 marks task nodes (size node_count()).

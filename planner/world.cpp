@@ -210,18 +210,9 @@ void World::compute_near_buildings(double radius_m) {
           continue;
         }
         for (int j : it->second) {
-          if (static_cast<std::size_t>(j) <= i) {
-            continue;
-          }
-          if (box_gap_mm(boxes[i], boxes[static_cast<std::size_t>(j)]) > radius_mm) {
-            continue;
-          }
-          const int a = buildings_[i];
-          const int b = buildings_[static_cast<std::size_t>(j)];
-          const double dist_m = building_distance_m(a, b);
-          if (dist_m <= radius_m) {
-            near_[static_cast<std::size_t>(a)].push_back({b, dist_m});
-            near_[static_cast<std::size_t>(b)].push_back({a, dist_m});
+          const auto uj = static_cast<std::size_t>(j);
+          if (uj > i && box_gap_mm(boxes[i], boxes[uj]) <= radius_mm) {
+            add_if_near(buildings_[i], buildings_[uj], radius_m);
           }
         }
       }
@@ -231,6 +222,14 @@ void World::compute_near_buildings(double radius_m) {
     std::sort(list.begin(), list.end(), [](const NearBuilding& x, const NearBuilding& y) {
       return x.distance_m < y.distance_m || (x.distance_m == y.distance_m && x.vertex < y.vertex);
     });
+  }
+}
+
+void World::add_if_near(int a, int b, double radius_m) {
+  const double dist_m = building_distance_m(a, b);
+  if (dist_m <= radius_m) {
+    near_[static_cast<std::size_t>(a)].push_back({b, dist_m});
+    near_[static_cast<std::size_t>(b)].push_back({a, dist_m});
   }
 }
 

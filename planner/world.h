@@ -95,6 +95,8 @@ class World {
   double centroid_distance_mm(int a, int b) const;
 
  private:
+  // Records a and b as near each other when their distance is within radius_m.
+  void add_if_near(int a, int b, double radius_m);
   std::vector<Vertex> vertices_;
   std::vector<std::vector<Neighbour>> adjacency_;
   std::vector<std::vector<NearBuilding>> near_;

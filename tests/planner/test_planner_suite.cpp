@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <random>
 
 #include "planner/dynamics.h"
@@ -93,6 +94,50 @@ TEST_P(PlannerSuite, RepeatedPlansAreDeterministicForASeed) {
         EXPECT_EQ(pa.agents[j].targets, pb.agents[j].targets);
       }
       expect_valid(*w, s, pa);
+    }
+  }
+}
+
+// Everything a plan reports, NaN-aware for expected_value.
+void expect_same_plan(const Plan& a, const Plan& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.message, b.message);
+  EXPECT_EQ(a.next_vertices(), b.next_vertices());
+  ASSERT_EQ(a.agents.size(), b.agents.size());
+  for (std::size_t j = 0; j < a.agents.size(); ++j) {
+    EXPECT_EQ(a.agents[j].targets, b.agents[j].targets) << "agent " << j;
+    EXPECT_EQ(a.agents[j].cluster, b.agents[j].cluster) << "agent " << j;
+    EXPECT_EQ(a.agents[j].fallback, b.agents[j].fallback) << "agent " << j;
+  }
+  EXPECT_EQ(a.model_size.states, b.model_size.states);
+  EXPECT_EQ(a.model_size.sweeps, b.model_size.sweeps);
+  EXPECT_EQ(a.model_size.models, b.model_size.models);
+  EXPECT_EQ(std::isnan(a.expected_value), std::isnan(b.expected_value));
+  if (!std::isnan(a.expected_value)) {
+    EXPECT_EQ(a.expected_value, b.expected_value);
+  }
+}
+
+// Nothing a call leaves behind (caches, scratch, a contracted graph) changes the next call's result: planning
+// A, then B, then A again on one instance gives the first plan again. Random's only state is its random
+// stream, so its third plan is compared with an instance that planned A three times.
+TEST_P(PlannerSuite, APlanDoesNotDependOnThePreviousCalls) {
+  for (const auto& w : {small_district(), town()}) {
+    SCOPED_TRACE("world of " + std::to_string(w->size()) + " vertices");
+    const int fires = w->size() > 20 ? 12 : 3;
+    const State a = make_random_state(*w, 3, fires, 5);
+    const State b = make_random_state(*w, 3, fires + 2, 9);
+    auto planner = make(w);
+    const Plan first = planner->plan(a);
+    planner->plan(b);
+    const Plan third = planner->plan(a);
+    if (GetParam() == "random") {
+      auto reference = make(w);
+      reference->plan(a);
+      reference->plan(a);
+      expect_same_plan(third, reference->plan(a));
+    } else {
+      expect_same_plan(third, first);
     }
   }
 }
