@@ -26,12 +26,7 @@ const std::vector<std::string> kDcopPlanners{"dcop_greedy", "dsa", "max_sum", "b
 std::shared_ptr<World> corridor(int a, int b, double area_a, double area_b) {
   std::vector<testing::DrawnVertex> vs;
   std::vector<std::pair<int, int>> edges;
-  for (int i = 0; i < 10; ++i) {
-    vs.push_back(road(i * 10.0, 0));
-    if (i > 0) {
-      edges.emplace_back(i - 1, i);
-    }
-  }
+  testing::add_road_row(10, vs, edges);
   vs.push_back(building(a * 10.0, 10, area_a));
   vs.push_back(building(b * 10.0, 10, area_b));
   edges.emplace_back(a, 10);

@@ -20,12 +20,7 @@ using testing::road;
 std::shared_ptr<World> corridor() {
   std::vector<testing::DrawnVertex> vs;
   std::vector<std::pair<int, int>> edges;
-  for (int i = 0; i < 10; ++i) {
-    vs.push_back(road(i * 10.0, 0));
-    if (i > 0) {
-      edges.emplace_back(i - 1, i);
-    }
-  }
+  testing::add_road_row(10, vs, edges);
   vs.push_back(building(20, 10, 10));   // 10 = S
   vs.push_back(building(60, 10, 100));  // 11 = B
   edges.emplace_back(2, 10);
@@ -181,12 +176,7 @@ TEST(Coordination, OptimalAssignmentMaximisesTheTotalScore) {
 TEST(Coordination, ClusterShareCountsOneSlotOfAClusterPerAgent) {
   std::vector<testing::DrawnVertex> vs;
   std::vector<std::pair<int, int>> edges;
-  for (int i = 0; i < 10; ++i) {
-    vs.push_back(road(i * 10.0, 0));
-    if (i > 0) {
-      edges.emplace_back(i - 1, i);
-    }
-  }
+  testing::add_road_row(10, vs, edges);
   vs.push_back(building(20, 10, 50));
   vs.push_back(building(80, 10, 60));
   vs.push_back(building(25, 10, 50));

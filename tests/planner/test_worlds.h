@@ -50,4 +50,14 @@ inline DrawnVertex building(double x, double y, double area) {
   return {true, x, y, area, true};
 }
 
+/// Appends roads 0..n-1 in a row along y = 0, 10 m apart, each linked to the previous one.
+inline void add_road_row(int n, std::vector<DrawnVertex>& vs, std::vector<std::pair<int, int>>& edges) {
+  for (int i = 0; i < n; ++i) {
+    vs.push_back(road(i * 10.0, 0));
+    if (i > 0) {
+      edges.emplace_back(static_cast<int>(vs.size()) - 2, static_cast<int>(vs.size()) - 1);
+    }
+  }
+}
+
 }  // namespace rcrs::planner::testing
