@@ -129,7 +129,8 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   // 50 m: the fire-neighbour radius of the planning graph, which must cover the planner's d and d_c
   // (paper.md).
   setup.map = context().maps.get(world().table(), s.building_path_penalty, 50.0);
-  setup.rules.max_sum = kernel_config().try_int("fire.extinguish.max-sum").value_or(3000);
+  setup.rules.max_sum =
+      kernel_config().try_int("fire.extinguish.max-sum").value_or(planner::kRcrsWaterPerAgentStep);
   setup.rules.max_distance = kernel_config().try_int("fire.extinguish.max-distance").value_or(50000);
   setup.rules.tank_max = kernel_config().try_int("fire.tank.maximum").value_or(15000);
   TeamPlannerSettings ps;

@@ -12,13 +12,14 @@
 
 #include "agent/area_router.h"
 #include "agent/world_model.h"
+#include "planner/parameters.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::agent {
 
 /// The fire rules of the kernel config (§9), with the test map's values as defaults.
 struct FireRules {
-  int max_sum = 3000;        ///< fire.extinguish.max-sum: water per brigade per step.
+  int max_sum = planner::kRcrsWaterPerAgentStep;  ///< fire.extinguish.max-sum: water per brigade per step.
   int max_distance = 50000;  ///< fire.extinguish.max-distance, mm.
   int tank_max = 15000;      ///< fire.tank.maximum.
 };

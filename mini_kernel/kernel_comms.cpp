@@ -51,6 +51,98 @@ std::map<EntityId, std::vector<AKSpeak>> CommsModel::process(const std::vector<A
                                                              RejectCounters& counters) {
   std::map<EntityId, const CommsParticipant*> by_id;
   for (const auto& r : receivers) by_id[r.id] = &r;
+  subscribe(subscribes, by_id, counters);
+  // 2. Speaks, ascending sender id, arrival order within a sender.
+  std::vector<const AKSpeak*> order;
+  for (const AKSpeak& s : speaks) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const AKSpeak* a, const AKSpeak* b) { return a->agent_id < b->agent_id; });
+  std::vector<std::int64_t> used(channels_.size(), 0);
+  std::map<EntityId, std::int64_t> voice_count;
+  std::map<EntityId, std::vector<AKSpeak>> heard;
+  for (const AKSpeak* sp : order) {
+    const EntityId from = sp->agent_id;
+    if (sp->message.empty()) {
+      counters.add(reason::kSpeakEmpty, from);
+      continue;
+    }
+    if (sp->channel < 0 || sp->channel >= static_cast<std::int32_t>(channels_.size())) {
+      counters.add(reason::kSpeakBadChannel, from);
+      continue;
+    }
+    const Channel& ch = channels_[sp->channel];
+    auto sender_it = by_id.find(from);
+    const CommsParticipant* sender = sender_it == by_id.end() ? nullptr : sender_it->second;
+    if (ch.voice) {
+      if (!sender || !sender->human) {
+        counters.add(reason::kVoiceNotHuman, from);
+        continue;
+      }
+      if (static_cast<std::int64_t>(sp->message.size()) > ch.size) {
+        counters.add(reason::kVoiceTooLong, from);
+        continue;
+      }
+      if (++voice_count[from] > ch.max) {
+        counters.add(reason::kVoiceTooMany, from);
+        continue;
+      }
+    } else {
+      const auto bytes = static_cast<std::int64_t>(sp->message.size());
+      if (used[sp->channel] + bytes > ch.bandwidth) {
+        counters.add(reason::kRadioBandwidth, from);
+        continue;
+      }
+      used[sp->channel] += bytes;  // counted even when input noise destroys the message
+    }
+    transmit(*sp, ch, sender, receivers, counters, heard);
+  }
+  return heard;
+}
+
+bool CommsModel::draw(double p) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return p > 0 && u(rng_) < p;
+}
+
+void CommsModel::transmit(const AKSpeak& sp, const Channel& ch, const CommsParticipant* sender,
+                          const std::vector<CommsParticipant>& receivers, RejectCounters& counters,
+                          std::map<EntityId, std::vector<AKSpeak>>& heard) {
+  const EntityId from = sp.agent_id;
+  AKSpeak msg = sp;
+  if (draw(ch.noise.input_failure)) {
+    counters.add(reason::kNoiseFailure, from);
+    return;
+  }
+  if (draw(ch.noise.input_dropout)) {
+    counters.add(reason::kNoiseDropout, from);
+    msg.message.clear();
+  }
+  auto deliver = [&](EntityId to) {
+    if (draw(ch.noise.output_failure)) {
+      counters.add(reason::kNoiseFailure, from);
+      return;
+    }
+    AKSpeak copy = msg;
+    if (draw(ch.noise.output_dropout)) {
+      counters.add(reason::kNoiseDropout, from);
+      copy.message.clear();
+    }
+    heard[to].push_back(std::move(copy));
+  };
+  if (ch.voice) {
+    for (const auto& r : receivers) {
+      if (!r.human) continue;
+      if (std::hypot(r.x - sender->x, r.y - sender->y) <= static_cast<double>(ch.range)) deliver(r.id);
+    }
+  } else {
+    for (const auto& [id, list] : subs_) {
+      if (std::find(list.begin(), list.end(), sp.channel) != list.end()) deliver(id);
+    }
+  }
+}
+
+void CommsModel::subscribe(const std::vector<AKSubscribe>& subscribes,
+                           const std::map<EntityId, const CommsParticipant*>& by_id, RejectCounters& counters) {
   // 1. Subscriptions (replace; too many → the whole subscribe ignored; unknown channels skipped).
   for (const AKSubscribe& s : subscribes) {
     auto it = by_id.find(s.agent_id);
@@ -66,83 +158,6 @@ std::map<EntityId, std::vector<AKSpeak>> CommsModel::process(const std::vector<A
     }
     subs_[s.agent_id] = keep;
   }
-  // 2. Speaks, ascending sender id, arrival order within a sender.
-  std::vector<const AKSpeak*> order;
-  for (const AKSpeak& s : speaks) order.push_back(&s);
-  std::stable_sort(order.begin(), order.end(),
-                   [](const AKSpeak* a, const AKSpeak* b) { return a->agent_id < b->agent_id; });
-  std::vector<std::int64_t> used(channels_.size(), 0);
-  std::map<EntityId, std::int64_t> voice_count;
-  std::map<EntityId, std::vector<AKSpeak>> heard;
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  auto draw = [&](double p) { return p > 0 && u(rng_) < p; };
-  for (const AKSpeak* sp : order) {
-    const EntityId from = sp->agent_id;
-    if (sp->message.empty()) {
-      counters.add(reason::kSpeakEmpty, from);
-      continue;
-    }
-    if (sp->channel < 0 || sp->channel >= static_cast<std::int32_t>(channels_.size())) {
-      counters.add(reason::kSpeakBadChannel, from);
-      continue;
-    }
-    const Channel& ch = channels_[sp->channel];
-    auto sender_it = by_id.find(from);
-    const CommsParticipant* sender = sender_it == by_id.end() ? nullptr : sender_it->second;
-    AKSpeak msg = *sp;
-    if (ch.voice) {
-      if (!sender || !sender->human) {
-        counters.add(reason::kVoiceNotHuman, from);
-        continue;
-      }
-      if (static_cast<std::int64_t>(msg.message.size()) > ch.size) {
-        counters.add(reason::kVoiceTooLong, from);
-        continue;
-      }
-      if (++voice_count[from] > ch.max) {
-        counters.add(reason::kVoiceTooMany, from);
-        continue;
-      }
-    } else {
-      const auto bytes = static_cast<std::int64_t>(msg.message.size());
-      if (used[sp->channel] + bytes > ch.bandwidth) {
-        counters.add(reason::kRadioBandwidth, from);
-        continue;
-      }
-      used[sp->channel] += bytes;  // counted even when input noise destroys the message
-    }
-    if (draw(ch.noise.input_failure)) {
-      counters.add(reason::kNoiseFailure, from);
-      continue;
-    }
-    if (draw(ch.noise.input_dropout)) {
-      counters.add(reason::kNoiseDropout, from);
-      msg.message.clear();
-    }
-    auto deliver = [&](EntityId to) {
-      if (draw(ch.noise.output_failure)) {
-        counters.add(reason::kNoiseFailure, from);
-        return;
-      }
-      AKSpeak copy = msg;
-      if (draw(ch.noise.output_dropout)) {
-        counters.add(reason::kNoiseDropout, from);
-        copy.message.clear();
-      }
-      heard[to].push_back(std::move(copy));
-    };
-    if (ch.voice) {
-      for (const auto& r : receivers) {
-        if (!r.human) continue;
-        if (std::hypot(r.x - sender->x, r.y - sender->y) <= static_cast<double>(ch.range)) deliver(r.id);
-      }
-    } else {
-      for (const auto& [id, list] : subs_) {
-        if (std::find(list.begin(), list.end(), sp->channel) != list.end()) deliver(id);
-      }
-    }
-  }
-  return heard;
 }
 
 }  // namespace rcrs::kernel

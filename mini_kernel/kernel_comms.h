@@ -60,6 +60,15 @@ class CommsModel {
   const std::vector<Channel>& channels() const { return channels_; }
 
  private:
+  // Step 1 of process(): subscriptions replace the old ones (too many: ignored; unknown channels skipped).
+  void subscribe(const std::vector<AKSubscribe>& subscribes,
+                 const std::map<EntityId, const CommsParticipant*>& by_id, RejectCounters& counters);
+  // A speak admitted on its channel goes through the channel's noise to its receivers.
+  void transmit(const AKSpeak& sp, const Channel& ch, const CommsParticipant* sender,
+                const std::vector<CommsParticipant>& receivers, RejectCounters& counters,
+                std::map<EntityId, std::vector<AKSpeak>>& heard);
+  // True with probability p (a draw from rng_ only when p > 0).
+  bool draw(double p);
   std::vector<Channel> channels_;
   std::int64_t max_platoon_ = 1;
   std::int64_t max_centre_ = 2;

@@ -108,27 +108,12 @@ KernelEngine::KernelEngine(KernelScenario scenario, const KernelConfig& config,
       comms_(config, options_.seed * 7919 + 17) {
   for (const auto& [id, e] : world_.entities()) {
     if (u::is_human_type(e.urn())) humans_.push_back(id);
-    switch (e.urn()) {
-      case u::entity::kFireBrigade:
-        ++counts_.fb;
-        break;
-      case u::entity::kFireStation:
-        ++counts_.fs;
-        break;
-      case u::entity::kAmbulanceTeam:
-        ++counts_.at;
-        break;
-      case u::entity::kAmbulanceCentre:
-        ++counts_.ac;
-        break;
-      case u::entity::kPoliceForce:
-        ++counts_.pf;
-        break;
-      case u::entity::kPoliceOffice:
-        ++counts_.po;
-        break;
-      default:
-        break;
+    static constexpr std::pair<std::int32_t, int AgentCounts::*> kCountOf[] = {
+        {u::entity::kFireBrigade, &AgentCounts::fb},   {u::entity::kFireStation, &AgentCounts::fs},
+        {u::entity::kAmbulanceTeam, &AgentCounts::at}, {u::entity::kAmbulanceCentre, &AgentCounts::ac},
+        {u::entity::kPoliceForce, &AgentCounts::pf},   {u::entity::kPoliceOffice, &AgentCounts::po}};
+    for (const auto& [urn, count] : kCountOf) {
+      if (e.urn() == urn) ++(counts_.*count);
     }
   }
   std::sort(humans_.begin(), humans_.end());
@@ -237,42 +222,31 @@ void KernelEngine::begin_step() {
   pending_speaks_.clear();
 }
 
-KASense KernelEngine::sense(EntityId agent) const {
-  KASense s;
-  s.agent_id = agent;
-  s.time = time_;
-  const Entity* me = world_.find(agent);
-  if (!me) return s;
-  const bool human = u::is_human_type(me->urn());
-  const double x = me->x().value_or(0), y = me->y().value_or(0);
-  const EntityId my_area = human ? me->position().value_or(0) : agent;
-  const double r = options_.los_range;
-  const bool first = time_ <= 1;
-
-  auto building_change = [&](const Entity& b) {
-    EntityChange c{b.id(), b.urn(), {}};
-    auto add = [&](std::int32_t p) {
-      const Property* pr = b.find(p);
-      c.properties.push_back(pr ? *pr : Property{p, {}});
-    };
-    if (first) {
-      c.properties.push_back(Property{u::prop::kTemperature, {}});
-    } else {
-      add(u::prop::kTemperature);
-    }
-    add(u::prop::kFieryness);
-    add(u::prop::kBrokenness);
-    add(u::prop::kCapacity);
-    if (b.urn() == u::entity::kRefuge && my_area == b.id()) {
-      add(u::prop::kBedCapacity);
-      add(u::prop::kOccupiedBeds);
-      add(u::prop::kWaitingListSize);
-    }
-    return c;
+EntityChange KernelEngine::building_change(const Entity& b, EntityId my_area) const {
+  EntityChange c{b.id(), b.urn(), {}};
+  auto add = [&](std::int32_t p) {
+    const Property* pr = b.find(p);
+    c.properties.push_back(pr ? *pr : Property{p, {}});
   };
+  if (time_ <= 1) {
+    c.properties.push_back(Property{u::prop::kTemperature, {}});
+  } else {
+    add(u::prop::kTemperature);
+  }
+  add(u::prop::kFieryness);
+  add(u::prop::kBrokenness);
+  add(u::prop::kCapacity);
+  if (b.urn() == u::entity::kRefuge && my_area == b.id()) {
+    add(u::prop::kBedCapacity);
+    add(u::prop::kOccupiedBeds);
+    add(u::prop::kWaitingListSize);
+  }
+  return c;
+}
 
+void KernelEngine::sense_areas(EntityId agent, double x, double y, EntityId my_area, KASense& s) const {
   // Areas: outline within range and the nearest outline point not hidden behind another building's wall.
-  for (EntityId aid : geometry_.areas_within(x, y, r)) {
+  for (EntityId aid : geometry_.areas_within(x, y, options_.los_range)) {
     const Entity* a = world_.find(aid);
     if (!a) continue;
     if (aid != my_area && aid != agent) {
@@ -282,10 +256,10 @@ KASense KernelEngine::sense(EntityId agent) const {
     }
     if (aid == agent) continue;  // a centre's own building: sent as self below
     if (u::is_building_type(a->urn())) {
-      s.updates.changes.push_back(building_change(*a));
+      s.updates.changes.push_back(building_change(*a, my_area));
     } else {
       EntityChange c{aid, a->urn(), {}};
-      if (first) {
+      if (time_ <= 1) {
         c.properties.push_back(Property{u::prop::kBlockades, {}});
       } else {
         c.properties.push_back(Property{u::prop::kBlockades, std::vector<std::int32_t>{}});
@@ -293,12 +267,15 @@ KASense KernelEngine::sense(EntityId agent) const {
       s.updates.changes.push_back(std::move(c));
     }
   }
+}
+
+void KernelEngine::sense_humans(EntityId agent, double x, double y, EntityId my_area, KASense& s) const {
   // Other humans: centre within range, the segment not crossing a building wall.
   for (EntityId hid : humans_) {
     if (hid == agent) continue;
     const Entity& h = *world_.find(hid);
     const double hx = h.x().value_or(0), hy = h.y().value_or(0);
-    if (std::hypot(hx - x, hy - y) > r) continue;
+    if (std::hypot(hx - x, hy - y) > options_.los_range) continue;
     const EntityId harea = h.position().value_or(0);
     if (harea != my_area && geometry_.wall_between(x, y, hx, hy, harea, my_area)) continue;
     EntityChange c{hid, h.urn(), {}};
@@ -312,27 +289,40 @@ KASense KernelEngine::sense(EntityId agent) const {
     c.properties = tmp.properties();
     s.updates.changes.push_back(std::move(c));
   }
-  // Self, always.
-  if (human) {
-    EntityChange c{agent, me->urn(), {}};
-    Entity tmp(agent, me->urn());
-    copy_props(*me, tmp,
-               {u::prop::kPosition, u::prop::kX, u::prop::kY, u::prop::kDirection, u::prop::kStamina,
-                u::prop::kBuriedness, u::prop::kHp, u::prop::kDamage});
-    c.properties = tmp.properties();
-    auto mh = moved_history_.find(agent);
-    if (mh != moved_history_.end() && !mh->second.empty()) {
-      c.properties.push_back(Property{u::prop::kPositionHistory, mh->second});
-    } else {
-      c.properties.push_back(Property{u::prop::kPositionHistory, {}});
-    }
-    if (me->urn() == u::entity::kFireBrigade) {
-      if (const Property* w = me->find(u::prop::kWaterQuantity)) c.properties.push_back(*w);
-    }
-    s.updates.changes.push_back(std::move(c));
+}
+
+EntityChange KernelEngine::self_change(const Entity& me) const {
+  EntityChange c{me.id(), me.urn(), {}};
+  Entity tmp(me.id(), me.urn());
+  copy_props(me, tmp,
+             {u::prop::kPosition, u::prop::kX, u::prop::kY, u::prop::kDirection, u::prop::kStamina,
+              u::prop::kBuriedness, u::prop::kHp, u::prop::kDamage});
+  c.properties = tmp.properties();
+  auto mh = moved_history_.find(me.id());
+  if (mh != moved_history_.end() && !mh->second.empty()) {
+    c.properties.push_back(Property{u::prop::kPositionHistory, mh->second});
   } else {
-    s.updates.changes.push_back(building_change(*me));
+    c.properties.push_back(Property{u::prop::kPositionHistory, {}});
   }
+  if (me.urn() == u::entity::kFireBrigade) {
+    if (const Property* w = me.find(u::prop::kWaterQuantity)) c.properties.push_back(*w);
+  }
+  return c;
+}
+
+KASense KernelEngine::sense(EntityId agent) const {
+  KASense s;
+  s.agent_id = agent;
+  s.time = time_;
+  const Entity* me = world_.find(agent);
+  if (!me) return s;
+  const bool human = u::is_human_type(me->urn());
+  const double x = me->x().value_or(0), y = me->y().value_or(0);
+  const EntityId my_area = human ? me->position().value_or(0) : agent;
+  sense_areas(agent, x, y, my_area, s);
+  sense_humans(agent, x, y, my_area, s);
+  // Self, always.
+  s.updates.changes.push_back(human ? self_change(*me) : building_change(*me, my_area));
   if (auto it = hearing_.find(agent); it != hearing_.end()) s.hearing = it->second;
   return s;
 }
@@ -459,10 +449,7 @@ void KernelEngine::sync_buildings() {
   }
 }
 
-StepReport KernelEngine::end_step(const std::vector<KernelCommand>& commands) {
-  StepReport rep;
-  rep.time = time_;
-  rep.commands = static_cast<int>(commands.size());
+std::vector<const Message*> KernelEngine::accept_commands(const std::vector<KernelCommand>& commands) {
   std::set<EntityId> acted;
   std::vector<const Message*> actions;
   for (const KernelCommand& kc : commands) {
@@ -512,7 +499,10 @@ StepReport KernelEngine::end_step(const std::vector<KernelCommand>& commands) {
       counters_.add(reason::kSayTellIgnored, ci.agent);
     }
   }
-  rep.accepted_actions = static_cast<int>(actions.size());
+  return actions;
+}
+
+void KernelEngine::apply_actions(const std::vector<const Message*>& actions, StepReport& rep) {
   // Fire simulator: refill, then extinguish (positions of the start of the step), reset water used.
   refill();
   water_used_.clear();
@@ -534,6 +524,15 @@ StepReport KernelEngine::end_step(const std::vector<KernelCommand>& commands) {
       counters_.add(reason::kUnsupported, info_of(*m).agent);
     }
   }
+}
+
+StepReport KernelEngine::end_step(const std::vector<KernelCommand>& commands) {
+  StepReport rep;
+  rep.time = time_;
+  rep.commands = static_cast<int>(commands.size());
+  const std::vector<const Message*> actions = accept_commands(commands);
+  rep.accepted_actions = static_cast<int>(actions.size());
+  apply_actions(actions, rep);
   for (EntityId id : humans_) {
     if (!moved_history_.count(id)) {
       if (Entity* h = world_.find_mutable(id); h && h->urn() != u::entity::kCivilian) {

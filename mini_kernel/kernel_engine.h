@@ -131,6 +131,15 @@ class KernelEngine {
   void place(EntityId human, EntityId area);
 
  private:
+  // The steps of sense(): a building's change as an agent sees it, the visible areas, the visible humans,
+  // the agent itself.
+  EntityChange building_change(const Entity& b, EntityId my_area) const;
+  void sense_areas(EntityId agent, double x, double y, EntityId my_area, KASense& s) const;
+  void sense_humans(EntityId agent, double x, double y, EntityId my_area, KASense& s) const;
+  EntityChange self_change(const Entity& me) const;
+  // The steps of end_step(): the actions accepted (the rest counted as rejected, comms queued), applied.
+  std::vector<const Message*> accept_commands(const std::vector<KernelCommand>& commands);
+  void apply_actions(const std::vector<const Message*>& actions, StepReport& rep);
   bool apply_extinguish(const AKExtinguish& e);
   void apply_move(const AKMove& m);
   void apply_rescue(const AKRescue& r);

@@ -16,8 +16,10 @@
 #define RCRS_DEFAULT_MAP_DIR "maps/small"
 #endif
 
-int main(int argc, char** argv) {
-  CLI::App app{"rcrs-mini-kernel: a loopback RCRS kernel (protobuf protocol v2) with its own fire model"};
+namespace {
+
+// The command line.
+struct CliOptions {
   std::string map_dir = RCRS_DEFAULT_MAP_DIR;
   std::vector<std::string> config_files;
   rcrs::kernel::ServerOptions so;
@@ -25,72 +27,89 @@ int main(int argc, char** argv) {
   std::optional<int> steps, think, ignore_until, connect_time;
   std::optional<std::int64_t> seed;
   std::string log_level = "info";
-  app.add_option("--map", map_dir, "map folder with map.gml and scenario.xml (or a map/ subfolder)");
-  app.add_option("--port", port, "TCP port (0 = ephemeral, printed)")->check(CLI::Range(0, 65535));
-  app.add_option("--bind", so.bind, "listen address (loopback only unless --allow-remote)");
-  app.add_flag("--allow-remote", so.allow_remote, "allow a non-loopback --bind address");
-  app.add_option("--steps", steps, "kernel.timesteps (default 300)")->check(CLI::PositiveNumber);
-  app.add_option("--think-time", think, "kernel.agents.think-time, ms (default 1000)")
+};
+
+void add_options(CLI::App& app, CliOptions& o) {
+  app.add_option("--map", o.map_dir, "map folder with map.gml and scenario.xml (or a map/ subfolder)");
+  app.add_option("--port", o.port, "TCP port (0 = ephemeral, printed)")->check(CLI::Range(0, 65535));
+  app.add_option("--bind", o.so.bind, "listen address (loopback only unless --allow-remote)");
+  app.add_flag("--allow-remote", o.so.allow_remote, "allow a non-loopback --bind address");
+  app.add_option("--steps", o.steps, "kernel.timesteps (default 300)")->check(CLI::PositiveNumber);
+  app.add_option("--think-time", o.think, "kernel.agents.think-time, ms (default 1000)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--ignore-until", ignore_until, "kernel.agents.ignoreuntil (default 3)");
-  app.add_option("--connect-time", connect_time, "kernel.startup.connect-time, ms (default 300000)")
+  app.add_option("--ignore-until", o.ignore_until, "kernel.agents.ignoreuntil (default 3)");
+  app.add_option("--connect-time", o.connect_time, "kernel.startup.connect-time, ms (default 300000)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--seed", seed, "random.seed: fire model jitter and comms noise (default 1023)");
-  app.add_option("-c,--config", config_files,
+  app.add_option("--seed", o.seed, "random.seed: fire model jitter and comms noise (default 1023)");
+  app.add_option("-c,--config", o.config_files,
                  "config file(s), `key: value` per line, # comments (repeatable)");
-  app.add_flag("--fast", so.fast, "end a step as soon as every agent has sent an action");
-  app.add_option("--fast-grace", so.fast_grace_ms,
+  app.add_flag("--fast", o.so.fast, "end a step as soon as every agent has sent an action");
+  app.add_option("--fast-grace", o.so.fast_grace_ms,
                  "with --fast: ms to wait after the last action for trailing Speak/Subscribe (default 20)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--max-connections", so.max_connections,
+  app.add_option("--max-connections", o.so.max_connections,
                  "most connections open at once; beyond it KAConnectError (default 0: 2 x slots + 16)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--score-csv", so.score_csv, "write the score after every step to this CSV");
-  app.add_option("--summary", so.summary,
+  app.add_option("--score-csv", o.so.score_csv, "write the score after every step to this CSV");
+  app.add_option("--summary", o.so.summary,
                  "write a JSON summary (score, rejected commands by reason, timing)");
-  app.add_option("--record", so.record,
+  app.add_option("--record", o.so.record,
                  "write the game (per-step changes, extinguish commands, score) as JSON lines for rcrs-replay");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
+  app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, off");
+}
+
+// The config files, then the command line's overrides; the server options that come from the config.
+rcrs::kernel::KernelConfig make_config(CliOptions& o) {
+  rcrs::kernel::KernelConfig config;
+  for (const auto& f : o.config_files) config.load_file(f);
+  if (o.steps) config.set("kernel.timesteps", std::to_string(*o.steps));
+  if (o.think) config.set("kernel.agents.think-time", std::to_string(*o.think));
+  if (o.ignore_until) config.set("kernel.agents.ignoreuntil", std::to_string(*o.ignore_until));
+  if (o.connect_time) config.set("kernel.startup.connect-time", std::to_string(*o.connect_time));
+  if (o.seed) config.set("random.seed", std::to_string(*o.seed));
+  o.so.port = static_cast<std::uint16_t>(o.port);
+  o.so.record_map = std::filesystem::absolute(o.map_dir);
+  o.so.steps = static_cast<int>(config.get_int("kernel.timesteps", 300));
+  o.so.think_time_ms = static_cast<int>(config.get_int("kernel.agents.think-time", 1000));
+  o.so.connect_time_ms = static_cast<int>(config.get_int("kernel.startup.connect-time", 300000));
+  return config;
+}
+
+void print_summary(const rcrs::kernel::RunSummary& s, const rcrs::kernel::KernelEngine& engine) {
+  std::printf("steps run: %d\nfinal score: %.6f\nagents acknowledged: %d, connect errors: %d, dropped: %zu\n",
+              s.steps_run, s.final_score, s.agents_acknowledged, s.connect_errors, s.dropped.size());
+  for (const auto& d : s.dropped) {
+    if (d.agent != 0) {
+      std::printf("  dropped agent %d at t=%d: %s\n", d.agent, d.time, d.reason.c_str());
+    } else {
+      std::printf("  closed connection from %s (never an agent) at t=%d: %s\n", d.remote.c_str(), d.time,
+                  d.reason.c_str());
+    }
+  }
+  std::printf("rejected commands by reason:\n%s", engine.counters().to_text().c_str());
+  std::printf("kernel CPU per step: mean %.3f ms, max %.3f ms (kernel thread; wall %.1f ms incl. think time)\n",
+              s.timing.cpu_ms_mean, s.timing.cpu_ms_max, s.timing.wall_ms_mean);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rcrs-mini-kernel: a loopback RCRS kernel (protobuf protocol v2) with its own fire model"};
+  CliOptions o;
+  add_options(app, o);
   CLI11_PARSE(app, argc, argv);
 
   auto log = spdlog::stderr_color_mt("kernel");
-  log->set_level(spdlog::level::from_str(log_level));
+  log->set_level(spdlog::level::from_str(o.log_level));
   log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   try {
-    rcrs::kernel::KernelConfig config;
-    for (const auto& f : config_files) config.load_file(f);
-    if (steps) config.set("kernel.timesteps", std::to_string(*steps));
-    if (think) config.set("kernel.agents.think-time", std::to_string(*think));
-    if (ignore_until) config.set("kernel.agents.ignoreuntil", std::to_string(*ignore_until));
-    if (connect_time) config.set("kernel.startup.connect-time", std::to_string(*connect_time));
-    if (seed) config.set("random.seed", std::to_string(*seed));
-    so.port = static_cast<std::uint16_t>(port);
-    so.record_map = std::filesystem::absolute(map_dir);
-    so.steps = static_cast<int>(config.get_int("kernel.timesteps", 300));
-    so.think_time_ms = static_cast<int>(config.get_int("kernel.agents.think-time", 1000));
-    so.connect_time_ms = static_cast<int>(config.get_int("kernel.startup.connect-time", 300000));
-
-    rcrs::kernel::KernelEngine engine(rcrs::kernel::load_kernel_scenario(map_dir, config), config, log);
-    rcrs::kernel::KernelServer server(engine, so, log);
-    std::printf("rcrs-mini-kernel listening on %s:%u (map %s, %zu agent slot(s))\n", so.bind.c_str(),
-                static_cast<unsigned>(server.port()), map_dir.c_str(), engine.agents().size());
+    const rcrs::kernel::KernelConfig config = make_config(o);
+    rcrs::kernel::KernelEngine engine(rcrs::kernel::load_kernel_scenario(o.map_dir, config), config, log);
+    rcrs::kernel::KernelServer server(engine, o.so, log);
+    std::printf("rcrs-mini-kernel listening on %s:%u (map %s, %zu agent slot(s))\n", o.so.bind.c_str(),
+                static_cast<unsigned>(server.port()), o.map_dir.c_str(), engine.agents().size());
     std::fflush(stdout);
-    rcrs::kernel::RunSummary s = server.run();
-    std::printf(
-        "steps run: %d\nfinal score: %.6f\nagents acknowledged: %d, connect errors: %d, dropped: %zu\n",
-        s.steps_run, s.final_score, s.agents_acknowledged, s.connect_errors, s.dropped.size());
-    for (const auto& d : s.dropped) {
-      if (d.agent != 0) {
-        std::printf("  dropped agent %d at t=%d: %s\n", d.agent, d.time, d.reason.c_str());
-      } else {
-        std::printf("  closed connection from %s (never an agent) at t=%d: %s\n", d.remote.c_str(), d.time,
-                    d.reason.c_str());
-      }
-    }
-    std::printf("rejected commands by reason:\n%s", engine.counters().to_text().c_str());
-    std::printf(
-        "kernel CPU per step: mean %.3f ms, max %.3f ms (kernel thread; wall %.1f ms incl. think time)\n",
-        s.timing.cpu_ms_mean, s.timing.cpu_ms_max, s.timing.wall_ms_mean);
+    print_summary(server.run(), engine);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rcrs-mini-kernel: %s\n", e.what());

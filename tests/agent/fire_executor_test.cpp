@@ -7,6 +7,8 @@
 namespace rcrs::agent {
 namespace {
 
+constexpr int kMaxSum = planner::kRcrsWaterPerAgentStep;  // fire.extinguish.max-sum
+
 using testing::chain_world;
 using testing::see_building;
 using testing::see_self;
@@ -28,14 +30,14 @@ struct Fixture {
 
 TEST(FireExecutor, ExtinguishesInRangeWithMinOfMaxSumAndTank) {
   Fixture f;
-  FireExecutor ex(&f.router, FireRules{3000, 50000, 15000}, ExecutorSettings{});
+  FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
   f.place(1, 0, 0, 15000);
   auto a = ex.act(f.world, 102, 0);  // (20 m, 15 m): 25 m away
   ASSERT_EQ(a.kind, FireAction::Kind::kExtinguish);
   EXPECT_EQ(a.target, 102);
-  EXPECT_EQ(a.water, 3000);
+  EXPECT_EQ(a.water, kMaxSum);
   f.place(1, 0, 0, 1200);
-  ex = FireExecutor(&f.router, FireRules{3000, 50000, 15000}, ExecutorSettings{0.0, 0.9, 0.9, 18000});
+  ex = FireExecutor(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{0.0, 0.9, 0.9, 18000});
   a = ex.act(f.world, 102, 0);
   ASSERT_EQ(a.kind, FireAction::Kind::kExtinguish);
   EXPECT_EQ(a.water, 1200);  // min(max-sum, tank)
@@ -52,7 +54,7 @@ TEST(FireExecutor, RangeIsExactOnTheCentroidDistance) {
 
 TEST(FireExecutor, MovesIntoRangeAlongRoads) {
   Fixture f;
-  FireExecutor ex(&f.router, FireRules{3000, 20000, 15000}, ExecutorSettings{});
+  FireExecutor ex(&f.router, FireRules{kMaxSum, 20000, 15000}, ExecutorSettings{});
   f.place(1, 0, 0, 15000);
   const auto a = ex.act(f.world, 105, 0);  // (80 m, 15 m)
   ASSERT_EQ(a.kind, FireAction::Kind::kMove);
@@ -74,7 +76,7 @@ TEST(FireExecutor, NeverExtinguishesWithoutWaterOrANonBuilding) {
 
 TEST(FireExecutor, RefillsAtTheRefugeAndRestsUntilFull) {
   Fixture f;
-  FireExecutor ex(&f.router, FireRules{3000, 30000, 15000}, ExecutorSettings{0.25, 0.9, 0.9, 18000});
+  FireExecutor ex(&f.router, FireRules{kMaxSum, 30000, 15000}, ExecutorSettings{0.25, 0.9, 0.9, 18000});
   f.place(1, 0, 0, 1000);
   auto a = ex.act(f.world, 0, 0);
   ASSERT_EQ(a.kind, FireAction::Kind::kMove);
@@ -103,7 +105,7 @@ TEST(FireExecutor, SearchesTowardsAGoal) {
 
 TEST(FireExecutor, AMoveWithoutProgressIsReroutedThenTheBrigadeSpraysWhatIsInRange) {
   Fixture f;
-  FireExecutor ex(&f.router, FireRules{3000, 20000, 15000}, ExecutorSettings{});
+  FireExecutor ex(&f.router, FireRules{kMaxSum, 20000, 15000}, ExecutorSettings{});
   ChangeSet cs;
   cs.changes = {see_building(101, 1), see_building(105, 1)};
   f.world.apply_sense(3, cs);
@@ -134,7 +136,7 @@ TEST(FireExecutor, AMoveWithoutProgressIsReroutedThenTheBrigadeSpraysWhatIsInRan
 
 TEST(FireExecutor, AFireInRangeIsSprayedBeforeWalkingToTheTarget) {
   Fixture f;
-  FireExecutor ex(&f.router, FireRules{3000, 30000, 15000}, ExecutorSettings{});
+  FireExecutor ex(&f.router, FireRules{kMaxSum, 30000, 15000}, ExecutorSettings{});
   ChangeSet cs;
   cs.changes = {see_building(101, 1), see_building(102, 2), see_building(105, 1)};
   f.world.apply_sense(3, cs);
@@ -156,7 +158,7 @@ TEST(FireExecutor, AFireInRangeIsSprayedBeforeWalkingToTheTarget) {
 
 TEST(FireExecutor, ABuriedBrigadeRests) {
   Fixture f;
-  FireExecutor ex(&f.router, FireRules{3000, 50000, 15000}, ExecutorSettings{});
+  FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
   ChangeSet cs;
   EntityChange me = see_self(301, 1, 0, 0, 15000);
   me.properties.push_back(Property{urn::prop::kBuriedness, 20});
