@@ -13,7 +13,9 @@ rcrs_add_library(agent_core
     fire_station_agent.cpp
     launcher.cpp
     radio_codec.cpp
+    radio_room.cpp
     search_planner.cpp
+    target_selector.cpp
     team_context.cpp
     team_planner.cpp
     world_model.cpp

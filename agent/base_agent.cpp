@@ -2,27 +2,18 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
+#include <stdexcept>
 
 #include "rcrs_protocol/logging.h"
 
 namespace rcrs::agent {
 
 const char* to_string(AgentEnd end) {
-  switch (end) {
-    case AgentEnd::kRunning:
-      return "running";
-    case AgentEnd::kShutdown:
-      return "shutdown";
-    case AgentEnd::kNoMoreAgents:
-      return "no more agents";
-    case AgentEnd::kRefused:
-      return "refused";
-    case AgentEnd::kKernelGone:
-      return "kernel gone";
-    case AgentEnd::kGarbage:
-      return "garbage";
-  }
-  return "?";
+  static constexpr const char* kNames[] = {"running", "shutdown", "no more agents", "refused", "kernel gone",
+                                           "garbage"};
+  const auto i = static_cast<std::size_t>(end);
+  return i < std::size(kNames) ? kNames[i] : "?";
 }
 
 namespace {
@@ -207,74 +198,92 @@ void BaseAgent::on_close() {
 void BaseAgent::on_message(Message message) {
   if (finished()) return;
   if (auto* ok = std::get_if<KAConnectOK>(&message)) {
-    if (ok->request_id != request_id_) return;  // someone else's reply (shared socket)
-    if (connected_) {
-      finish(AgentEnd::kGarbage, "a second KAConnectOK");
-      link_->close();
-      return;
-    }
-    id_ = ok->agent_id;
-    last_sense_ = std::chrono::steady_clock::now();
-    kernel_config_ = ok->config;
-    clamp_kernel_config(kernel_config_, *log_, prefix());
-    ok->config = kernel_config_;  // handle_start() reads the clamped values too
-    ignore_until_ = kernel_config_.try_int("kernel.agents.ignoreuntil").value_or(3);
-    think_time_ms_ =
-        kernel_config_.try_int("kernel.agents.think-time").value_or(context_->settings.think_time_ms);
-    context_->budget.configure(context_->settings.think_share * think_time_ms_, context_->planning_agents);
-    try {
-      const AgentSettings& st = context_->settings;
-      world_ = WorldModel(id_, ok->entities,
-                          WorldModelSettings{st.report_max_age, st.confidence_half_life, st.los_range_mm});
-      // The world model holds its own copy now: free the message's entities before the subclass builds the
-      // planning data, so the two are never alive at once (memory stays proportional to the world). Their
-      // count stays, as empty placeholders, for whoever logs it.
-      const std::size_t entity_count = ok->entities.size();
-      std::vector<Entity>().swap(ok->entities);
-      ok->entities.resize(entity_count);
-      handle_start(*ok);
-    } catch (const std::exception& e) {
-      finish(AgentEnd::kGarbage, std::string("cannot use KAConnectOK: ") + e.what());
-      link_->close();
-      return;
-    }
-    AKAcknowledge ack;
-    ack.request_id = request_id_;
-    ack.agent_id = id_;
-    link_->send(ack);
-    connected_ = true;
-    log_->info("{}: connected (think-time {} ms, ignore-until {})", prefix(), think_time_ms_, ignore_until_);
-    if (on_connected) on_connected(*this);
-    return;
-  }
-  if (auto* err = std::get_if<KAConnectError>(&message)) {
-    if (err->request_id != request_id_ && err->request_id != 0) return;
-    const bool no_more = err->reason.find("No more agents") != std::string::npos;
-    finish(no_more ? AgentEnd::kNoMoreAgents : AgentEnd::kRefused,
-           "kernel refused the connection: " + err->reason);
-    link_->close();
-    return;
-  }
-  if (auto* s = std::get_if<KASense>(&message)) {
-    if (!connected_) {
-      finish(AgentEnd::kGarbage, "KASense before KAConnectOK");
-      link_->close();
-      return;
-    }
-    if (s->agent_id != id_) return;  // addressed to another agent
-    if (s->time <= cycle_) {
-      log_->warn("{}: ignoring KASense for old cycle {}", prefix(), s->time);
-      return;
-    }
-    sense(*s);
-    return;
-  }
-  if (std::holds_alternative<Shutdown>(message)) {
+    if (ok->request_id == request_id_) connected(*ok);  // else someone else's reply (shared socket)
+  } else if (const auto* err = std::get_if<KAConnectError>(&message)) {
+    if (err->request_id == request_id_ || err->request_id == 0) refused(*err);
+  } else if (const auto* s = std::get_if<KASense>(&message)) {
+    sensed(*s);
+  } else if (std::holds_alternative<Shutdown>(message)) {
     finish(AgentEnd::kShutdown, "Shutdown received");
     link_->close();
+  } else {
+    log_->debug("{}: ignoring {}", prefix(), message_name(message));
+  }
+}
+
+void BaseAgent::connected(KAConnectOK& ok) {
+  if (connected_) {
+    finish(AgentEnd::kGarbage, "a second KAConnectOK");
+    link_->close();
     return;
   }
-  log_->debug("{}: ignoring {}", prefix(), message_name(message));
+  id_ = ok.agent_id;
+  last_sense_ = std::chrono::steady_clock::now();
+  kernel_config_ = ok.config;
+  clamp_kernel_config(kernel_config_, *log_, prefix());
+  ok.config = kernel_config_;  // handle_start() reads the clamped values too
+  ignore_until_ = kernel_config_.try_int("kernel.agents.ignoreuntil").value_or(3);
+  think_time_ms_ =
+      kernel_config_.try_int("kernel.agents.think-time").value_or(context_->settings.think_time_ms);
+  context_->budget.configure(context_->settings.think_share * think_time_ms_, context_->planning_agents);
+  try {
+    set_up(ok);
+  } catch (const std::exception& e) {
+    finish(AgentEnd::kGarbage, std::string("cannot use KAConnectOK: ") + e.what());
+    link_->close();
+    return;
+  }
+  AKAcknowledge ack;
+  ack.request_id = request_id_;
+  ack.agent_id = id_;
+  link_->send(ack);
+  connected_ = true;
+  log_->info("{}: connected (think-time {} ms, ignore-until {})", prefix(), think_time_ms_, ignore_until_);
+  if (on_connected) on_connected(*this);
+}
+
+void BaseAgent::set_up(KAConnectOK& ok) {
+  const AgentSettings& st = context_->settings;
+  world_ = WorldModel(id_, ok.entities, WorldModelSettings{st.report_max_age, st.confidence_half_life, st.los_range_mm});
+  // The world model holds its own copy now: free the message's entities before the planning data is built,
+  // so the two are never alive at once (memory stays proportional to the world). Their count stays, as empty
+  // placeholders, for whoever logs it.
+  const std::size_t entity_count = ok.entities.size();
+  std::vector<Entity>().swap(ok.entities);
+  ok.entities.resize(entity_count);
+  const Entity* me = world_.entity(id_);
+  const auto types = requested_types();
+  if (me == nullptr || std::find(types.begin(), types.end(), me->urn()) == types.end()) {
+    throw std::runtime_error("agent " + std::to_string(id_) + " is not a fire " + role_ + " of the world");
+  }
+  setup_ = make_planning_setup();
+  const RadioSetup radio = read_radio_setup(kernel_config_, st.radio_channel);
+  hearing_ = RadioHearing(&setup_.map->codec, radio.channel);
+  reporter_ = RadioReporter(&setup_.map->codec, radio);
+  if (radio.channel == 0) log_->warn("{}: no radio channel in the kernel config: no reports, no assignments", prefix());
+  log_->debug("{}: {} entities, {} brigades, radio channel {} ({} bytes)", prefix(), entity_count,
+              world_.brigades().size(), radio.channel, radio.bandwidth);
+  handle_start(ok);
+}
+
+void BaseAgent::refused(const KAConnectError& err) {
+  const bool no_more = err.reason.find("No more agents") != std::string::npos;
+  finish(no_more ? AgentEnd::kNoMoreAgents : AgentEnd::kRefused, "kernel refused the connection: " + err.reason);
+  link_->close();
+}
+
+void BaseAgent::sensed(const KASense& s) {
+  if (!connected_) {
+    finish(AgentEnd::kGarbage, "KASense before KAConnectOK");
+    link_->close();
+    return;
+  }
+  if (s.agent_id != id_) return;  // addressed to another agent
+  if (s.time <= cycle_) {
+    log_->warn("{}: ignoring KASense for old cycle {}", prefix(), s.time);
+    return;
+  }
+  sense(s);
 }
 
 bool BaseAgent::check_sense_wait(std::chrono::steady_clock::time_point now) {
@@ -295,47 +304,77 @@ void BaseAgent::sense(const KASense& s) {
   context_->budget.begin(s.time);
   cycle_ = s.time;
   world_.apply_sense(s.time, s.updates);
+  hearing_.hear(s, world_);
+  if (s.time >= ignore_until_) send_cycle(run_cycle(s.time, start), s.time);  // nothing before it counts (§0.5)
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  context_->add_think(s.time, ms);
+  context_->budget.end();
+}
+
+CycleOutput BaseAgent::run_cycle(int t, std::chrono::steady_clock::time_point start) {
+  record_ = DecisionRecord{};
+  record_.cycle = t;
+  record_.agent = id_;
+  record_.role = role_;
+  record_.status = "-";
   CycleOutput out;
   try {
-    out = handle_sense(s);
+    out.action = decide();
+    if (listens() && radio().channel > 0 && !subscribed_) {
+      out.extras.push_back(AKSubscribe{.agent_id = 0, .time = 0, .channels = {radio().channel}});
+      subscribed_ = true;
+    }
+    for (auto& m : communicate()) out.extras.push_back(std::move(m));
   } catch (const std::exception& e) {
     // A bug in one cycle must still leave a safe command (style.md §8).
     log_->error("{}: cycle failed: {}", prefix(), e.what());
     out = CycleOutput{};
     out.action = AKRest{};
+    return out;
   }
-  if (s.time >= ignore_until_) {  // nothing sent before it matters (§0.5)
-    // Exactly one action per cycle (§0.6). Speak/Subscribe are not actions; by default they are written
-    // before the action, because a fast command collector may close the step as soon as the last action
-    // arrives.
-    std::vector<Message> extras;
-    for (auto& m : out.extras) {
-      if (is_action_command(m)) {
-        log_->error("{}: second action {} dropped", prefix(), message_name(m));
-        continue;
-      }
-      extras.push_back(std::move(m));
-    }
-    const bool speak_first = context_->settings.speak_first;
-    if (speak_first) {
-      for (auto& m : extras) stamp_and_send(std::move(m), s.time);
-    }
-    if (out.action) {
-      if (is_action_command(*out.action)) {
-        stamp_and_send(std::move(*out.action), s.time);
-        ++actions_sent_;
-      } else {
-        log_->error("{}: action slot holds {}: not sent", prefix(), message_name(*out.action));
-      }
-    }
-    if (!speak_first) {
-      for (auto& m : extras) stamp_and_send(std::move(m), s.time);
-    }
-  }
-  const double ms =
+  note_beliefs(record_, world_);
+  record_.think_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  context_->add_think(s.time, ms);
-  context_->budget.end();
+  if (context_->decisions) context_->decisions->write(record_);
+  log_->debug("{}: {} target {} ({}), mode {}, plan {} {:.1f} ms, {} fires, {} radio bytes", prefix(),
+              record_.action, record_.target, record_.why, record_.mode, record_.status, record_.plan_ms,
+              record_.fires, record_.radio_bytes);
+  return out;
+}
+
+std::vector<Message> BaseAgent::say(std::optional<AKSpeak> speak) {
+  if (!speak) return {};
+  record_.radio_bytes = static_cast<int>(speak->message.size());
+  return {std::move(*speak)};
+}
+
+void BaseAgent::send_cycle(CycleOutput out, int t) {
+  // Exactly one action per cycle (§0.6). Subscribe/Speak are not actions; by default they are written before
+  // the action, because a fast command collector may close the step as soon as the last action arrives.
+  std::vector<Message> extras;
+  for (auto& m : out.extras) {
+    if (is_action_command(m)) {
+      log_->error("{}: second action {} dropped", prefix(), message_name(m));
+      continue;
+    }
+    extras.push_back(std::move(m));
+  }
+  const bool speak_first = context_->settings.speak_first;
+  if (speak_first) {
+    for (auto& m : extras) stamp_and_send(std::move(m), t);
+  }
+  if (out.action) {
+    if (is_action_command(*out.action)) {
+      stamp_and_send(std::move(*out.action), t);
+      ++actions_sent_;
+    } else {
+      log_->error("{}: action slot holds {}: not sent", prefix(), message_name(*out.action));
+    }
+  }
+  if (!speak_first) {
+    for (auto& m : extras) stamp_and_send(std::move(m), t);
+  }
 }
 
 void BaseAgent::stamp_and_send(Message m, int t) {

@@ -3,6 +3,12 @@
 /// sequence of rcrs-protocol.md §6 (AKConnect → KAConnectOK/Error → AKAcknowledge → KASense… → Shutdown) and
 /// calls override points; FireBrigadeAgent and FireStationAgent are siblings below it.
 ///
+/// Each cycle the base folds every sensor into the world model first — the kernel's change set, then the
+/// radio heard on the team's channel (brigades' reports into the world model, the newest station assignment
+/// kept for whoever follows it) — and only then asks the subclass: `decide()` for the cycle's one action,
+/// `communicate()` for what it speaks. It subscribes to the radio channel once, writes the cycle's decision
+/// record (the subclass fills it) and measures the cycle's handling time once.
+///
 /// The base enforces the wire rules every subclass would otherwise have to remember: nothing is sent for a
 /// cycle before `kernel.agents.ignoreuntil` (§0.5), exactly one action command per cycle and sent first, then
 /// Speak/Subscribe (§0.6), every command stamped with the agent id and the sensed t (§5.7), senses for other
@@ -19,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "agent/decision_log.h"
+#include "agent/radio_room.h"
 #include "agent/team_context.h"
 #include "agent/team_planner.h"
 #include "agent/world_model.h"
@@ -47,14 +55,6 @@ struct AgentExit {
   std::string reason;                 ///< Human-readable reason.
 };
 
-/// The radio set-up read from the kernel config (§9, §11).
-struct RadioSetup {
-  int channel = 0;      ///< Radio channel used (≥ 1), 0 = no radio.
-  int bandwidth = 0;    ///< Bytes per step on that channel for the whole team.
-  int max_platoon = 1;  ///< comms.channels.max.platoon.
-  int max_centre = 2;   ///< comms.channels.max.centre.
-};
-
 /// Reads the radio set-up; `wanted` > 0 picks that channel if it is a radio channel. Counts are clamped to
 /// the limits of clamp_kernel_config() (so a huge comms.channels.count costs nothing).
 RadioSetup read_radio_setup(const Config& config, int wanted);
@@ -68,10 +68,10 @@ inline constexpr int kMaxChannels = 256;
 /// keys were changed.
 int clamp_kernel_config(Config& config, spdlog::logger& log, const std::string& prefix);
 
-/// What a subclass answers for one cycle.
+/// What an agent sends for one cycle.
 struct CycleOutput {
-  std::optional<Message> action;  ///< The one action command (Rest, Move, Extinguish), sent first.
-  std::vector<Message> extras;    ///< Speak / Subscribe, sent after the action.
+  std::optional<Message> action;  ///< The one action command (Rest, Move, Extinguish).
+  std::vector<Message> extras;    ///< Subscribe / Speak.
 };
 
 /// Base agent with override points.
@@ -116,10 +116,16 @@ class BaseAgent {
   // ---- override points ----
   /// Entity types requested in AKConnect, in order of preference.
   virtual std::vector<std::int32_t> requested_types() const = 0;
-  /// After KAConnectOK: build the world model and everything static. Throwing ends the agent (garbage).
+  /// After KAConnectOK, once the world model, the planning data and the radio are set up: build what else
+  /// is static. Throwing ends the agent (garbage).
   virtual void handle_start(const KAConnectOK& ok) = 0;
-  /// One cycle (t ≥ ignore-until only): the world model is already merged with the sense.
-  virtual CycleOutput handle_sense(const KASense& sense) = 0;
+  /// The cycle's one action (t ≥ ignore-until only): the world model already holds the sense and the radio
+  /// heard; fill record() with the decision. Throwing makes the cycle's command a Rest.
+  virtual Message decide() = 0;
+  /// What to speak this cycle (Speak messages; called after decide()). Subscribing is the base's.
+  virtual std::vector<Message> communicate() = 0;
+  /// True when the agent subscribes to the team's radio channel (once, in its first cycle that counts).
+  virtual bool listens() const { return true; }
   /// The session ended (optional).
   virtual void handle_exit() {}
 
@@ -141,23 +147,44 @@ class BaseAgent {
   /// "fb 123 c45" for log lines.
   std::string prefix() const;
 
+  /// The shared map data: planning graph, router and radio codec (valid after KAConnectOK).
+  const MapData& map() const { return *setup_.map; }
+  /// The kernel's extinguish and tank rules (fire.extinguish.*, fire.tank.maximum).
+  const FireRules& rules() const { return setup_.rules; }
+  /// This agent's team planner over map().graph.
+  TeamPlanner& planner() { return *setup_.planner; }
+  /// The radio set-up of the kernel config.
+  const RadioSetup& radio() const { return reporter_.radio(); }
+  /// The radio heard so far (the newest station assignment, reports counted).
+  const RadioHearing& hearing() const { return hearing_; }
+  /// Encodes what this agent speaks within a byte budget.
+  const RadioReporter& reporter() const { return reporter_; }
+  /// The decision record of the cycle being decided (cycle, agent and role filled; written by the base).
+  DecisionRecord& record() { return record_; }
+  /// The Speak to send, if any, as communicate()'s answer; its size goes into the record.
+  std::vector<Message> say(std::optional<AKSpeak> speak);
+
+ private:
   /// What brigades and the station both build at start-up: the shared map data, the kernel's fire rules
-  /// (fire.extinguish.*, fire.tank.maximum) and a team planner configured from the settings.
+  /// and a team planner configured from the settings.
   struct PlanningSetup {
     std::shared_ptr<const MapData> map;    ///< Planning graph, router and codec of this map.
     FireRules rules;                       ///< The kernel's extinguish and tank rules.
     std::unique_ptr<TeamPlanner> planner;  ///< The team planner over `map->graph`.
   };
-  /// Builds the PlanningSetup from the world model, the kernel config and the settings (after KAConnectOK).
   PlanningSetup make_planning_setup();
-
- private:
+  void connected(KAConnectOK& ok);
+  void set_up(KAConnectOK& ok);
+  void refused(const KAConnectError& err);
+  void sensed(const KASense& s);
   void on_open();
   void on_message(Message message);
   void on_error(boost::system::error_code ec, const std::string& what);
   void on_close();
   void finish(AgentEnd end, std::string reason);
   void sense(const KASense& s);
+  CycleOutput run_cycle(int t, std::chrono::steady_clock::time_point start);
+  void send_cycle(CycleOutput out, int t);
   void stamp_and_send(Message m, int t);
 
   std::string role_;
@@ -171,10 +198,15 @@ class BaseAgent {
   int think_time_ms_ = 1000;
   int actions_sent_ = 0;
   bool connected_ = false;
+  bool subscribed_ = false;
   std::chrono::steady_clock::time_point last_sense_{};  // KAConnectOK, then each KASense
   std::chrono::steady_clock::time_point last_wait_warning_{};
   Config kernel_config_;
   WorldModel world_;
+  PlanningSetup setup_;
+  RadioHearing hearing_;
+  RadioReporter reporter_;
+  DecisionRecord record_;
   AgentExit exit_;
   std::string last_error_;
 };

@@ -42,6 +42,10 @@ std::string DecisionLog::to_json(const DecisionRecord& r) {
   j["believed_fires"] = r.believed_fires;
   if (r.water >= 0) j["water"] = r.water;
   if (r.position != 0) j["position"] = r.position;
+  if (r.plan_cluster) j["plan_cluster"] = *r.plan_cluster;
+  if (r.plan_fallback) j["plan_fallback"] = *r.plan_fallback;
+  if (r.plan_next != 0) j["plan_next"] = r.plan_next;
+  if (r.route_next != 0) j["route_next"] = r.route_next;
   return j.dump();
 }
 

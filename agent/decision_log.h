@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ struct DecisionRecord {
   std::vector<EntityId> believed_fires;               ///< Buildings the agent believes burning, ascending.
   int water = -1;                                     ///< Own tank as believed (brigades), −1: not written.
   EntityId position = 0;                              ///< Own area as believed (brigades), 0: not written.
+  /// Brigades whose own plan covered them: the task cluster it gave them (−1 none); not written otherwise.
+  std::optional<int> plan_cluster;
+  /// With plan_cluster: true when their plan entry came from the planner's greedy fallback.
+  std::optional<bool> plan_fallback;
+  EntityId plan_next = 0;   ///< With plan_cluster: the planner's next area for them (0: none, not written).
+  EntityId route_next = 0;  ///< A move's first step on the executor's own route (0: no move, not written).
 };
 
 class WorldModel;

@@ -1,18 +1,17 @@
 #pragma once
-/// @file A fire brigade (architecture.md, "The per-cycle path of one brigade"): merges its sense and the
-/// radio reports into its world model, picks its target — from the station's newest assignment in centre
-/// mode, else (decentralised, or no assignment for `centre.assignment-timeout` cycles) from the planner run
-/// for the whole team on its own model — executes it (extinguish / approach / refill / search), and reports
-/// what it sees on radio.
+/// @file A fire brigade (architecture.md, "The per-cycle path of one brigade"): with its sense and the radio
+/// reports already in its world model (the base folds them in), it picks its target (TargetSelector: its own
+/// plan first in centre mode, the station's newest assignment, the last target when the budget is spent, its
+/// own plan for the team otherwise), executes it (extinguish / approach / refill / search) and reports what it
+/// sees on radio within its share of the bandwidth.
 
 #include <memory>
 #include <optional>
 
 #include "agent/base_agent.h"
-#include "agent/decision_log.h"
 #include "agent/fire_executor.h"
 #include "agent/search_planner.h"
-#include "agent/team_planner.h"
+#include "agent/target_selector.h"
 
 namespace rcrs::agent {
 
@@ -26,31 +25,23 @@ class FireBrigadeAgent : public BaseAgent {
   /// True when this brigade follows a station's assignments (centre mode with a station on the map).
   bool centre_mode() const { return centre_; }
   /// Cycles in which the brigade planned for itself although in centre mode.
-  int fallback_cycles() const { return fallback_cycles_; }
+  int fallback_cycles() const { return selector_ ? selector_->fallback_cycles() : 0; }
   /// Cycles in which it followed an assignment.
-  int assigned_cycles() const { return assigned_cycles_; }
+  int assigned_cycles() const { return selector_ ? selector_->assigned_cycles() : 0; }
 
  protected:
   std::vector<std::int32_t> requested_types() const override;
   void handle_start(const KAConnectOK& ok) override;
-  CycleOutput handle_sense(const KASense& sense) override;
+  Message decide() override;
+  std::vector<Message> communicate() override;
 
  private:
-  void hear(const KASense& sense);
-  void plan_own(DecisionRecord& rec, EntityId& target, std::vector<EntityId>& searchers);
+  FireAction pursue(const TargetChoice& choice);
 
-  std::shared_ptr<const MapData> map_;
-  std::unique_ptr<TeamPlanner> planner_;
   std::unique_ptr<FireExecutor> executor_;
+  std::optional<TargetSelector> selector_;
   SearchPlanner search_;
-  RadioSetup radio_;
   bool centre_ = false;
-  bool subscribed_ = false;
-  std::optional<AssignmentMessage> assignment_;
-  int assignment_heard_at_ = -1;
-  EntityId last_target_ = 0;
-  int fallback_cycles_ = 0;
-  int assigned_cycles_ = 0;
 };
 
 }  // namespace rcrs::agent

@@ -99,6 +99,59 @@ EntityId FireExecutor::fire_in_range(const WorldModel& world, std::pair<std::int
   return best;
 }
 
+FireAction FireExecutor::moving(const AreaPath& path, const char* why, int now) {
+  last_move_at_ = now;
+  return move_along(path, why);
+}
+
+void FireExecutor::update_refill(const WorldModel& world, int water) {
+  const double tank = std::max(1, rules_.tank_max);
+  if (world.water_sources().empty()) {
+    refilling_ = false;
+  } else {
+    if (water < settings_.refill_low * tank) refilling_ = true;
+    if (refilling_ && water >= settings_.refill_full * tank) refilling_ = false;
+  }
+}
+
+std::optional<FireAction> FireExecutor::refill(const WorldModel& world, const Here& h) {
+  const auto& sources = world.water_sources();
+  if (std::binary_search(sources.begin(), sources.end(), h.pos)) {
+    FireAction rest;
+    rest.why = "refill";
+    return rest;
+  }
+  if (router_ != nullptr && !h.trapped) {
+    if (auto p = router_->path_to_any(h.pos, sources, h.avoid)) return moving(*p, "to water source", h.now);
+  }
+  refilling_ = false;  // no reachable source: carry on with what is left
+  return std::nullopt;
+}
+
+std::optional<FireAction> FireExecutor::approach(const WorldModel& world, const Here& h, EntityId target) {
+  const auto to = *world.xy(target);
+  if (!h.trapped) {
+    if (auto p = router_->path_to_range(h.pos, to.first, to.second, rules_.max_distance * settings_.range_margin,
+                                        h.avoid)) {
+      return moving(*p, stuck_ > 0 ? "approach target (re-routed)" : "approach target", h.now);
+    }
+  }
+  // The target cannot be reached (blocked, trapped): spray what burns within range instead.
+  if (const EntityId near = fire_in_range(world, h.xy); near != 0 && h.shot > 0) {
+    return spray(near, h.shot, "extinguish in range (target unreachable)");
+  }
+  return std::nullopt;
+}
+
+std::optional<FireAction> FireExecutor::search(const WorldModel& world, const Here& h, EntityId goal) {
+  if (goal == 0 || router_ == nullptr || h.trapped) return std::nullopt;
+  const auto g = world.xy(goal);
+  if (!g) return std::nullopt;
+  auto p = router_->path_to_range(h.pos, g->first, g->second, settings_.search_range_mm, h.avoid);
+  if (!p || p->areas.size() <= 1) return std::nullopt;
+  return moving(*p, "search", h.now);
+}
+
 FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId search_goal,
                              const std::vector<EntityId>& planned) {
   FireAction rest;
@@ -108,75 +161,36 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     rest.why = "no own position";
     return rest;
   }
-  const EntityId pos = *me->position();
-  const int now = world.now();
-  note_progress(pos, *xy, now);
+  Here h{*me->position(), *xy, world.now(), std::max(0, me->water().value_or(0)), 0, false, {}};
+  note_progress(h.pos, h.xy, h.now);
   if (world.self_immobile()) {
     rest.why = "buried";  // the kernel drops every command of a buried agent
     return rest;
   }
-  const bool trapped = trapped_until_ >= now;
-  const AreaPenalty avoid = [this, &world](EntityId a) { return penalty(world, a); };
-  auto moving = [&](FireAction a) {
-    last_move_at_ = now;
-    return a;
-  };
-  const int water = std::max(0, me->water().value_or(0));
-  const auto& sources = world.water_sources();
-  const bool at_source = std::binary_search(sources.begin(), sources.end(), pos);
-  const double tank = std::max(1, rules_.tank_max);
-
-  if (sources.empty()) {
-    refilling_ = false;
-  } else {
-    if (water < settings_.refill_low * tank) refilling_ = true;
-    if (refilling_ && water >= settings_.refill_full * tank) refilling_ = false;
-  }
-
+  h.trapped = trapped_until_ >= h.now;
+  h.avoid = [this, &world](EntityId a) { return penalty(world, a); };
+  h.shot = std::min(rules_.max_sum, h.water);
+  update_refill(world, h.water);
   const Entity* t = target != 0 ? world.entity(target) : nullptr;
   const bool target_ok = t != nullptr && urn::is_building_type(t->urn()) && world.xy(target).has_value();
-  const int shot = std::min(rules_.max_sum, water);
   // A target in range gets water whenever there is some, even while refilling (refill happens whatever the
   // action, §10.3, and the last water in the tank is best spent before the trip).
-  if (target_ok && shot > 0 && in_extinguish_range(world, *xy, target, rules_.max_distance)) {
-    return spray(target, shot, refilling_ ? "extinguish (then refill)" : "extinguish");
+  if (target_ok && h.shot > 0 && in_extinguish_range(world, h.xy, target, rules_.max_distance)) {
+    return spray(target, h.shot, refilling_ ? "extinguish (then refill)" : "extinguish");
   }
-  if (shot > 0 && !refilling_) {  // (a target in range was sprayed above)
-    if (const EntityId near = fire_in_range(world, *xy, &planned); near != 0) {
-      return spray(near, shot, "extinguish in range");
+  if (h.shot > 0 && !refilling_) {  // (a target in range was sprayed above)
+    if (const EntityId near = fire_in_range(world, h.xy, &planned); near != 0) {
+      return spray(near, h.shot, "extinguish in range");
     }
   }
   if (refilling_) {
-    if (at_source) {
-      rest.why = "refill";
-      return rest;
-    }
-    if (router_ != nullptr && !trapped) {
-      if (auto p = router_->path_to_any(pos, sources, avoid)) return moving(move_along(*p, "to water source"));
-    }
-    refilling_ = false;  // no reachable source: carry on with what is left
+    if (auto a = refill(world, h)) return *a;
   }
-  if (target_ok && water > 0 && router_ != nullptr) {
-    const auto to = *world.xy(target);
-    if (!trapped) {
-      if (auto p = router_->path_to_range(pos, to.first, to.second,
-                                          rules_.max_distance * settings_.range_margin, avoid)) {
-        return moving(move_along(*p, stuck_ > 0 ? "approach target (re-routed)" : "approach target"));
-      }
-    }
-    // The target cannot be reached (blocked, trapped): spray what burns within range instead.
-    if (const EntityId near = fire_in_range(world, *xy); near != 0 && shot > 0) {
-      return spray(near, shot, "extinguish in range (target unreachable)");
-    }
+  if (target_ok && h.water > 0 && router_ != nullptr) {
+    if (auto a = approach(world, h, target)) return *a;
   }
-  if (search_goal != 0 && router_ != nullptr && !trapped) {
-    if (const auto g = world.xy(search_goal)) {
-      if (auto p = router_->path_to_range(pos, g->first, g->second, settings_.search_range_mm, avoid)) {
-        if (p->areas.size() > 1) return moving(move_along(*p, "search"));
-      }
-    }
-  }
-  rest.why = water == 0 && sources.empty() ? "tank empty" : "idle";
+  if (auto a = search(world, h, search_goal)) return *a;
+  rest.why = h.water == 0 && world.water_sources().empty() ? "tank empty" : "idle";
   return rest;
 }
 

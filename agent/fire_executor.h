@@ -6,6 +6,7 @@
 /// there until it is full enough (§10.3); search when there is nothing to do.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -73,6 +74,21 @@ class FireExecutor {
   const FireRules& rules() const { return rules_; }
 
  private:
+  /// Where the brigade stands this cycle and what it carries.
+  struct Here {
+    EntityId pos = 0;
+    std::pair<std::int64_t, std::int64_t> xy{0, 0};
+    int now = 0;
+    int water = 0;
+    int shot = 0;  // water for one extinguish: min(max-sum, tank)
+    bool trapped = false;
+    AreaPenalty avoid;
+  };
+  void update_refill(const WorldModel& world, int water);
+  std::optional<FireAction> refill(const WorldModel& world, const Here& h);
+  std::optional<FireAction> approach(const WorldModel& world, const Here& h, EntityId target);
+  std::optional<FireAction> search(const WorldModel& world, const Here& h, EntityId goal);
+  FireAction moving(const AreaPath& path, const char* why, int now);
   FireAction move_along(const AreaPath& path, const char* why);
   void note_progress(EntityId pos, std::pair<std::int64_t, std::int64_t> xy, int now);
   double penalty(const WorldModel& world, EntityId area) const;

@@ -1,11 +1,12 @@
 #pragma once
-/// @file The fire station (centre mode, architecture.md): merges the brigades' radio reports into its world
-/// model, runs the planner for all brigades every cycle and speaks the assignments; its own action is Rest.
+/// @file The fire station (centre mode, architecture.md): with the brigades' radio reports already in its
+/// world model (the base folds them in), it runs the planner for all brigades every cycle and speaks the
+/// assignments; its own action is Rest. In decentralised mode it only rests and does not listen.
 
 #include <memory>
+#include <optional>
 
 #include "agent/base_agent.h"
-#include "agent/team_planner.h"
 
 namespace rcrs::agent {
 
@@ -19,21 +20,19 @@ class FireStationAgent : public BaseAgent {
   /// Assignment messages spoken so far.
   int assignments_sent() const { return assignments_sent_; }
   /// Radio reports merged so far.
-  int reports_heard() const { return reports_heard_; }
+  int reports_heard() const { return hearing().reports_heard(); }
 
  protected:
   std::vector<std::int32_t> requested_types() const override;
   void handle_start(const KAConnectOK& ok) override;
-  CycleOutput handle_sense(const KASense& sense) override;
+  Message decide() override;
+  std::vector<Message> communicate() override;
+  bool listens() const override { return centre_; }
 
  private:
-  std::shared_ptr<const MapData> map_;
-  std::unique_ptr<TeamPlanner> planner_;
-  RadioSetup radio_;
-  bool subscribed_ = false;
+  std::optional<TeamPlan> plan_;  // this cycle's plan for the team, when the station planned
   bool centre_ = true;
   int assignments_sent_ = 0;
-  int reports_heard_ = 0;
 };
 
 }  // namespace rcrs::agent

@@ -47,21 +47,9 @@ double TeamPlanner::water_need(const WorldModel& world, const KnownFire& fire) c
   return std::max<double>(rules_.max_sum, settings_.water_per_m2_degree * area * temp);
 }
 
-planner::State TeamPlanner::build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
-                                        std::vector<EntityId>& order, int& left_for_water,
-                                        int* hopeless) const {
-  const planner::World& pw = *graph_->world();
-  const auto n = static_cast<std::size_t>(pw.size());
-  planner::State s;
-  s.burning.assign(n, 0);
-  s.water_need.assign(n, 0.0);
-  s.fire_weight.assign(n, 1.0);
-  s.cycle = world.now();
-  s.steps_left = std::max(1, settings_.timesteps - world.now());
-  order.clear();
-  left_for_water = 0;
-  double team_water = 0;
-  double team_rate = 0;  // water the team can put on one fire per cycle
+TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world, const std::vector<EntityId>& brigades,
+                                                   planner::State& s, std::vector<EntityId>& order) const {
+  TeamWater team;
   for (const EntityId fb : brigades) {
     const BrigadeKnowledge* k = world.brigade(fb);
     EntityId pos = k != nullptr ? k->position : 0;
@@ -77,18 +65,15 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
     order.push_back(fb);
     s.agent_vertex.push_back(v);
     s.agent_water.push_back(std::max(0, water));
-    team_water += std::max(0, water);
-    team_rate += std::min(std::max(0, water), rules_.max_sum);
+    team.total += std::max(0, water);
+    team.rate += std::min(std::max(0, water), rules_.max_sum);
   }
-  if (hopeless != nullptr) *hopeless = 0;
-  const bool finite = world.water_sources().empty();
-  struct Candidate {
-    int v;
-    double need;
-    double weight;
-    double value;
-    bool young;
-  };
+  return team;
+}
+
+std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& world, bool finite,
+                                                            const TeamWater& water, int* hopeless) const {
+  const planner::World& pw = *graph_->world();
   std::vector<Candidate> fires;
   for (const KnownFire& f : world.fires(settings_.confidence_min)) {
     const int v = graph_->index_of(f.building);
@@ -100,42 +85,89 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
       if (k != nullptr && !k->burning() && k->fieryness < 4) value += 0.5 * pw.vertex(nb.vertex).area_m2;
     }
     const double need = water_need(world, f);
-    if (finite && need > settings_.water_max_rounds * team_rate) {
+    if (finite && need > settings_.water_max_rounds * water.rate) {
       if (hopeless != nullptr) ++*hopeless;  // cannot be put out in time: the water would be wasted
       continue;
     }
     fires.push_back({v, need, f.confidence, value, f.burning_for <= settings_.young_cycles});
   }
-  if (finite && !fires.empty()) {
-    // Finite water: keep the fires that save the most area per unit of water, as far as the water goes; fires
-    // that have burnt a while may not touch the reserve kept for fires that start later.
-    std::sort(fires.begin(), fires.end(), [](const Candidate& a, const Candidate& b) {
-      const double va = a.value * a.weight / a.need, vb = b.value * b.weight / b.need;
-      return va != vb ? va > vb : a.v < b.v;
-    });
-    const double reserve = settings_.water_reserve * team_water;
-    double left = team_water;
-    std::vector<Candidate> kept;
-    for (const auto& c : fires) {
-      if (c.need <= left - (c.young ? 0.0 : reserve)) {
-        kept.push_back(c);
-        left -= c.need;
-      } else {
-        ++left_for_water;
-      }
+  return fires;
+}
+
+std::vector<TeamPlanner::Candidate> TeamPlanner::fundable(std::vector<Candidate> fires, const TeamWater& water,
+                                                          int& left_for_water) const {
+  // Finite water: keep the fires that save the most area per unit of water, as far as the water goes; fires
+  // that have burnt a while may not touch the reserve kept for fires that start later.
+  std::sort(fires.begin(), fires.end(), [](const Candidate& a, const Candidate& b) {
+    const double va = a.value * a.weight / a.need, vb = b.value * b.weight / b.need;
+    return va != vb ? va > vb : a.v < b.v;
+  });
+  const double reserve = settings_.water_reserve * water.total;
+  double left = water.total;
+  std::vector<Candidate> kept;
+  for (const auto& c : fires) {
+    if (c.need <= left - (c.young ? 0.0 : reserve)) {
+      kept.push_back(c);
+      left -= c.need;
+    } else {
+      ++left_for_water;
     }
-    if (team_water <= 0) {
-      left_for_water = static_cast<int>(fires.size());
-      kept.clear();
-    }
-    fires = std::move(kept);
   }
+  if (water.total <= 0) {
+    left_for_water = static_cast<int>(fires.size());
+    kept.clear();
+  }
+  return kept;
+}
+
+planner::State TeamPlanner::build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
+                                        std::vector<EntityId>& order, int& left_for_water,
+                                        int* hopeless) const {
+  const auto n = static_cast<std::size_t>(graph_->world()->size());
+  planner::State s;
+  s.burning.assign(n, 0);
+  s.water_need.assign(n, 0.0);
+  s.fire_weight.assign(n, 1.0);
+  s.cycle = world.now();
+  s.steps_left = std::max(1, settings_.timesteps - world.now());
+  order.clear();
+  left_for_water = 0;
+  const TeamWater water = place_brigades(world, brigades, s, order);
+  if (hopeless != nullptr) *hopeless = 0;
+  const bool finite = world.water_sources().empty();
+  std::vector<Candidate> fires = candidates(world, finite, water, hopeless);
+  if (finite && !fires.empty()) fires = fundable(std::move(fires), water, left_for_water);
   for (const auto& c : fires) {
     s.burning[static_cast<std::size_t>(c.v)] = 1;
     s.water_need[static_cast<std::size_t>(c.v)] = c.need;
     s.fire_weight[static_cast<std::size_t>(c.v)] = std::clamp(c.weight, 0.0, 1.0);
   }
   return s;
+}
+
+std::vector<EntityId> TeamPlanner::brigade_targets(EntityId brigade, const planner::AgentPlan& a,
+                                                   const planner::State& state,
+                                                   std::unordered_map<int, int>& load) {
+  std::vector<EntityId> ids;
+  // Commitment: with the radio's two-cycle delay, a brigade sent back and forth between fires sprays
+  // nothing; it keeps its last target while that is still planned for (burning, funded, not hopeless) and
+  // the fire's need still calls for it.
+  const auto last = last_target_.find(brigade);
+  if (settings_.keep_targets && last != last_target_.end() && last->second != 0) {
+    const int v = graph_->index_of(last->second);
+    const double per = std::max(1, rules_.max_sum);
+    if (v >= 0 && state.is_burning(v) && load[v] < std::max(1.0, std::ceil(state.need(v) / per))) {
+      ids.push_back(last->second);
+      ++load[v];
+    }
+  }
+  for (const int v : a.targets) {
+    if (graph_->world()->valid(v) && state.is_burning(v) && (ids.empty() || graph_->id_of(v) != ids.front())) {
+      ids.push_back(graph_->id_of(v));
+    }
+  }
+  last_target_[brigade] = ids.empty() ? 0 : ids.front();
+  return ids;
 }
 
 TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>& brigades,
@@ -163,26 +195,10 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>&
   out.message = p.message;
   std::unordered_map<int, int> load;  // fire vertex -> brigades kept on it
   for (std::size_t i = 0; i < order.size() && i < p.agents.size(); ++i) {
-    std::vector<EntityId> ids;
-    // Commitment: with the radio's two-cycle delay, a brigade sent back and forth between fires sprays
-    // nothing; it keeps its last target while that is still planned for (burning, funded, not hopeless) and
-    // the fire's need still calls for it.
-    const auto last = last_target_.find(order[i]);
-    if (settings_.keep_targets && last != last_target_.end() && last->second != 0) {
-      const int v = graph_->index_of(last->second);
-      const double per = std::max(1, rules_.max_sum);
-      if (v >= 0 && state.is_burning(v) && load[v] < std::max(1.0, std::ceil(state.need(v) / per))) {
-        ids.push_back(last->second);
-        ++load[v];
-      }
-    }
-    for (const int v : p.agents[i].targets) {
-      if (graph_->world()->valid(v) && state.is_burning(v) && (ids.empty() || graph_->id_of(v) != ids.front())) {
-        ids.push_back(graph_->id_of(v));
-      }
-    }
-    last_target_[order[i]] = ids.empty() ? 0 : ids.front();
-    out.targets[order[i]] = std::move(ids);
+    const planner::AgentPlan& a = p.agents[i];
+    out.targets[order[i]] = brigade_targets(order[i], a, state, load);
+    const EntityId next = graph_->world()->valid(a.next_vertex) ? graph_->id_of(a.next_vertex) : 0;
+    out.steps[order[i]] = PlanStep{next, a.cluster, a.fallback};
   }
   return out;
 }

@@ -38,12 +38,20 @@ struct TeamPlannerSettings {
   double spread_risk_m = 20.0;                ///< Near buildings within this count as area a fire threatens.
 };
 
+/// The planner's own word on one brigade, beyond its targets (planner::AgentPlan as kernel ids).
+struct PlanStep {
+  EntityId next_area = 0;  ///< The area the planner would move it to this step (its own area: stay), 0 none.
+  int cluster = -1;        ///< SPATAP-Ext: the task cluster it was assigned, −1 none.
+  bool fallback = false;   ///< Its entry came from the greedy fallback (the planner ran out of time for it).
+};
+
 /// The team's plan as kernel ids.
 struct TeamPlan {
   planner::PlannerStatus status = planner::PlannerStatus::kApproximate;  ///< The planner's status.
   std::string message;                                                   ///< The planner's message.
   double plan_ms = 0;                                                    ///< Wall time of plan(), ms.
   std::unordered_map<EntityId, std::vector<EntityId>> targets;           ///< Brigade → ordered buildings.
+  std::unordered_map<EntityId, PlanStep> steps;                          ///< Brigade → next area, cluster.
   int fires = 0;                 ///< Burning buildings given to the planner.
   int fires_left_for_water = 0;  ///< Known fires left out because the finite water cannot cover them.
   int fires_hopeless = 0;        ///< Known fires left out because the team cannot deliver their need in time.
@@ -70,6 +78,28 @@ class TeamPlanner {
   double water_need(const WorldModel& world, const KnownFire& fire) const;
 
  private:
+  /// A known fire the planner may get: its vertex, water need, confidence, area at stake, youth.
+  struct Candidate {
+    int v;
+    double need;
+    double weight;
+    double value;
+    bool young;
+  };
+  /// Team water, and the water the team can put on one fire per cycle.
+  struct TeamWater {
+    double total = 0;
+    double rate = 0;
+  };
+  TeamWater place_brigades(const WorldModel& world, const std::vector<EntityId>& brigades, planner::State& s,
+                           std::vector<EntityId>& order) const;
+  std::vector<Candidate> candidates(const WorldModel& world, bool finite, const TeamWater& water,
+                                    int* hopeless) const;
+  std::vector<Candidate> fundable(std::vector<Candidate> fires, const TeamWater& water,
+                                  int& left_for_water) const;
+  std::vector<EntityId> brigade_targets(EntityId brigade, const planner::AgentPlan& a,
+                                        const planner::State& state, std::unordered_map<int, int>& load);
+
   std::shared_ptr<const map::PlanningGraph> graph_;
   TeamPlannerSettings settings_;
   FireRules rules_;

@@ -131,7 +131,6 @@ void WorldModel::mark_covered(std::int64_t x, std::int64_t y, int time) {
 void WorldModel::apply_sense(int time, const ChangeSet& changes) {
   now_ = time;
   table_.apply(changes);
-  seen_now_.clear();
   for (const auto& c : changes.changes) {
     const Entity* e = table_.find(c.id);
     if (e == nullptr) continue;
@@ -140,7 +139,6 @@ void WorldModel::apply_sense(int time, const ChangeSet& changes) {
       for (const auto& p : c.properties) has_fieryness |= p.urn == urn::prop::kFieryness;
       if (has_fieryness) {
         observe(c.id, e->fieryness().value_or(0), time, true, e->get_int(urn::prop::kTemperature).value_or(-1));
-        seen_now_.push_back(c.id);
       }
     } else if (e->urn() == urn::entity::kFireBrigade) {
       observe_brigade(c.id, *e, time);
@@ -216,7 +214,7 @@ bool WorldModel::self_immobile() const {
   return k != nullptr && !k->can_act();
 }
 
-void WorldModel::apply_report(EntityId sender, const ReportMessage& report, int now) {
+void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, int now) {
   if (report.time > now || report.time < 0) return;  // from the future: not trusted
   const Entity* s = table_.find(sender);
   if (s == nullptr || s->urn() != urn::entity::kFireBrigade || sender == self_) return;
@@ -232,11 +230,10 @@ void WorldModel::apply_report(EntityId sender, const ReportMessage& report, int 
     }
     if (const auto p = xy(report.position)) mark_covered(p->first, p->second, report.time);
   }
-  for (const auto& f : report.fires) {
-    const int when = report.time - f.age;
+  for (const BuildingSighting& f : report.sightings) {
     const auto it = known_.find(f.building);
-    if (it == known_.end() || when <= it->second.observed_at) continue;
-    observe(f.building, f.fieryness, when, false, f.temperature);
+    if (it == known_.end() || f.seen_at <= it->second.observed_at) continue;
+    observe(f.building, f.fieryness, f.seen_at, false, f.temperature);
   }
 }
 
@@ -259,37 +256,6 @@ std::vector<KnownFire> WorldModel::fires(double min_confidence) const {
     out.push_back({b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c, k.temperature,
                    k.temperature_at >= 0 ? now_ - k.temperature_at : 0});
   }
-  return out;
-}
-
-std::vector<FireReportEntry> WorldModel::report_entries() const {
-  struct Item {
-    FireReportEntry e;
-    int area;
-    bool burning;
-  };
-  std::vector<Item> items;
-  for (const EntityId b : buildings_) {
-    const BuildingKnowledge& k = known_.at(b);
-    if (k.self_seen_at < 0 || k.self_seen_at != k.observed_at) continue;  // someone knows newer
-    const int age = now_ - k.self_seen_at;
-    if (age > RadioCodec::kMaxAge) continue;
-    if (k.burning()) {
-      const Entity* e = table_.find(b);
-      const int temp = k.temperature_at == k.self_seen_at ? k.temperature : -1;
-      items.push_back({{b, k.fieryness, age, temp}, e ? e->total_area().value_or(0) : 0, true});
-    } else if (k.changed_at >= 0 && now_ - k.changed_at <= 3 && k.fieryness != 0) {
-      items.push_back({{b, k.fieryness, age, -1}, 0, false});
-    }
-  }
-  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-    if (a.burning != b.burning) return a.burning;
-    if (a.e.age != b.e.age) return a.e.age < b.e.age;
-    return a.area > b.area;
-  });
-  std::vector<FireReportEntry> out;
-  out.reserve(items.size());
-  for (const auto& i : items) out.push_back(i.e);
   return out;
 }
 

@@ -9,7 +9,6 @@
 #include <unordered_map>
 #include <vector>
 
-#include "agent/radio_codec.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::agent {
@@ -50,6 +49,23 @@ struct KnownFire {
   int temperature_age = 0;  ///< Cycles since that temperature was known.
 };
 
+/// A team mate's observation of one building (how it reached this agent is not the model's business).
+struct BuildingSighting {
+  EntityId building = 0;  ///< Building id.
+  int fieryness = 0;      ///< 0..8 as seen.
+  int seen_at = 0;        ///< Cycle of the observation.
+  int temperature = -1;   ///< TEMPERATURE seen (−1: not known).
+};
+
+/// What a team mate tells at its cycle `time`: where it is, its water, whether it can act, what it saw.
+struct TeammateReport {
+  int time = 0;                              ///< The team mate's cycle.
+  EntityId position = 0;                     ///< Its area.
+  int water = 0;                             ///< Its tank.
+  bool immobile = false;                     ///< Buried or dead: plan without it.
+  std::vector<BuildingSighting> sightings;   ///< Buildings it saw.
+};
+
 /// Settings of the knowledge bookkeeping.
 struct WorldModelSettings {
   int report_max_age = 40;             ///< Fire knowledge older than this is dropped.
@@ -67,8 +83,9 @@ class WorldModel {
 
   /// Merges a KASense change set of cycle `time`: the entity table (§7.4), then the observations.
   void apply_sense(int time, const ChangeSet& changes);
-  /// Merges a team mate's report heard at cycle `now`; older information than the model's is ignored.
-  void apply_report(EntityId sender, const ReportMessage& report, int now);
+  /// Merges what fire brigade `sender` told at cycle `now`; a report from the future, from a non-brigade or
+  /// from this agent itself is ignored, and so is information older than the model's.
+  void apply_teammate(EntityId sender, const TeammateReport& report, int now);
 
   /// The agent's own id.
   EntityId self() const { return self_; }
@@ -107,11 +124,6 @@ class WorldModel {
   double confidence(EntityId building) const;
   /// The burning buildings with confidence ≥ `min_confidence`, by id.
   std::vector<KnownFire> fires(double min_confidence) const;
-  /// Entries for this agent's next radio report: own fresh observations of burning buildings first (newest,
-  /// then largest), then buildings seen no longer burning in the last few cycles.
-  std::vector<FireReportEntry> report_entries() const;
-  /// Building ids whose fieryness this agent observed itself at cycle `time`.
-  const std::vector<EntityId>& seen_this_cycle() const { return seen_now_; }
 
  private:
   void mark_covered(std::int64_t x, std::int64_t y, int time);
@@ -129,7 +141,6 @@ class WorldModel {
   std::vector<EntityId> stations_;
   std::unordered_map<EntityId, BuildingKnowledge> known_;
   std::unordered_map<EntityId, BrigadeKnowledge> brigade_known_;
-  std::vector<EntityId> seen_now_;
   std::unordered_map<EntityId, double> cover_;  // roads with known blockades -> covered share
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <thread>
+#include <utility>
 
 #include <boost/asio/io_context.hpp>
 
@@ -23,17 +24,15 @@ using testing::see_building;
 using testing::see_self;
 
 Config kernel_config() {
+  static constexpr std::pair<const char*, const char*> kKeys[] = {
+      {"kernel.agents.ignoreuntil", "3"},     {"kernel.agents.think-time", "200"},
+      {"fire.extinguish.max-sum", "3000"},    {"fire.extinguish.max-distance", "50000"},
+      {"fire.tank.maximum", "15000"},         {"comms.channels.count", "2"},
+      {"comms.channels.0.type", "voice"},     {"comms.channels.1.type", "radio"},
+      {"comms.channels.1.bandwidth", "1024"}, {"comms.channels.max.platoon", "1"},
+  };
   Config c;
-  c.set("kernel.agents.ignoreuntil", "3");
-  c.set("kernel.agents.think-time", "200");
-  c.set("fire.extinguish.max-sum", "3000");
-  c.set("fire.extinguish.max-distance", "50000");
-  c.set("fire.tank.maximum", "15000");
-  c.set("comms.channels.count", "2");
-  c.set("comms.channels.0.type", "voice");
-  c.set("comms.channels.1.type", "radio");
-  c.set("comms.channels.1.bandwidth", "1024");
-  c.set("comms.channels.max.platoon", "1");
+  for (const auto& [key, value] : kKeys) c.set(key, value);
   return c;
 }
 
@@ -253,6 +252,16 @@ TEST(FireStationAgent, MergesReportsAndSpeaksAssignments) {
   EXPECT_TRUE(someone_on_103);
 }
 
+TEST(FireStationAgent, DecentralisedStationOnlyRestsAndDoesNotListen) {
+  Harness<FireStationAgent> h(400, "decentralised");
+  h.connect();
+  const Bytes report = h.codec.encode(ReportMessage{3, 2, 15000, {{103, 1, 0}}}, 100);
+  const auto out = h.sense(3, {}, {AKSpeak{301, 3, 1, report}});
+  ASSERT_EQ(out.size(), 1u) << "no Subscribe, no Speak";
+  EXPECT_TRUE(std::holds_alternative<AKRest>(out.front()));
+  EXPECT_EQ(h.agent->assignments_sent(), 0);
+}
+
 TEST(TeamPlanner, FiniteWaterGoesWhereItSavesTheMostArea) {
   // No refuge: the 2 brigades' 12000 water cannot cover every fire; the big ones (more area per water) win.
   auto entities = chain_world(2, /*refuge=*/false, true, 6000);
@@ -330,12 +339,12 @@ TEST(TeamPlanner, BuriedBrigadesDropOutOfThePlan) {
   EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301, 303}));
   EXPECT_FALSE(w.self_immobile());
   // A report from 303 saying it is buried takes it out too; a later report that it can act brings it back.
-  ReportMessage r{3, 3, 15000, {}, true};
-  w.apply_report(303, r, 4);
+  TeammateReport r{3, 3, 15000, true, {}};
+  w.apply_teammate(303, r, 4);
   EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301}));
   r.time = 4;
   r.immobile = false;
-  w.apply_report(303, r, 5);
+  w.apply_teammate(303, r, 5);
   EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301, 303}));
 }
 

@@ -52,34 +52,18 @@ TEST(WorldModel, ReportsMergeOnlyNewerInformation) {
   ChangeSet cs;
   cs.changes = {see_building(104, 0)};
   w.apply_sense(10, cs);
-  // 302 saw 104 burning at 10 - 2 = 8: older than our own look at 10 → ignored.
-  w.apply_report(302, ReportMessage{10, 2, 9000, {{104, 1, 2}, {105, 2, 0}}}, 11);
+  // 302 saw 104 burning at 8: older than our own look at 10 → ignored.
+  w.apply_teammate(302, TeammateReport{10, 2, 9000, false, {{104, 1, 8, -1}, {105, 2, 10, -1}}}, 11);
   EXPECT_EQ(w.building(104)->fieryness, 0);
   EXPECT_EQ(w.building(105)->fieryness, 2);
   EXPECT_EQ(w.building(105)->observed_at, 10);
   EXPECT_EQ(w.brigade(302)->position, 2);
   EXPECT_EQ(w.brigade(302)->water, 9000);
   // Reports from a non-brigade or from the future are not trusted.
-  w.apply_report(400, ReportMessage{11, 2, 0, {{106, 3, 0}}}, 11);
-  w.apply_report(303, ReportMessage{50, 2, 0, {{106, 3, 0}}}, 11);
+  w.apply_teammate(400, TeammateReport{11, 2, 0, false, {{106, 3, 11, -1}}}, 11);
+  w.apply_teammate(303, TeammateReport{50, 2, 0, false, {{106, 3, 50, -1}}}, 11);
+  w.apply_teammate(301, TeammateReport{11, 2, 0, false, {{106, 3, 11, -1}}}, 11);  // itself
   EXPECT_EQ(w.building(106)->observed_at, -1);
-}
-
-TEST(WorldModel, ReportEntriesPutFreshFiresFirst) {
-  WorldModel w(301, chain_world(2));
-  ChangeSet a;
-  a.changes = {see_building(102, 1)};
-  w.apply_sense(3, a);
-  ChangeSet b;
-  b.changes = {see_building(105, 2), see_building(101, 1)};
-  w.apply_sense(5, b);
-  const auto e = w.report_entries();
-  ASSERT_EQ(e.size(), 3u);
-  EXPECT_EQ(e[0].age, 0);
-  EXPECT_EQ(e[0].building, 105);  // fresh and larger first
-  EXPECT_EQ(e[1].building, 101);
-  EXPECT_EQ(e[2].building, 102);
-  EXPECT_EQ(e[2].age, 2);
 }
 
 TEST(AreaRouter, PathsFollowPassableEdgesAndPreferRoads) {

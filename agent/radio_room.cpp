@@ -1,0 +1,116 @@
+#include "agent/radio_room.h"
+
+#include <algorithm>
+
+#include "agent/team_planner.h"
+#include "rcrs_protocol/urn.h"
+
+namespace rcrs::agent {
+
+TeammateReport to_teammate_report(const ReportMessage& report) {
+  TeammateReport out;
+  out.time = report.time;
+  out.position = report.position;
+  out.water = report.water;
+  out.immobile = report.immobile;
+  out.sightings.reserve(report.fires.size());
+  for (const FireReportEntry& f : report.fires) {
+    out.sightings.push_back({f.building, f.fieryness, report.time - f.age, f.temperature});
+  }
+  return out;
+}
+
+std::vector<FireReportEntry> report_entries(const WorldModel& world) {
+  struct Item {
+    FireReportEntry e;
+    int area;
+    bool burning;
+  };
+  const int now = world.now();
+  std::vector<Item> items;
+  for (const EntityId b : world.buildings()) {
+    const BuildingKnowledge& k = *world.building(b);
+    if (k.self_seen_at < 0 || k.self_seen_at != k.observed_at) continue;  // someone knows newer
+    const int age = now - k.self_seen_at;
+    if (age > RadioCodec::kMaxAge) continue;
+    if (k.burning()) {
+      const Entity* e = world.entity(b);
+      const int temp = k.temperature_at == k.self_seen_at ? k.temperature : -1;
+      items.push_back({{b, k.fieryness, age, temp}, e ? e->total_area().value_or(0) : 0, true});
+    } else if (k.changed_at >= 0 && now - k.changed_at <= 3 && k.fieryness != 0) {
+      items.push_back({{b, k.fieryness, age, -1}, 0, false});
+    }
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    if (a.burning != b.burning) return a.burning;
+    if (a.e.age != b.e.age) return a.e.age < b.e.age;
+    return a.area > b.area;
+  });
+  std::vector<FireReportEntry> out;
+  out.reserve(items.size());
+  for (const auto& i : items) out.push_back(i.e);
+  return out;
+}
+
+ReportMessage report_of(const WorldModel& world) {
+  const Entity* me = world.entity(world.self());
+  ReportMessage r;
+  r.time = world.now();
+  r.position = me != nullptr ? me->position().value_or(0) : 0;
+  r.water = me != nullptr ? me->water().value_or(0) : 0;
+  r.immobile = world.self_immobile();
+  r.fires = report_entries(world);
+  return r;
+}
+
+AssignmentMessage assignments_of(const TeamPlan& plan, const std::vector<EntityId>& brigades, int time) {
+  AssignmentMessage a;
+  a.time = time;
+  for (const EntityId fb : brigades) {
+    if (plan.targets.count(fb) == 0) continue;  // position unknown: not planned for
+    a.assignments.push_back({fb, plan.target_of(fb)});
+  }
+  std::stable_partition(a.assignments.begin(), a.assignments.end(),
+                        [](const Assignment& x) { return x.target != 0; });
+  return a;
+}
+
+void RadioHearing::hear(const KASense& sense, WorldModel& world) {
+  if (codec_ == nullptr || channel_ == 0) return;
+  for (const AKSpeak& h : sense.hearing) {
+    if (h.agent_id == world.self() || h.channel != channel_) continue;
+    const auto msg = codec_->decode(h.message);
+    if (!msg) continue;  // empty, garbled, foreign: ignored
+    if (const auto* r = std::get_if<ReportMessage>(&*msg)) {
+      world.apply_teammate(h.agent_id, to_teammate_report(*r), sense.time);
+      ++reports_heard_;
+    } else if (const auto* a = std::get_if<AssignmentMessage>(&*msg)) {
+      const Entity* sender = world.entity(h.agent_id);
+      if (sender == nullptr || sender->urn() != urn::entity::kFireStation) continue;  // only stations assign
+      if (a->time > sense.time) continue;
+      if (!assignment_ || a->time > assignment_->time) assignment_ = *a;
+    }
+  }
+}
+
+std::size_t RadioReporter::budget(double share, std::size_t speakers) const {
+  const auto n = std::max<std::size_t>(1, speakers);
+  return static_cast<std::size_t>(share * radio_.bandwidth / static_cast<double>(n));
+}
+
+std::optional<AKSpeak> RadioReporter::wrap(Bytes bytes) const {
+  if (bytes.empty()) return std::nullopt;
+  return AKSpeak{.agent_id = 0, .time = 0, .channel = radio_.channel, .message = std::move(bytes)};
+}
+
+std::optional<AKSpeak> RadioReporter::speak(const ReportMessage& message, std::size_t max_bytes) const {
+  if (codec_ == nullptr || radio_.channel == 0) return std::nullopt;
+  return wrap(codec_->encode(message, max_bytes));
+}
+
+std::optional<AKSpeak> RadioReporter::speak(const AssignmentMessage& message, std::size_t max_bytes) const {
+  if (codec_ == nullptr || radio_.channel == 0) return std::nullopt;
+  return wrap(codec_->encode(message, max_bytes));
+}
+
+}  // namespace rcrs::agent

@@ -1,0 +1,94 @@
+#pragma once
+/// @file The radio room: everything between the team's radio messages (radio_codec.h) and the world model,
+/// so that the world model knows no radio format. Hearing decodes what a sense heard on the team's channel,
+/// folds brigades' reports into the world model (as neutral TeammateReports) and keeps the newest assignment
+/// a fire station spoke; the reporter builds what an agent speaks: a brigade's report of its own fresh
+/// observations, the station's assignments, each within its share of the channel's bandwidth.
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "agent/radio_codec.h"
+#include "agent/world_model.h"
+#include "rcrs_protocol/messages.h"
+
+namespace rcrs::agent {
+
+struct TeamPlan;
+
+/// The radio set-up read from the kernel config (§9, §11).
+struct RadioSetup {
+  int channel = 0;      ///< Radio channel used (≥ 1), 0 = no radio.
+  int bandwidth = 0;    ///< Bytes per step on that channel for the whole team.
+  int max_platoon = 1;  ///< comms.channels.max.platoon.
+  int max_centre = 2;   ///< comms.channels.max.centre.
+};
+
+/// A radio report as a world-model update: ages become absolute cycles (the report's time minus the age).
+TeammateReport to_teammate_report(const ReportMessage& report);
+
+/// What this agent's next radio report should carry about buildings: its own observations that nobody has
+/// bettered, at most RadioCodec::kMaxAge cycles old, burning ones first (newest, then largest), then the
+/// buildings it saw stop burning in the last 3 cycles.
+std::vector<FireReportEntry> report_entries(const WorldModel& world);
+
+/// This brigade's report of cycle `world.now()`: own position, water, whether it is immobile, and
+/// report_entries().
+ReportMessage report_of(const WorldModel& world);
+
+/// The station's assignments of cycle `time` from a team plan: one entry per brigade the plan covers (in the
+/// order of `brigades`), those with a target first so that a tight bandwidth keeps the useful part.
+AssignmentMessage assignments_of(const TeamPlan& plan, const std::vector<EntityId>& brigades, int time);
+
+/// Decodes heard radio and folds it in.
+class RadioHearing {
+ public:
+  /// Hears nothing.
+  RadioHearing() = default;
+  /// Hears `channel` (0: nothing) with `codec` (which must outlive it).
+  RadioHearing(const RadioCodec* codec, int channel) : codec_(codec), channel_(channel) {}
+
+  /// Folds one sense's radio into `world` (whose self is the listener): brigades' reports go into the world
+  /// model (it decides what it trusts); assignments are kept when a fire station spoke them, they are not from
+  /// the future and newer than the one held. Empty, garbled or foreign messages are ignored.
+  void hear(const KASense& sense, WorldModel& world);
+
+  /// The newest station assignment heard so far.
+  const std::optional<AssignmentMessage>& assignment() const { return assignment_; }
+  /// Reports decoded so far.
+  int reports_heard() const { return reports_heard_; }
+
+ private:
+  const RadioCodec* codec_ = nullptr;
+  int channel_ = 0;
+  std::optional<AssignmentMessage> assignment_;
+  int reports_heard_ = 0;
+};
+
+/// Encodes what an agent speaks, within a byte budget, as a Speak on the team's channel.
+class RadioReporter {
+ public:
+  /// Speaks nothing.
+  RadioReporter() = default;
+  /// Speaks on `radio.channel` (0: nothing) with `codec` (which must outlive it).
+  RadioReporter(const RadioCodec* codec, RadioSetup radio) : codec_(codec), radio_(radio) {}
+
+  /// The bytes one of `speakers` agents may speak when they share `share` (0..1) of the channel.
+  std::size_t budget(double share, std::size_t speakers) const;
+  /// The Speak carrying `message` in at most `max_bytes` (trailing entries dropped to fit); nullopt when
+  /// there is no radio or nothing fits.
+  std::optional<AKSpeak> speak(const ReportMessage& message, std::size_t max_bytes) const;
+  /// The same for assignments.
+  std::optional<AKSpeak> speak(const AssignmentMessage& message, std::size_t max_bytes) const;
+  /// The radio set-up.
+  const RadioSetup& radio() const { return radio_; }
+
+ private:
+  std::optional<AKSpeak> wrap(Bytes bytes) const;
+
+  const RadioCodec* codec_ = nullptr;
+  RadioSetup radio_;
+};
+
+}  // namespace rcrs::agent

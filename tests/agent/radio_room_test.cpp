@@ -1,0 +1,152 @@
+// The radio room: radio reports to world-model updates and back, the station's assignments from a plan,
+// hearing (what is trusted, what is kept) and speaking within a byte budget.
+
+#include "agent/radio_room.h"
+
+#include <gtest/gtest.h>
+
+#include "agent/team_planner.h"
+#include "tests/agent/fire_test_world.h"
+
+namespace rcrs::agent {
+namespace {
+
+using testing::chain_world;
+using testing::see_building;
+using testing::see_self;
+
+/// The chain world's table and its radio codec.
+struct Radio {
+  Radio() {
+    for (const auto& e : chain_world(3)) table.insert(e);
+    codec = RadioCodec(table);
+  }
+  AKSpeak from(EntityId sender, const RadioMessage& m, int channel = 1) const {
+    const Bytes b = std::visit([&](const auto& x) { return codec.encode(x, 200); }, m);
+    return AKSpeak{sender, 0, channel, b};
+  }
+  EntityTable table;
+  RadioCodec codec;
+};
+
+TEST(RadioRoom, ReportAgesBecomeAbsoluteCycles) {
+  const TeammateReport r = to_teammate_report(ReportMessage{10, 2, 9000, {{104, 1, 2, 300}, {105, 6, 0}}, true});
+  EXPECT_EQ(r.time, 10);
+  EXPECT_EQ(r.position, 2);
+  EXPECT_EQ(r.water, 9000);
+  EXPECT_TRUE(r.immobile);
+  ASSERT_EQ(r.sightings.size(), 2u);
+  EXPECT_EQ(r.sightings[0].building, 104);
+  EXPECT_EQ(r.sightings[0].seen_at, 8);
+  EXPECT_EQ(r.sightings[0].temperature, 300);
+  EXPECT_EQ(r.sightings[1].fieryness, 6);
+  EXPECT_EQ(r.sightings[1].seen_at, 10);
+}
+
+TEST(RadioRoom, ReportEntriesPutFreshFiresFirst) {
+  WorldModel w(301, chain_world(2));
+  ChangeSet a;
+  a.changes = {see_building(102, 1), see_building(104, 1)};
+  w.apply_sense(3, a);
+  ChangeSet b;
+  b.changes = {see_building(105, 2), see_building(101, 1), see_building(104, 5)};
+  w.apply_sense(5, b);
+  const auto e = report_entries(w);
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_EQ(e[0].building, 105);  // fresh and larger first
+  EXPECT_EQ(e[0].age, 0);
+  EXPECT_EQ(e[0].temperature, 100);
+  EXPECT_EQ(e[1].building, 101);
+  EXPECT_EQ(e[2].building, 102);
+  EXPECT_EQ(e[2].age, 2);
+  EXPECT_EQ(e[3].building, 104);  // seen put out two cycles ago: told too, after the fires
+  EXPECT_EQ(e[3].fieryness, 5);
+  // A team mate's newer word on 102 means ours is not worth the bytes any more.
+  w.apply_teammate(302, TeammateReport{5, 2, 9000, false, {{102, 1, 4, -1}}}, 5);
+  for (const auto& x : report_entries(w)) EXPECT_NE(x.building, 102);
+}
+
+TEST(RadioRoom, ReportOfCarriesOwnStateAndEntries) {
+  WorldModel w(301, chain_world(2));
+  ChangeSet cs;
+  cs.changes = {see_self(301, 2, 20000, 0, 7000), see_building(102, 1)};
+  w.apply_sense(6, cs);
+  const ReportMessage r = report_of(w);
+  EXPECT_EQ(r.time, 6);
+  EXPECT_EQ(r.position, 2);
+  EXPECT_EQ(r.water, 7000);
+  EXPECT_FALSE(r.immobile);
+  EXPECT_EQ(r.fires, report_entries(w));
+}
+
+TEST(RadioRoom, AssignmentsCoverPlannedBrigadesTargetsFirst) {
+  TeamPlan p;
+  p.targets[301] = {};
+  p.targets[302] = {105, 106};
+  p.targets[304] = {103};
+  const AssignmentMessage a = assignments_of(p, {301, 302, 303, 304}, 9);
+  EXPECT_EQ(a.time, 9);
+  EXPECT_EQ(a.assignments, (std::vector<Assignment>{{302, 105}, {304, 103}, {301, 0}}));  // 303: not planned
+}
+
+TEST(RadioHearing, FoldsReportsAndKeepsTheNewestStationAssignment) {
+  const Radio r;
+  WorldModel w(301, chain_world(3));
+  RadioHearing hearing(&r.codec, 1);
+  KASense s{301, 6, {}, {}};
+  s.hearing = {r.from(302, ReportMessage{5, 2, 9000, {{105, 2, 1}}}),
+               r.from(400, AssignmentMessage{5, {{301, 104}}}),
+               r.from(302, AssignmentMessage{6, {{301, 106}}}),      // a brigade cannot assign
+               r.from(400, AssignmentMessage{9, {{301, 106}}}),      // from the future
+               r.from(400, AssignmentMessage{6, {{301, 103}}}, 2),   // another channel
+               r.from(301, ReportMessage{6, 1, 0, {{106, 1, 0}}}),   // itself
+               AKSpeak{400, 0, 1, {0x11, 0x22}}};                     // garbled
+  hearing.hear(s, w);
+  EXPECT_EQ(hearing.reports_heard(), 1);
+  ASSERT_TRUE(hearing.assignment().has_value());
+  EXPECT_EQ(hearing.assignment()->assignments, (std::vector<Assignment>{{301, 104}}));
+  EXPECT_EQ(w.building(105)->fieryness, 2);
+  EXPECT_EQ(w.building(105)->observed_at, 4);
+  EXPECT_EQ(w.brigade(302)->water, 9000);
+  EXPECT_EQ(w.building(106)->observed_at, -1);
+  // An older assignment does not replace a newer one; a newer one does.
+  s.time = 8;
+  s.hearing = {r.from(400, AssignmentMessage{4, {{301, 102}}})};
+  hearing.hear(s, w);
+  EXPECT_EQ(hearing.assignment()->time, 5);
+  s.hearing = {r.from(400, AssignmentMessage{7, {{301, 102}}})};
+  hearing.hear(s, w);
+  EXPECT_EQ(hearing.assignment()->time, 7);
+  // Without a channel nothing is heard.
+  RadioHearing deaf(&r.codec, 0);
+  deaf.hear(s, w);
+  EXPECT_FALSE(deaf.assignment().has_value());
+}
+
+TEST(RadioReporter, SpeaksOnTheChannelWithinItsShare) {
+  const Radio r;
+  const RadioReporter reporter(&r.codec, RadioSetup{1, 100, 1, 2});
+  EXPECT_EQ(reporter.budget(0.5, 2), 25u);
+  EXPECT_EQ(reporter.budget(0.25, 1), 25u);
+  EXPECT_EQ(reporter.budget(1.0, 0), 100u);  // nobody to share with counts as one
+  ReportMessage m{4, 1, 15000, {}};
+  for (EntityId b = 101; b <= 106; ++b) m.fires.push_back({b, 1, 0, 500});
+  const auto wide = reporter.speak(m, 200);
+  const auto tight = reporter.speak(m, 12);
+  ASSERT_TRUE(wide && tight);
+  EXPECT_EQ(wide->channel, 1);
+  EXPECT_LE(tight->message.size(), 12u);
+  const auto back = r.codec.decode(tight->message);
+  ASSERT_TRUE(back.has_value());
+  const auto& fires = std::get<ReportMessage>(*back).fires;
+  EXPECT_LT(fires.size(), m.fires.size());
+  EXPECT_EQ(fires.front().building, 101);  // trailing entries are the ones dropped
+  EXPECT_FALSE(reporter.speak(m, 2).has_value());  // not even the header fits
+  EXPECT_FALSE(RadioReporter(&r.codec, RadioSetup{}).speak(m, 200).has_value());  // no radio
+  const auto a = reporter.speak(AssignmentMessage{4, {{301, 105}}}, 40);
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(std::get<AssignmentMessage>(*r.codec.decode(a->message)).assignments.size(), 1u);
+}
+
+}  // namespace
+}  // namespace rcrs::agent

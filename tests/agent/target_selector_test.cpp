@@ -1,0 +1,131 @@
+// A brigade's choice of target: its own plan (first in centre mode), the station's fresh assignment, the
+// last target while the budget is spent, the fallback; and what the decision log keeps of the plan.
+
+#include "agent/target_selector.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/decision_log.h"
+#include "tests/agent/fire_test_world.h"
+
+namespace rcrs::agent {
+namespace {
+
+using testing::chain_world;
+using testing::see_building;
+using testing::see_self;
+
+TeamPlannerSettings greedy() {
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  return s;
+}
+
+/// Brigade 301 of the two-brigade chain world, selecting with the greedy planner.
+struct Selection {
+  explicit Selection(bool centre)
+      : world(301, chain_world(2)),
+        graph(std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world.table()))),
+        planner(graph, greedy(), FireRules{}),
+        selector(&planner, SelectorSettings{centre, true, 3}) {
+    budget.configure(1e6, 1);
+  }
+  TargetChoice at(int t, std::vector<EntityChange> seen, const std::optional<AssignmentMessage>& heard = {}) {
+    ChangeSet cs;
+    cs.changes = std::move(seen);
+    cs.changes.push_back(see_self(301, 1, 0, 0, 15000));
+    world.apply_sense(t, cs);
+    budget.begin(t);
+    TargetChoice c = selector.select(world, heard, budget);
+    budget.end();
+    return c;
+  }
+  WorldModel world;
+  std::shared_ptr<const map::PlanningGraph> graph;
+  TeamPlanner planner;
+  TargetSelector selector;
+  CycleBudget budget;
+};
+
+TEST(TargetSelector, DecentralisedBrigadesPlanForTheTeam) {
+  Selection s(false);
+  const TargetChoice c = s.at(3, {see_building(101, 1), see_building(104, 1)});
+  EXPECT_EQ(c.mode, "decentralised");
+  EXPECT_EQ(c.target, 101);  // the nearer fire
+  EXPECT_NE(c.status, "-");
+  EXPECT_EQ(c.fires, 2);
+  EXPECT_EQ(c.targets.at(302), std::vector<EntityId>{104});
+  EXPECT_EQ(c.planned_fires(), (std::vector<EntityId>{101, 104}));
+  ASSERT_TRUE(c.own_step.has_value());
+  EXPECT_EQ(c.own_step->cluster, -1);  // greedy has no clusters
+  EXPECT_FALSE(c.own_step->fallback);
+  EXPECT_EQ(c.own_step->next_area, 101);  // the planner's graph steps straight into the building
+  EXPECT_EQ(s.selector.fallback_cycles(), 0);
+  EXPECT_EQ(s.selector.assigned_cycles(), 0);
+}
+
+TEST(TargetSelector, CentreModeActsOnItsOwnPlanFirst) {
+  Selection s(true);
+  const TargetChoice c = s.at(4, {see_building(101, 1)}, AssignmentMessage{3, {{301, 105}, {302, 0}}});
+  EXPECT_EQ(c.mode, "own plan (centre)");
+  EXPECT_EQ(c.target, 101);
+  EXPECT_EQ(s.selector.assigned_cycles(), 0);
+}
+
+TEST(TargetSelector, AFreshAssignmentServesABrigadeItsOwnPlanLeavesIdle) {
+  Selection s(true);
+  const TargetChoice c = s.at(4, {}, AssignmentMessage{3, {{301, 105}, {302, 0}}});
+  EXPECT_EQ(c.mode, "assigned");
+  EXPECT_EQ(c.target, 105);
+  EXPECT_EQ(c.targets.at(301), std::vector<EntityId>{105});
+  EXPECT_TRUE(c.targets.at(302).empty());
+  EXPECT_EQ(c.searchers, std::vector<EntityId>{302});
+  EXPECT_FALSE(c.own_step.has_value()) << "the target is the station's, not the own plan's";
+  EXPECT_EQ(s.selector.assigned_cycles(), 1);
+  // A target seen out since the station's cycle is dropped: the brigade searches.
+  const TargetChoice out = s.at(5, {see_building(105, 8)}, AssignmentMessage{3, {{301, 105}}});
+  EXPECT_EQ(out.mode, "assigned");
+  EXPECT_EQ(out.target, 0);
+  // Older than the timeout (3 cycles): the brigade falls back on its own plan.
+  const TargetChoice stale = s.at(7, {}, AssignmentMessage{3, {{301, 105}}});
+  EXPECT_EQ(stale.mode, "fallback");
+  EXPECT_EQ(s.selector.fallback_cycles(), 1);
+  EXPECT_EQ(s.selector.assigned_cycles(), 2);
+}
+
+TEST(TargetSelector, ASpentBudgetKeepsTheLastTargetWhileItBurns) {
+  Selection s(true);
+  ASSERT_EQ(s.at(3, {see_building(101, 1)}).target, 101);
+  s.budget.configure(0, 1);  // every cycle's budget is spent from now on
+  const TargetChoice kept = s.at(4, {});
+  EXPECT_EQ(kept.mode, "kept (budget spent)");
+  EXPECT_EQ(kept.status, "skipped");
+  EXPECT_EQ(kept.target, 101);
+  // Put out: nothing to keep; the own plan runs on an expired deadline.
+  const TargetChoice after = s.at(5, {see_building(101, 8)});
+  EXPECT_EQ(after.mode, "fallback");
+  EXPECT_EQ(after.target, 0);
+}
+
+TEST(DecisionLog, PlanFieldsAreWrittenOnlyWhenKnown) {
+  DecisionRecord r;
+  auto j = nlohmann::json::parse(DecisionLog::to_json(r));
+  EXPECT_FALSE(j.contains("plan_cluster"));
+  EXPECT_FALSE(j.contains("plan_fallback"));
+  EXPECT_FALSE(j.contains("plan_next"));
+  EXPECT_FALSE(j.contains("route_next"));
+  r.plan_cluster = 2;
+  r.plan_fallback = true;
+  r.plan_next = 5;
+  r.route_next = 4;
+  j = nlohmann::json::parse(DecisionLog::to_json(r));
+  EXPECT_EQ(j["plan_cluster"], 2);
+  EXPECT_EQ(j["plan_fallback"], true);
+  EXPECT_EQ(j["plan_next"], 5);
+  EXPECT_EQ(j["route_next"], 4);
+}
+
+}  // namespace
+}  // namespace rcrs::agent
