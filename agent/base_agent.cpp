@@ -10,8 +10,8 @@
 namespace rcrs::agent {
 
 const char* to_string(AgentEnd end) {
-  static constexpr const char* kNames[] = {"running", "shutdown", "no more agents", "refused", "kernel gone",
-                                           "garbage"};
+  static constexpr const char* kNames[] = {"running", "shutdown",    "no more agents",
+                                           "refused", "kernel gone", "garbage"};
   const auto i = static_cast<std::size_t>(end);
   return i < std::size(kNames) ? kNames[i] : "?";
 }
@@ -244,7 +244,8 @@ void BaseAgent::connected(KAConnectOK& ok) {
 
 void BaseAgent::set_up(KAConnectOK& ok) {
   const AgentSettings& st = context_->settings;
-  world_ = WorldModel(id_, ok.entities, WorldModelSettings{st.report_max_age, st.confidence_half_life, st.los_range_mm});
+  world_ = WorldModel(id_, ok.entities,
+                      WorldModelSettings{st.report_max_age, st.confidence_half_life, st.los_range_mm});
   // The world model holds its own copy now: free the message's entities before the planning data is built,
   // so the two are never alive at once (memory stays proportional to the world). Their count stays, as empty
   // placeholders, for whoever logs it.
@@ -260,7 +261,9 @@ void BaseAgent::set_up(KAConnectOK& ok) {
   const RadioSetup radio = read_radio_setup(kernel_config_, st.radio_channel);
   hearing_ = RadioHearing(&setup_.map->codec, radio.channel);
   reporter_ = RadioReporter(&setup_.map->codec, radio);
-  if (radio.channel == 0) log_->warn("{}: no radio channel in the kernel config: no reports, no assignments", prefix());
+  if (radio.channel == 0) {
+    log_->warn("{}: no radio channel in the kernel config: no reports, no assignments", prefix());
+  }
   log_->debug("{}: {} entities, {} brigades, radio channel {} ({} bytes)", prefix(), entity_count,
               world_.brigades().size(), radio.channel, radio.bandwidth);
   handle_start(ok);
@@ -268,7 +271,8 @@ void BaseAgent::set_up(KAConnectOK& ok) {
 
 void BaseAgent::refused(const KAConnectError& err) {
   const bool no_more = err.reason.find("No more agents") != std::string::npos;
-  finish(no_more ? AgentEnd::kNoMoreAgents : AgentEnd::kRefused, "kernel refused the connection: " + err.reason);
+  finish(no_more ? AgentEnd::kNoMoreAgents : AgentEnd::kRefused,
+         "kernel refused the connection: " + err.reason);
   link_->close();
 }
 
@@ -305,7 +309,8 @@ void BaseAgent::sense(const KASense& s) {
   cycle_ = s.time;
   world_.apply_sense(s.time, s.updates);
   hearing_.hear(s, world_);
-  if (s.time >= ignore_until_) send_cycle(run_cycle(s.time, start), s.time);  // nothing before it counts (§0.5)
+  // Nothing sent before ignore-until counts (§0.5).
+  if (s.time >= ignore_until_) send_cycle(run_cycle(s.time, start), s.time);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   context_->add_think(s.time, ms);

@@ -47,7 +47,9 @@ FireBrigadeAgent::FireBrigadeAgent(std::shared_ptr<KernelLink> link, std::shared
                                    std::shared_ptr<spdlog::logger> logger, int request_id)
     : BaseAgent("brigade", std::move(link), std::move(context), std::move(logger), request_id) {}
 
-std::vector<std::int32_t> FireBrigadeAgent::requested_types() const { return {urn::entity::kFireBrigade}; }
+std::vector<std::int32_t> FireBrigadeAgent::requested_types() const {
+  return {urn::entity::kFireBrigade};
+}
 
 void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   const AgentSettings& s = context().settings;

@@ -2,8 +2,8 @@
 /// @file A fire brigade (architecture.md, "The per-cycle path of one brigade"): with its sense and the radio
 /// reports already in its world model (the base folds them in), it picks its target (TargetSelector: its own
 /// plan first in centre mode, the station's newest assignment, the last target when the budget is spent, its
-/// own plan for the team otherwise), executes it (extinguish / approach / refill / search) and reports what it
-/// sees on radio within its share of the bandwidth.
+/// own plan for the team otherwise), executes it (extinguish / approach / refill / search) and reports what
+/// it sees on radio within its share of the bandwidth.
 
 #include <memory>
 #include <optional>

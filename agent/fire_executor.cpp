@@ -131,8 +131,8 @@ std::optional<FireAction> FireExecutor::refill(const WorldModel& world, const He
 std::optional<FireAction> FireExecutor::approach(const WorldModel& world, const Here& h, EntityId target) {
   const auto to = *world.xy(target);
   if (!h.trapped) {
-    if (auto p = router_->path_to_range(h.pos, to.first, to.second, rules_.max_distance * settings_.range_margin,
-                                        h.avoid)) {
+    if (auto p = router_->path_to_range(h.pos, to.first, to.second,
+                                        rules_.max_distance * settings_.range_margin, h.avoid)) {
       return moving(*p, stuck_ > 0 ? "approach target (re-routed)" : "approach target", h.now);
     }
   }

@@ -8,9 +8,13 @@ FireStationAgent::FireStationAgent(std::shared_ptr<KernelLink> link, std::shared
                                    std::shared_ptr<spdlog::logger> logger, int request_id)
     : BaseAgent("station", std::move(link), std::move(context), std::move(logger), request_id) {}
 
-std::vector<std::int32_t> FireStationAgent::requested_types() const { return {urn::entity::kFireStation}; }
+std::vector<std::int32_t> FireStationAgent::requested_types() const {
+  return {urn::entity::kFireStation};
+}
 
-void FireStationAgent::handle_start(const KAConnectOK& /*ok*/) { centre_ = context().settings.mode == "centre"; }
+void FireStationAgent::handle_start(const KAConnectOK& /*ok*/) {
+  centre_ = context().settings.mode == "centre";
+}
 
 Message FireStationAgent::decide() {
   DecisionRecord& rec = record();

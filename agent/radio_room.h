@@ -50,8 +50,8 @@ class RadioHearing {
   RadioHearing(const RadioCodec* codec, int channel) : codec_(codec), channel_(channel) {}
 
   /// Folds one sense's radio into `world` (whose self is the listener): brigades' reports go into the world
-  /// model (it decides what it trusts); assignments are kept when a fire station spoke them, they are not from
-  /// the future and newer than the one held. Empty, garbled or foreign messages are ignored.
+  /// model (it decides what it trusts); assignments are kept when a fire station spoke them, they are not
+  /// from the future and newer than the one held. Empty, garbled or foreign messages are ignored.
   void hear(const KASense& sense, WorldModel& world);
 
   /// The newest station assignment heard so far.

@@ -1,9 +1,10 @@
 #pragma once
 /// @file A brigade's choice of target for one cycle (architecture.md, "Centre mode"). In centre mode the
 /// brigade first runs its own plan (same planner, fresher picture: the station's assignment rests on reports
-/// two cycles old) when `own_plan_first` and the cycle's budget allows; the station's newest assignment, while
-/// fresh, serves a brigade that plan leaves without fire; with the budget spent the last target is kept while
-/// it still burns; otherwise the brigade's own plan decides ("fallback" in centre mode, "decentralised").
+/// two cycles old) when `own_plan_first` and the cycle's budget allows; the station's newest assignment,
+/// while fresh, serves a brigade that plan leaves without fire; with the budget spent the last target is kept
+/// while it still burns; otherwise the brigade's own plan decides ("fallback" in centre mode,
+/// "decentralised").
 
 #include <map>
 #include <optional>
@@ -28,11 +29,12 @@ struct SelectorSettings {
 struct TargetChoice {
   EntityId target = 0;              ///< Building to put out, 0: none (search).
   std::vector<EntityId> searchers;  ///< Brigades the plan or assignment left without fire (not sorted).
-  std::string mode;                 ///< "own plan (centre)", "assigned", "kept (budget spent)", "fallback", ...
-  std::string status = "-";         ///< Planner status, "skipped" when the target was kept, "-" no plan.
-  double plan_ms = 0;               ///< Planner wall time, ms.
-  int fires = 0;                    ///< Fires planned for.
-  std::map<EntityId, std::vector<EntityId>> targets;  ///< Brigade → ordered targets of the plan or assignment.
+  std::string mode;          ///< "own plan (centre)", "assigned", "kept (budget spent)", "fallback", ...
+  std::string status = "-";  ///< Planner status, "skipped" when the target was kept, "-" no plan.
+  double plan_ms = 0;        ///< Planner wall time, ms.
+  int fires = 0;             ///< Fires planned for.
+  std::map<EntityId, std::vector<EntityId>>
+      targets;                       ///< Brigade → ordered targets of the plan or assignment.
   std::optional<PlanStep> own_step;  ///< This brigade's entry of the own plan, when it ran and covered it.
   std::string warning;               ///< The planner's message when its input was invalid.
   /// Every fire of `targets`, ascending, without repeats.

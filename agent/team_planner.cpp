@@ -47,8 +47,9 @@ double TeamPlanner::water_need(const WorldModel& world, const KnownFire& fire) c
   return std::max<double>(rules_.max_sum, settings_.water_per_m2_degree * area * temp);
 }
 
-TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world, const std::vector<EntityId>& brigades,
-                                                   planner::State& s, std::vector<EntityId>& order) const {
+TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,
+                                                   const std::vector<EntityId>& brigades, planner::State& s,
+                                                   std::vector<EntityId>& order) const {
   TeamWater team;
   for (const EntityId fb : brigades) {
     const BrigadeKnowledge* k = world.brigade(fb);
@@ -94,8 +95,8 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
   return fires;
 }
 
-std::vector<TeamPlanner::Candidate> TeamPlanner::fundable(std::vector<Candidate> fires, const TeamWater& water,
-                                                          int& left_for_water) const {
+std::vector<TeamPlanner::Candidate> TeamPlanner::fundable(std::vector<Candidate> fires,
+                                                          const TeamWater& water, int& left_for_water) const {
   // Finite water: keep the fires that save the most area per unit of water, as far as the water goes; fires
   // that have burnt a while may not touch the reserve kept for fires that start later.
   std::sort(fires.begin(), fires.end(), [](const Candidate& a, const Candidate& b) {
@@ -162,7 +163,8 @@ std::vector<EntityId> TeamPlanner::brigade_targets(EntityId brigade, const plann
     }
   }
   for (const int v : a.targets) {
-    if (graph_->world()->valid(v) && state.is_burning(v) && (ids.empty() || graph_->id_of(v) != ids.front())) {
+    if (graph_->world()->valid(v) && state.is_burning(v) &&
+        (ids.empty() || graph_->id_of(v) != ids.front())) {
       ids.push_back(graph_->id_of(v));
     }
   }

@@ -138,7 +138,8 @@ void WorldModel::apply_sense(int time, const ChangeSet& changes) {
       bool has_fieryness = false;
       for (const auto& p : c.properties) has_fieryness |= p.urn == urn::prop::kFieryness;
       if (has_fieryness) {
-        observe(c.id, e->fieryness().value_or(0), time, true, e->get_int(urn::prop::kTemperature).value_or(-1));
+        observe(c.id, e->fieryness().value_or(0), time, true,
+                e->get_int(urn::prop::kTemperature).value_or(-1));
       }
     } else if (e->urn() == urn::entity::kFireBrigade) {
       observe_brigade(c.id, *e, time);

@@ -59,11 +59,11 @@ struct BuildingSighting {
 
 /// What a team mate tells at its cycle `time`: where it is, its water, whether it can act, what it saw.
 struct TeammateReport {
-  int time = 0;                              ///< The team mate's cycle.
-  EntityId position = 0;                     ///< Its area.
-  int water = 0;                             ///< Its tank.
-  bool immobile = false;                     ///< Buried or dead: plan without it.
-  std::vector<BuildingSighting> sightings;   ///< Buildings it saw.
+  int time = 0;                             ///< The team mate's cycle.
+  EntityId position = 0;                    ///< Its area.
+  int water = 0;                            ///< Its tank.
+  bool immobile = false;                    ///< Buried or dead: plan without it.
+  std::vector<BuildingSighting> sightings;  ///< Buildings it saw.
 };
 
 /// Settings of the knowledge bookkeeping.

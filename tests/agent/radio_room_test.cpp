@@ -30,7 +30,8 @@ struct Radio {
 };
 
 TEST(RadioRoom, ReportAgesBecomeAbsoluteCycles) {
-  const TeammateReport r = to_teammate_report(ReportMessage{10, 2, 9000, {{104, 1, 2, 300}, {105, 6, 0}}, true});
+  const TeammateReport r =
+      to_teammate_report(ReportMessage{10, 2, 9000, {{104, 1, 2, 300}, {105, 6, 0}}, true});
   EXPECT_EQ(r.time, 10);
   EXPECT_EQ(r.position, 2);
   EXPECT_EQ(r.water, 9000);
@@ -96,11 +97,11 @@ TEST(RadioHearing, FoldsReportsAndKeepsTheNewestStationAssignment) {
   KASense s{301, 6, {}, {}};
   s.hearing = {r.from(302, ReportMessage{5, 2, 9000, {{105, 2, 1}}}),
                r.from(400, AssignmentMessage{5, {{301, 104}}}),
-               r.from(302, AssignmentMessage{6, {{301, 106}}}),      // a brigade cannot assign
-               r.from(400, AssignmentMessage{9, {{301, 106}}}),      // from the future
-               r.from(400, AssignmentMessage{6, {{301, 103}}}, 2),   // another channel
-               r.from(301, ReportMessage{6, 1, 0, {{106, 1, 0}}}),   // itself
-               AKSpeak{400, 0, 1, {0x11, 0x22}}};                     // garbled
+               r.from(302, AssignmentMessage{6, {{301, 106}}}),     // a brigade cannot assign
+               r.from(400, AssignmentMessage{9, {{301, 106}}}),     // from the future
+               r.from(400, AssignmentMessage{6, {{301, 103}}}, 2),  // another channel
+               r.from(301, ReportMessage{6, 1, 0, {{106, 1, 0}}}),  // itself
+               AKSpeak{400, 0, 1, {0x11, 0x22}}};                   // garbled
   hearing.hear(s, w);
   EXPECT_EQ(hearing.reports_heard(), 1);
   ASSERT_TRUE(hearing.assignment().has_value());
@@ -140,7 +141,7 @@ TEST(RadioReporter, SpeaksOnTheChannelWithinItsShare) {
   ASSERT_TRUE(back.has_value());
   const auto& fires = std::get<ReportMessage>(*back).fires;
   EXPECT_LT(fires.size(), m.fires.size());
-  EXPECT_EQ(fires.front().building, 101);  // trailing entries are the ones dropped
+  EXPECT_EQ(fires.front().building, 101);          // trailing entries are the ones dropped
   EXPECT_FALSE(reporter.speak(m, 2).has_value());  // not even the header fits
   EXPECT_FALSE(RadioReporter(&r.codec, RadioSetup{}).speak(m, 200).has_value());  // no radio
   const auto a = reporter.speak(AssignmentMessage{4, {{301, 105}}}, 40);
