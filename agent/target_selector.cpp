@@ -74,6 +74,13 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
   const bool fresh = settings_.centre && heard && t - heard->time <= settings_.assignment_timeout;
   if (!planned && fresh) planned = follow(world, *heard, c);
   if (!planned) planned = budget.exhausted(t) && keep_last(world, c);
+  if (!planned && !own_done && budget.exhausted(t)) {
+    // Spent, and nothing to keep: no plan this cycle (even a fallback plan costs hundreds of ms at Sakae's
+    // size); the brigade searches, and plans again next cycle.
+    c.mode = "skipped (budget spent)";
+    c.status = "skipped";
+    planned = true;
+  }
   if (!planned) {
     // No fire from the own plan and no fresh assignment (centre), or decentralised: the own plan decides.
     if (!own_done) plan_own(world, budget, c);

@@ -103,10 +103,13 @@ TEST(TargetSelector, ASpentBudgetKeepsTheLastTargetWhileItBurns) {
   EXPECT_EQ(kept.mode, "kept (budget spent)");
   EXPECT_EQ(kept.status, "skipped");
   EXPECT_EQ(kept.target, 101);
-  // Put out: nothing to keep; the own plan runs on an expired deadline.
+  // Put out: nothing to keep, and no plan either (even a fallback plan is too dear once the budget is
+  // spent): the brigade searches.
   const TargetChoice after = s.at(5, {see_building(101, 8)});
-  EXPECT_EQ(after.mode, "fallback");
+  EXPECT_EQ(after.mode, "skipped (budget spent)");
+  EXPECT_EQ(after.status, "skipped");
   EXPECT_EQ(after.target, 0);
+  EXPECT_EQ(s.selector.fallback_cycles(), 0);
 }
 
 TEST(DecisionLog, PlanFieldsAreWrittenOnlyWhenKnown) {
