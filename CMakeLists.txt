@@ -33,6 +33,7 @@ set(RCRS_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shar
 get_filename_component(RCRS_SHARED_DIR "${RCRS_SHARED_DIR}" ABSOLUTE)
 
 # ---- the libraries, one per folder; the links are the architecture ---------------------------------------
+add_subdirectory(common)
 add_subdirectory(rcrs_protocol)
 add_subdirectory(planner)
 add_subdirectory(rcrs_map)

@@ -1,11 +1,9 @@
 #include "agent/agent_config.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
+
+#include "common/value_parse.h"
 
 namespace rcrs::agent {
 
@@ -13,69 +11,57 @@ namespace {
 
 using T = ConfigType;
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
+constexpr const char* kTypeNames[] = {"int", "double", "bool", "string"};
+const char* type_name(ConfigType t) { return kTypeNames[static_cast<int>(t)]; }
+
+/// An int or double key with its inclusive range.
+ConfigKey number(std::string name, T type, std::string def, double min, double max, std::string help,
+                 std::string flags = {}) {
+  return {std::move(name), type, std::move(def), min, max, {}, std::move(help), std::move(flags)};
+}
+/// A string key; `choices` empty = any value.
+ConfigKey text(std::string name, std::string def, std::vector<std::string> choices, std::string help,
+               std::string flags = {}) {
+  return {std::move(name), T::kString, std::move(def), 0, 0, std::move(choices), std::move(help), std::move(flags)};
+}
+/// A bool key.
+ConfigKey boolean(std::string name, std::string def, std::string help) {
+  return {std::move(name), T::kBool, std::move(def), 0, 1, {}, std::move(help), {}};
 }
 
-const char* type_name(ConfigType t) {
-  switch (t) {
+/// "int, 1..65535" / "string: a b" / "bool": the kind and range of a key, for help and the rendered file.
+std::string describe(const ConfigKey& k) {
+  std::string d = type_name(k.type);
+  if (k.type == T::kInt || k.type == T::kDouble)
+    d += ", " + values::format_number(k.min) + ".." + values::format_number(k.max);
+  if (!k.choices.empty()) {
+    d += ":";
+    for (const auto& c : k.choices) d += " " + c;
+  }
+  return d;
+}
+
+/// Throws (through `c.bad_value`) unless the key's value in `c` is of its type and within its range.
+void check(const ConfigKey& k, const Config& c) {
+  switch (k.type) {
     case T::kInt:
-      return "int";
+      (void)c.get_int(k.name, 0, static_cast<int>(k.min), static_cast<int>(k.max));
+      return;
     case T::kDouble:
-      return "double";
+      (void)c.get_double(k.name, 0, k.min, k.max);
+      return;
     case T::kBool:
-      return "bool";
+      (void)c.get_bool(k.name, false);
+      return;
     case T::kString:
-      return "string";
+      if (!k.choices.empty() &&
+          std::find(k.choices.begin(), k.choices.end(), c.get_string(k.name)) == k.choices.end()) {
+        std::string list;
+        for (const auto& choice : k.choices) list += (list.empty() ? "" : "|") + choice;
+        c.bad_value(k.name, "is not one of " + list);
+      }
+      return;
   }
-  return "?";
-}
-
-const ConfigKey* find_key(const std::string& name) {
-  for (const auto& k : config_keys()) {
-    if (k.name == name) return &k;
-  }
-  return nullptr;
-}
-
-bool parse_bool(const std::string& v, bool& out) {
-  std::string l = v;
-  std::transform(l.begin(), l.end(), l.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (l == "true" || l == "t" || l == "yes" || l == "y" || l == "1") {
-    out = true;
-    return true;
-  }
-  if (l == "false" || l == "f" || l == "no" || l == "n" || l == "0") {
-    out = false;
-    return true;
-  }
-  return false;
-}
-
-bool parse_number(const std::string& v, bool integer, double& out) {
-  if (v.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  if (integer) {
-    const long long x = std::strtoll(v.c_str(), &end, 10);
-    if (errno != 0 || end == nullptr || *end != '\0') return false;
-    out = static_cast<double>(x);
-  } else {
-    const double x = std::strtod(v.c_str(), &end);
-    if (errno != 0 || end == nullptr || *end != '\0' || !std::isfinite(x)) return false;
-    out = x;
-  }
-  return true;
-}
-
-std::string format_number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
 }
 
 }  // namespace
@@ -83,234 +69,116 @@ std::string format_number(double v) {
 const std::vector<ConfigKey>& config_keys() {
   // The one table. Ranges are inclusive. Defaults marked (ours) are this project's choices (paper.md).
   static const std::vector<ConfigKey> keys = {
-      {"kernel.host", T::kString, "localhost", 0, 0, {}, "kernel host name or address (-h/--host)"},
-      {"kernel.port", T::kInt, "27931", 1, 65535, {}, "kernel TCP port (-p/--port)"},
-      {"kernel.timesteps",
-       T::kInt,
-       "300",
-       1,
-       100000,
-       {},
-       "run length in steps; the kernel does not send it (rcrs-protocol.md §9)"},
-      {"team.mode",
-       T::kString,
-       "centre",
-       0,
-       0,
-       {"centre", "decentralised"},
-       "centre: the fire station plans for all; decentralised: every brigade plans (--mode)"},
-      {"team.planner", T::kString, "spatap_ext", 0, 0, {}, "registered planner name (--planner)"},
-      {"team.planner-params", T::kString, "", 0, 0, {}, "planner parameters as name=value,name=value"},
-      {"team.start-time",
-       T::kInt,
-       "0",
-       0,
-       100000,
-       {},
-       "brigades stay idle (Rest) before this step (--start-time)"},
-      {"team.think-share",
-       T::kDouble,
-       "0.5",
-       0.01,
-       0.9,
-       {},
-       "share of kernel.agents.think-time given to the planner (ours: 0.5)"},
-      {"team.think-time",
-       T::kInt,
-       "1000",
-       10,
-       60000,
-       {},
-       "think time in ms when the kernel config has no kernel.agents.think-time"},
-      {"team.seed", T::kInt, "1", 0, 2147483647, {}, "seed for tie-breaking and search"},
-      {"centre.own-plan-first",
-       T::kBool,
-       "true",
-       0,
-       1,
-       {},
-       "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's assignment "
-       "serves brigades the own plan leaves idle"},
-      {"centre.assignment-timeout",
-       T::kInt,
-       "5",
-       1,
-       1000,
-       {},
-       "cycles without an assignment after which a brigade plans for itself"},
-      {"radio.channel", T::kInt, "0", 0, 64, {}, "radio channel to use; 0 = the first radio channel offered"},
-      {"radio.speak-first",
-       T::kBool,
-       "true",
-       0,
-       0,
-       {},
-       "write Speak/Subscribe before the cycle's one action: a fast command collector may close the step at "
-       "the last action and drop what follows (false: action first)"},
-      {"radio.station-share",
-       T::kDouble,
-       "0.4",
-       0.05,
-       0.95,
-       {},
-       "share of the channel bandwidth left to the station's assignments in centre mode"},
-      {"world.report-max-age",
-       T::kInt,
-       "40",
-       1,
-       10000,
-       {},
-       "fire information older than this (cycles) is dropped"},
-      {"world.confidence-half-life",
-       T::kDouble,
-       "12",
-       0.5,
-       10000,
-       {},
-       "cycles after which the confidence in an unconfirmed fire halves (ours)"},
-      {"world.confidence-min", T::kDouble, "0.15", 0, 1, {}, "fires with a lower confidence are not planned"},
-      {"water.refill-low", T::kDouble, "0.25", 0, 1, {}, "go refilling when the tank is below this share"},
-      {"water.refill-full", T::kDouble, "0.95", 0, 1, {}, "rest at the refuge or hydrant until this share"},
-      {"water.per-m2-degree",
-       T::kDouble,
-       "0.18",
-       0,
-       1000,
-       {},
-       "water a fire needs per m² of total area and degree of temperature (resq-fire calibration: 500 m² at 100 "
-       "degrees takes 9000 in one step)"},
-      {"water.heat-rate",
-       T::kDouble,
-       "25",
-       0,
-       1000,
-       {},
-       "degrees a fire gains per cycle, to estimate the temperature of a fire seen earlier or not seen at all"},
-      {"water.reserve",
-       T::kDouble,
-       "0.1",
-       0,
-       1,
-       {},
-       "with no refuge or hydrant: share of the team's water kept for fires that start later"},
-      {"water.max-rounds",
-       T::kDouble,
-       "2",
-       0.5,
-       100,
-       {},
-       "a fire is fought only when the team can deliver its need within this many cycles (else the water is "
-       "wasted: the fire gains energy faster)"},
-      {"search.view-range", T::kDouble, "30000", 1000, 1e7, {}, "assumed line-of-sight range, mm (§7.3)"},
-      {"search.spread",
-       T::kDouble,
-       "60000",
-       0,
-       1e8,
-       {},
-       "brigades' search goals are kept this far apart, mm"},
-      {"move.range-margin", T::kDouble, "0.9", 0.1, 1, {}, "approach a target to this share of max-distance"},
-      {"move.building-penalty", T::kDouble, "3", 1, 1000, {}, "path cost factor for crossing buildings"},
+      text("kernel.host", "localhost", {}, "kernel host name or address", "-h,--host"),
+      number("kernel.port", T::kInt, "27931", 1, 65535, "kernel TCP port", "-p,--port"),
+      number("kernel.timesteps", T::kInt, "300", 1, 100000,
+             "run length in steps; the kernel does not send it (rcrs-protocol.md §9)"),
+      number("launcher.fire-brigades", T::kInt, "-1", -1, 100000,
+             "fire brigades to connect; -1: until the kernel has no more", "--fire-brigades"),
+      number("launcher.fire-stations", T::kInt, "-1", -1, 100000,
+             "fire stations to connect; -1: until the kernel has no more", "--fire-stations"),
+      text("launcher.log-level", "info", {"trace", "debug", "info", "warn", "error", "critical", "off"},
+           "log level of the team's stderr log", "--log-level"),
+      text("launcher.decision-log", "", {}, "write the per-cycle decision log (JSON lines) to this file; empty: none",
+           "--decision-log"),
+      text("team.mode", "centre", {"centre", "decentralised"},
+           "centre: the fire station plans for all; decentralised: every brigade plans", "--mode"),
+      text("team.planner", "spatap_ext", {}, "registered planner name (see --list-planners)", "--planner"),
+      text("team.planner-params", "", {}, "planner parameters as name=value,name=value"),
+      number("team.start-time", T::kInt, "0", 0, 100000, "brigades stay idle (Rest) before this step",
+             "--start-time"),
+      number("team.think-share", T::kDouble, "0.5", 0.01, 0.9,
+             "share of kernel.agents.think-time given to the planner (ours: 0.5)"),
+      number("team.think-time", T::kInt, "1000", 10, 60000,
+             "think time in ms when the kernel config has no kernel.agents.think-time"),
+      number("team.seed", T::kInt, "1", 0, 2147483647, "seed for tie-breaking and search"),
+      boolean("centre.own-plan-first", "true",
+              "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's "
+              "assignment serves brigades the own plan leaves idle"),
+      number("centre.assignment-timeout", T::kInt, "5", 1, 1000,
+             "cycles without an assignment after which a brigade plans for itself"),
+      number("radio.channel", T::kInt, "0", 0, 64, "radio channel to use; 0 = the first radio channel offered"),
+      boolean("radio.speak-first", "true",
+              "write Speak/Subscribe before the cycle's one action: a fast command collector may close the step "
+              "at the last action and drop what follows (false: action first)"),
+      number("radio.station-share", T::kDouble, "0.4", 0.05, 0.95,
+             "share of the channel bandwidth left to the station's assignments in centre mode"),
+      number("world.report-max-age", T::kInt, "40", 1, 10000, "fire information older than this (cycles) is dropped"),
+      number("world.confidence-half-life", T::kDouble, "12", 0.5, 10000,
+             "cycles after which the confidence in an unconfirmed fire halves (ours)"),
+      number("world.confidence-min", T::kDouble, "0.15", 0, 1, "fires with a lower confidence are not planned"),
+      number("water.refill-low", T::kDouble, "0.25", 0, 1, "go refilling when the tank is below this share"),
+      number("water.refill-full", T::kDouble, "0.95", 0, 1, "rest at the refuge or hydrant until this share"),
+      number("water.per-m2-degree", T::kDouble, "0.18", 0, 1000,
+             "water a fire needs per m² of total area and degree of temperature (resq-fire calibration: 500 m² at "
+             "100 degrees takes 9000 in one step)"),
+      number("water.heat-rate", T::kDouble, "25", 0, 1000,
+             "degrees a fire gains per cycle, to estimate the temperature of a fire seen earlier or not seen at "
+             "all"),
+      number("water.reserve", T::kDouble, "0.1", 0, 1,
+             "with no refuge or hydrant: share of the team's water kept for fires that start later"),
+      number("water.max-rounds", T::kDouble, "2", 0.5, 100,
+             "a fire is fought only when the team can deliver its need within this many cycles (else the water "
+             "is wasted: the fire gains energy faster)"),
+      number("search.view-range", T::kDouble, "30000", 1000, 1e7, "assumed line-of-sight range, mm (§7.3)"),
+      number("search.spread", T::kDouble, "60000", 0, 1e8, "brigades' search goals are kept this far apart, mm"),
+      number("move.range-margin", T::kDouble, "0.9", 0.1, 1, "approach a target to this share of max-distance"),
+      number("move.building-penalty", T::kDouble, "3", 1, 1000, "path cost factor for crossing buildings"),
   };
   return keys;
 }
 
-ConfigTable::ConfigTable() {
-  for (const auto& k : config_keys()) values_[k.name] = k.default_value;
+const ConfigKey* find_config_key(const std::string& name) {
+  for (const auto& k : config_keys()) {
+    if (k.name == name) return &k;
+  }
+  return nullptr;
 }
 
-void ConfigTable::set(const std::string& key, const std::string& raw, const std::string& source) {
-  const ConfigKey* k = find_key(key);
-  if (k == nullptr) throw ConfigFileError(source + ": unknown config key '" + key + "'");
-  const std::string value = trim(raw);
-  const std::string where = source + ": key '" + key + "' (" + type_name(k->type) + ")";
-  switch (k->type) {
-    case T::kBool: {
-      bool b = false;
-      if (!parse_bool(value, b)) throw ConfigFileError(where + ": '" + value + "' is not a bool");
-      break;
-    }
-    case T::kInt:
-    case T::kDouble: {
-      double x = 0;
-      if (!parse_number(value, k->type == T::kInt, x)) {
-        throw ConfigFileError(where + ": '" + value + "' is not a" +
-                              (k->type == T::kInt ? "n int" : " number"));
-      }
-      if (x < k->min || x > k->max) {
-        throw ConfigFileError(where + ": " + value + " is outside [" + format_number(k->min) + ", " +
-                              format_number(k->max) + "]");
-      }
-      break;
-    }
-    case T::kString:
-      if (!k->choices.empty() && std::find(k->choices.begin(), k->choices.end(), value) == k->choices.end()) {
-        std::string list;
-        for (const auto& c : k->choices) list += (list.empty() ? "" : "|") + c;
-        throw ConfigFileError(where + ": '" + value + "' is not one of " + list);
-      }
-      break;
-  }
-  values_[key] = value;
+ConfigTable::ConfigTable() {
+  for (const auto& k : config_keys()) values_.set(k.name, k.default_value, "default");
+}
+
+void ConfigTable::set(const std::string& key, const std::string& value, const std::string& origin) {
+  const ConfigKey* k = find_config_key(key);
+  if (k == nullptr) throw ConfigError(key, origin + ": unknown config key '" + key + "' (see --help)");
+  Config next = values_;
+  next.set(key, std::string(values::trim(value)), origin);
+  check(*k, next);
+  values_ = std::move(next);
 }
 
 void ConfigTable::apply_override(const std::string& kv) {
-  const auto eq = kv.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw ConfigFileError("--set: '" + kv + "' is not key=value");
-  }
-  set(trim(kv.substr(0, eq)), kv.substr(eq + 1), "--set");
+  const ConfigLine l = parse_config_override(kv, "--set");
+  set(l.key, l.value, l.origin);
 }
 
 void ConfigTable::load_text(const std::string& text, const std::string& source) {
-  std::istringstream in(text);
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    line = trim(line);
-    if (line.empty()) continue;
-    const auto colon = line.find(':');
-    const std::string where = source + ":" + std::to_string(n);
-    if (colon == std::string::npos || colon == 0)
-      throw ConfigFileError(where + ": expected 'key: value', got '" + line + "'");
-    set(trim(line.substr(0, colon)), line.substr(colon + 1), where);
-  }
+  for (const ConfigLine& l : parse_config_text(text, source)) set(l.key, l.value, l.origin);
 }
 
-void ConfigTable::load_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigFileError(path + ": cannot open config file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  load_text(os.str(), path);
-}
+void ConfigTable::load_file(const std::string& path) { load_text(read_config_file(path), path); }
 
 const std::string& ConfigTable::get(const std::string& key) const {
-  const auto it = values_.find(key);
-  if (it == values_.end()) throw ConfigFileError("unknown config key '" + key + "'");
-  return it->second;
+  const std::string* v = values_.find(key);
+  if (v == nullptr) throw ConfigError(key, "unknown config key '" + key + "'");
+  return *v;
 }
 
-int ConfigTable::get_int(const std::string& key) const {
-  return std::atoi(get(key).c_str());
-}
-double ConfigTable::get_double(const std::string& key) const {
-  return std::strtod(get(key).c_str(), nullptr);
-}
-bool ConfigTable::get_bool(const std::string& key) const {
-  bool b = false;
-  parse_bool(get(key), b);
-  return b;
-}
+// The values were checked when set: the typed views cannot fail on a known key.
+int ConfigTable::get_int(const std::string& key) const { return values_.get_int(key, 0); }
+double ConfigTable::get_double(const std::string& key) const { return values_.get_double(key, 0); }
+bool ConfigTable::get_bool(const std::string& key) const { return values_.get_bool(key, false); }
 
 AgentSettings ConfigTable::settings() const {
   AgentSettings s;
   s.host = get("kernel.host");
   s.port = get_int("kernel.port");
   s.timesteps = get_int("kernel.timesteps");
+  s.fire_brigades = get_int("launcher.fire-brigades");
+  s.fire_stations = get_int("launcher.fire-stations");
+  s.log_level = get("launcher.log-level");
+  s.decision_log = get("launcher.decision-log");
   s.mode = get("team.mode");
   s.planner = get("team.planner");
   s.planner_params = get("team.planner-params");
@@ -342,30 +210,23 @@ AgentSettings ConfigTable::settings() const {
 
 std::string ConfigTable::render_default_file() {
   std::ostringstream os;
-  os << "# rcrs-fire-agent configuration (key: value). Generated from the config table; every key can also "
-        "be\n"
-        "# given on the command line as --set key=value.\n";
+  os << "# rcrs-fire-agent configuration (key: value). Generated from the config table (--print-config); every "
+        "key can\n"
+        "# also be given on the command line as --set key=value. Booleans: "
+     << values::kBoolSpellings << ".\n";
   for (const auto& k : config_keys()) {
-    os << "\n# " << k.help << " [" << type_name(k.type);
-    if (k.type == T::kInt || k.type == T::kDouble)
-      os << ", " << format_number(k.min) << ".." << format_number(k.max);
-    if (!k.choices.empty()) {
-      os << ":";
-      for (const auto& c : k.choices) os << " " << c;
-    }
-    os << "]\n" << k.name << ": " << k.default_value << "\n";
+    os << "\n# " << k.help << " [" << describe(k) << (k.flags.empty() ? "" : "; flag " + k.flags) << "]\n"
+       << k.name << ": " << k.default_value << "\n";
   }
   return os.str();
 }
 
 std::string ConfigTable::help_text() {
   std::ostringstream os;
-  os << "Config keys (file 'key: value' or --set key=value):\n";
+  os << "Config keys (file 'key: value' or --set key=value; booleans " << values::kBoolSpellings << "):\n";
   for (const auto& k : config_keys()) {
-    os << "  " << k.name << " (" << type_name(k.type) << ", default '" << k.default_value << "'";
-    if (k.type == T::kInt || k.type == T::kDouble)
-      os << ", " << format_number(k.min) << ".." << format_number(k.max);
-    os << "): " << k.help << "\n";
+    os << "  " << k.name << " (" << describe(k) << ", default '" << k.default_value << "'"
+       << (k.flags.empty() ? "" : ", flag " + k.flags) << "): " << k.help << "\n";
   }
   return os.str();
 }
@@ -375,12 +236,9 @@ std::map<std::string, std::string> parse_param_list(const std::string& text, con
   std::istringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    item = trim(item);
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw ConfigFileError("key '" + key + "': '" + item + "' is not name=value");
-    out[trim(item.substr(0, eq))] = trim(item.substr(eq + 1));
+    if (values::trim(item).empty()) continue;
+    const ConfigLine l = parse_config_override(item, "config key '" + key + "'");
+    out[l.key] = l.value;
   }
   return out;
 }

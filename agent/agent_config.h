@@ -1,33 +1,30 @@
 #pragma once
-/// @file The fire team's configuration: one table of keys (type, default, range, help) that drives both the
-/// `key: value` config file (config/agent.cfg, RCRS .cfg style, `#` comments) and `--set key=value` on the
-/// command line; a typed `AgentSettings` struct goes down to the agents.
+/// @file The fire team's configuration: one table of keys (type, default, range, help, command-line flag)
+/// that drives the `key: value` config file (config/agent.cfg), `--set key=value` and the launcher's flags;
+/// ConfigTable is a typed view over the one parser (rcrs::Config), and a typed `AgentSettings` struct goes
+/// down to the agents.
 
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace rcrs::agent {
+#include "rcrs_protocol/config.h"
 
-/// Raised for a bad key, value or file; the message names the key and, when there is one, the file and line.
-class ConfigFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace rcrs::agent {
 
 /// The value kind of one config key.
 enum class ConfigType { kInt, kDouble, kBool, kString };
 
 /// One row of the config table.
 struct ConfigKey {
-  std::string name;                  ///< Key, e.g. "agent.think-share".
+  std::string name;                  ///< Key, e.g. "team.think-share".
   ConfigType type;                   ///< Value kind.
   std::string default_value;         ///< Default, as text.
   double min = 0;                    ///< Smallest allowed value (numbers only).
   double max = 0;                    ///< Largest allowed value (numbers only).
   std::vector<std::string> choices;  ///< Allowed values (strings only; empty = any).
   std::string help;                  ///< One line of help.
+  std::string flags;                 ///< The launcher's flag names in CLI11 form ("-p,--port"); empty = none.
 };
 
 /// The one table of every key the team understands.
@@ -38,6 +35,10 @@ struct AgentSettings {
   std::string host = "localhost";        ///< kernel.host.
   int port = 27931;                      ///< kernel.port.
   int timesteps = 300;                   ///< kernel.timesteps (not sent by the kernel, §9).
+  int fire_brigades = -1;                ///< launcher.fire-brigades: brigades to connect; -1 = until refused.
+  int fire_stations = -1;                ///< launcher.fire-stations: stations to connect; -1 = until refused.
+  std::string log_level = "info";        ///< launcher.log-level.
+  std::string decision_log;              ///< launcher.decision-log: JSON-lines file; empty = none.
   std::string mode = "centre";           ///< team.mode: centre | decentralised.
   std::string planner = "spatap_ext";    ///< team.planner: a registered planner name.
   std::string planner_params;            ///< team.planner-params: "name=value,name=value".
@@ -65,18 +66,21 @@ struct AgentSettings {
   int seed = 1;                          ///< team.seed: tie-breaking seed.
 };
 
-/// Config values by key, validated against the table; loaded from files and `--set` overrides.
+/// Config values by key, validated against the table: a typed view over rcrs::Config, loaded from files,
+/// `--set` overrides and flags. Every error is a rcrs::ConfigError naming the key, the value and its origin
+/// (`file:line`, `--set`, the flag).
 class ConfigTable {
  public:
-  /// A table holding every key's default.
+  /// A table holding every key's default (origin "default").
   ConfigTable();
 
-  /// Reads a `key: value` file (`#` comments, blank lines); throws ConfigFileError naming file, line and key.
+  /// Reads a `key: value` file (rcrs_protocol/config.h rules); throws naming file, line and key.
   void load_file(const std::string& path);
   /// Reads `key: value` text; `source` names it in errors.
   void load_text(const std::string& text, const std::string& source);
-  /// Sets one key from text; throws ConfigFileError naming the key and `source` when unknown or out of range.
-  void set(const std::string& key, const std::string& value, const std::string& source = "--set");
+  /// Sets one key from text; throws naming the key, the value and `origin` when unknown, malformed or out
+  /// of range (the table is unchanged then).
+  void set(const std::string& key, const std::string& value, const std::string& origin = "--set");
   /// Applies a `key=value` override (the --set flag).
   void apply_override(const std::string& key_equals_value);
 
@@ -88,19 +92,24 @@ class ConfigTable {
   double get_double(const std::string& key) const;
   /// A bool key.
   bool get_bool(const std::string& key) const;
+  /// Every value with its origin.
+  const Config& config() const { return values_; }
 
   /// The typed settings.
   AgentSettings settings() const;
   /// The default config file text, generated from the table (help as comments).
   static std::string render_default_file();
-  /// A help text listing every key with its type, default, range and help.
+  /// A help text listing every key with its type, default, range, flag and help.
   static std::string help_text();
 
  private:
-  std::map<std::string, std::string> values_;
+  Config values_;
 };
 
-/// Splits "a=1,b=2" into pairs; throws ConfigFileError on an entry without '='.
+/// The row of a key, or nullptr when the table has none.
+const ConfigKey* find_config_key(const std::string& name);
+
+/// Splits "a=1,b=2" into pairs; throws rcrs::ConfigError naming `key` on an entry without '='.
 std::map<std::string, std::string> parse_param_list(const std::string& text, const std::string& key);
 
 }  // namespace rcrs::agent

@@ -51,18 +51,11 @@ constexpr int kMaxBandwidth = 1 << 20;  // bytes per step on one radio channel
 /// Clamps one key; true when it changed.
 bool clamp_key(Config& config, const std::string& key, int lo, int hi, spdlog::logger& log,
                const std::string& prefix) {
-  const std::string* raw = config.find(key);
-  if (!raw) return false;
-  const auto v = config.try_int(key);
-  if (!v) {
-    log.warn("{}: kernel config key '{}': '{}' is not an integer; using the default", prefix, key,
-             raw->size() > 40 ? raw->substr(0, 40) + "…" : *raw);
-    config.erase(key);
-    return true;
-  }
-  if (*v >= lo && *v <= hi) return false;
-  const int c = *v < lo ? lo : hi;
-  log.warn("{}: kernel config key '{}': {} is outside [{}, {}]; using {}", prefix, key, *v, lo, hi, c);
+  if (!config.contains(key)) return false;
+  const std::int64_t v = config.get_int64(key, 0);  // a malformed value throws ConfigError naming the key
+  if (v >= lo && v <= hi) return false;
+  const int c = v < lo ? lo : hi;
+  log.warn("{}: kernel config key '{}': {} is outside [{}, {}]; using {}", prefix, key, v, lo, hi, c);
   config.set(key, std::to_string(c));
   return true;
 }
@@ -72,7 +65,7 @@ bool clamp_key(Config& config, const std::string& key, int lo, int hi, spdlog::l
 int clamp_kernel_config(Config& config, spdlog::logger& log, const std::string& prefix) {
   int changed = 0;
   for (const auto& b : kConfigBounds) changed += clamp_key(config, b.key, b.lo, b.hi, log, prefix) ? 1 : 0;
-  const int count = config.try_int("comms.channels.count").value_or(0);  // clamped above
+  const int count = config.get_int("comms.channels.count", 0);  // clamped above
   for (int ch = 0; ch < count; ++ch) {
     const std::string key = "comms.channels." + std::to_string(ch) + ".bandwidth";
     changed += clamp_key(config, key, 0, kMaxBandwidth, log, prefix) ? 1 : 0;
@@ -83,9 +76,9 @@ int clamp_kernel_config(Config& config, spdlog::logger& log, const std::string& 
 RadioSetup read_radio_setup(const Config& config, int wanted) {
   RadioSetup r;
   auto bounded = [](int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); };
-  r.max_platoon = bounded(config.try_int("comms.channels.max.platoon").value_or(1), 0, kMaxChannels);
-  r.max_centre = bounded(config.try_int("comms.channels.max.centre").value_or(2), 0, kMaxChannels);
-  const int count = bounded(config.try_int("comms.channels.count").value_or(0), 0, kMaxChannels);
+  r.max_platoon = bounded(config.get_int("comms.channels.max.platoon", 1), 0, kMaxChannels);
+  r.max_centre = bounded(config.get_int("comms.channels.max.centre", 2), 0, kMaxChannels);
+  const int count = bounded(config.get_int("comms.channels.count", 0), 0, kMaxChannels);
   auto is_radio = [&](int ch) {
     return ch >= 1 && ch < count &&
            config.get_string("comms.channels." + std::to_string(ch) + ".type") == "radio";
@@ -103,7 +96,7 @@ RadioSetup read_radio_setup(const Config& config, int wanted) {
   }
   if (ch > 0) {
     r.channel = ch;
-    r.bandwidth = bounded(config.try_int("comms.channels." + std::to_string(ch) + ".bandwidth").value_or(0), 0,
+    r.bandwidth = bounded(config.get_int("comms.channels." + std::to_string(ch) + ".bandwidth", 0), 0,
                           kMaxBandwidth);
     if (r.bandwidth <= 0) r.channel = 0;
   }
@@ -129,9 +122,9 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   // 50 m: the fire-neighbour radius of the planning graph, which must cover the planner's d and d_c
   // (paper.md).
   setup.map = context().maps.get(world().table(), s.building_path_penalty, 50.0);
-  setup.rules.max_sum = kernel_config().try_int("fire.extinguish.max-sum").value_or(3000);
-  setup.rules.max_distance = kernel_config().try_int("fire.extinguish.max-distance").value_or(50000);
-  setup.rules.tank_max = kernel_config().try_int("fire.tank.maximum").value_or(15000);
+  setup.rules.max_sum = kernel_config().get_int("fire.extinguish.max-sum", 3000);
+  setup.rules.max_distance = kernel_config().get_int("fire.extinguish.max-distance", 50000);
+  setup.rules.tank_max = kernel_config().get_int("fire.tank.maximum", 15000);
   TeamPlannerSettings ps;
   ps.planner = s.planner;
   ps.params = parse_param_list(s.planner_params, "team.planner-params");
@@ -215,12 +208,19 @@ void BaseAgent::on_message(Message message) {
     }
     id_ = ok->agent_id;
     last_sense_ = std::chrono::steady_clock::now();
-    kernel_config_ = ok->config;
-    clamp_kernel_config(kernel_config_, *log_, prefix());
-    ok->config = kernel_config_;  // handle_start() reads the clamped values too
-    ignore_until_ = kernel_config_.try_int("kernel.agents.ignoreuntil").value_or(3);
-    think_time_ms_ =
-        kernel_config_.try_int("kernel.agents.think-time").value_or(context_->settings.think_time_ms);
+    try {
+      // A malformed value (not a number) is a broken kernel config: refused, naming the key and the value.
+      // Out-of-range numbers are clamped with a warning.
+      kernel_config_ = ok->config;
+      clamp_kernel_config(kernel_config_, *log_, prefix());
+      ok->config = kernel_config_;  // handle_start() reads the clamped values too
+      ignore_until_ = kernel_config_.get_int("kernel.agents.ignoreuntil", 3);
+      think_time_ms_ = kernel_config_.get_int("kernel.agents.think-time", context_->settings.think_time_ms);
+    } catch (const ConfigError& e) {
+      finish(AgentEnd::kGarbage, std::string("refusing the kernel's config: ") + e.what());
+      link_->close();
+      return;
+    }
     context_->budget.configure(context_->settings.think_share * think_time_ms_, context_->planning_agents);
     try {
       const AgentSettings& st = context_->settings;

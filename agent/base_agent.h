@@ -63,9 +63,9 @@ RadioSetup read_radio_setup(const Config& config, int wanted);
 inline constexpr int kMaxChannels = 256;
 
 /// Clamps every count or size the agent reads from the kernel's config to what the protocol allows (think
-/// time, ignore-until, channel counts and bandwidths, extinguish and tank sizes), in place; a malformed value
-/// is removed (the default applies). Each change is logged as a warning naming the key; returns how many
-/// keys were changed.
+/// time, ignore-until, channel counts and bandwidths, extinguish and tank sizes), in place. Each change is
+/// logged as a warning naming the key; returns how many keys were changed. A malformed value (not an integer)
+/// throws rcrs::ConfigError naming the key and the value: the agent refuses such a config.
 int clamp_kernel_config(Config& config, spdlog::logger& log, const std::string& prefix);
 
 /// What a subclass answers for one cycle.

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <pthread.h>
 #include <thread>
@@ -97,33 +98,28 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-LauncherReport run_launcher_report(const std::vector<std::string>& args) {
-  LauncherReport report;
+CommandLine read_command_line(const std::vector<std::string>& args, spdlog::logger& log) {
+  CommandLine out;
   CLI::App app{
       "rcrs-fire-agent: the rcrs-spatap fire-brigade team (brigades and fire stations) for an RCRS kernel"};
   app.name("rcrs-fire-agent");
   app.set_help_flag("--help", "Print this help and exit");
-  std::string host, mode, planner_name, config_file = "config/agent.cfg", log_level = "info", decision_log;
-  int port = 0, brigades = -1, stations = -1, start_time = -1;
+  // One option per key of the table that has flags; its text is checked by the table, like a file's.
+  static constexpr const char* kValueKinds[] = {"INT", "FLOAT", "BOOL", "TEXT"};
+  std::map<std::string, std::string> flag_values;
+  std::vector<std::pair<const ConfigKey*, CLI::Option*>> flags;
+  for (const ConfigKey& k : config_keys()) {
+    if (k.flags.empty()) continue;
+    CLI::Option* o = app.add_option(k.flags, flag_values[k.name],
+                                    k.help + " [" + k.name + ", default '" + k.default_value + "']");
+    o->type_name(kValueKinds[static_cast<int>(k.type)]);
+    flags.emplace_back(&k, o);
+  }
+  std::string config_file = "config/agent.cfg";
   std::vector<std::string> sets;
   bool list_planners = false, print_config = false;
-  app.add_option("-h,--host", host, "Kernel host (kernel.host)");
-  app.add_option("-p,--port", port, "Kernel port (kernel.port)")->check(CLI::Range(1, 65535));
-  app.add_option("--fire-brigades", brigades, "Fire brigades to connect; -1: until the kernel has no more")
-      ->check(CLI::Range(-1, 100000));
-  app.add_option("--fire-stations", stations, "Fire stations to connect; -1: until the kernel has no more")
-      ->check(CLI::Range(-1, 100000));
-  app.add_option("--mode", mode, "centre | decentralised (team.mode)")
-      ->check(CLI::IsMember({"centre", "decentralised"}));
-  app.add_option("--planner", planner_name, "Planner name (team.planner); see --list-planners");
-  app.add_option("--start-time", start_time, "Brigades stay idle before this step (team.start-time)")
-      ->check(CLI::Range(0, 100000));
-  app.add_option("-c,--config", config_file, "Config file (key: value)");
+  CLI::Option* config_option = app.add_option("-c,--config", config_file, "Config file (key: value)");
   app.add_option("--set", sets, "Override a config key: --set key=value (repeatable)");
-  app.add_option("--log-level", log_level, "trace | debug | info | warn | error | off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
-  app.add_option("--decision-log", decision_log,
-                 "Write the per-cycle decision log (JSON lines) to this file");
   app.add_flag("--list-planners", list_planners, "List the registered planners and exit");
   app.add_flag("--print-config", print_config, "Print the default config file (all keys) and exit");
   app.footer(ConfigTable::help_text());
@@ -133,58 +129,68 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
     app.parse(rev);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    report.exit_code = rc == 0 ? kExitNormal : kExitBadUsage;
-    return report;
+    out.exit_code = rc == 0 ? kExitNormal : kExitBadUsage;
+    return out;
   }
   if (list_planners) {
     for (const auto& n : planner::PlannerRegistry::builtin().names()) {
       std::cout << n << "  " << planner::PlannerRegistry::builtin().description(n) << "\n";
     }
-    return report;
+    return out;
   }
   if (print_config) {
     std::cout << ConfigTable::render_default_file();
-    return report;
+    return out;
   }
+  try {
+    // Defaults < the config file < --set (in order) < flags.
+    ConfigTable table;
+    const bool load = config_option->count() > 0 || std::filesystem::exists(config_file);
+    if (load) table.load_file(config_file);
+    for (const auto& s : sets) table.apply_override(s);
+    for (const auto& [key, option] : flags) {
+      if (option->count() > 0) table.set(key->name, flag_values[key->name], option->get_name());
+    }
+    out.settings = table.settings();
+    log.set_level(spdlog::level::from_str(out.settings.log_level));
+    if (!load) log.info("launcher: no {} here; using the built-in defaults", config_file);
+    if (!planner::PlannerRegistry::builtin().contains(out.settings.planner)) {
+      std::string names;
+      for (const auto& n : planner::PlannerRegistry::builtin().names()) names += " " + n;
+      table.config().bad_value("team.planner", "is not a registered planner (known:" + names + ")");
+    }
+  } catch (const std::exception& e) {
+    log.error("launcher: {}", e.what());
+    out.exit_code = kExitBadUsage;
+    return out;
+  }
+  out.run = true;
+  return out;
+}
 
+LauncherReport run_launcher_report(const std::vector<std::string>& args) {
+  LauncherReport report;
   auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   auto log = std::make_shared<spdlog::logger>("team", sink);
   log->set_pattern("%H:%M:%S.%e %^%l%$ %v");
-  log->set_level(spdlog::level::from_str(log_level));
-
+  const CommandLine command = read_command_line(args, *log);
+  if (!command.run) {
+    report.exit_code = command.exit_code;
+    return report;
+  }
   auto ctx = std::make_shared<TeamContext>();
+  ctx->settings = command.settings;
   try {
-    ConfigTable table;
-    const bool explicit_config = std::find(args.begin(), args.end(), "-c") != args.end() ||
-                                 std::find(args.begin(), args.end(), "--config") != args.end() ||
-                                 std::any_of(args.begin(), args.end(), [](const std::string& a) {
-                                   return a.rfind("--config=", 0) == 0;
-                                 });
-    if (std::filesystem::exists(config_file) || explicit_config) {
-      table.load_file(config_file);
-    } else {
-      log->info("launcher: no {} here; using the built-in defaults", config_file);
-    }
-    for (const auto& s : sets) table.apply_override(s);
-    if (!host.empty()) table.set("kernel.host", host, "--host");
-    if (port != 0) table.set("kernel.port", std::to_string(port), "--port");
-    if (!mode.empty()) table.set("team.mode", mode, "--mode");
-    if (!planner_name.empty()) table.set("team.planner", planner_name, "--planner");
-    if (start_time >= 0) table.set("team.start-time", std::to_string(start_time), "--start-time");
-    ctx->settings = table.settings();
-    if (!planner::PlannerRegistry::builtin().contains(ctx->settings.planner)) {
-      std::string names;
-      for (const auto& n : planner::PlannerRegistry::builtin().names()) names += " " + n;
-      throw ConfigFileError("key 'team.planner': unknown planner '" + ctx->settings.planner +
-                            "' (known:" + names + ")");
-    }
-    if (!decision_log.empty()) ctx->decisions = std::make_shared<DecisionLog>(decision_log);
+    const std::string& decisions = ctx->settings.decision_log;
+    if (!decisions.empty()) ctx->decisions = std::make_shared<DecisionLog>(decisions);
   } catch (const std::exception& e) {
     log->error("launcher: {}", e.what());
     report.exit_code = kExitBadUsage;
     return report;
   }
   const AgentSettings& s = ctx->settings;
+  const int brigades = s.fire_brigades;
+  const int stations = s.fire_stations;
   if (brigades == 0 && stations == 0) {
     log->error("launcher: nothing to connect (--fire-brigades 0 --fire-stations 0)");
     report.exit_code = kExitBadUsage;

@@ -29,6 +29,19 @@ struct LauncherReport {
   long peak_rss_kb = 0;            ///< Peak resident set of the process (kB).
 };
 
+/// The command line read into settings, or the reason to exit at once.
+struct CommandLine {
+  AgentSettings settings;       ///< Defaults < config file < --set (in order) < flags.
+  bool run = false;             ///< False: exit now with `exit_code` (help or a list printed, or an error).
+  int exit_code = kExitNormal;  ///< The exit code when not running.
+};
+
+/// Reads the command line (argv[0] included). Every value flag is generated from the config table
+/// (config_keys(), a key's `flags`) and checked by it like a file's value; besides them -c/--config, --set,
+/// --list-planners, --print-config and --help. Help and lists go to stdout; errors, naming the key, the value
+/// and where it came from, go to `log`, whose level is then set to launcher.log-level.
+CommandLine read_command_line(const std::vector<std::string>& args, spdlog::logger& log);
+
 /// Runs the launcher with command-line arguments (argv[0] included); returns the exit code.
 int run_launcher(int argc, char** argv);
 

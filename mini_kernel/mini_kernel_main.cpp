@@ -59,11 +59,11 @@ int main(int argc, char** argv) {
   try {
     rcrs::kernel::KernelConfig config;
     for (const auto& f : config_files) config.load_file(f);
-    if (steps) config.set("kernel.timesteps", std::to_string(*steps));
-    if (think) config.set("kernel.agents.think-time", std::to_string(*think));
-    if (ignore_until) config.set("kernel.agents.ignoreuntil", std::to_string(*ignore_until));
-    if (connect_time) config.set("kernel.startup.connect-time", std::to_string(*connect_time));
-    if (seed) config.set("random.seed", std::to_string(*seed));
+    if (steps) config.set("kernel.timesteps", std::to_string(*steps), "--steps");
+    if (think) config.set("kernel.agents.think-time", std::to_string(*think), "--think-time");
+    if (ignore_until) config.set("kernel.agents.ignoreuntil", std::to_string(*ignore_until), "--ignore-until");
+    if (connect_time) config.set("kernel.startup.connect-time", std::to_string(*connect_time), "--connect-time");
+    if (seed) config.set("random.seed", std::to_string(*seed), "--seed");
     so.port = static_cast<std::uint16_t>(port);
     so.record_map = std::filesystem::absolute(map_dir);
     so.steps = static_cast<int>(config.get_int("kernel.timesteps", 300));

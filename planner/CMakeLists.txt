@@ -1,4 +1,5 @@
-# planner: Rescue-SPATAP model and planners. Depends on Eigen only (architecture.md).
+# planner: Rescue-SPATAP model and planners. Depends on Eigen only (architecture.md), and on the
+# header-only, standard-library-only value parsers of common/.
 rcrs_add_library(planner
   SOURCES
     world.cpp
@@ -21,4 +22,5 @@ rcrs_add_library(planner
     registry.cpp
     grid_world.cpp
     policy_evaluation.cpp
-  PUBLIC_LINKS Eigen3::Eigen)
+  PUBLIC_LINKS Eigen3::Eigen
+  PRIVATE_LINKS rcrs::common)

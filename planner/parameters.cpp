@@ -1,9 +1,10 @@
 #include "planner/parameters.h"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/value_parse.h"
 
 namespace rcrs::planner {
 namespace {
@@ -99,26 +100,16 @@ void ParameterSet::set_bool(std::string_view name, bool value) {
 }
 
 void ParameterSet::set(std::string_view name, std::string_view value) {
+  // The project's one value parser (common/value_parse.h): trimmed, whole text, the shared boolean spellings.
   ParameterInfo& p = find(name);
   if (p.type == ParameterType::kBool) {
-    if (value == "true" || value == "on" || value == "yes" || value == "1") {
-      return set_bool(name, true);
-    }
-    if (value == "false" || value == "off" || value == "no" || value == "0") {
-      return set_bool(name, false);
-    }
-    throw std::invalid_argument("planner parameter '" + p.name + "': '" + std::string(value) +
-                                "' is not a boolean");
+    const auto b = values::parse_bool(value);
+    if (!b) throw std::invalid_argument("planner parameter '" + p.name + "': '" + std::string(value) + "' " + b.error);
+    return set_bool(name, *b.value);
   }
-  double v = 0;
-  const char* first = value.data();
-  const char* last = value.data() + value.size();
-  auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec != std::errc() || ptr != last || value.empty()) {
-    throw std::invalid_argument("planner parameter '" + p.name + "': '" + std::string(value) +
-                                "' is not a number");
-  }
-  set_double(name, v);
+  const auto v = values::parse_double(value);
+  if (!v) throw std::invalid_argument("planner parameter '" + p.name + "': '" + std::string(value) + "' " + v.error);
+  set_double(name, *v.value);
 }
 
 void ParameterSet::set_all(const std::map<std::string, std::string>& values) {

@@ -39,7 +39,7 @@ class ParameterSet {
   /// Declares a boolean switch.
   void declare_bool(std::string name, bool def, std::string description);
 
-  /// Sets a parameter from a string ("0.9", "3", "true"/"false"/"on"/"off"/"1"/"0"); throws naming it.
+  /// Sets a parameter from a string ("0.9", "3", a boolean spelling of common/value_parse.h); throws naming it.
   void set(std::string_view name, std::string_view value);
   /// Sets a double (or int, when integral) parameter; throws naming it when unknown / out of range.
   void set_double(std::string_view name, double value);

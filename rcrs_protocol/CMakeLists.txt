@@ -27,7 +27,7 @@ rcrs_add_library(rcrs_protocol
     kernel_session.cpp
     ${_rcrs_proto_out}/rcrs.pb.cc
   PUBLIC_LINKS
-    Boost::headers Boost::system spdlog::spdlog Threads::Threads
+    rcrs::common Boost::headers Boost::system spdlog::spdlog Threads::Threads
   PRIVATE_LINKS
     protobuf::libprotobuf)
 target_include_directories(rcrs_protocol SYSTEM PRIVATE ${_rcrs_proto_out})

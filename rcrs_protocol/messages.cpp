@@ -432,7 +432,7 @@ void read(Reader& r, KAConnectOK& m) {
     for (const auto& e : list) m.entities.push_back(decode_entity(e));
   }
   if (const auto* c = r.need(urn::comp::kAgentConfig, w::MessageComponentProto::kConfig)) {
-    for (const auto& entry : c->config().data()) m.config.set(entry.key(), entry.value());
+    for (const auto& entry : c->config().data()) m.config.set(entry.key(), entry.value(), "KAConnectOK");
   }
 }
 void read(Reader& r, KAConnectError& m) {

@@ -24,16 +24,18 @@ using testing::see_self;
 
 Config kernel_config() {
   Config c;
-  c.set("kernel.agents.ignoreuntil", "3");
-  c.set("kernel.agents.think-time", "200");
-  c.set("fire.extinguish.max-sum", "3000");
-  c.set("fire.extinguish.max-distance", "50000");
-  c.set("fire.tank.maximum", "15000");
-  c.set("comms.channels.count", "2");
-  c.set("comms.channels.0.type", "voice");
-  c.set("comms.channels.1.type", "radio");
-  c.set("comms.channels.1.bandwidth", "1024");
-  c.set("comms.channels.max.platoon", "1");
+  c.load_text(R"(kernel.agents.ignoreuntil: 3
+kernel.agents.think-time: 200
+fire.extinguish.max-sum: 3000
+fire.extinguish.max-distance: 50000
+fire.tank.maximum: 15000
+comms.channels.count: 2
+comms.channels.0.type: voice
+comms.channels.1.type: radio
+comms.channels.1.bandwidth: 1024
+comms.channels.max.platoon: 1
+)",
+              "KAConnectOK");
   return c;
 }
 

@@ -1,5 +1,5 @@
 // rcrs-fire-agent (a child process) against hostile or broken test kernels (issue 14): a huge
-// comms.channels.count, a stopping signal while the agent is busy with a big KAConnectOK, a kernel that goes
+// comms.channels.count, a malformed config value, a stopping signal while the agent is busy with a big KAConnectOK, a kernel that goes
 // silent after KAConnectOK, and the agent's peak memory for a big KAConnectOK. The kernel is the protocol
 // library's KernelListener on a background thread, on an ephemeral loopback port.
 #include <gtest/gtest.h>
@@ -95,12 +95,14 @@ std::vector<Entity> grid_world(int n) {
 
 Config kernel_config(int think_ms) {
   Config c;
-  c.set("kernel.agents.think-time", std::to_string(think_ms));
-  c.set("kernel.agents.ignoreuntil", "3");
-  c.set("comms.channels.count", "2");
-  c.set("comms.channels.0.type", "voice");
-  c.set("comms.channels.1.type", "radio");
-  c.set("comms.channels.1.bandwidth", "1024");
+  c.load_text("kernel.agents.think-time: " + std::to_string(think_ms) + R"(
+kernel.agents.ignoreuntil: 3
+comms.channels.count: 2
+comms.channels.0.type: voice
+comms.channels.1.type: radio
+comms.channels.1.bandwidth: 1024
+)",
+              "KAConnectOK");
   return c;
 }
 
@@ -226,7 +228,6 @@ TEST(HostileKernel, HugeChannelCountIsClampedAndTheAgentAcknowledges) {
   Config c = kernel_config(1000);
   c.set("comms.channels.count", "2147483647");
   c.set("comms.channels.max.platoon", "-5");
-  c.set("kernel.agents.think-time", "not-a-number");
   TestKernel k(grid_world(6), c);
   TempDir dir("channels");
   Child agent(agent_args(k.port()), dir.dir() / "out", dir.dir() / "err");
@@ -241,7 +242,43 @@ TEST(HostileKernel, HugeChannelCountIsClampedAndTheAgentAcknowledges) {
             std::string::npos)
       << err;
   EXPECT_NE(err.find("'comms.channels.max.platoon': -5 is outside"), std::string::npos) << err;
-  EXPECT_NE(err.find("'kernel.agents.think-time': 'not-a-number' is not an integer"), std::string::npos)
+}
+
+// A malformed kernel value is not replaced by a default: clamp_kernel_config throws naming the key, the value
+// and where it came from, and leaves the config as it was.
+TEST(HostileKernelConfig, MalformedValueThrowsNamingKeyAndValue) {
+  Config c = kernel_config(1000);
+  c.set("fire.tank.maximum", "lots", "KAConnectOK");
+  std::ostringstream out;
+  auto log = std::make_shared<spdlog::logger>("t", std::make_shared<spdlog::sinks::ostream_sink_mt>(out));
+  try {
+    clamp_kernel_config(c, *log, "fb 1 c0");
+    FAIL() << "a malformed value was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "fire.tank.maximum");
+    EXPECT_EQ(std::string(e.what()), "KAConnectOK: config key 'fire.tank.maximum': value 'lots' is not an integer");
+  }
+  EXPECT_EQ(c.get_string("fire.tank.maximum"), "lots") << "the value is not silently removed";
+}
+
+// The agent refuses a KAConnectOK whose think-time is not a number: no acknowledgement, an error naming the
+// key and the value, and a non-zero exit (no silent default think-time).
+TEST(HostileKernel, MalformedThinkTimeIsRefusedNamingTheKey) {
+  Config c = kernel_config(1000);
+  c.set("kernel.agents.think-time", "not-a-number");
+  TestKernel k(grid_world(6), c);
+  TempDir dir("malformed");
+  Child agent(agent_args(k.port()), dir.dir() / "out", dir.dir() / "err");
+  ASSERT_TRUE(agent.started());
+  const auto rc = agent.wait(20s);
+  ASSERT_TRUE(rc) << "the agent did not end after refusing the config:\n" << agent.err();
+  EXPECT_EQ(*rc, 1) << agent.err();
+  EXPECT_TRUE(k.ok_sent());
+  EXPECT_FALSE(k.acked()) << "the agent acknowledged a config it cannot use";
+  const std::string err = agent.err();
+  EXPECT_NE(err.find("refusing the kernel's config: KAConnectOK: config key 'kernel.agents.think-time': value "
+                     "'not-a-number' is not an integer"),
+            std::string::npos)
       << err;
 }
 

@@ -31,6 +31,16 @@ TEST(KernelConfig, ErrorsNameTheKeyOrLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("kernel.timesteps"), std::string::npos);
   }
+  c.parse("kernel.agents.think-time: soon\n", "k.cfg");
+  try {
+    (void)c.get_int("kernel.agents.think-time", 0);
+    FAIL() << "expected a throw";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "k.cfg:1: config key 'kernel.agents.think-time': value 'soon' is not an integer");
+  }
+  EXPECT_THROW(c.parse("a: 1\na: 2\n", "dup.cfg"), ConfigError);
+  c.set("flag", "ON");
+  EXPECT_TRUE(c.get_bool("flag", false));
   c.set("flag", "maybe");
   EXPECT_THROW((void)c.get_bool("flag", false), std::runtime_error);
   EXPECT_THROW(c.load_file("/nonexistent/kernel.cfg"), std::runtime_error);

@@ -24,6 +24,20 @@ TEST(ParameterSet, TypedSetAndGetFromStrings) {
   EXPECT_EQ(p.list().size(), 3u);
 }
 
+TEST(ParameterSet, StringsGoThroughTheSharedValueParser) {
+  ParameterSet p;
+  p.declare_bool("pruning", false, "switch");
+  p.declare_double("gamma", 0.95, 0, 1, "discount");
+  for (const char* on : {"true", "YES", "On", "1", "t", "y"}) {
+    p.set("pruning", "off");
+    p.set("pruning", on);
+    EXPECT_TRUE(p.get_bool("pruning")) << on;
+  }
+  p.set("gamma", " 0.25 ");
+  EXPECT_DOUBLE_EQ(p.get_double("gamma"), 0.25);
+  EXPECT_THROW(p.set("gamma", "0.5x"), std::invalid_argument);
+}
+
 TEST(ParameterSet, ErrorsNameTheParameter) {
   ParameterSet p;
   p.declare_double("gamma", 0.95, 0, 1, "discount");
