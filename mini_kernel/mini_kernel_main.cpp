@@ -62,11 +62,11 @@ void add_options(CLI::App& app, CliOptions& o) {
 rcrs::kernel::KernelConfig make_config(CliOptions& o) {
   rcrs::kernel::KernelConfig config;
   for (const auto& f : o.config_files) config.load_file(f);
-  if (o.steps) config.set("kernel.timesteps", std::to_string(*o.steps));
-  if (o.think) config.set("kernel.agents.think-time", std::to_string(*o.think));
-  if (o.ignore_until) config.set("kernel.agents.ignoreuntil", std::to_string(*o.ignore_until));
-  if (o.connect_time) config.set("kernel.startup.connect-time", std::to_string(*o.connect_time));
-  if (o.seed) config.set("random.seed", std::to_string(*o.seed));
+  if (o.steps) config.set("kernel.timesteps", std::to_string(*o.steps), "--steps");
+  if (o.think) config.set("kernel.agents.think-time", std::to_string(*o.think), "--think-time");
+  if (o.ignore_until) config.set("kernel.agents.ignoreuntil", std::to_string(*o.ignore_until), "--ignore-until");
+  if (o.connect_time) config.set("kernel.startup.connect-time", std::to_string(*o.connect_time), "--connect-time");
+  if (o.seed) config.set("random.seed", std::to_string(*o.seed), "--seed");
   o.so.port = static_cast<std::uint16_t>(o.port);
   o.so.record_map = std::filesystem::absolute(o.map_dir);
   o.so.steps = static_cast<int>(config.get_int("kernel.timesteps", 300));

@@ -24,15 +24,19 @@ using testing::see_building;
 using testing::see_self;
 
 Config kernel_config() {
-  static constexpr std::pair<const char*, const char*> kKeys[] = {
-      {"kernel.agents.ignoreuntil", "3"},     {"kernel.agents.think-time", "200"},
-      {"fire.extinguish.max-sum", "3000"},    {"fire.extinguish.max-distance", "50000"},
-      {"fire.tank.maximum", "15000"},         {"comms.channels.count", "2"},
-      {"comms.channels.0.type", "voice"},     {"comms.channels.1.type", "radio"},
-      {"comms.channels.1.bandwidth", "1024"}, {"comms.channels.max.platoon", "1"},
-  };
   Config c;
-  for (const auto& [key, value] : kKeys) c.set(key, value);
+  c.load_text(R"(kernel.agents.ignoreuntil: 3
+kernel.agents.think-time: 200
+fire.extinguish.max-sum: 3000
+fire.extinguish.max-distance: 50000
+fire.tank.maximum: 15000
+comms.channels.count: 2
+comms.channels.0.type: voice
+comms.channels.1.type: radio
+comms.channels.1.bandwidth: 1024
+comms.channels.max.platoon: 1
+)",
+              "KAConnectOK");
   return c;
 }
 
