@@ -96,6 +96,35 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+/// Defaults < the config file < --set (in order) < flags, into `settings`; false (the error logged, naming
+/// the key and the value) when a value is bad or the planner unknown.
+bool read_settings(const std::string& config_file, bool file_given, const std::vector<std::string>& sets,
+                   const std::vector<std::pair<const ConfigKey*, CLI::Option*>>& flags,
+                   std::map<std::string, std::string>& flag_values, AgentSettings& settings,
+                   spdlog::logger& log) {
+  try {
+    ConfigTable table;
+    const bool load = file_given || std::filesystem::exists(config_file);
+    if (load) table.load_file(config_file);
+    for (const auto& s : sets) table.apply_override(s);
+    for (const auto& [key, option] : flags) {
+      if (option->count() > 0) table.set(key->name, flag_values[key->name], option->get_name());
+    }
+    settings = table.settings();
+    log.set_level(spdlog::level::from_str(settings.log_level));
+    if (!load) log.info("launcher: no {} here; using the built-in defaults", config_file);
+    if (!planner::PlannerRegistry::builtin().contains(settings.planner)) {
+      std::string names;
+      for (const auto& n : planner::PlannerRegistry::builtin().names()) names += " " + n;
+      table.config().bad_value("team.planner", "is not a registered planner (known:" + names + ")");
+    }
+  } catch (const std::exception& e) {
+    log.error("launcher: {}", e.what());
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 CommandLine read_command_line(const std::vector<std::string>& args, spdlog::logger& log) {
@@ -142,31 +171,160 @@ CommandLine read_command_line(const std::vector<std::string>& args, spdlog::logg
     std::cout << ConfigTable::render_default_file();
     return out;
   }
-  try {
-    // Defaults < the config file < --set (in order) < flags.
-    ConfigTable table;
-    const bool load = config_option->count() > 0 || std::filesystem::exists(config_file);
-    if (load) table.load_file(config_file);
-    for (const auto& s : sets) table.apply_override(s);
-    for (const auto& [key, option] : flags) {
-      if (option->count() > 0) table.set(key->name, flag_values[key->name], option->get_name());
-    }
-    out.settings = table.settings();
-    log.set_level(spdlog::level::from_str(out.settings.log_level));
-    if (!load) log.info("launcher: no {} here; using the built-in defaults", config_file);
-    if (!planner::PlannerRegistry::builtin().contains(out.settings.planner)) {
-      std::string names;
-      for (const auto& n : planner::PlannerRegistry::builtin().names()) names += " " + n;
-      table.config().bad_value("team.planner", "is not a registered planner (known:" + names + ")");
-    }
-  } catch (const std::exception& e) {
-    log.error("launcher: {}", e.what());
+  if (!read_settings(config_file, config_option->count() > 0, sets, flags, flag_values, out.settings, log)) {
     out.exit_code = kExitBadUsage;
     return out;
   }
   out.run = true;
   return out;
 }
+
+namespace {
+
+/// The shared context of the process's agents from the settings: the decision log, the planning budget.
+/// Null, with the error logged, when the settings cannot run.
+std::shared_ptr<TeamContext> make_context(const AgentSettings& settings, spdlog::logger& log) {
+  auto ctx = std::make_shared<TeamContext>();
+  ctx->settings = settings;
+  try {
+    if (!settings.decision_log.empty()) ctx->decisions = std::make_shared<DecisionLog>(settings.decision_log);
+  } catch (const std::exception& e) {
+    log.error("launcher: {}", e.what());
+    return nullptr;
+  }
+  const int brigades = settings.fire_brigades;
+  const int stations = settings.fire_stations;
+  if (brigades == 0 && stations == 0) {
+    log.error("launcher: nothing to connect (--fire-brigades 0 --fire-stations 0)");
+    return nullptr;
+  }
+  const bool centre = settings.mode == "centre";
+  if (centre && stations == 0) {
+    log.warn(
+        "launcher: centre mode without a station in this process: brigades plan for themselves until a "
+        "station speaks");
+  }
+  // The planning budget of a cycle, split over the agents of this process that plan in it: the stations in
+  // centre mode, and the brigades too unless they only follow the station.
+  const int planners = centre && stations != 0 && !settings.own_plan_first
+                           ? std::max(1, stations) + 1
+                           : std::max(1, brigades) + std::max(0, stations);
+  ctx->planning_agents = planners;
+  ctx->budget.configure(settings.think_share * settings.think_time_ms, planners);
+  log.info("launcher: kernel {}:{}, mode {}, planner {}, brigades {}, stations {}", settings.host,
+           settings.port, settings.mode, settings.planner, brigades, stations);
+  return ctx;
+}
+
+/// SIGINT/SIGTERM taken on their own thread (blocked on the agents' one) while it lives, so a stop is
+/// honoured whatever the agents' thread is doing: the agents are stopped on their thread, and if it is still
+/// busy 800 ms later the process ends at once (a second signal ends it at once too).
+class StopSignals {
+ public:
+  StopSignals(boost::asio::io_context& io, std::vector<std::unique_ptr<BaseAgent>>& agents,
+              std::shared_ptr<spdlog::logger> log)
+      : log_(std::move(log)) {
+    sigemptyset(&signals_);
+    sigaddset(&signals_, SIGINT);
+    sigaddset(&signals_, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &signals_, &old_mask_);
+    thread_ = std::thread([this, &io, &agents] { watch(io, agents); });
+  }
+  ~StopSignals() {
+    done_ = true;
+    thread_.join();
+    pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  /// Marks the agents' run as over (the watcher stops waiting for it).
+  void run_done() { done_ = true; }
+  /// The first stop signal received, 0 for none.
+  int signalled() const { return signalled_.load(); }
+
+ private:
+  void watch(boost::asio::io_context& io, std::vector<std::unique_ptr<BaseAgent>>& agents) {
+    const timespec poll{0, 50'000'000};
+    while (!done_.load()) {
+      const int sig = sigtimedwait(&signals_, nullptr, &poll);
+      if (sig <= 0) continue;
+      if (signalled_.exchange(sig) != 0) exit_now("second signal " + std::to_string(sig));
+      log_->warn("launcher: signal {}: stopping every agent", sig);
+      boost::asio::post(io, [&agents, sig] {
+        for (auto& a : agents) a->stop("stopped by signal " + std::to_string(sig));
+      });
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(800);
+      while (!done_.load() && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      if (!done_.load()) exit_now("signal " + std::to_string(sig) + ": the agents are still busy after 800 ms");
+    }
+  }
+  [[noreturn]] void exit_now(const std::string& why) {
+    log_->error("launcher: {}; exiting now", why);
+    log_->flush();
+    std::_Exit(kExitAgentFailed);
+  }
+
+  std::shared_ptr<spdlog::logger> log_;
+  sigset_t signals_{};
+  sigset_t old_mask_{};
+  std::atomic<bool> done_{false};
+  std::atomic<int> signalled_{0};
+  std::thread thread_;
+};
+
+/// This process's own peak resident set (VmHWM), kB; getrusage's ru_maxrss keeps the maximum of whatever ran
+/// before exec (e.g. a big test process that started the launcher), so it is only the fallback.
+long peak_rss_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss;
+}
+
+/// The report of a finished run: each agent's end, the team's think time per cycle, the peak memory; the
+/// exit code is normal only when every agent ended normally and a brigade (if asked for) connected.
+void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAgent>>& agents,
+               const TeamContext& ctx, bool stations_count_up, bool brigades_count_up, bool ok,
+               spdlog::logger& log) {
+  int connected_brigades = 0;
+  for (const auto& a : agents) {
+    const AgentExit& e = a->exit();
+    report.exits.push_back(e);
+    report.roles.push_back(a->role());
+    report.ids.push_back(a->id());
+    const bool counting = a->role() == "station" ? stations_count_up : brigades_count_up;
+    const bool normal = e.end == AgentEnd::kShutdown || (e.end == AgentEnd::kNoMoreAgents && counting);
+    if (!normal) ok = false;
+    if (a->role() == "brigade" && a->id() != 0) ++connected_brigades;
+  }
+  if (ctx.settings.fire_brigades != 0 && connected_brigades == 0) {
+    log.error("launcher: no fire brigade could connect");
+    ok = false;
+  }
+  std::vector<double> think;
+  for (const auto& [t, ms] : ctx.think_ms_per_cycle) think.push_back(ms);
+  report.cycles = static_cast<int>(think.size());
+  report.think_median_ms = median(think);
+  report.think_max_ms = think.empty() ? 0 : *std::max_element(think.begin(), think.end());
+  report.peak_rss_kb = peak_rss_kb();
+  int shutdowns = 0;
+  for (const auto& e : report.exits) shutdowns += e.end == AgentEnd::kShutdown;
+  log.info(
+      "launcher: {} agents, {} ended with Shutdown; team think time per cycle: median {:.1f} ms, max {:.1f} "
+      "ms over {} cycles; peak memory {:.1f} MB",
+      agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles,
+      static_cast<double>(report.peak_rss_kb) / 1024.0);
+  report.exit_code = ok ? kExitNormal : kExitAgentFailed;
+  if (!ok) log.error("launcher: the run did not end normally (exit code {})", report.exit_code);
+}
+
+}  // namespace
 
 LauncherReport run_launcher_report(const std::vector<std::string>& args) {
   LauncherReport report;
@@ -178,45 +336,17 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
     report.exit_code = command.exit_code;
     return report;
   }
-  auto ctx = std::make_shared<TeamContext>();
-  ctx->settings = command.settings;
-  try {
-    const std::string& decisions = ctx->settings.decision_log;
-    if (!decisions.empty()) ctx->decisions = std::make_shared<DecisionLog>(decisions);
-  } catch (const std::exception& e) {
-    log->error("launcher: {}", e.what());
+  const std::shared_ptr<TeamContext> ctx = make_context(command.settings, *log);
+  if (!ctx) {
     report.exit_code = kExitBadUsage;
     return report;
   }
-  const AgentSettings& s = ctx->settings;
-  const int brigades = s.fire_brigades;
-  const int stations = s.fire_stations;
-  if (brigades == 0 && stations == 0) {
-    log->error("launcher: nothing to connect (--fire-brigades 0 --fire-stations 0)");
-    report.exit_code = kExitBadUsage;
-    return report;
-  }
-  if (s.mode == "centre" && stations == 0) {
-    log->warn(
-        "launcher: centre mode without a station in this process: brigades plan for themselves until a "
-        "station speaks");
-  }
-  // The planning budget of a cycle, split over the agents of this process that plan in it.
-  const int planners =
-      s.mode == "centre" && stations != 0 ? std::max(1, stations) + 1 : std::max(1, brigades);
-  ctx->planning_agents = planners;
-  ctx->budget.configure(s.think_share * s.think_time_ms, planners);
-  log->info("launcher: kernel {}:{}, mode {}, planner {}, brigades {}, stations {}", s.host, s.port, s.mode,
-            s.planner, brigades, stations);
-
   boost::asio::io_context io;
   std::vector<std::unique_ptr<BaseAgent>> agents;
   int next_request_id = 1;
   bool all_ended = false;
   boost::asio::steady_timer watchdog(io);
-  std::size_t ended = 0;
   auto on_end = [&] {
-    ++ended;
     bool all = true;
     for (const auto& a : agents) all = all && a->finished();
     if (all) {
@@ -224,9 +354,8 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
       watchdog.cancel();
     }
   };
-  AgentChain fb("brigade", brigades, io, ctx, log, next_request_id, agents, on_end);
-  AgentChain fs("station", stations, io, ctx, log, next_request_id, agents, on_end);
-
+  AgentChain fb("brigade", ctx->settings.fire_brigades, io, ctx, log, next_request_id, agents, on_end);
+  AgentChain fs("station", ctx->settings.fire_stations, io, ctx, log, next_request_id, agents, on_end);
   // The no-sense watchdog: once a second, every connected agent checks how long its kernel has been silent.
   std::function<void()> arm_watchdog = [&] {
     watchdog.expires_after(std::chrono::seconds(1));
@@ -238,98 +367,16 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
     });
   };
   arm_watchdog();
-
-  // SIGINT/SIGTERM are taken on their own thread (blocked on this one), so a stop is honoured whatever the
-  // agents' thread is doing: the agents are stopped on their thread, and if it is still busy 800 ms later the
-  // process ends at once (a second signal ends it at once too).
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  sigset_t old_mask;
-  pthread_sigmask(SIG_BLOCK, &stop_signals, &old_mask);
-  std::atomic<bool> run_done{false};
-  std::atomic<int> signalled{0};
-  std::thread signal_thread([&] {
-    const timespec poll{0, 50'000'000};
-    while (!run_done.load()) {
-      const int sig = sigtimedwait(&stop_signals, nullptr, &poll);
-      if (sig <= 0) continue;
-      if (signalled.exchange(sig) != 0) {
-        log->error("launcher: second signal {}: exiting now", sig);
-        log->flush();
-        std::_Exit(kExitAgentFailed);
-      }
-      log->warn("launcher: signal {}: stopping every agent", sig);
-      boost::asio::post(io, [&agents, sig] {
-        for (auto& a : agents) a->stop("stopped by signal " + std::to_string(sig));
-      });
-      const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(800);
-      while (!run_done.load() && std::chrono::steady_clock::now() < deadline) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      }
-      if (!run_done.load()) {
-        log->error("launcher: signal {}: the agents are still busy after 800 ms; exiting now", sig);
-        log->flush();
-        std::_Exit(kExitAgentFailed);
-      }
-    }
-  });
-  if (stations != 0) fs.start();
-  if (brigades != 0) fb.start();
-  // The think budget uses the kernel's think-time once known (the first agent to connect tells it).
-  io.run();
-  run_done = true;
-  signal_thread.join();
-  pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
-
-  // ---- summary ----
-  bool ok = signalled.load() == 0;
-  int connected_brigades = 0;
-  for (const auto& a : agents) {
-    const AgentExit& e = a->exit();
-    report.exits.push_back(e);
-    report.roles.push_back(a->role());
-    report.ids.push_back(a->id());
-    const bool counting = a->role() == "station" ? fs.counting_up() : fb.counting_up();
-    const bool normal = e.end == AgentEnd::kShutdown || (e.end == AgentEnd::kNoMoreAgents && counting);
-    if (!normal) ok = false;
-    if (a->role() == "brigade" && a->id() != 0) ++connected_brigades;
-  }
-  if (brigades != 0 && connected_brigades == 0) {
-    log->error("launcher: no fire brigade could connect");
-    ok = false;
-  }
-  std::vector<double> think;
-  for (const auto& [t, ms] : ctx->think_ms_per_cycle) think.push_back(ms);
-  report.cycles = static_cast<int>(think.size());
-  report.think_median_ms = median(think);
-  report.think_max_ms = think.empty() ? 0 : *std::max_element(think.begin(), think.end());
-  // VmHWM is this process's own peak; getrusage's ru_maxrss keeps the maximum of whatever ran before exec
-  // (e.g. a big test process that started the launcher).
-  report.peak_rss_kb = -1;
+  int signalled = 0;
   {
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line)) {
-      if (line.rfind("VmHWM:", 0) == 0) report.peak_rss_kb = std::stol(line.substr(6));
-    }
+    StopSignals stop(io, agents, log);
+    if (ctx->settings.fire_stations != 0) fs.start();
+    if (ctx->settings.fire_brigades != 0) fb.start();
+    io.run();
+    stop.run_done();
+    signalled = stop.signalled();
   }
-  if (report.peak_rss_kb < 0) {
-    rusage ru{};
-    getrusage(RUSAGE_SELF, &ru);
-    report.peak_rss_kb = ru.ru_maxrss;
-  }
-  int shutdowns = 0;
-  for (const auto& e : report.exits) shutdowns += e.end == AgentEnd::kShutdown;
-  log->info(
-      "launcher: {} agents, {} ended with Shutdown; team think time per cycle: median {:.1f} ms, max {:.1f} "
-      "ms over "
-      "{} cycles; peak memory {:.1f} MB",
-      agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles,
-      static_cast<double>(report.peak_rss_kb) / 1024.0);
-  report.exit_code = ok ? kExitNormal : kExitAgentFailed;
-  if (!ok) log->error("launcher: the run did not end normally (exit code {})", report.exit_code);
+  summarise(report, agents, *ctx, fs.counting_up(), fb.counting_up(), signalled == 0, *log);
   return report;
 }
 
