@@ -311,10 +311,7 @@ void BaseAgent::sense(const KASense& s) {
   hearing_.hear(s, world_);
   // Nothing sent before ignore-until counts (§0.5).
   if (s.time >= ignore_until_) send_cycle(run_cycle(s.time, start), s.time);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  context_->add_think(s.time, ms);
-  context_->budget.end();
+  context_->add_think(s.time, context_->budget.end());  // the budget timed this handling
 }
 
 CycleOutput BaseAgent::run_cycle(int t, std::chrono::steady_clock::time_point start) {

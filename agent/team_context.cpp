@@ -44,11 +44,12 @@ void CycleBudget::begin(int t) {
   running_ = Clock::now();
 }
 
-void CycleBudget::end() {
-  if (running_) {
-    charged_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - *running_).count();
-    running_.reset();
-  }
+double CycleBudget::end() {
+  if (!running_) return 0;
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - *running_).count();
+  charged_ms_ += ms;
+  running_.reset();
+  return ms;
 }
 
 double CycleBudget::spent_ms(int t) const {

@@ -51,8 +51,9 @@ class CycleBudget {
   void configure(double budget_ms, int planners);
   /// An agent starts handling its sense of cycle `t` (the first one of a cycle starts a new budget).
   void begin(int t);
-  /// The agent that called begin() has finished handling its sense: its time is charged to the cycle.
-  void end();
+  /// The agent that called begin() has finished handling its sense: its time is charged to the cycle and
+  /// returned (ms; 0 when no handling was running).
+  double end();
   /// The deadline for the next planner in cycle `t` (call just before planning).
   planner::Deadline next(int t);
   /// True when cycle `t`'s budget is spent: planning now would only delay the cycle's commands.
