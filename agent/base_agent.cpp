@@ -126,6 +126,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.confidence_min = s.confidence_min;
   ps.timesteps = s.timesteps;
   setup.planner = std::make_unique<TeamPlanner>(setup.map->graph, ps, setup.rules);
+  setup.planner->share_models(setup.map->models);
   return setup;
 }
 

@@ -320,6 +320,12 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
       "ms over {} cycles; peak memory {:.1f} MB",
       agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles,
       static_cast<double>(report.peak_rss_kb) / 1024.0);
+  const planner::ModelCacheStats m = ctx.maps.model_stats();
+  if (m.hits + m.misses > 0) {
+    log.info("launcher: planner model memo: {} hits, {} builds ({:.1f} % hits), {} evicted, {:.1f} MB held",
+             m.hits, m.misses, 100.0 * static_cast<double>(m.hits) / static_cast<double>(m.hits + m.misses),
+             m.evictions, static_cast<double>(m.bytes) / (1024.0 * 1024.0));
+  }
   report.exit_code = ok ? kExitNormal : kExitAgentFailed;
   if (!ok) log.error("launcher: the run did not end normally (exit code {})", report.exit_code);
 }

@@ -25,9 +25,23 @@ std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double bu
   data->graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world, opt));
   data->router = AreaRouter(world, building_penalty);
   data->codec = RadioCodec(world);
+  data->models = std::make_shared<planner::ModelCache>();
   ++builds_;
   cache_[h] = data;
   return data;
+}
+
+planner::ModelCacheStats MapCache::model_stats() const {
+  planner::ModelCacheStats sum;
+  for (const auto& [key, data] : cache_) {
+    const planner::ModelCacheStats s = data->models->stats();
+    sum.hits += s.hits;
+    sum.misses += s.misses;
+    sum.evictions += s.evictions;
+    sum.entries += s.entries;
+    sum.bytes += s.bytes;
+  }
+  return sum;
 }
 
 void CycleBudget::configure(double budget_ms, int planners) {

@@ -15,6 +15,7 @@
 #include "agent/decision_log.h"
 #include "rcrs_map/planning_graph.h"
 #include "agent/radio_codec.h"
+#include "planner/model_cache.h"
 #include "planner/planner.h"
 #include "rcrs_protocol/entity.h"
 
@@ -25,6 +26,9 @@ struct MapData {
   std::shared_ptr<const map::PlanningGraph> graph;  ///< Planner world and id ↔ index maps.
   AreaRouter router;                           ///< Paths for AKMove.
   RadioCodec codec;                            ///< The team's radio codec.
+  /// The planners' memo of single-agent models, one for every agent of the process on this map (a pure
+  /// function of the graph and the planner's inputs: sharing it shares no agent's perception).
+  std::shared_ptr<planner::ModelCache> models;
 };
 
 /// Builds MapData once per map (keyed by the sorted area and brigade ids) for all agents of a process.
@@ -34,6 +38,8 @@ class MapCache {
   std::shared_ptr<const MapData> get(const EntityTable& world, double building_penalty, double near_radius_m);
   /// Maps built so far.
   std::size_t builds() const { return builds_; }
+  /// The planners' model memos of every map, summed.
+  planner::ModelCacheStats model_stats() const;
 
  private:
   std::map<std::uint64_t, std::shared_ptr<const MapData>> cache_;

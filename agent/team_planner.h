@@ -66,6 +66,8 @@ class TeamPlanner {
   /// the planner or a parameter is unknown.
   TeamPlanner(std::shared_ptr<const map::PlanningGraph> graph, TeamPlannerSettings settings, FireRules rules,
               std::shared_ptr<spdlog::logger> logger = nullptr);
+  /// Shares the planner's memo of single-agent models with the other agents of the process.
+  void share_models(std::shared_ptr<planner::ModelCache> cache) { planner_->set_model_cache(std::move(cache)); }
 
   /// Plans for `brigades` (those with a known position) by `deadline`; never throws.
   TeamPlan plan(const WorldModel& world, const std::vector<EntityId>& brigades,

@@ -12,6 +12,7 @@ rcrs_add_library(planner
     random_planner.cpp
     task_clustering.cpp
     static_task_model.cpp
+    model_cache.cpp
     spatap_planner.cpp
     spatap_ext_planner.cpp
     optimal_planner.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "planner/greedy_planner.h"
+#include "planner/model_cache.h"
 
 namespace rcrs::planner {
 
@@ -130,6 +131,13 @@ std::size_t Planner::complete_with_fallback(const State& state, Plan& p) {
     p.agents[static_cast<std::size_t>(i)].fallback = true;
   }
   return missing.size();
+}
+
+ModelCache& Planner::model_cache() {
+  if (!cache_) {
+    cache_ = std::make_shared<ModelCache>();
+  }
+  return *cache_;
 }
 
 }  // namespace rcrs::planner

@@ -102,6 +102,7 @@ enum class LogLevel : std::uint8_t { kDebug, kInfo, kWarn, kError };
 using LogSink = std::function<void(LogLevel, const std::string&)>;
 
 class GreedyAssigner;
+class ModelCache;
 
 /// The parameters every planner has ("seed", "multi_agent_targets", "water_per_agent_step"), read once per
 /// plan() call. Planners that plan no targets themselves (random, sa, spatap, optimal) use the last two for
@@ -136,6 +137,9 @@ class Planner {
   const std::shared_ptr<const World>& world_ptr() const { return world_; }
   /// Injects a log sink (nullptr: silent).
   void set_log_sink(LogSink sink) { log_ = std::move(sink); }
+  /// Shares a memo of single-agent models with other planners on the same world (the agents of one
+  /// process); without one, a planner that builds such models keeps its own.
+  void set_model_cache(std::shared_ptr<ModelCache> cache) { cache_ = std::move(cache); }
 
  protected:
   /// Planner-specific work; `state` is valid. Must fill one AgentPlan per agent (next_vertex -1 = "fallback").
@@ -144,6 +148,8 @@ class Planner {
   const CommonParams& common() const { return common_; }
   /// Logs through the sink, if any.
   void log(LogLevel level, const std::string& line) const;
+  /// The shared memo of single-agent models, or this planner's own (made on first use).
+  ModelCache& model_cache();
 
  private:
   /// Gives every agent without a valid move the greedy fallback; returns how many got it.
@@ -153,7 +159,8 @@ class Planner {
   ParameterSet params_;
   CommonParams common_;
   LogSink log_;
-  std::unique_ptr<GreedyAssigner> fallback_;  // scratch of the greedy fallback, built on first use
+  std::unique_ptr<GreedyAssigner> fallback_;
+  std::shared_ptr<ModelCache> cache_;  // scratch of the greedy fallback, built on first use
 };
 
 }  // namespace rcrs::planner

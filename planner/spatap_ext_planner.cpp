@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "planner/greedy_planner.h"
+#include "planner/model_cache.h"
 #include "planner/shortest_paths.h"
 #include "planner/spatap_planner.h"
 #include "planner/task_clustering.h"
@@ -36,10 +37,12 @@ struct SpatapExtPlanner::TargetSlots {
 };
 
 struct SpatapExtPlanner::AgentModel {
-  LocalModel model;
-  StaticTaskValues values;
+  std::shared_ptr<const CachedAgentModel> base;  // model, values without presence mass, occupancy
+  StaticTaskValues with_presence;                // values with the presence factor (has_factor)
   Eigen::MatrixXd factor;
   bool has_factor = false;
+  const LocalModel& model() const { return base->model; }
+  const StaticTaskValues& values() const { return has_factor ? with_presence : base->values; }
   Eigen::VectorXd w;                           // value of each first move
   std::vector<std::pair<int, double>> ranked;  // (node, score) in priority order
 };
@@ -301,16 +304,19 @@ bool SpatapExtPlanner::build_models(const State& state, const std::vector<int>& 
                                     const Deadline& deadline, std::vector<AgentModel>& out, ModelSize& size) {
   out.clear();
   out.resize(agents.size());
+  // Every input but the agent's node is the same for the whole level: one key for all of them.
+  const auto context = std::make_shared<const ModelContext>(graph_, reward, c.local, c.gamma, c.tau,
+                                                            c.presence_mass && agents.size() > 1);
+  ModelCache& cache = model_cache();
   for (std::size_t j = 0; j < agents.size(); ++j) {
     if (deadline.is_expired()) {
       return false;
     }
     AgentModel& a = out[j];
     const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(agents[j])]);
-    a.model = build_local_model(graph_, start, reward, c.local, scratch_);
-    a.values = solve_static_tasks(a.model, c.gamma, nullptr);
-    size.states += a.model.size();
-    size.sweeps += a.model.horizon;
+    a.base = cache.get(context, graph_, start, reward, c.local, c.gamma, c.tau, scratch_);
+    size.states += a.model().size();
+    size.sweeps += a.model().horizon;
     ++size.models;
   }
   return true;
@@ -320,34 +326,31 @@ bool SpatapExtPlanner::apply_presence_mass(const Config& c, const Deadline& dead
                                            std::vector<AgentModel>& models, ModelSize& size) {
   int max_h = 0;
   for (const AgentModel& a : models) {
-    max_h = std::max(max_h, a.model.horizon);
+    max_h = std::max(max_h, a.model().horizon);
   }
   field_.reset(graph_.node_count(), max_h);
-  std::vector<Eigen::MatrixXd> occupancy(models.size());
-  for (std::size_t j = 0; j < models.size(); ++j) {
+  for (const AgentModel& a : models) {
     if (deadline.is_expired()) {
       return false;
     }
-    occupancy[j] = boltzmann_occupancy(models[j].model, models[j].values, c.gamma, c.tau);
-    field_.add(models[j].model, occupancy[j]);
+    field_.add(a.model(), a.base->occupancy);  // the cache built the occupancy with the model
   }
-  for (std::size_t j = 0; j < models.size(); ++j) {
+  for (AgentModel& a : models) {
     if (deadline.is_expired()) {
       return false;
     }
-    AgentModel& a = models[j];
-    const double f = presence_scale(a.model, a.values);
-    a.factor = presence_factor(a.model, occupancy[j], field_, f);
+    const double f = presence_scale(a.model(), a.values());
+    a.factor = presence_factor(a.model(), a.base->occupancy, field_, f);
+    a.with_presence = solve_static_tasks(a.model(), c.gamma, &a.factor);
     a.has_factor = true;
-    a.values = solve_static_tasks(a.model, c.gamma, &a.factor);
-    size.sweeps += a.model.horizon;
+    size.sweeps += a.model().horizon;
   }
   return true;
 }
 
 void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) {
-  const LocalModel& m = a.model;
-  a.w = m.horizon > 0 ? move_values(m, a.values, m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
+  const LocalModel& m = a.model();
+  a.w = m.horizon > 0 ? move_values(m, a.values(), m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
                       : m.reward;
   const std::vector<int> hops = hop_distances(m);
   std::vector<int> order;
@@ -480,7 +483,7 @@ void SpatapExtPlanner::head_for_cluster(int from, const std::vector<int>& cluste
 }
 
 void SpatapExtPlanner::act_on_target(const AgentModel& a, int target, const Config& c, AgentPlan& out) {
-  const LocalModel& m = a.model;
+  const LocalModel& m = a.model();
   out.targets.push_back(target);
   for (const auto& [node, score] : a.ranked) {
     if (node != target) {

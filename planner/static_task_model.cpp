@@ -19,9 +19,12 @@ void NodeGraph::set_clusters(const std::vector<std::vector<int>>& clusters) {
     node_of_[static_cast<std::size_t>(v)] = v;
   }
   contracted_.clear();
+  contraction_.clear();
   cluster_adjacency_.assign(clusters.size(), {});
   const int base = world_->size();
   for (std::size_t c = 0; c < clusters.size(); ++c) {
+    contraction_.push_back(static_cast<int>(clusters[c].size()));
+    contraction_.insert(contraction_.end(), clusters[c].begin(), clusters[c].end());
     for (int v : clusters[c]) {
       node_of_[static_cast<std::size_t>(v)] = base + static_cast<int>(c);
       contracted_.push_back(v);

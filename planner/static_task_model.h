@@ -52,10 +52,13 @@ class NodeGraph {
   }
   /// The world.
   const World& world() const { return *world_; }
+  /// The contraction as a flat list (per cluster: its size, then its members); empty without clusters.
+  const std::vector<int>& contraction() const { return contraction_; }
 
  private:
   const World* world_;
   std::vector<int> node_of_;
+  std::vector<int> contraction_;
   std::vector<int> contracted_;  // vertices currently mapped to a cluster
   std::vector<std::vector<Neighbour>> cluster_adjacency_;
 };

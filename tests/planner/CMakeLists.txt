@@ -3,7 +3,7 @@ rcrs_add_test(planner_model_tests
   SOURCES test_world.cpp test_dynamics.cpp test_parameters.cpp
   LINKS rcrs::planner)
 rcrs_add_test(planner_known_answer_tests
-  SOURCES test_static_task_model.cpp test_known_answers.cpp test_ablations.cpp
+  SOURCES test_static_task_model.cpp test_known_answers.cpp test_ablations.cpp test_model_cache.cpp
   LINKS rcrs::planner)
 rcrs_add_test(planner_suite_tests
   SOURCES test_planner_suite.cpp

@@ -1,0 +1,97 @@
+#pragma once
+/// @file Memo of the single-agent models of SPATAP / SPATAP-Ext, shared by the planners of one process.
+///
+/// An agent's local model, its value function without presence mass and its Boltzmann occupancy are a pure
+/// function of the node graph (the world and its cluster contraction), the agent's node, the task rewards
+/// and the model options. A team plan builds one model per agent per level, and in decentralised play every
+/// brigade of a process builds the same team plan from (nearly) the same knowledge, so the same models are
+/// built again and again: on Sakae with 48 brigades, 48 plans a cycle each built 48 models. The cache keeps
+/// them, keyed by the exact inputs (every input is part of the key and compared on a hit, so a hit returns
+/// what a build would have returned, to the last bit). A planner without a shared cache keeps its own, so a
+/// model also survives from one cycle to the next while its inputs stay the same.
+///
+/// Not thread-safe on purpose: the agents of a process plan one after the other on one thread. The cache is
+/// bounded by an estimate of its bytes; the least recently used entries go first.
+
+#include <Eigen/Dense>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/static_task_model.h"
+
+namespace rcrs::planner {
+
+/// What the cache holds for one agent: its model, values without presence mass and occupancy.
+struct CachedAgentModel {
+  LocalModel model;           ///< build_local_model's result.
+  StaticTaskValues values;    ///< solve_static_tasks without presence factor.
+  Eigen::MatrixXd occupancy;  ///< boltzmann_occupancy (empty when not asked for).
+};
+
+/// The inputs of a model but the agent's node, as exact key material (shared by the agents of one level).
+class ModelContext {
+ public:
+  /// The graph's contraction, the non-zero rewards (node and bit pattern), the options, gamma and tau and
+  /// whether the occupancy is wanted.
+  ModelContext(const NodeGraph& graph, std::span<const double> reward, const LocalModelOptions& options,
+               double gamma, double tau, bool occupancy);
+  /// True when both describe the same inputs.
+  bool operator==(const ModelContext& other) const { return hash_ == other.hash_ && key_ == other.key_; }
+  /// The key's hash.
+  std::uint64_t hash() const { return hash_; }
+  /// True when the occupancy is part of the entry.
+  bool occupancy() const { return occupancy_; }
+
+ private:
+  std::vector<std::uint64_t> key_;
+  std::uint64_t hash_ = 0;
+  bool occupancy_ = false;
+};
+
+/// Counters of a cache.
+struct ModelCacheStats {
+  std::uint64_t hits = 0;       ///< Models returned from the cache.
+  std::uint64_t misses = 0;     ///< Models built.
+  std::uint64_t evictions = 0;  ///< Entries dropped for space.
+  std::size_t entries = 0;      ///< Entries held now.
+  std::size_t bytes = 0;        ///< Estimated bytes held now.
+};
+
+/// The memo. get() returns the cached entry or builds, stores and returns it.
+class ModelCache {
+ public:
+  /// A cache of at most about `max_bytes` (estimated).
+  explicit ModelCache(std::size_t max_bytes = 24u << 20);
+  /// The entry for an agent at `start_node` in `context`: built by build_local_model, solve_static_tasks
+  /// (and boltzmann_occupancy when the context asks for it) on a miss.
+  std::shared_ptr<const CachedAgentModel> get(const std::shared_ptr<const ModelContext>& context,
+                                              const NodeGraph& graph, int start_node,
+                                              std::span<const double> reward, const LocalModelOptions& options,
+                                              double gamma, double tau, LocalModelScratch& scratch);
+  /// Counters.
+  ModelCacheStats stats() const;
+  /// Drops every entry (counters stay).
+  void clear();
+
+ private:
+  struct Entry {
+    std::shared_ptr<const ModelContext> context;
+    int start = 0;
+    std::shared_ptr<const CachedAgentModel> value;
+    std::size_t bytes = 0;
+    std::uint64_t used = 0;
+  };
+  void evict();
+
+  std::size_t max_bytes_;
+  std::size_t bytes_ = 0;
+  std::uint64_t tick_ = 0;
+  std::unordered_multimap<std::uint64_t, Entry> entries_;
+  ModelCacheStats stats_;
+};
+
+}  // namespace rcrs::planner
