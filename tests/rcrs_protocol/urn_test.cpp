@@ -3,31 +3,41 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <tuple>
+#include <utility>
+
 namespace rcrs::urn {
 namespace {
 
+using NameOf = std::string_view (*)(std::int32_t);
+
+/// `name_of(urn) == name` for every (urn, name).
+void expect_names(NameOf name_of, std::initializer_list<std::pair<std::int32_t, std::string_view>> names) {
+  for (const auto& [urn, name] : names) EXPECT_EQ(name_of(urn), name) << urn;
+}
+
 TEST(UrnNames, MessagesComponentsEntitiesProperties) {
-  EXPECT_EQ(message_name(msg::kAkConnect), "AKConnect");
-  EXPECT_EQ(message_name(msg::kKaConnectOk), "KAConnectOK");
-  EXPECT_EQ(message_name(msg::kShutdown), "Shutdown");
-  EXPECT_EQ(message_name(cmd::kMove), "AKMove");
-  EXPECT_EQ(message_name(cmd::kSpeak), "AKSpeak");
-  EXPECT_EQ(message_name(12345), "unknown");
-  EXPECT_EQ(component_name(cmdcomp::kPath), "Path");
-  EXPECT_EQ(component_name(comp::kAgentId), "AgentID");
-  EXPECT_EQ(component_name(comp::kHearing), "Hearing");
-  EXPECT_EQ(entity_name(entity::kFireBrigade), "FireBrigade");
-  EXPECT_EQ(entity_name(entity::kHydrant), "Hydrant");
-  EXPECT_EQ(property_name(prop::kFieryness), "FIERYNESS");
-  EXPECT_EQ(property_name(prop::kWaitingListSize), "WAITING_LIST_SIZE");
-  EXPECT_EQ(property_name(1), "unknown");
+  expect_names(message_name, {{msg::kAkConnect, "AKConnect"},
+                              {msg::kKaConnectOk, "KAConnectOK"},
+                              {msg::kShutdown, "Shutdown"},
+                              {cmd::kMove, "AKMove"},
+                              {cmd::kSpeak, "AKSpeak"},
+                              {12345, "unknown"}});
+  expect_names(component_name,
+               {{cmdcomp::kPath, "Path"}, {comp::kAgentId, "AgentID"}, {comp::kHearing, "Hearing"}});
+  expect_names(entity_name, {{entity::kFireBrigade, "FireBrigade"}, {entity::kHydrant, "Hydrant"}});
+  expect_names(
+      property_name,
+      {{prop::kFieryness, "FIERYNESS"}, {prop::kWaitingListSize, "WAITING_LIST_SIZE"}, {1, "unknown"}});
   // Every URN of the §3 tables has a name.
-  for (std::int32_t u = 257; u <= 281; ++u) EXPECT_NE(message_name(u), "unknown") << u;
-  for (std::int32_t u = 4865; u <= 4876; ++u) EXPECT_NE(message_name(u), "unknown") << u;
-  for (std::int32_t u = 513; u <= 534; ++u) EXPECT_NE(component_name(u), "unknown") << u;
-  for (std::int32_t u = 5121; u <= 5128; ++u) EXPECT_NE(component_name(u), "unknown") << u;
-  for (std::int32_t u = 4353; u <= 4366; ++u) EXPECT_NE(entity_name(u), "unknown") << u;
-  for (std::int32_t u = 4609; u <= 4643; ++u) EXPECT_NE(property_name(u), "unknown") << u;
+  const std::tuple<NameOf, std::int32_t, std::int32_t> ranges[] = {
+      {message_name, 257, 281},     {message_name, 4865, 4876}, {component_name, 513, 534},
+      {component_name, 5121, 5128}, {entity_name, 4353, 4366},  {property_name, 4609, 4643},
+  };
+  for (const auto& [name_of, first, last] : ranges) {
+    for (std::int32_t u = first; u <= last; ++u) EXPECT_NE(name_of(u), "unknown") << u;
+  }
 }
 
 TEST(UrnPredicates, Families) {
