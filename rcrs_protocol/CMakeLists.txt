@@ -1,7 +1,9 @@
 # rcrs_protocol: the wire. Knows nothing of planning (architecture.md).
 
 # The project's own wire-compatible schema (rcrs.proto), compiled by protoc. The generated code is private to
-# this library: no public header includes it.
+# this library: no public header includes it. A library whose own schema imports rcrs.proto (the replay's
+# kernel log) links rcrs::rcrs_protocol_wire, which gives the generated headers' directory, and passes
+# RCRS_PROTOCOL_PROTO_DIR to protoc as an import path.
 set(_rcrs_proto_src ${CMAKE_CURRENT_SOURCE_DIR}/rcrs.proto)
 set(_rcrs_proto_out ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${_rcrs_proto_out})
@@ -31,6 +33,12 @@ rcrs_add_library(rcrs_protocol
   PRIVATE_LINKS
     protobuf::libprotobuf)
 target_include_directories(rcrs_protocol SYSTEM PRIVATE ${_rcrs_proto_out})
+
+add_library(rcrs_protocol_wire INTERFACE)
+add_library(rcrs::rcrs_protocol_wire ALIAS rcrs_protocol_wire)
+target_include_directories(rcrs_protocol_wire SYSTEM INTERFACE ${_rcrs_proto_out})
+target_link_libraries(rcrs_protocol_wire INTERFACE rcrs_protocol protobuf::libprotobuf)
+set(RCRS_PROTOCOL_PROTO_DIR ${CMAKE_CURRENT_SOURCE_DIR} PARENT_SCOPE)
 
 # In the fuzzing build the library is instrumented too, so libFuzzer sees coverage inside the decoders.
 if(RCRS_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")

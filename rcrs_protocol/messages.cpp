@@ -4,12 +4,15 @@
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/wire_format_lite.h>
 
+#include <iterator>
 #include <limits>
+#include <tuple>
 #include <type_traits>
 
 #include "rcrs.pb.h"
 #include "rcrs_protocol/frame_decoder.h"
 #include "rcrs_protocol/urn.h"
+#include "rcrs_protocol/wire_entities.h"
 
 namespace rcrs {
 
@@ -131,15 +134,6 @@ void encode_entity(const Entity& e, w::EntityProto* out) {
   for (const Property& p : e.properties()) encode_property(p, out->add_properties());
 }
 
-Entity decode_entity(const w::EntityProto& p) {
-  Entity e(p.entityid(), p.urn());
-  for (const auto& prop : p.properties()) {
-    Property decoded = decode_property(prop);
-    e.set(decoded.urn, std::move(decoded.value));
-  }
-  return e;
-}
-
 void encode_change_set(const ChangeSet& cs, w::ChangeSetProto* out) {
   out->mutable_changes()->Reserve(static_cast<int>(cs.changes.size()));
   for (const EntityChange& c : cs.changes) {
@@ -149,6 +143,17 @@ void encode_change_set(const ChangeSet& cs, w::ChangeSetProto* out) {
     for (const Property& p : c.properties) encode_property(p, pc->add_properties());
   }
   out->mutable_deletes()->Add(cs.deletes.begin(), cs.deletes.end());
+}
+
+}  // namespace
+
+Entity decode_entity(const w::EntityProto& p) {
+  Entity e(p.entityid(), p.urn());
+  for (const auto& prop : p.properties()) {
+    Property decoded = decode_property(prop);
+    e.set(decoded.urn, std::move(decoded.value));
+  }
+  return e;
 }
 
 ChangeSet decode_change_set(const w::ChangeSetProto& p) {
@@ -166,134 +171,203 @@ ChangeSet decode_change_set(const w::ChangeSetProto& p) {
   return cs;
 }
 
-// ---- message encoding: every component, in the Java order of captures/README
-// -------------------------------
+namespace {
 
-class Builder {
- public:
-  explicit Builder(w::MessageProto& m) : m_(m) {}
-  w::MessageComponentProto* add(U key) {
-    auto* e = m_.add_components();
-    e->set_key(key);
-    return e->mutable_value();
-  }
-  void entity_id(U key, std::int32_t v) { add(key)->set_entityid(v); }
-  void int_value(U key, std::int32_t v) { add(key)->set_intvalue(v); }
-  void int_list(U key, const std::vector<std::int32_t>& v) {
-    add(key)->mutable_intlist()->mutable_values()->Add(v.begin(), v.end());
-  }
-  void id_list(U key, const std::vector<std::int32_t>& v) {
-    add(key)->mutable_entityidlist()->mutable_values()->Add(v.begin(), v.end());
-  }
-  void raw(U key, const Bytes& v) { add(key)->set_rawdata(v.data(), v.size()); }
-  void str(U key, const std::string& v) { add(key)->set_stringvalue(v); }
-
- private:
-  w::MessageProto& m_;
-};
+// ---- message components: one table read by the encoder and the decoder
+// ------------------------------------
 
 void encode_message(const Message& msg, w::MessageProto& out);
+class Reader;
+DecodeResult<Message> decode_message(const w::MessageProto& m, const DecodeOptions& opt);
 
-template <typename T>
-void command_header(const T& c, Builder& b) {
-  b.entity_id(urn::comp::kAgentId, c.agent_id);
-  b.int_value(urn::comp::kTime, c.time);
-}
-
-void fields(const AKConnect& m, Builder& b) {
-  b.int_value(urn::comp::kRequestId, m.request_id);
-  b.int_value(urn::comp::kVersion, m.version);
-  b.str(urn::comp::kName, m.name);
-  b.int_list(urn::comp::kRequestedEntityTypes, m.requested_entity_types);
-}
-void fields(const AKAcknowledge& m, Builder& b) {
-  b.int_value(urn::comp::kRequestId, m.request_id);
-  b.entity_id(urn::comp::kAgentId, m.agent_id);
-}
-void fields(const KAConnectOK& m, Builder& b) {
-  b.int_value(urn::comp::kRequestId, m.request_id);
-  b.entity_id(urn::comp::kAgentId, m.agent_id);
-  auto* list = b.add(urn::comp::kEntities)->mutable_entitylist()->mutable_entities();
-  list->Reserve(static_cast<int>(m.entities.size()));
-  for (const Entity& e : m.entities) encode_entity(e, list->Add());
-  auto* cfg = b.add(urn::comp::kAgentConfig)->mutable_config();
-  for (const auto& [k, v] : m.config.data()) {
-    auto* entry = cfg->add_data();
-    entry->set_key(k);
-    entry->set_value(v);
+// A component kind: the one-of slot its value takes, how the value is written there (`put`) and read back
+// (`get`, on a component whose slot is right, or unset when DecodeOptions::accept_unset_slot allows it).
+struct EntityIdSlot {
+  static constexpr Slot kSlot = w::MessageComponentProto::kEntityID;
+  static void put(std::int32_t v, w::MessageComponentProto& c) { c.set_entityid(v); }
+  static void get(const w::MessageComponentProto& c, std::int32_t& v, Reader&, U) { v = c.entityid(); }
+};
+struct IntSlot {
+  static constexpr Slot kSlot = w::MessageComponentProto::kIntValue;
+  static void put(std::int32_t v, w::MessageComponentProto& c) { c.set_intvalue(v); }
+  static void get(const w::MessageComponentProto& c, std::int32_t& v, Reader&, U) { v = c.intvalue(); }
+};
+struct IntListSlot {
+  static constexpr Slot kSlot = w::MessageComponentProto::kIntList;
+  static void put(const std::vector<std::int32_t>& v, w::MessageComponentProto& c) {
+    c.mutable_intlist()->mutable_values()->Add(v.begin(), v.end());
   }
+  static void get(const w::MessageComponentProto& c, std::vector<std::int32_t>& v, Reader&, U) {
+    v = to_vector(c.intlist());
+  }
+};
+struct IdListSlot {
+  static constexpr Slot kSlot = w::MessageComponentProto::kEntityIDList;
+  static void put(const std::vector<std::int32_t>& v, w::MessageComponentProto& c) {
+    c.mutable_entityidlist()->mutable_values()->Add(v.begin(), v.end());
+  }
+  static void get(const w::MessageComponentProto& c, std::vector<std::int32_t>& v, Reader&, U) {
+    v = to_vector(c.entityidlist());
+  }
+};
+struct RawSlot {
+  static constexpr Slot kSlot = w::MessageComponentProto::kRawData;
+  static void put(const Bytes& v, w::MessageComponentProto& c) { c.set_rawdata(v.data(), v.size()); }
+  static void get(const w::MessageComponentProto& c, Bytes& v, Reader&, U) {
+    v.assign(c.rawdata().begin(), c.rawdata().end());
+  }
+};
+struct StringSlot {
+  static constexpr Slot kSlot = w::MessageComponentProto::kStringValue;
+  static void put(const std::string& v, w::MessageComponentProto& c) { c.set_stringvalue(v); }
+  static void get(const w::MessageComponentProto& c, std::string& v, Reader&, U) { v = c.stringvalue(); }
+};
+struct EntityListSlot {
+  static constexpr Slot kSlot = w::MessageComponentProto::kEntityList;
+  static void put(const std::vector<Entity>& v, w::MessageComponentProto& c) {
+    auto* list = c.mutable_entitylist()->mutable_entities();
+    list->Reserve(static_cast<int>(v.size()));
+    for (const Entity& e : v) encode_entity(e, list->Add());
+  }
+  static void get(const w::MessageComponentProto& c, std::vector<Entity>& v, Reader&, U) {
+    const auto& list = c.entitylist().entities();
+    v.reserve(static_cast<std::size_t>(list.size()));
+    for (const auto& e : list) v.push_back(decode_entity(e));
+  }
+};
+struct ConfigSlot {  // only KAConnectOK's AgentConfig has one
+  static constexpr Slot kSlot = w::MessageComponentProto::kConfig;
+  static void put(const Config& v, w::MessageComponentProto& c) {
+    auto* cfg = c.mutable_config();
+    for (const auto& [k, value] : v.data()) {
+      auto* entry = cfg->add_data();
+      entry->set_key(k);
+      entry->set_value(value);
+    }
+  }
+  static void get(const w::MessageComponentProto& c, Config& v, Reader&, U) {
+    for (const auto& entry : c.config().data()) v.set(entry.key(), entry.value(), "KAConnectOK");
+  }
+};
+struct ChangeSetSlot {
+  static constexpr Slot kSlot = w::MessageComponentProto::kChangeSet;
+  static void put(const ChangeSet& v, w::MessageComponentProto& c) {
+    encode_change_set(v, c.mutable_changeset());
+  }
+  static void get(const w::MessageComponentProto& c, ChangeSet& v, Reader&, U) {
+    v = decode_change_set(c.changeset());
+  }
+};
+struct HearingSlot {  // KASense's Hearing: only AK_SPEAK entries are kept
+  static constexpr Slot kSlot = w::MessageComponentProto::kCommandList;
+  static void put(const std::vector<AKSpeak>& v, w::MessageComponentProto& c) {
+    auto* heard = c.mutable_commandlist();
+    for (const AKSpeak& s : v) encode_message(s, *heard->add_commands());
+  }
+  static void get(const w::MessageComponentProto& c, std::vector<AKSpeak>& v, Reader& r, U key);
+};
+
+/// One component of message type M: its key, its kind and the member holding its value.
+template <typename Kind, typename M, typename V>
+struct Component {
+  U key;
+  V M::*member;
+};
+template <typename Kind, typename M, typename V>
+constexpr Component<Kind, M, V> component(U key, V M::*member) {
+  return {key, member};
 }
-void fields(const KAConnectError& m, Builder& b) {
-  b.int_value(urn::comp::kRequestId, m.request_id);
-  b.str(urn::comp::kReason, m.reason);
+
+/// AgentID and Time first (every command, and KASense), then `rest`.
+template <typename M, typename... Rest>
+constexpr auto with_agent_and_time(Rest... rest) {
+  return std::tuple{component<EntityIdSlot>(urn::comp::kAgentId, &M::agent_id),
+                    component<IntSlot>(urn::comp::kTime, &M::time), rest...};
 }
-void fields(const KASense& m, Builder& b) {
-  b.entity_id(urn::comp::kAgentId, m.agent_id);
-  b.int_value(urn::comp::kTime, m.time);
-  encode_change_set(m.updates, b.add(urn::comp::kUpdates)->mutable_changeset());
-  auto* heard = b.add(urn::comp::kHearing)->mutable_commandlist();
-  for (const AKSpeak& s : m.hearing) encode_message(s, *heard->add_commands());
-}
-void fields(const Shutdown&, Builder&) {}
-void fields(const AKRest& m, Builder& b) {
-  command_header(m, b);
-}
-void fields(const AKMove& m, Builder& b) {
-  command_header(m, b);
-  b.id_list(urn::cmdcomp::kPath, m.path);
-  b.int_value(urn::cmdcomp::kDestinationX, m.destination_x);
-  b.int_value(urn::cmdcomp::kDestinationY, m.destination_y);
-}
-void fields(const AKLoad& m, Builder& b) {
-  command_header(m, b);
-  b.entity_id(urn::cmdcomp::kTarget, m.target);
-}
-void fields(const AKUnload& m, Builder& b) {
-  command_header(m, b);
-}
-void fields(const AKSay& m, Builder& b) {
-  command_header(m, b);
-  b.raw(urn::cmdcomp::kMessage, m.message);
-}
-void fields(const AKTell& m, Builder& b) {
-  command_header(m, b);
-  b.int_value(urn::cmdcomp::kChannel, m.channel);
-  b.raw(urn::cmdcomp::kMessage, m.message);
-}
-void fields(const AKExtinguish& m, Builder& b) {
-  command_header(m, b);
-  b.entity_id(urn::cmdcomp::kTarget, m.target);
-  b.int_value(urn::cmdcomp::kWater, m.water);
-}
-void fields(const AKRescue& m, Builder& b) {
-  command_header(m, b);
-  b.entity_id(urn::cmdcomp::kTarget, m.target);
-}
-void fields(const AKClear& m, Builder& b) {
-  command_header(m, b);
-  b.entity_id(urn::cmdcomp::kTarget, m.target);
-}
-void fields(const AKClearArea& m, Builder& b) {
-  command_header(m, b);
-  b.int_value(urn::cmdcomp::kDestinationX, m.destination_x);
-  b.int_value(urn::cmdcomp::kDestinationY, m.destination_y);
-}
-void fields(const AKSubscribe& m, Builder& b) {
-  command_header(m, b);
-  b.int_list(urn::cmdcomp::kChannels, m.channels);
-}
-void fields(const AKSpeak& m, Builder& b) {
-  command_header(m, b);
-  b.int_value(urn::cmdcomp::kChannel, m.channel);
-  b.raw(urn::cmdcomp::kMessage, m.message);
+
+// Every message's components, in the Java order of captures/README "Component order on the wire".
+template <typename M>
+constexpr std::tuple<> kComponents{};  // Shutdown: none
+template <>
+constexpr auto kComponents<AKConnect> =
+    std::tuple{component<IntSlot>(urn::comp::kRequestId, &AKConnect::request_id),
+               component<IntSlot>(urn::comp::kVersion, &AKConnect::version),
+               component<StringSlot>(urn::comp::kName, &AKConnect::name),
+               component<IntListSlot>(urn::comp::kRequestedEntityTypes, &AKConnect::requested_entity_types)};
+template <>
+constexpr auto kComponents<AKAcknowledge> =
+    std::tuple{component<IntSlot>(urn::comp::kRequestId, &AKAcknowledge::request_id),
+               component<EntityIdSlot>(urn::comp::kAgentId, &AKAcknowledge::agent_id)};
+template <>
+constexpr auto kComponents<KAConnectOK> =
+    std::tuple{component<IntSlot>(urn::comp::kRequestId, &KAConnectOK::request_id),
+               component<EntityIdSlot>(urn::comp::kAgentId, &KAConnectOK::agent_id),
+               component<EntityListSlot>(urn::comp::kEntities, &KAConnectOK::entities),
+               component<ConfigSlot>(urn::comp::kAgentConfig, &KAConnectOK::config)};
+template <>
+constexpr auto kComponents<KAConnectError> =
+    std::tuple{component<IntSlot>(urn::comp::kRequestId, &KAConnectError::request_id),
+               component<StringSlot>(urn::comp::kReason, &KAConnectError::reason)};
+template <>
+constexpr auto kComponents<KASense> =
+    with_agent_and_time<KASense>(component<ChangeSetSlot>(urn::comp::kUpdates, &KASense::updates),
+                                 component<HearingSlot>(urn::comp::kHearing, &KASense::hearing));
+template <>
+constexpr auto kComponents<AKRest> = with_agent_and_time<AKRest>();
+template <>
+constexpr auto kComponents<AKMove> =
+    with_agent_and_time<AKMove>(component<IdListSlot>(urn::cmdcomp::kPath, &AKMove::path),
+                                component<IntSlot>(urn::cmdcomp::kDestinationX, &AKMove::destination_x),
+                                component<IntSlot>(urn::cmdcomp::kDestinationY, &AKMove::destination_y));
+template <>
+constexpr auto kComponents<AKLoad> =
+    with_agent_and_time<AKLoad>(component<EntityIdSlot>(urn::cmdcomp::kTarget, &AKLoad::target));
+template <>
+constexpr auto kComponents<AKUnload> = with_agent_and_time<AKUnload>();
+template <>
+constexpr auto kComponents<AKSay> = with_agent_and_time<AKSay>(component<RawSlot>(urn::cmdcomp::kMessage,
+                                                                                  &AKSay::message));
+template <>
+constexpr auto kComponents<AKTell> =
+    with_agent_and_time<AKTell>(component<IntSlot>(urn::cmdcomp::kChannel, &AKTell::channel),
+                                component<RawSlot>(urn::cmdcomp::kMessage, &AKTell::message));
+template <>
+constexpr auto kComponents<AKExtinguish> =
+    with_agent_and_time<AKExtinguish>(component<EntityIdSlot>(urn::cmdcomp::kTarget, &AKExtinguish::target),
+                                      component<IntSlot>(urn::cmdcomp::kWater, &AKExtinguish::water));
+template <>
+constexpr auto kComponents<AKRescue> =
+    with_agent_and_time<AKRescue>(component<EntityIdSlot>(urn::cmdcomp::kTarget, &AKRescue::target));
+template <>
+constexpr auto kComponents<AKClear> =
+    with_agent_and_time<AKClear>(component<EntityIdSlot>(urn::cmdcomp::kTarget, &AKClear::target));
+template <>
+constexpr auto kComponents<AKClearArea> = with_agent_and_time<AKClearArea>(
+    component<IntSlot>(urn::cmdcomp::kDestinationX, &AKClearArea::destination_x),
+    component<IntSlot>(urn::cmdcomp::kDestinationY, &AKClearArea::destination_y));
+template <>
+constexpr auto kComponents<AKSubscribe> =
+    with_agent_and_time<AKSubscribe>(component<IntListSlot>(urn::cmdcomp::kChannels, &AKSubscribe::channels));
+template <>
+constexpr auto kComponents<AKSpeak> =
+    with_agent_and_time<AKSpeak>(component<IntSlot>(urn::cmdcomp::kChannel, &AKSpeak::channel),
+                                 component<RawSlot>(urn::cmdcomp::kMessage, &AKSpeak::message));
+
+// ---- message encoding: every component, in its table order
+// ------------------------------------------------
+
+template <typename Kind, typename M, typename V>
+void put(const Component<Kind, M, V>& c, const M& m, w::MessageProto& out) {
+  auto* e = out.add_components();
+  e->set_key(c.key);
+  Kind::put(m.*c.member, *e->mutable_value());
 }
 
 void encode_message(const Message& msg, w::MessageProto& out) {
   std::visit(
-      [&out](const auto& m) {
+      [&out]<typename M>(const M& m) {
         out.set_urn(m.kUrn);
-        Builder b(out);
-        fields(m, b);
+        std::apply([&](const auto&... c) { (put(c, m, out), ...); }, kComponents<M>);
       },
       msg);
 }
@@ -302,37 +376,14 @@ void encode_message(const Message& msg, w::MessageProto& out) {
 // ----------------------------------------------------------------------------------------
 
 std::string_view slot_name(Slot s) {
-  switch (s) {
-    case w::MessageComponentProto::kChangeSet:
-      return "changeSet (1)";
-    case w::MessageComponentProto::kCommandList:
-      return "commandList (2)";
-    case w::MessageComponentProto::kConfig:
-      return "config (3)";
-    case w::MessageComponentProto::kEntity:
-      return "entity (4)";
-    case w::MessageComponentProto::kEntityID:
-      return "entityID (5)";
-    case w::MessageComponentProto::kEntityIDList:
-      return "entityIDList (6)";
-    case w::MessageComponentProto::kEntityList:
-      return "entityList (7)";
-    case w::MessageComponentProto::kFloatList:
-      return "floatList (8)";
-    case w::MessageComponentProto::kIntValue:
-      return "intValue (9)";
-    case w::MessageComponentProto::kIntList:
-      return "intList (10)";
-    case w::MessageComponentProto::kRawData:
-      return "rawData (11)";
-    case w::MessageComponentProto::kStringValue:
-      return "stringValue (12)";
-    case w::MessageComponentProto::kStringList:
-      return "stringList (13)";
-    case w::MessageComponentProto::COMPONENT_NOT_SET:
-      return "none";
-  }
-  return "?";
+  // Indexed by the slot's field number (0: none set), as MessageComponentProto numbers them.
+  static constexpr std::string_view kNames[] = {
+      "none",         "changeSet (1)",    "commandList (2)",  "config (3)",     "entity (4)",
+      "entityID (5)", "entityIDList (6)", "entityList (7)",   "floatList (8)",  "intValue (9)",
+      "intList (10)", "rawData (11)",     "stringValue (12)", "stringList (13)"};
+  static_assert(std::size(kNames) == w::MessageComponentProto::kStringList + 1);
+  const auto i = static_cast<std::size_t>(s);
+  return i < std::size(kNames) ? kNames[i] : "?";
 }
 
 class Reader {
@@ -342,29 +393,10 @@ class Reader {
   const std::optional<DecodeError>& error() const { return err_; }
   const DecodeOptions& options() const { return opt_; }
 
-  std::int32_t entity_id(U key) {
-    const auto* c = need(key, w::MessageComponentProto::kEntityID);
-    return c ? c->entityid() : 0;
-  }
-  std::int32_t int_value(U key) {
-    const auto* c = need(key, w::MessageComponentProto::kIntValue);
-    return c ? c->intvalue() : 0;
-  }
-  std::vector<std::int32_t> int_list(U key) {
-    const auto* c = need(key, w::MessageComponentProto::kIntList);
-    return c ? to_vector(c->intlist()) : std::vector<std::int32_t>{};
-  }
-  std::vector<std::int32_t> id_list(U key) {
-    const auto* c = need(key, w::MessageComponentProto::kEntityIDList);
-    return c ? to_vector(c->entityidlist()) : std::vector<std::int32_t>{};
-  }
-  Bytes raw(U key) {
-    const auto* c = need(key, w::MessageComponentProto::kRawData);
-    return c ? Bytes(c->rawdata().begin(), c->rawdata().end()) : Bytes{};
-  }
-  std::string str(U key) {
-    const auto* c = need(key, w::MessageComponentProto::kStringValue);
-    return c ? c->stringvalue() : std::string{};
+  /// Reads component `c` into `m`; after the first error nothing more is read.
+  template <typename Kind, typename M, typename V>
+  void get(const Component<Kind, M, V>& c, M& m) {
+    if (const auto* found = need(c.key, Kind::kSlot)) Kind::get(*found, m.*c.member, *this, c.key);
   }
   const w::MessageComponentProto* need(U key, Slot slot) {
     if (err_) return nullptr;
@@ -405,119 +437,25 @@ class Reader {
   std::optional<DecodeError> err_;
 };
 
-DecodeResult<Message> decode_message(const w::MessageProto& m, const DecodeOptions& opt);
-
-template <typename T>
-void header(Reader& r, T& c) {
-  c.agent_id = r.entity_id(urn::comp::kAgentId);
-  c.time = r.int_value(urn::comp::kTime);
-}
-
-void read(Reader& r, AKConnect& m) {
-  m.request_id = r.int_value(urn::comp::kRequestId);
-  m.version = r.int_value(urn::comp::kVersion);
-  m.name = r.str(urn::comp::kName);
-  m.requested_entity_types = r.int_list(urn::comp::kRequestedEntityTypes);
-}
-void read(Reader& r, AKAcknowledge& m) {
-  m.request_id = r.int_value(urn::comp::kRequestId);
-  m.agent_id = r.entity_id(urn::comp::kAgentId);
-}
-void read(Reader& r, KAConnectOK& m) {
-  m.request_id = r.int_value(urn::comp::kRequestId);
-  m.agent_id = r.entity_id(urn::comp::kAgentId);
-  if (const auto* c = r.need(urn::comp::kEntities, w::MessageComponentProto::kEntityList)) {
-    const auto& list = c->entitylist().entities();
-    m.entities.reserve(static_cast<std::size_t>(list.size()));
-    for (const auto& e : list) m.entities.push_back(decode_entity(e));
-  }
-  if (const auto* c = r.need(urn::comp::kAgentConfig, w::MessageComponentProto::kConfig)) {
-    for (const auto& entry : c->config().data()) m.config.set(entry.key(), entry.value(), "KAConnectOK");
-  }
-}
-void read(Reader& r, KAConnectError& m) {
-  m.request_id = r.int_value(urn::comp::kRequestId);
-  m.reason = r.str(urn::comp::kReason);
-}
-void read(Reader& r, KASense& m) {
-  m.agent_id = r.entity_id(urn::comp::kAgentId);
-  m.time = r.int_value(urn::comp::kTime);
-  if (const auto* c = r.need(urn::comp::kUpdates, w::MessageComponentProto::kChangeSet)) {
-    m.updates = decode_change_set(c->changeset());
-  }
-  if (const auto* c = r.need(urn::comp::kHearing, w::MessageComponentProto::kCommandList)) {
-    int index = 0;
-    for (const auto& heard : c->commandlist().commands()) {
-      if (heard.urn() == AKSpeak::kUrn) {
-        auto d = decode_message(heard, r.options());
-        if (!d) {
-          r.fail_nested(d.error(), urn::comp::kHearing, "Hearing entry " + std::to_string(index));
-          return;
-        }
-        m.hearing.push_back(std::get<AKSpeak>(std::move(d).value()));
+void HearingSlot::get(const w::MessageComponentProto& c, std::vector<AKSpeak>& v, Reader& r, U key) {
+  int index = 0;
+  for (const auto& heard : c.commandlist().commands()) {
+    if (heard.urn() == AKSpeak::kUrn) {
+      auto d = decode_message(heard, r.options());
+      if (!d) {
+        r.fail_nested(d.error(), key, "Hearing entry " + std::to_string(index));
+        return;
       }
-      ++index;  // other heard URNs (AKSay, AKTell, …) are skipped, as documented
+      v.push_back(std::get<AKSpeak>(std::move(d).value()));
     }
+    ++index;  // other heard URNs (AKSay, AKTell, …) are skipped, as documented
   }
-}
-void read(Reader&, Shutdown&) {}
-void read(Reader& r, AKRest& m) {
-  header(r, m);
-}
-void read(Reader& r, AKMove& m) {
-  header(r, m);
-  m.path = r.id_list(urn::cmdcomp::kPath);
-  m.destination_x = r.int_value(urn::cmdcomp::kDestinationX);
-  m.destination_y = r.int_value(urn::cmdcomp::kDestinationY);
-}
-void read(Reader& r, AKLoad& m) {
-  header(r, m);
-  m.target = r.entity_id(urn::cmdcomp::kTarget);
-}
-void read(Reader& r, AKUnload& m) {
-  header(r, m);
-}
-void read(Reader& r, AKSay& m) {
-  header(r, m);
-  m.message = r.raw(urn::cmdcomp::kMessage);
-}
-void read(Reader& r, AKTell& m) {
-  header(r, m);
-  m.channel = r.int_value(urn::cmdcomp::kChannel);
-  m.message = r.raw(urn::cmdcomp::kMessage);
-}
-void read(Reader& r, AKExtinguish& m) {
-  header(r, m);
-  m.target = r.entity_id(urn::cmdcomp::kTarget);
-  m.water = r.int_value(urn::cmdcomp::kWater);
-}
-void read(Reader& r, AKRescue& m) {
-  header(r, m);
-  m.target = r.entity_id(urn::cmdcomp::kTarget);
-}
-void read(Reader& r, AKClear& m) {
-  header(r, m);
-  m.target = r.entity_id(urn::cmdcomp::kTarget);
-}
-void read(Reader& r, AKClearArea& m) {
-  header(r, m);
-  m.destination_x = r.int_value(urn::cmdcomp::kDestinationX);
-  m.destination_y = r.int_value(urn::cmdcomp::kDestinationY);
-}
-void read(Reader& r, AKSubscribe& m) {
-  header(r, m);
-  m.channels = r.int_list(urn::cmdcomp::kChannels);
-}
-void read(Reader& r, AKSpeak& m) {
-  header(r, m);
-  m.channel = r.int_value(urn::cmdcomp::kChannel);
-  m.message = r.raw(urn::cmdcomp::kMessage);
 }
 
 template <typename T>
 DecodeResult<Message> decode_as(Reader& r) {
   T value;
-  read(r, value);
+  std::apply([&](const auto&... c) { (r.get(c, value), ...); }, kComponents<T>);
   if (r.error()) return *r.error();
   return Message(std::move(value));
 }
@@ -605,21 +543,11 @@ std::optional<std::int32_t> time_of(const Message& m) {
 }
 
 std::string_view decode_status_name(DecodeStatus s) {
-  switch (s) {
-    case DecodeStatus::kOk:
-      return "ok";
-    case DecodeStatus::kMalformed:
-      return "malformed";
-    case DecodeStatus::kUnknownMessage:
-      return "unknown message";
-    case DecodeStatus::kMissingComponent:
-      return "missing component";
-    case DecodeStatus::kWrongSlot:
-      return "wrong slot";
-    case DecodeStatus::kBadFrame:
-      return "bad frame";
-  }
-  return "?";
+  static constexpr std::string_view kNames[] = {
+      "ok", "malformed", "unknown message", "missing component", "wrong slot", "bad frame"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(DecodeStatus::kBadFrame) + 1);
+  const auto i = static_cast<std::size_t>(s);
+  return i < std::size(kNames) ? kNames[i] : "?";
 }
 
 Bytes encode_body(const Message& m) {

@@ -4,14 +4,15 @@
 
 find_package(LibArchive REQUIRED)
 
-# The kernel's log schema (kernel_log.proto), compiled by protoc; private to this library.
+# The kernel's log schema (kernel_log.proto, which imports the protocol's rcrs.proto), compiled by protoc;
+# private to this library.
 set(_log_proto_out ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${_log_proto_out})
 add_custom_command(
   OUTPUT ${_log_proto_out}/kernel_log.pb.cc ${_log_proto_out}/kernel_log.pb.h
   COMMAND protobuf::protoc --cpp_out=${_log_proto_out} -I ${CMAKE_CURRENT_SOURCE_DIR}
-          ${CMAKE_CURRENT_SOURCE_DIR}/kernel_log.proto
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernel_log.proto protobuf::protoc
+          -I ${RCRS_PROTOCOL_PROTO_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/kernel_log.proto
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernel_log.proto ${RCRS_PROTOCOL_PROTO_DIR}/rcrs.proto protobuf::protoc
   COMMENT "protoc kernel_log.proto"
   VERBATIM)
 set_source_files_properties(${_log_proto_out}/kernel_log.pb.cc PROPERTIES COMPILE_OPTIONS "-w")
@@ -43,7 +44,7 @@ rcrs_add_library(replay
   PUBLIC_LINKS
     rcrs::rcrs_protocol spdlog::spdlog
   PRIVATE_LINKS
-    ${_map_link} protobuf::libprotobuf LibArchive::LibArchive nlohmann_json::nlohmann_json)
+    ${_map_link} rcrs::rcrs_protocol_wire protobuf::libprotobuf LibArchive::LibArchive nlohmann_json::nlohmann_json)
 target_include_directories(replay SYSTEM PRIVATE ${_log_proto_out})
 
 add_executable(rcrs-replay replay_main.cpp)

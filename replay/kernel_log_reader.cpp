@@ -14,6 +14,7 @@
 #include "rcrs_protocol/logging.h"
 #include "rcrs_protocol/messages.h"
 #include "rcrs_protocol/urn.h"
+#include "rcrs_protocol/wire_entities.h"
 #include "replay/truth_tracker.h"
 
 namespace rcrs::replay {
@@ -23,53 +24,6 @@ namespace u = rcrs::urn;
 namespace pb = rcrs::replay_log;
 
 constexpr la_int64_t kMaxRecordBytes = la_int64_t{1} << 30;  // 1 GiB: no real record comes near it
-
-// ---- protobuf → rcrs::Entity -----------------------------------------------------------------------------
-
-PropertyValue to_value(const pb::Property& p) {
-  if (!p.defined()) return std::monostate{};
-  switch (p.value_case()) {
-    case pb::Property::kIntValue: return p.intvalue();
-    case pb::Property::kBoolValue: return p.boolvalue();
-    case pb::Property::kDoubleValue: return p.doublevalue();
-    case pb::Property::kByteList: return Bytes(p.bytelist().begin(), p.bytelist().end());
-    case pb::Property::kIntList: return std::vector<std::int32_t>(p.intlist().values().begin(), p.intlist().values().end());
-    case pb::Property::kIntMatrix: {
-      IntMatrix m;
-      for (const auto& row : p.intmatrix().values()) m.emplace_back(row.values().begin(), row.values().end());
-      return m;
-    }
-    case pb::Property::kEdgeList: {
-      std::vector<Edge> edges;
-      edges.reserve(static_cast<std::size_t>(p.edgelist().edges_size()));
-      for (const auto& e : p.edgelist().edges())
-        edges.push_back({e.startx(), e.starty(), e.endx(), e.endy(), e.neighbour()});
-      return edges;
-    }
-    case pb::Property::kPoint2D: return Point2D{p.point2d().x(), p.point2d().y()};
-    case pb::Property::VALUE_NOT_SET: break;
-  }
-  return std::int32_t{0};  // defined with no slot: the kind's default, as rcrs_protocol decodes it
-}
-
-Entity to_entity(const pb::Entity& e) {
-  Entity out(e.entityid(), e.urn());
-  for (const auto& p : e.properties()) out.set(p.urn(), to_value(p));
-  return out;
-}
-
-ChangeSet to_change_set(const pb::ChangeSet& cs) {
-  ChangeSet out;
-  out.changes.reserve(static_cast<std::size_t>(cs.changes_size()));
-  for (const auto& c : cs.changes()) {
-    EntityChange ec{c.entityid(), c.urn(), {}};
-    ec.properties.reserve(static_cast<std::size_t>(c.properties_size()));
-    for (const auto& p : c.properties()) ec.properties.push_back({p.urn(), to_value(p)});
-    out.changes.push_back(std::move(ec));
-  }
-  out.deletes.assign(cs.deletes().begin(), cs.deletes().end());
-  return out;
-}
 
 Action to_action(const Message& m) {
   Action a;
@@ -197,7 +151,7 @@ Game read_kernel_log(const std::filesystem::path& file, std::shared_ptr<spdlog::
   Archive ar(file);
 
   std::optional<pb::InitialConditions> initial;
-  std::map<int, pb::ChangeSet> updates;
+  std::map<int, rcrs::wire::ChangeSetProto> updates;
   std::map<int, std::vector<Action>> actions;
   bool started = false, ended = false;
   std::string name, data;
@@ -282,14 +236,14 @@ Game read_kernel_log(const std::filesystem::path& file, std::shared_ptr<spdlog::
   if (updates.count(0)) throw ReplayError(fname + ": record '0/UPDATES': steps start at 1");
 
   EntityTable world;
-  for (const auto& e : initial->entities()) world.insert(to_entity(e));
+  for (const auto& e : initial->entities()) world.insert(decode_entity(e));
   Game game;
   game.source = fname;
   game.kind = "rcrs-server kernel log";
   TruthTracker tracker;
   tracker.start(world, game);
   for (int t = 1; t <= steps; ++t) {
-    const ChangeSet cs = to_change_set(updates[t]);
+    const ChangeSet cs = decode_change_set(updates[t]);
     world.apply(cs);
     Frame f = tracker.step(t, world, cs);
     if (auto it = actions.find(t); it != actions.end()) f.actions = std::move(it->second);
