@@ -94,17 +94,20 @@ RadioSetup read_radio_setup(const Config& config, int wanted) {
   return r;
 }
 
-BaseAgent::BaseAgent(std::string role, std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
-                     std::shared_ptr<spdlog::logger> logger, int request_id)
-    : role_(std::move(role)),
+BaseAgent::BaseAgent(const AgentRole& role, std::shared_ptr<KernelLink> link,
+                     std::shared_ptr<TeamContext> context, std::shared_ptr<spdlog::logger> logger,
+                     int request_id)
+    : role_(role.name),
+      entity_type_(role.entity_type),
+      log_tag_(role.log_tag),
       link_(std::move(link)),
       context_(std::move(context)),
       log_(or_null_logger(std::move(logger))),
       request_id_(request_id) {}
 
 std::string BaseAgent::prefix() const {
-  return (role_ == "station" ? "fs " : "fb ") +
-         (id_ != 0 ? std::to_string(id_) : "#" + std::to_string(request_id_)) + " c" + std::to_string(cycle_);
+  return std::string(log_tag_) + " " + (id_ != 0 ? std::to_string(id_) : "#" + std::to_string(request_id_)) +
+         " c" + std::to_string(cycle_);
 }
 
 BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
@@ -150,7 +153,7 @@ void BaseAgent::on_open() {
   c.request_id = request_id_;
   c.version = 2;
   c.name = "rcrs-spatap " + role_;
-  c.requested_entity_types = requested_types();
+  c.requested_entity_types = {entity_type_};
   link_->send(c);
 }
 
@@ -253,8 +256,7 @@ void BaseAgent::set_up(KAConnectOK& ok) {
   std::vector<Entity>().swap(ok.entities);
   ok.entities.resize(entity_count);
   const Entity* me = world_.entity(id_);
-  const auto types = requested_types();
-  if (me == nullptr || std::find(types.begin(), types.end(), me->urn()) == types.end()) {
+  if (me == nullptr || me->urn() != entity_type_) {
     throw std::runtime_error("agent " + std::to_string(id_) + " is not a fire " + role_ + " of the world");
   }
   setup_ = make_planning_setup();

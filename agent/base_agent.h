@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "agent/decision_log.h"
@@ -32,6 +33,7 @@
 #include "agent/world_model.h"
 #include "rcrs_protocol/kernel_link.h"
 #include "rcrs_protocol/messages.h"
+#include "rcrs_protocol/urn.h"
 
 namespace rcrs::agent {
 
@@ -74,11 +76,23 @@ struct CycleOutput {
   std::vector<Message> extras;    ///< Subscribe / Speak.
 };
 
+/// What the base knows of an agent kind: its role, the one entity type it asks the kernel for and the tag of
+/// its log lines.
+struct AgentRole {
+  std::string_view name;     ///< "brigade" or "station".
+  std::int32_t entity_type;  ///< The entity URN requested in AKConnect (the agent must be one).
+  std::string_view log_tag;  ///< "fb" or "fs".
+};
+
+/// The team's two roles: FireBrigadeAgent's and FireStationAgent's.
+inline constexpr AgentRole kBrigadeRole{"brigade", urn::entity::kFireBrigade, "fb"};
+inline constexpr AgentRole kStationRole{"station", urn::entity::kFireStation, "fs"};
+
 /// Base agent with override points.
 class BaseAgent {
  public:
-  /// An agent on a link (not started); `request_id` is its AKConnect request id.
-  BaseAgent(std::string role, std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
+  /// An agent of `role` on a link (not started); `request_id` is its AKConnect request id.
+  BaseAgent(const AgentRole& role, std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
             std::shared_ptr<spdlog::logger> logger, int request_id);
   virtual ~BaseAgent() = default;
   BaseAgent(const BaseAgent&) = delete;
@@ -114,11 +128,9 @@ class BaseAgent {
 
  protected:
   // ---- override points ----
-  /// Entity types requested in AKConnect, in order of preference.
-  virtual std::vector<std::int32_t> requested_types() const = 0;
   /// After KAConnectOK, once the world model, the planning data and the radio are set up: build what else
-  /// is static. Throwing ends the agent (garbage).
-  virtual void handle_start(const KAConnectOK& ok) = 0;
+  /// is static (optional). Throwing ends the agent (garbage).
+  virtual void handle_start(const KAConnectOK& ok) {}
   /// The cycle's one action (t ≥ ignore-until only): the world model already holds the sense and the radio
   /// heard; fill record() with the decision. Throwing makes the cycle's command a Rest.
   virtual Message decide() = 0;
@@ -142,6 +154,8 @@ class BaseAgent {
   const WorldModel& world() const { return world_; }
   /// The shared context.
   TeamContext& context() { return *context_; }
+  /// True when the settings ask for centre mode (the station plans for the brigades and speaks assignments).
+  bool centre_mode_asked() const { return context_->settings.mode == "centre"; }
   /// The logger; every line should carry id and cycle (use the prefix()).
   spdlog::logger& log() { return *log_; }
   /// "fb 123 c45" for log lines.
@@ -188,6 +202,8 @@ class BaseAgent {
   void stamp_and_send(Message m, int t);
 
   std::string role_;
+  std::int32_t entity_type_;
+  std::string_view log_tag_;
   std::shared_ptr<KernelLink> link_;
   std::shared_ptr<TeamContext> context_;
   std::shared_ptr<spdlog::logger> log_;
@@ -209,6 +225,16 @@ class BaseAgent {
   DecisionRecord record_;
   AgentExit exit_;
   std::string last_error_;
+};
+
+/// A BaseAgent of the role `kRole`: the constructor every agent kind has (a subclass inherits it).
+template <const AgentRole& kRole>
+class RoleAgent : public BaseAgent {
+ public:
+  /// An agent of role kRole on a link (not started); `request_id` is its AKConnect request id.
+  RoleAgent(std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
+            std::shared_ptr<spdlog::logger> logger, int request_id)
+      : BaseAgent(kRole, std::move(link), std::move(context), std::move(logger), request_id) {}
 };
 
 }  // namespace rcrs::agent

@@ -43,14 +43,6 @@ void note_choice(DecisionRecord& rec, const TargetChoice& c) {
 
 }  // namespace
 
-FireBrigadeAgent::FireBrigadeAgent(std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
-                                   std::shared_ptr<spdlog::logger> logger, int request_id)
-    : BaseAgent("brigade", std::move(link), std::move(context), std::move(logger), request_id) {}
-
-std::vector<std::int32_t> FireBrigadeAgent::requested_types() const {
-  return {urn::entity::kFireBrigade};
-}
-
 void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   const AgentSettings& s = context().settings;
   ExecutorSettings es;
@@ -60,7 +52,7 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   es.search_range_mm = 0.6 * s.los_range_mm;
   executor_ = std::make_unique<FireExecutor>(&map().router, rules(), es);
   search_ = SearchPlanner(SearchSettings{s.search_spread_mm, s.report_max_age});
-  centre_ = s.mode == "centre";
+  centre_ = centre_mode_asked();
   if (centre_ && world().stations().empty()) {
     log().warn("{}: centre mode asked but the kernel offers no fire station: running decentralised",
                prefix());

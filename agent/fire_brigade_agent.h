@@ -16,11 +16,9 @@
 namespace rcrs::agent {
 
 /// The fire brigade agent.
-class FireBrigadeAgent : public BaseAgent {
+class FireBrigadeAgent : public RoleAgent<kBrigadeRole> {
  public:
-  /// A brigade on a link.
-  FireBrigadeAgent(std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
-                   std::shared_ptr<spdlog::logger> logger, int request_id);
+  using RoleAgent::RoleAgent;
 
   /// True when this brigade follows a station's assignments (centre mode with a station on the map).
   bool centre_mode() const { return centre_; }
@@ -30,7 +28,6 @@ class FireBrigadeAgent : public BaseAgent {
   int assigned_cycles() const { return selector_ ? selector_->assigned_cycles() : 0; }
 
  protected:
-  std::vector<std::int32_t> requested_types() const override;
   void handle_start(const KAConnectOK& ok) override;
   Message decide() override;
   std::vector<Message> communicate() override;

@@ -4,23 +4,11 @@
 
 namespace rcrs::agent {
 
-FireStationAgent::FireStationAgent(std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
-                                   std::shared_ptr<spdlog::logger> logger, int request_id)
-    : BaseAgent("station", std::move(link), std::move(context), std::move(logger), request_id) {}
-
-std::vector<std::int32_t> FireStationAgent::requested_types() const {
-  return {urn::entity::kFireStation};
-}
-
-void FireStationAgent::handle_start(const KAConnectOK& /*ok*/) {
-  centre_ = context().settings.mode == "centre";
-}
-
 Message FireStationAgent::decide() {
   DecisionRecord& rec = record();
   rec.action = "rest";
   plan_.reset();
-  if (!centre_) {
+  if (!centre_mode_asked()) {
     rec.mode = "idle (decentralised)";  // brigades plan for themselves: the station only rests
     return AKRest{};
   }

@@ -11,11 +11,9 @@
 namespace rcrs::agent {
 
 /// The fire station agent.
-class FireStationAgent : public BaseAgent {
+class FireStationAgent : public RoleAgent<kStationRole> {
  public:
-  /// A station on a link.
-  FireStationAgent(std::shared_ptr<KernelLink> link, std::shared_ptr<TeamContext> context,
-                   std::shared_ptr<spdlog::logger> logger, int request_id);
+  using RoleAgent::RoleAgent;
 
   /// Assignment messages spoken so far.
   int assignments_sent() const { return assignments_sent_; }
@@ -23,15 +21,12 @@ class FireStationAgent : public BaseAgent {
   int reports_heard() const { return hearing().reports_heard(); }
 
  protected:
-  std::vector<std::int32_t> requested_types() const override;
-  void handle_start(const KAConnectOK& ok) override;
   Message decide() override;
   std::vector<Message> communicate() override;
-  bool listens() const override { return centre_; }
+  bool listens() const override { return centre_mode_asked(); }
 
  private:
   std::optional<TeamPlan> plan_;  // this cycle's plan for the team, when the station planned
-  bool centre_ = true;
   int assignments_sent_ = 0;
 };
 
