@@ -110,6 +110,6 @@ DcopResult binary_max_sum_solve(const DcopModel& model, const MaxSumOptions& o, 
 }
 
 BinaryMaxSumPlanner::BinaryMaxSumPlanner(std::shared_ptr<const World> world)
-    : MaxSumFamilyPlanner(std::move(world), binary_max_sum_solve) {}
+    : MaxSumFamilyPlanner("binary_max_sum", std::move(world), binary_max_sum_solve) {}
 
 }  // namespace rcrs::planner

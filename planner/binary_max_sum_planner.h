@@ -22,7 +22,6 @@ DcopResult binary_max_sum_solve(const DcopModel& model, const MaxSumOptions& opt
 class BinaryMaxSumPlanner final : public MaxSumFamilyPlanner {
  public:
   explicit BinaryMaxSumPlanner(std::shared_ptr<const World> world);
-  std::string_view name() const override { return "binary_max_sum"; }
 };
 
 }  // namespace rcrs::planner

@@ -263,22 +263,29 @@ std::vector<std::vector<double>> perturbed_utilities(const DcopModel& model, std
   return u;
 }
 
-DcopPlanner::DcopPlanner(std::shared_ptr<const World> world)
-    : Planner(std::move(world), {.multi_agent_targets = true}), builder_(this->world()) {
-  auto& p = params();
-  p.declare_int("domain_size", 8, 1, 1000, "K: fires in each brigade's domain (ours: 8)");
-  p.declare_double("travel_discount", 0.5, 0.0, 1.0, "utility factor per move to the fire (ours: 0.5)");
-  p.declare_double("over_penalty", 1.0, 0.0, 1e6, "penalty per brigade beyond the need, x fire value");
-  p.declare_double("under_penalty", 0.5, 0.0, 1e6, "penalty per missing brigade below the need, x value");
+namespace {
+
+/// The parameters every DCOP planner shares.
+constexpr BoundParameter<DcopOptions> kDcopParameters[] = {
+    {"domain_size", &DcopOptions::domain_size, 8, "K: fires in each brigade's domain (ours: 8)", 1, 1000},
+    {"travel_discount", &DcopOptions::travel_discount, 0.5, "utility factor per move to the fire (ours: 0.5)",
+     0.0, 1.0},
+    {"over_penalty", &DcopOptions::over_penalty, 1.0, "penalty per brigade beyond the need, x fire value",
+     0.0, 1e6},
+    {"under_penalty", &DcopOptions::under_penalty, 0.5, "penalty per missing brigade below the need, x value",
+     0.0, 1e6},
+};
+
+}  // namespace
+
+DcopPlanner::DcopPlanner(std::string name, std::shared_ptr<const World> world)
+    : Planner(std::move(name), std::move(world), {.multi_agent_targets = true}), builder_(this->world()) {
+  declare_bound<DcopOptions>(params(), kDcopParameters);
 }
 
 Plan DcopPlanner::solve(const State& state, const Deadline& deadline) {
-  const auto& p = params();
   DcopOptions o;
-  o.domain_size = static_cast<int>(p.get_int("domain_size"));
-  o.travel_discount = p.get_double("travel_discount");
-  o.over_penalty = p.get_double("over_penalty");
-  o.under_penalty = p.get_double("under_penalty");
+  read_bound<DcopOptions>(params(), kDcopParameters, o);
   o.multi_agent_targets = common().multi_agent_targets;
   o.water_per_agent_step = common().water_per_agent_step;
   Plan plan;

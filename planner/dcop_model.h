@@ -137,8 +137,9 @@ std::vector<std::vector<double>> perturbed_utilities(const DcopModel& model, std
 /// allocate(); the best assignment is turned into targets and one move along the shortest path.
 class DcopPlanner : public Planner {
  public:
-  /// Declares domain_size, travel_discount, over_penalty, under_penalty (multi_agent_targets on by default).
-  explicit DcopPlanner(std::shared_ptr<const World> world);
+  /// The DCOP planner `name`; declares domain_size, travel_discount, over_penalty, under_penalty
+  /// (multi_agent_targets on by default).
+  DcopPlanner(std::string name, std::shared_ptr<const World> world);
 
  protected:
   /// Builds the model, calls allocate() and turns its assignment into targets and moves.
@@ -154,8 +155,8 @@ class DcopPlanner : public Planner {
 class DcopGreedyPlanner final : public DcopPlanner {
  public:
   /// Declares the shared DCOP parameters only.
-  explicit DcopGreedyPlanner(std::shared_ptr<const World> world) : DcopPlanner(std::move(world)) {}
-  std::string_view name() const override { return "dcop_greedy"; }
+  explicit DcopGreedyPlanner(std::shared_ptr<const World> world)
+      : DcopPlanner("dcop_greedy", std::move(world)) {}
 
  protected:
   DcopResult allocate(const DcopModel& model, const Deadline& deadline) override;

@@ -63,22 +63,28 @@ DcopResult dsa_solve(const DcopModel& model, const DsaOptions& o, const Deadline
   return best;
 }
 
-DsaPlanner::DsaPlanner(std::shared_ptr<const World> world) : DcopPlanner(std::move(world)) {
-  auto& p = params();
-  p.declare_int("variant", 1, 0, 2, "DSA move rule: 0 = A, 1 = B, 2 = C (Zhang et al. 2005; ours: B)");
-  p.declare_double("activation", 0.5, 0.0, 1.0,
-                   "probability that a brigade allowed to move does (ours: 0.5)");
-  p.declare_int("iterations", 50, 0, 1000000, "rounds per plan (ours: 50)");
-  p.declare_bool("run_to_deadline", false, "iterate until the deadline (at most 100 x iterations)");
+namespace {
+
+/// DSA's parameters besides `variant` (an enum, declared and read on its own).
+constexpr BoundParameter<DsaOptions> kDsaParameters[] = {
+    {"activation", &DsaOptions::activation, 0.5,
+     "probability that a brigade allowed to move does (ours: 0.5)", 0.0, 1.0},
+    {"iterations", &DsaOptions::iterations, 50, "rounds per plan (ours: 50)", 0, 1000000},
+    {"run_to_deadline", &DsaOptions::run_to_deadline, false,
+     "iterate until the deadline (at most 100 x iterations)"},
+};
+
+}  // namespace
+
+DsaPlanner::DsaPlanner(std::shared_ptr<const World> world) : DcopPlanner("dsa", std::move(world)) {
+  params().declare_int("variant", 1, 0, 2, "DSA move rule: 0 = A, 1 = B, 2 = C (Zhang et al. 2005; ours: B)");
+  declare_bound<DsaOptions>(params(), kDsaParameters);
 }
 
 DcopResult DsaPlanner::allocate(const DcopModel& model, const Deadline& deadline) {
-  const auto& p = params();
   DsaOptions o;
-  o.variant = static_cast<DsaVariant>(p.get_int("variant"));
-  o.activation = p.get_double("activation");
-  o.iterations = static_cast<int>(p.get_int("iterations"));
-  o.run_to_deadline = p.get_bool("run_to_deadline");
+  o.variant = static_cast<DsaVariant>(params().get_int("variant"));
+  read_bound<DsaOptions>(params(), kDsaParameters, o);
   o.seed = common().seed;
   return dsa_solve(model, o, deadline, dcop_greedy_assignment(model).slots);
 }

@@ -47,7 +47,6 @@ class DsaPlanner final : public DcopPlanner {
  public:
   /// Declares the DCOP parameters and variant, activation, iterations, run_to_deadline.
   explicit DsaPlanner(std::shared_ptr<const World> world);
-  std::string_view name() const override { return "dsa"; }
 
  protected:
   DcopResult allocate(const DcopModel& model, const Deadline& deadline) override;

@@ -87,7 +87,7 @@ void GreedyAssigner::join_nearest(const State& s, int agent, const IncrementalDi
 }
 
 GreedyPlanner::GreedyPlanner(std::shared_ptr<const World> world)
-    : Planner(std::move(world)), assigner_(this->world()) {}
+    : Planner("greedy", std::move(world)), assigner_(this->world()) {}
 
 Plan GreedyPlanner::solve(const State& state, const Deadline& /*deadline*/) {
   Plan plan;

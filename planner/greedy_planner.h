@@ -43,7 +43,6 @@ class GreedyPlanner final : public Planner {
  public:
   /// The shared parameters only (multi_agent_targets off: the paper's one agent per target).
   explicit GreedyPlanner(std::shared_ptr<const World> world);
-  std::string_view name() const override { return "greedy"; }
 
  protected:
   Plan solve(const State& state, const Deadline& deadline) override;

@@ -97,25 +97,31 @@ DcopResult max_sum_solve(const DcopModel& model, const MaxSumOptions& o, const D
   return best;
 }
 
-MaxSumFamilyPlanner::MaxSumFamilyPlanner(std::shared_ptr<const World> world, Solver solver)
-    : DcopPlanner(std::move(world)), solver_(solver) {
-  auto& p = params();
-  p.declare_int("iterations", 50, 0, 1000000, "message rounds per plan (ours: 50)");
-  p.declare_double("damping", 0.5, 0.0, 0.99, "weight of the previous message (ours: 0.5)");
-  p.declare_bool("run_to_deadline", false, "iterate until the deadline (at most 100 x iterations)");
+namespace {
+
+/// The parameters of both Max-Sum planners.
+constexpr BoundParameter<MaxSumOptions> kMaxSumParameters[] = {
+    {"iterations", &MaxSumOptions::iterations, 50, "message rounds per plan (ours: 50)", 0, 1000000},
+    {"damping", &MaxSumOptions::damping, 0.5, "weight of the previous message (ours: 0.5)", 0.0, 0.99},
+    {"run_to_deadline", &MaxSumOptions::run_to_deadline, false,
+     "iterate until the deadline (at most 100 x iterations)"},
+};
+
+}  // namespace
+
+MaxSumFamilyPlanner::MaxSumFamilyPlanner(std::string name, std::shared_ptr<const World> world, Solver solver)
+    : DcopPlanner(std::move(name), std::move(world)), solver_(solver) {
+  declare_bound<MaxSumOptions>(params(), kMaxSumParameters);
 }
 
 DcopResult MaxSumFamilyPlanner::allocate(const DcopModel& model, const Deadline& deadline) {
-  const auto& p = params();
   MaxSumOptions o;
-  o.iterations = static_cast<int>(p.get_int("iterations"));
-  o.damping = p.get_double("damping");
-  o.run_to_deadline = p.get_bool("run_to_deadline");
+  read_bound<MaxSumOptions>(params(), kMaxSumParameters, o);
   o.seed = common().seed;
   return solver_(model, o, deadline);
 }
 
 MaxSumPlanner::MaxSumPlanner(std::shared_ptr<const World> world)
-    : MaxSumFamilyPlanner(std::move(world), max_sum_solve) {}
+    : MaxSumFamilyPlanner("max_sum", std::move(world), max_sum_solve) {}
 
 }  // namespace rcrs::planner

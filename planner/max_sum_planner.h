@@ -35,8 +35,8 @@ class MaxSumFamilyPlanner : public DcopPlanner {
  public:
   /// A Max-Sum solver (max_sum_solve or binary_max_sum_solve).
   using Solver = DcopResult (*)(const DcopModel&, const MaxSumOptions&, const Deadline&);
-  /// Declares the parameters.
-  MaxSumFamilyPlanner(std::shared_ptr<const World> world, Solver solver);
+  /// The planner `name`, solving with `solver`; declares the parameters.
+  MaxSumFamilyPlanner(std::string name, std::shared_ptr<const World> world, Solver solver);
 
  protected:
   DcopResult allocate(const DcopModel& model, const Deadline& deadline) final;
@@ -49,7 +49,6 @@ class MaxSumFamilyPlanner : public DcopPlanner {
 class MaxSumPlanner final : public MaxSumFamilyPlanner {
  public:
   explicit MaxSumPlanner(std::shared_ptr<const World> world);
-  std::string_view name() const override { return "max_sum"; }
 };
 
 }  // namespace rcrs::planner

@@ -113,7 +113,7 @@ struct OptimalPlanner::Model {
   }
 };
 
-OptimalPlanner::OptimalPlanner(std::shared_ptr<const World> world) : Planner(std::move(world)) {
+OptimalPlanner::OptimalPlanner(std::shared_ptr<const World> world) : Planner("optimal", std::move(world)) {
   auto& p = params();
   p.declare_double("d", 50.0, 0.0, 10000.0, "fire spread distance of the model, m (paper: 50)");
   p.declare_double("p", 0.05, 0.0, 1.0, "ignition probability per burning neighbour (paper: 0.05)");

@@ -29,7 +29,6 @@ class OptimalPlanner final : public Planner {
   /// Declares d, p, gamma, horizon, max_joint_states, max_fire_buildings, max_memory_mb.
   explicit OptimalPlanner(std::shared_ptr<const World> world);
   ~OptimalPlanner() override;
-  std::string_view name() const override { return "optimal"; }
   /// The optimal expected discounted reward over `horizon` steps from `state` (solving as needed); NaN with
   /// `error` set when the model is too large or invalid.
   double optimal_value(const State& state, int horizon, std::string* error = nullptr);

@@ -8,8 +8,11 @@
 
 #include <cstdint>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 namespace rcrs::planner {
@@ -75,5 +78,59 @@ class ParameterSet {
   std::map<std::string, ParameterInfo, std::less<>> params_;
   std::uint64_t version_ = 0;
 };
+
+/// A parameter bound to an int, double or bool field of a planner's options struct: described once (name,
+/// default, description, range; bools have no range), declared in the constructor and read into the field at
+/// every plan.
+template <typename Options>
+struct BoundParameter {
+  std::string_view name;                                                   ///< Parameter name.
+  std::variant<int Options::*, double Options::*, bool Options::*> field;  ///< Where its value goes.
+  double default_value;                                                    ///< Default (bools: 0 / 1).
+  std::string_view description;                                            ///< As for declare_*.
+  double min = 0;                                                          ///< Smallest value (not bools).
+  double max = 0;                                                          ///< Largest value (not bools).
+};
+
+/// Declares every bound parameter in `set` (declare_int / declare_double / declare_bool by the field's type).
+template <typename Options>
+void declare_bound(ParameterSet& set, std::span<const BoundParameter<Options>> bound) {
+  for (const BoundParameter<Options>& b : bound) {
+    std::visit(
+        [&](auto field) {
+          using T = std::remove_cvref_t<decltype(std::declval<Options&>().*field)>;
+          std::string name(b.name), description(b.description);
+          if constexpr (std::is_same_v<T, bool>) {
+            set.declare_bool(std::move(name), b.default_value != 0, std::move(description));
+          } else if constexpr (std::is_same_v<T, int>) {
+            set.declare_int(std::move(name), static_cast<std::int64_t>(b.default_value),
+                            static_cast<std::int64_t>(b.min), static_cast<std::int64_t>(b.max),
+                            std::move(description));
+          } else {
+            set.declare_double(std::move(name), b.default_value, b.min, b.max, std::move(description));
+          }
+        },
+        b.field);
+  }
+}
+
+/// Reads every bound parameter from `set` into its field of `out`.
+template <typename Options>
+void read_bound(const ParameterSet& set, std::span<const BoundParameter<Options>> bound, Options& out) {
+  for (const BoundParameter<Options>& b : bound) {
+    std::visit(
+        [&](auto field) {
+          using T = std::remove_cvref_t<decltype(out.*field)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            out.*field = set.get_bool(b.name);
+          } else if constexpr (std::is_same_v<T, int>) {
+            out.*field = static_cast<int>(set.get_int(b.name));
+          } else {
+            out.*field = set.get_double(b.name);
+          }
+        },
+        b.field);
+  }
+}
 
 }  // namespace rcrs::planner

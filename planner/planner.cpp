@@ -32,8 +32,8 @@ std::vector<int> Plan::next_vertices() const {
   return out;
 }
 
-Planner::Planner(std::shared_ptr<const World> world, const CommonParams& defaults)
-    : world_(std::move(world)), common_(defaults) {
+Planner::Planner(std::string name, std::shared_ptr<const World> world, const CommonParams& defaults)
+    : name_(std::move(name)), world_(std::move(world)), common_(defaults) {
   if (!world_) {
     throw std::invalid_argument("Planner: null world");
   }

@@ -116,14 +116,15 @@ struct CommonParams {
 /// Base of all planners: validates the state, calls solve(), guarantees a valid plan.
 class Planner {
  public:
-  /// Declares the CommonParams parameters with `defaults`; throws std::invalid_argument on a null world.
-  explicit Planner(std::shared_ptr<const World> world, const CommonParams& defaults = {});
+  /// A planner called `name` (its registry name) over `world`; declares the CommonParams parameters with
+  /// `defaults`; throws std::invalid_argument on a null world.
+  Planner(std::string name, std::shared_ptr<const World> world, const CommonParams& defaults = {});
   virtual ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
   /// The registry name ("greedy", ...).
-  virtual std::string_view name() const = 0;
+  std::string_view name() const { return name_; }
   /// Plans one step for all agents; never throws for a bad state (see the file comment).
   Plan plan(const State& state, const Deadline& deadline = Deadline::never());
   /// The planner's parameters (set before plan()).
@@ -149,6 +150,7 @@ class Planner {
   /// Gives every agent without a valid move the greedy fallback; returns how many got it.
   std::size_t complete_with_fallback(const State& state, Plan& plan);
 
+  std::string name_;
   std::shared_ptr<const World> world_;
   ParameterSet params_;
   CommonParams common_;

@@ -4,7 +4,7 @@
 
 namespace rcrs::planner {
 
-RandomPlanner::RandomPlanner(std::shared_ptr<const World> world) : Planner(std::move(world)) {}
+RandomPlanner::RandomPlanner(std::shared_ptr<const World> world) : Planner("random", std::move(world)) {}
 
 Plan RandomPlanner::solve(const State& state, const Deadline& /*deadline*/) {
   if (seeded_version_ != params().version()) {

@@ -13,7 +13,6 @@ class RandomPlanner final : public Planner {
  public:
   /// The shared parameters only (seed).
   explicit RandomPlanner(std::shared_ptr<const World> world);
-  std::string_view name() const override { return "random"; }
 
  protected:
   Plan solve(const State& state, const Deadline& deadline) override;

@@ -14,29 +14,33 @@
 
 namespace rcrs::planner {
 
+namespace {
+
+/// The factory of planner class P.
+template <typename P>
+PlannerFactory factory() {
+  return [](std::shared_ptr<const World> w) { return std::make_unique<P>(std::move(w)); };
+}
+
+}  // namespace
+
 const PlannerRegistry& PlannerRegistry::builtin() {
   static const PlannerRegistry registry = [] {
     PlannerRegistry r;
-    r.add("random", "random moves",
-          [](std::shared_ptr<const World> w) { return std::make_unique<RandomPlanner>(std::move(w)); });
-    r.add("greedy", "nearest burning building, one agent per target",
-          [](std::shared_ptr<const World> w) { return std::make_unique<GreedyPlanner>(std::move(w)); });
-    r.add("sa", "single-agent value iteration, fixed horizon",
-          [](std::shared_ptr<const World> w) { return std::make_unique<SingleAgentPlanner>(std::move(w)); });
+    r.add("random", "random moves", factory<RandomPlanner>());
+    r.add("greedy", "nearest burning building, one agent per target", factory<GreedyPlanner>());
+    r.add("sa", "single-agent value iteration, fixed horizon", factory<SingleAgentPlanner>());
     r.add("spatap", "single agent + presence mass + static tasks (Claes et al. 2015)",
-          [](std::shared_ptr<const World> w) { return std::make_unique<SpatapPlanner>(std::move(w)); });
+          factory<SpatapPlanner>());
     r.add("spatap_ext", "SPATAP + clustering, pruning, dynamic horizon, priority order (Asik & Akin 2016)",
-          [](std::shared_ptr<const World> w) { return std::make_unique<SpatapExtPlanner>(std::move(w)); });
-    r.add("optimal", "exact finite-horizon value iteration of the full MMDP",
-          [](std::shared_ptr<const World> w) { return std::make_unique<OptimalPlanner>(std::move(w)); });
+          factory<SpatapExtPlanner>());
+    r.add("optimal", "exact finite-horizon value iteration of the full MMDP", factory<OptimalPlanner>());
     r.add("dcop_greedy", "DCOP allocation, RMASBench's greedy baseline (Kleiner et al. 2013)",
-          [](std::shared_ptr<const World> w) { return std::make_unique<DcopGreedyPlanner>(std::move(w)); });
-    r.add("dsa", "DCOP allocation by DSA A/B/C (Fitzpatrick & Meertens 2003)",
-          [](std::shared_ptr<const World> w) { return std::make_unique<DsaPlanner>(std::move(w)); });
-    r.add("max_sum", "DCOP allocation by Max-Sum (Farinelli et al. 2008)",
-          [](std::shared_ptr<const World> w) { return std::make_unique<MaxSumPlanner>(std::move(w)); });
+          factory<DcopGreedyPlanner>());
+    r.add("dsa", "DCOP allocation by DSA A/B/C (Fitzpatrick & Meertens 2003)", factory<DsaPlanner>());
+    r.add("max_sum", "DCOP allocation by Max-Sum (Farinelli et al. 2008)", factory<MaxSumPlanner>());
     r.add("binary_max_sum", "DCOP allocation by binary Max-Sum, cardinality factors (Pujol-Gonzalez 2015)",
-          [](std::shared_ptr<const World> w) { return std::make_unique<BinaryMaxSumPlanner>(std::move(w)); });
+          factory<BinaryMaxSumPlanner>());
     return r;
   }();
   return registry;

@@ -212,7 +212,7 @@ std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, dou
 }
 
 SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
-    : Planner(std::move(world), {.multi_agent_targets = true}), graph_(this->world()) {
+    : Planner("spatap_ext", std::move(world), {.multi_agent_targets = true}), graph_(this->world()) {
   auto& p = params();
   p.declare_int("k", 3, 1, 1000, "dynamic horizon: burning vertices the BFS looks for (paper: 3)");
   p.declare_double("d_c", 30.0, 0.0, 10000.0, "clustering distance, m (ours: 30)");

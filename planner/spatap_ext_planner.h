@@ -33,7 +33,6 @@ class SpatapExtPlanner final : public Planner {
  public:
   /// Declares the parameters listed in registry.h.
   explicit SpatapExtPlanner(std::shared_ptr<const World> world);
-  std::string_view name() const override { return "spatap_ext"; }
 
  protected:
   Plan solve(const State& state, const Deadline& deadline) override;

@@ -12,8 +12,9 @@ double task_reward(const World& world, const State& state, int v) {
   return state.weight(v) * area / (total > 0 ? total : area);
 }
 
-ValueFunctionPlanner::ValueFunctionPlanner(std::shared_ptr<const World> world, bool presence_mass)
-    : Planner(std::move(world)), presence_mass_(presence_mass), graph_(this->world()) {
+ValueFunctionPlanner::ValueFunctionPlanner(std::string name, std::shared_ptr<const World> world,
+                                           bool presence_mass)
+    : Planner(std::move(name), std::move(world)), presence_mass_(presence_mass), graph_(this->world()) {
   params().declare_double("gamma", 0.95, 0.0, 1.0,
                           "discount of the static-task value iteration (ours: 0.95)");
   params().declare_int("horizon", 20, 1, 1000, "fixed planning horizon, sweeps (paper: 20)");

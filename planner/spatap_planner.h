@@ -19,7 +19,7 @@ namespace rcrs::planner {
 class ValueFunctionPlanner : public Planner {
  public:
   /// `presence_mass` selects SPATAP (true) or SA (false).
-  ValueFunctionPlanner(std::shared_ptr<const World> world, bool presence_mass);
+  ValueFunctionPlanner(std::string name, std::shared_ptr<const World> world, bool presence_mass);
 
  protected:
   Plan solve(const State& state, const Deadline& deadline) override;
@@ -45,16 +45,15 @@ class SingleAgentPlanner final : public ValueFunctionPlanner {
  public:
   /// Declares gamma and horizon (besides the shared parameters).
   explicit SingleAgentPlanner(std::shared_ptr<const World> world)
-      : ValueFunctionPlanner(std::move(world), false) {}
-  std::string_view name() const override { return "sa"; }
+      : ValueFunctionPlanner("sa", std::move(world), false) {}
 };
 
 /// The SPATAP baseline "spatap" (single agent + presence mass + static tasks, fixed horizon).
 class SpatapPlanner final : public ValueFunctionPlanner {
  public:
   /// Declares gamma, horizon and tau (besides the shared parameters).
-  explicit SpatapPlanner(std::shared_ptr<const World> world) : ValueFunctionPlanner(std::move(world), true) {}
-  std::string_view name() const override { return "spatap"; }
+  explicit SpatapPlanner(std::shared_ptr<const World> world)
+      : ValueFunctionPlanner("spatap", std::move(world), true) {}
 };
 
 /// Reward of putting out building v in the static-task models: weighted area / total area (tiny when area 0).

@@ -61,8 +61,7 @@ inline std::shared_ptr<planner::World> fork_world() {
 class ScriptedPlanner final : public planner::Planner {
  public:
   ScriptedPlanner(std::shared_ptr<const planner::World> world, std::vector<std::vector<int>> moves)
-      : Planner(std::move(world)), moves_(std::move(moves)) {}
-  std::string_view name() const override { return "scripted"; }
+      : Planner("scripted", std::move(world)), moves_(std::move(moves)) {}
   std::vector<int> seen_steps_left;  ///< steps_left of every call.
 
  protected:
