@@ -140,29 +140,37 @@ class GameRecorder {
     return ids;
   }
   nlohmann::json changed_buildings(const EntityTable& world, const std::vector<EntityId>& ids) {
-    nlohmann::json list = nlohmann::json::array();
-    for (EntityId id : ids) {
-      const Entity& e = *world.find(id);
-      if (!urn::is_building_type(e.urn())) continue;
-      const std::array<int, 2> s{e.fieryness().value_or(0), e.get_int(urn::prop::kTemperature).value_or(0)};
-      auto [it, fresh] = buildings_.try_emplace(id, s);
-      if (!fresh && it->second == s) continue;
-      it->second = s;
-      list.push_back({id, s[0], s[1]});
-    }
-    return list;
+    return changed(world, ids, urn::is_building_type, buildings_, [](const Entity& e) {
+      return std::array<int, 2>{e.fieryness().value_or(0), e.get_int(urn::prop::kTemperature).value_or(0)};
+    }, [](EntityId id, const std::array<int, 2>& s) { return nlohmann::json{id, s[0], s[1]}; });
   }
   nlohmann::json changed_humans(const EntityTable& world, const std::vector<EntityId>& ids) {
+    return changed(world, ids, urn::is_human_type, humans_, [](const Entity& e) {
+      return std::array<int, 7>{e.id(),
+                                e.urn(),
+                                e.position().value_or(0),
+                                e.x().value_or(0),
+                                e.y().value_or(0),
+                                e.water().value_or(-1),
+                                e.get_int(urn::prop::kHp).value_or(-1)};
+    }, [](EntityId, const std::array<int, 7>& s) { return nlohmann::json(s); });
+  }
+  /// The entities of `ids` of a kind (`of_kind`) whose state (`state_of`) differs from the one in `last` (or
+  /// that are new there), as JSON rows (`row`); `last` is updated.
+  template <std::size_t N, typename StateOf, typename Row>
+  static nlohmann::json changed(const EntityTable& world, const std::vector<EntityId>& ids,
+                                bool (*of_kind)(std::int32_t),
+                                std::unordered_map<EntityId, std::array<int, N>>& last, StateOf state_of,
+                                Row row) {
     nlohmann::json list = nlohmann::json::array();
     for (EntityId id : ids) {
       const Entity& e = *world.find(id);
-      if (!urn::is_human_type(e.urn())) continue;
-      const std::array<int, 7> s{id, e.urn(), e.position().value_or(0), e.x().value_or(0), e.y().value_or(0),
-                                 e.water().value_or(-1), e.get_int(urn::prop::kHp).value_or(-1)};
-      auto [it, fresh] = humans_.try_emplace(id, s);
+      if (!of_kind(e.urn())) continue;
+      const std::array<int, N> s = state_of(e);
+      auto [it, fresh] = last.try_emplace(id, s);
       if (!fresh && it->second == s) continue;
       it->second = s;
-      list.push_back(s);
+      list.push_back(row(id, s));
     }
     return list;
   }

@@ -1,7 +1,10 @@
 #include "rcrs_map/scenario.h"
 
 #include <algorithm>
+#include <iterator>
 #include <sstream>
+#include <string_view>
+#include <utility>
 
 #include "rcrs_map/map_error.h"
 #include "rcrs_map/xml_support.h"
@@ -20,6 +23,21 @@ void retype(EntityTable& entities, const Entity& old, std::int32_t new_urn) {
   for (const Property& p : old.properties()) replacement.set(p.urn, p.value);
   entities.insert(std::move(replacement));
 }
+
+/// The scenario elements that are just a location, with the list each goes into, in the order
+/// write_scenario writes them.
+constexpr std::pair<std::string_view, std::vector<EntityId> Scenario::*> kLocationLists[] = {
+    {"fire", &Scenario::fires},
+    {"hydrant", &Scenario::hydrants},
+    {"gasstation", &Scenario::gas_stations},
+    {"firestation", &Scenario::fire_stations},
+    {"policeoffice", &Scenario::police_offices},
+    {"ambulancecentre", &Scenario::ambulance_centres},
+    {"civilian", &Scenario::civilians},
+    {"firebrigade", &Scenario::fire_brigades},
+    {"policeforce", &Scenario::police_forces},
+    {"ambulanceteam", &Scenario::ambulance_teams},
+};
 
 }  // namespace
 
@@ -46,26 +64,10 @@ Scenario parse_scenario(std::string_view xml, const std::string& source_name) {
       r.bed_capacity = doc.int_attribute(e, "bedCapacity", r.bed_capacity, false);
       r.refill_capacity = doc.int_attribute(e, "refillCapacity", r.refill_capacity, false);
       s.refuges.push_back(r);
-    } else if (kind == "fire") {
-      s.fires.push_back(location());
-    } else if (kind == "hydrant") {
-      s.hydrants.push_back(location());
-    } else if (kind == "gasstation") {
-      s.gas_stations.push_back(location());
-    } else if (kind == "firestation") {
-      s.fire_stations.push_back(location());
-    } else if (kind == "policeoffice") {
-      s.police_offices.push_back(location());
-    } else if (kind == "ambulancecentre") {
-      s.ambulance_centres.push_back(location());
-    } else if (kind == "firebrigade") {
-      s.fire_brigades.push_back(location());
-    } else if (kind == "policeforce") {
-      s.police_forces.push_back(location());
-    } else if (kind == "ambulanceteam") {
-      s.ambulance_teams.push_back(location());
-    } else if (kind == "civilian") {
-      s.civilians.push_back(location());
+    } else if (const auto* it = std::find_if(std::begin(kLocationLists), std::end(kLocationLists),
+                                             [&](const auto& l) { return l.first == kind; });
+               it != std::end(kLocationLists)) {
+      (s.*(it->second)).push_back(location());
     }
     // Other elements (scenario:aftershock, …) carry nothing the entity table holds; they are ignored.
   }
@@ -80,19 +82,9 @@ std::string write_scenario(const Scenario& s) {
     out << "  <scenario:refuge scenario:location=\"" << r.location << "\" scenario:bedCapacity=\""
         << r.bed_capacity << "\" scenario:refillCapacity=\"" << r.refill_capacity << "\" />\n";
   }
-  auto list = [&](const char* tag, const std::vector<EntityId>& ids) {
-    for (EntityId id : ids) out << "  <scenario:" << tag << " scenario:location=\"" << id << "\" />\n";
-  };
-  list("fire", s.fires);
-  list("hydrant", s.hydrants);
-  list("gasstation", s.gas_stations);
-  list("firestation", s.fire_stations);
-  list("policeoffice", s.police_offices);
-  list("ambulancecentre", s.ambulance_centres);
-  list("civilian", s.civilians);
-  list("firebrigade", s.fire_brigades);
-  list("policeforce", s.police_forces);
-  list("ambulanceteam", s.ambulance_teams);
+  for (const auto& [tag, ids] : kLocationLists) {
+    for (EntityId id : s.*ids) out << "  <scenario:" << tag << " scenario:location=\"" << id << "\" />\n";
+  }
   out << "</scenario:scenario>\n";
   return out.str();
 }
