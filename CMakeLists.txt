@@ -33,14 +33,12 @@ set(RCRS_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shar
 get_filename_component(RCRS_SHARED_DIR "${RCRS_SHARED_DIR}" ABSOLUTE)
 
 # ---- the libraries, one per folder; the links are the architecture ---------------------------------------
+# The folders with code of their own (tests/ mirrors each); common/ is header-only and has no tests folder.
+set(RCRS_LIBRARY_FOLDERS rcrs_protocol planner rcrs_map agent mini_kernel experiments replay)
 add_subdirectory(common)
-add_subdirectory(rcrs_protocol)
-add_subdirectory(planner)
-add_subdirectory(rcrs_map)
-add_subdirectory(agent)
-add_subdirectory(mini_kernel)
-add_subdirectory(experiments)
-add_subdirectory(replay)
+foreach(folder IN LISTS RCRS_LIBRARY_FOLDERS)
+  add_subdirectory(${folder})
+endforeach()
 
 if(RCRS_BUILD_TESTS OR RCRS_BUILD_BENCHMARKS OR RCRS_BUILD_FUZZERS)
   enable_testing()

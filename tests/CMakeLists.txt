@@ -29,15 +29,11 @@ function(rcrs_add_benchmark name)
 endfunction()
 
 if(RCRS_BUILD_TESTS OR RCRS_BUILD_BENCHMARKS)
-  add_subdirectory(rcrs_protocol)
-  add_subdirectory(planner)
-  add_subdirectory(rcrs_map)
-  add_subdirectory(agent)
-  add_subdirectory(mini_kernel)
-  add_subdirectory(experiments)
+  foreach(folder IN LISTS RCRS_LIBRARY_FOLDERS)  # one test folder per library folder
+    add_subdirectory(${folder})
+  endforeach()
   add_subdirectory(integration)
   add_subdirectory(real_kernel)
-  add_subdirectory(replay)
 elseif(RCRS_BUILD_FUZZERS)
   # A fuzz-only build (clang, no GoogleTest): only the protocol folder has fuzz targets.
   add_subdirectory(rcrs_protocol)
