@@ -25,6 +25,14 @@ using testing::road;
 ///   3   4     5   6     7
 ///    \ /       \ /      |
 ///    (0) ----- (1) ---- (2)
+/// A generated grid map of `buildings` buildings.
+std::shared_ptr<planner::World> grid_map(int buildings, std::uint64_t seed) {
+  planner::GridWorldSpec spec;
+  spec.buildings = buildings;
+  spec.seed = seed;
+  return std::make_shared<planner::World>(planner::make_grid_world(spec));
+}
+
 std::shared_ptr<planner::World> comb_world() {
   auto w = std::make_shared<planner::World>();
   w->add_vertex(road(0, 0));
@@ -104,10 +112,7 @@ TEST(DistrictSampler, InducedSubgraphKeepsEdgesAndRoadsReached) {
 }
 
 TEST(DistrictSampler, SampledDistrictsHaveTheSizeAndAreConnectedAndInduced) {
-  planner::GridWorldSpec spec;
-  spec.buildings = 120;
-  spec.seed = 7;
-  auto map = std::make_shared<planner::World>(planner::make_grid_world(spec));
+  auto map = grid_map(120, 7);
   const DistrictSampler sampler(map);
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -121,10 +126,7 @@ TEST(DistrictSampler, SampledDistrictsHaveTheSizeAndAreConnectedAndInduced) {
 }
 
 TEST(DistrictSampler, DeterministicForASeed) {
-  planner::GridWorldSpec spec;
-  spec.buildings = 200;
-  spec.seed = 3;
-  auto map = std::make_shared<planner::World>(planner::make_grid_world(spec));
+  auto map = grid_map(200, 3);
   const DistrictSampler sampler(map);
   auto draw = [&](std::uint64_t seed) {
     std::mt19937_64 rng(seed);

@@ -20,15 +20,22 @@ planner::FireModel no_spread() {
   return {50.0, 0.0};
 }
 
-TEST(Simulator, NoFireGivesRewardOneEveryStep) {
+/// One scripted episode on the fork world: fire model `fire`, agents on `agents`, fires at `fires`, the
+/// planner's `moves` (none: every agent stays), `horizon` steps, every step recorded.
+EpisodeResult scripted_episode(planner::FireModel fire, std::vector<int> agents, std::vector<int> fires,
+                               std::vector<std::vector<int>> moves, int horizon) {
   auto world = fork_world();
-  const Simulator sim(world, no_spread());
-  ScriptedPlanner planner(world, {});
-  const auto initial = planner::State::make(*world, {0}, std::vector<int>{});
+  const Simulator sim(world, fire);
+  ScriptedPlanner planner(world, std::move(moves));
+  const auto initial = planner::State::make(*world, std::move(agents), fires);
   EpisodeConfig config;
-  config.horizon = 5;
+  config.horizon = horizon;
   config.record_steps = true;
-  const EpisodeResult r = sim.run(planner, initial, config);
+  return sim.run(planner, initial, config);
+}
+
+TEST(Simulator, NoFireGivesRewardOneEveryStep) {
+  const EpisodeResult r = scripted_episode(no_spread(), {0}, {}, {}, 5);
   EXPECT_DOUBLE_EQ(r.average_reward, 1.0);
   ASSERT_EQ(r.records.size(), 5u);
   for (const auto& rec : r.records) EXPECT_DOUBLE_EQ(rec.reward, 1.0);
@@ -39,14 +46,7 @@ TEST(Simulator, NoFireGivesRewardOneEveryStep) {
 TEST(Simulator, RewardIsNoFireAreaShareAndExtinguishingHappensOnArrival) {
   // B (300 of 400 m²) burns, no spread. The agent waits on the road for two steps, then steps onto B.
   // Step rewards: 100/400, 100/400, then B is out: 1, 1.  Average over 4 steps = 0.625.
-  auto world = fork_world();
-  const Simulator sim(world, no_spread());
-  ScriptedPlanner planner(world, {{0}, {0}, {2}, {2}});
-  const auto initial = planner::State::make(*world, {0}, std::vector<int>{2});
-  EpisodeConfig config;
-  config.horizon = 4;
-  config.record_steps = true;
-  const EpisodeResult r = sim.run(planner, initial, config);
+  const EpisodeResult r = scripted_episode(no_spread(), {0}, {2}, {{0}, {0}, {2}, {2}}, 4);
   ASSERT_EQ(r.records.size(), 4u);
   EXPECT_DOUBLE_EQ(r.records[0].reward, 0.25);
   EXPECT_DOUBLE_EQ(r.records[1].reward, 0.25);
@@ -60,14 +60,7 @@ TEST(Simulator, RewardIsNoFireAreaShareAndExtinguishingHappensOnArrival) {
 
 TEST(Simulator, CertainSpreadIgnitesTheNeighbourNextStep) {
   // p = 1: A burns, B is 20 m away (within d) and catches fire in the first step; nobody acts.
-  auto world = fork_world();
-  const Simulator sim(world, {50.0, 1.0});
-  ScriptedPlanner planner(world, {});
-  const auto initial = planner::State::make(*world, {0}, std::vector<int>{1});
-  EpisodeConfig config;
-  config.horizon = 3;
-  config.record_steps = true;
-  const EpisodeResult r = sim.run(planner, initial, config);
+  const EpisodeResult r = scripted_episode({50.0, 1.0}, {0}, {1}, {}, 3);
   for (const auto& rec : r.records) {
     EXPECT_DOUBLE_EQ(rec.reward, 0.0);
     EXPECT_EQ(rec.burning, 2);
@@ -77,26 +70,14 @@ TEST(Simulator, CertainSpreadIgnitesTheNeighbourNextStep) {
 
 TEST(Simulator, SpreadOutsideDistanceNeverHappens) {
   // d = 10 m < the 20 m gap: even p = 1 does not spread.
-  auto world = fork_world();
-  const Simulator sim(world, {10.0, 1.0});
-  ScriptedPlanner planner(world, {});
-  const auto initial = planner::State::make(*world, {0}, std::vector<int>{1});
-  EpisodeConfig config;
-  config.horizon = 10;
-  const EpisodeResult r = sim.run(planner, initial, config);
+  const EpisodeResult r = scripted_episode({10.0, 1.0}, {0}, {1}, {}, 10);
   EXPECT_DOUBLE_EQ(r.average_reward, 0.75);  // only A (100 of 400 m²) burns, every step
   EXPECT_EQ(r.final_burning, 1);
 }
 
 TEST(Simulator, AnAgentOnABuildingKeepsItFromIgniting) {
   // p = 1 from A to B, but the agent stands on B: B stays `no fire`; reward 300/400 every step.
-  auto world = fork_world();
-  const Simulator sim(world, {50.0, 1.0});
-  ScriptedPlanner planner(world, {});
-  const auto initial = planner::State::make(*world, {2}, std::vector<int>{1});
-  EpisodeConfig config;
-  config.horizon = 6;
-  const EpisodeResult r = sim.run(planner, initial, config);
+  const EpisodeResult r = scripted_episode({50.0, 1.0}, {2}, {1}, {}, 6);
   EXPECT_DOUBLE_EQ(r.average_reward, 0.75);
 }
 

@@ -78,20 +78,39 @@ std::string filters_scenario() {
       "scenario:location=\"256\"/>\n");
 }
 
+/// Connects `n` scripted clients to `run` as fire brigades: the clients into `c`, their ids into `id` (0 for one
+/// the kernel refused).
+void connect_brigades(KernelRun& run, int n, std::vector<std::unique_ptr<ScriptedClient>>& c,
+                      std::vector<EntityId>& id) {
+  for (int i = 0; i < n; ++i) {
+    c.push_back(std::make_unique<ScriptedClient>(run.port()));
+    id.push_back(c.back()->handshake({u::entity::kFireBrigade}).value_or(0));
+  }
+}
+
+/// The filters scenario on the test map, run with fast_config(`steps`) and `settings` (key, value), with four
+/// scripted fire brigades connected.
+struct FiltersGame {
+  explicit FiltersGame(int steps, const std::vector<std::pair<std::string, std::string>>& settings = {})
+      : map(shared_test_map() / "map.gml", filters_scenario()), run(map.dir(), config(steps, settings), fast()) {
+    connect_brigades(run, 4, clients, ids);
+  }
+  static KernelConfig config(int steps, const std::vector<std::pair<std::string, std::string>>& settings) {
+    KernelConfig cfg = fast_config(steps);
+    for (const auto& [key, value] : settings) cfg.set(key, value);
+    return cfg;
+  }
+  TempMap map;
+  KernelRun run;
+  std::vector<std::unique_ptr<ScriptedClient>> clients;
+  std::vector<EntityId> ids;
+};
+
 TEST(KernelSession, CommandFiltersAndExtinguishRejections) {
   REQUIRE_TEST_MAP();
-  TempMap map(shared_test_map() / "map.gml", filters_scenario());
-  KernelConfig cfg = fast_config(4);
-  cfg.set("fire.tank.maximum", "2500");
-  KernelRun run(map.dir(), cfg, fast());
-  std::vector<std::unique_ptr<ScriptedClient>> c;
-  std::vector<EntityId> id;
-  for (int i = 0; i < 4; ++i) {
-    c.push_back(std::make_unique<ScriptedClient>(run.port()));
-    auto a = c.back()->handshake({u::entity::kFireBrigade});
-    ASSERT_TRUE(a);
-    id.push_back(*a);
-  }
+  FiltersGame game(4, {{"fire.tank.maximum", "2500"}});
+  auto& [map, run, c, id] = game;
+  for (const EntityId i : id) ASSERT_NE(i, 0);
   for (int t = 1; t <= 4; ++t) {
     for (auto& cl : c) ASSERT_TRUE(cl->expect<KASense>());
     if (t == 1) {  // frozen: everything dropped, also the subscribe
@@ -158,17 +177,9 @@ TEST(KernelSession, RefillAtARefuge) {
 
 TEST(KernelSession, RadioHeardNextStepBandwidthAndVoiceRange) {
   REQUIRE_TEST_MAP();
-  TempMap map(shared_test_map() / "map.gml", filters_scenario());
-  KernelConfig cfg = fast_config(5);
-  cfg.set("comms.channels.1.bandwidth", "10");
-  KernelRun run(map.dir(), cfg, fast());
-  std::vector<std::unique_ptr<ScriptedClient>> c;
-  std::vector<EntityId> id;
-  for (int i = 0; i < 4; ++i) {
-    c.push_back(std::make_unique<ScriptedClient>(run.port()));
-    id.push_back(c.back()->handshake({u::entity::kFireBrigade}).value_or(0));
-    ASSERT_NE(id.back(), 0);
-  }
+  FiltersGame game(5, {{"comms.channels.1.bandwidth", "10"}});
+  auto& [map, run, c, id] = game;
+  for (const EntityId i : id) ASSERT_NE(i, 0);
   std::vector<std::vector<KASense>> senses(4);
   // Speak/Subscribe go out before each agent's action (the fast step ends once every agent has acted).
   for (int t = 1; t <= 5; ++t) {
@@ -229,15 +240,9 @@ Bytes rest_without_time(EntityId agent) {
 
 TEST(KernelSession, BadClientsAreDroppedAndTheOthersFinish) {
   REQUIRE_TEST_MAP();
-  TempMap map(shared_test_map() / "map.gml", filters_scenario());
-  KernelRun run(map.dir(), fast_config(4), fast());
-  std::vector<std::unique_ptr<ScriptedClient>> c;
-  std::vector<EntityId> id;
-  for (int i = 0; i < 4; ++i) {
-    c.push_back(std::make_unique<ScriptedClient>(run.port()));
-    id.push_back(c.back()->handshake({u::entity::kFireBrigade}).value_or(0));
-    ASSERT_NE(id.back(), 0);
-  }
+  FiltersGame game(4);
+  auto& [map, run, c, id] = game;
+  for (const EntityId i : id) ASSERT_NE(i, 0);
   for (int t = 1; t <= 4; ++t) {
     for (int i = 0; i < 4; ++i) {
       if (t >= 3 && i >= 1) continue;  // dropped at t = 2
@@ -273,10 +278,7 @@ int fight_249(int k, int steps) {
   KernelRun run(map.dir(), fast_config(steps), fast());
   std::vector<std::unique_ptr<ScriptedClient>> c;
   std::vector<EntityId> id;
-  for (int i = 0; i < k; ++i) {
-    c.push_back(std::make_unique<ScriptedClient>(run.port()));
-    id.push_back(c.back()->handshake({u::entity::kFireBrigade}).value_or(0));
-  }
+  connect_brigades(run, k, c, id);
   int fieryness = -1;
   for (int t = 1; t <= steps; ++t) {
     for (int i = 0; i < k; ++i) {

@@ -7,6 +7,7 @@
 
 #include "kernel_test_world.h"
 #include "rcrs_protocol/urn.h"
+#include "rcrs_test/sense_lookup.h"
 
 namespace rcrs::kernel {
 namespace {
@@ -36,19 +37,8 @@ StepReport step(KernelEngine& k, std::vector<Message> cmds) {
   return k.end_step(kc);
 }
 
-const EntityChange* find_change(const KASense& s, EntityId id) {
-  for (const auto& c : s.updates.changes) {
-    if (c.id == id) return &c;
-  }
-  return nullptr;
-}
-
-const Property* find_prop(const EntityChange& c, std::int32_t p) {
-  for (const auto& pr : c.properties) {
-    if (pr.urn == p) return &pr;
-  }
-  return nullptr;
-}
+using rcrs::test::change_of;
+using rcrs::test::prop_of;
 
 TEST(KernelEngine, ClaimsInScenarioOrderAndRunsOut) {
   KernelEngine k(row_world(), test_config());
@@ -98,20 +88,20 @@ TEST(KernelEngine, SenseIsSnapshotWithinRangeAndSelf) {
   k.begin_step();
   KASense s = k.sense(500);
   EXPECT_EQ(s.time, 1);
-  const EntityChange* self = find_change(s, 500);
+  const EntityChange* self = change_of(s, 500);
   ASSERT_NE(self, nullptr);
-  EXPECT_NE(find_prop(*self, u::prop::kWaterQuantity), nullptr);
-  EXPECT_EQ(find_prop(*self, u::prop::kTravelDistance), nullptr);
+  EXPECT_NE(prop_of(*self, u::prop::kWaterQuantity), nullptr);
+  EXPECT_EQ(prop_of(*self, u::prop::kTravelDistance), nullptr);
   // Road 3 (outline 15 m away) seen, far road 9 (130 m) not; brigade 501 (same spot) seen with rounded HP.
-  EXPECT_NE(find_change(s, 3), nullptr);
-  EXPECT_EQ(find_change(s, 9), nullptr);
-  const EntityChange* other = find_change(s, 501);
+  EXPECT_NE(change_of(s, 3), nullptr);
+  EXPECT_EQ(change_of(s, 9), nullptr);
+  const EntityChange* other = change_of(s, 501);
   ASSERT_NE(other, nullptr);
-  EXPECT_EQ(find_prop(*other, u::prop::kWaterQuantity), nullptr);
+  EXPECT_EQ(prop_of(*other, u::prop::kWaterQuantity), nullptr);
   // TEMPERATURE undefined at t = 1 on buildings.
-  const EntityChange* b = find_change(s, 101);
+  const EntityChange* b = change_of(s, 101);
   ASSERT_NE(b, nullptr);
-  const Property* temp = find_prop(*b, u::prop::kTemperature);
+  const Property* temp = prop_of(*b, u::prop::kTemperature);
   ASSERT_NE(temp, nullptr);
   EXPECT_FALSE(temp->defined());
   EXPECT_EQ(k.sense(502).updates.changes.size(), 5u);  // roads 6..9 (outlines 0..25 m away) and self
@@ -160,9 +150,9 @@ TEST(KernelEngine, ExtinguishValidatedAsSection10_1) {
   // Tank and water in the next sense.
   k.begin_step();
   const KASense sensed = k.sense(500);
-  const EntityChange* self = find_change(sensed, 500);
+  const EntityChange* self = change_of(sensed, 500);
   ASSERT_NE(self, nullptr);
-  EXPECT_EQ(std::get<std::int32_t>(find_prop(*self, u::prop::kWaterQuantity)->value), 12000);
+  EXPECT_EQ(std::get<std::int32_t>(prop_of(*self, u::prop::kWaterQuantity)->value), 12000);
 }
 
 TEST(KernelEngine, RefillAtRefugeAndLowestIdOnHydrant) {
@@ -203,8 +193,8 @@ TEST(KernelEngine, MoveAlongPassableEdgesBoundedPerStep) {
   step(k, {AKMove{.agent_id = 501, .time = 6, .path = {1, 2}}});
   k.begin_step();
   const KASense s501 = k.sense(501), s500 = k.sense(500);
-  const Property* moved = find_prop(*find_change(s501, 501), u::prop::kPositionHistory);
-  const Property* stood = find_prop(*find_change(s500, 500), u::prop::kPositionHistory);
+  const Property* moved = prop_of(*change_of(s501, 501), u::prop::kPositionHistory);
+  const Property* stood = prop_of(*change_of(s500, 500), u::prop::kPositionHistory);
   ASSERT_TRUE(moved && stood);
   EXPECT_TRUE(moved->defined());
   EXPECT_FALSE(stood->defined());

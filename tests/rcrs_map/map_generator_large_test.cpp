@@ -5,6 +5,7 @@
 #include "rcrs_map/gml_map.h"
 #include "rcrs_map/map_generator.h"
 #include "rcrs_map/planning_graph.h"
+#include "map_test_support.h"
 #include "rcrs_protocol/urn.h"
 
 namespace rcrs::map {
@@ -22,22 +23,7 @@ TEST(MapGeneratorLargeTest, TenThousandBuildingsImportConnected) {
   EXPECT_EQ(map.entities.ids_of_type(urn::entity::kRefuge).size(), 5u);
   const PlanningGraph g = PlanningGraph::build(map.entities, {.near_radius_m = 2});
   EXPECT_EQ(g.stats().dangling_neighbours, 0u);
-  std::vector<bool> seen(static_cast<std::size_t>(g.size()), false);
-  std::vector<int> stack{0};
-  seen[0] = true;
-  int reached = 0;
-  while (!stack.empty()) {
-    const int v = stack.back();
-    stack.pop_back();
-    ++reached;
-    for (const planner::Neighbour& n : g.world()->neighbours(v)) {
-      if (!seen[static_cast<std::size_t>(n.vertex)]) {
-        seen[static_cast<std::size_t>(n.vertex)] = true;
-        stack.push_back(n.vertex);
-      }
-    }
-  }
-  EXPECT_EQ(reached, g.size());
+  EXPECT_EQ(test::reachable(*g.world()), g.size());
   // Every building has its row neighbours within 2 m (1 m gaps) unless its slot neighbours are empty lots.
   std::size_t with_near = 0;
   for (int b : g.world()->buildings()) with_near += g.world()->near_buildings(b).empty() ? 0 : 1;

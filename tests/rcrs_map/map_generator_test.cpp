@@ -16,25 +16,6 @@ namespace {
 
 namespace ent = urn::entity;
 
-/// Number of vertices reachable from vertex 0.
-int reachable(const planner::World& w) {
-  std::vector<bool> seen(static_cast<std::size_t>(w.size()), false);
-  std::vector<int> stack{0};
-  seen[0] = true;
-  int count = 0;
-  while (!stack.empty()) {
-    const int v = stack.back();
-    stack.pop_back();
-    ++count;
-    for (const planner::Neighbour& n : w.neighbours(v)) {
-      if (!seen[static_cast<std::size_t>(n.vertex)]) {
-        seen[static_cast<std::size_t>(n.vertex)] = true;
-        stack.push_back(n.vertex);
-      }
-    }
-  }
-  return count;
-}
 
 /// Generates, imports and checks a city: counts, symmetric resolving neighbours, one connected graph,
 /// every building with exactly one entrance onto a road.
@@ -67,7 +48,7 @@ void round_trip(const CityOptions& o) {
   EXPECT_EQ(static_cast<int>(city.scenario.fires.size()), o.fires);
   for (EntityId f : city.scenario.fires) EXPECT_EQ(map.entities.find(f)->urn(), ent::kBuilding);
   const PlanningGraph g = PlanningGraph::build(map.entities, {.near_radius_m = 2});
-  EXPECT_EQ(reachable(*g.world()), g.size());
+  EXPECT_EQ(test::reachable(*g.world()), g.size());
 }
 
 TEST(MapGeneratorTest, SmallCityRoundTrips) {
@@ -134,7 +115,7 @@ TEST(MapGeneratorTest, CommittedMapsLoad) {
     EXPECT_TRUE(loaded.has_scenario);
     EXPECT_FALSE(loaded.scenario.fires.empty());
     const PlanningGraph g = PlanningGraph::build(loaded.map.entities);
-    EXPECT_EQ(reachable(*g.world()), g.size());
+    EXPECT_EQ(test::reachable(*g.world()), g.size());
   }
 }
 

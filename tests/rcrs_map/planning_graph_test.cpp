@@ -66,22 +66,7 @@ TEST(PlanningGraphTest, TestMapVerticesAdjacencyAndIdMaps) {
   EXPECT_FALSE(w.vertex(g.index_of(298)).flammable);
   EXPECT_TRUE(w.vertex(g.index_of(956)).flammable);
   // Every area is reachable from 248 over passable edges.
-  std::vector<bool> seen(static_cast<std::size_t>(w.size()), false);
-  std::vector<int> stack{b248};
-  seen[static_cast<std::size_t>(b248)] = true;
-  int reached = 0;
-  while (!stack.empty()) {
-    const int v = stack.back();
-    stack.pop_back();
-    ++reached;
-    for (const planner::Neighbour& n : w.neighbours(v)) {
-      if (!seen[static_cast<std::size_t>(n.vertex)]) {
-        seen[static_cast<std::size_t>(n.vertex)] = true;
-        stack.push_back(n.vertex);
-      }
-    }
-  }
-  EXPECT_EQ(reached, w.size());
+  EXPECT_EQ(test::reachable(w, b248), w.size());
 }
 
 TEST(PlanningGraphTest, FireNeighbourDistancesMatchTheCalibrationPairs) {

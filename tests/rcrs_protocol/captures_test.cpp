@@ -12,6 +12,7 @@
 #include "rcrs_protocol/messages.h"
 #include "rcrs_protocol/urn.h"
 #include "test_util.h"
+#include "rcrs_test/sense_lookup.h"
 
 namespace rcrs {
 namespace {
@@ -92,19 +93,8 @@ std::vector<const Frame*> of(const std::string& conn, const std::string& name) {
   return out;
 }
 
-const EntityChange* change_of(const KASense& s, EntityId id) {
-  for (const auto& c : s.updates.changes) {
-    if (c.id == id) return &c;
-  }
-  return nullptr;
-}
-
-const Property* prop_of(const EntityChange& c, std::int32_t p) {
-  for (const auto& q : c.properties) {
-    if (q.urn == p) return &q;
-  }
-  return nullptr;
-}
+using test::change_of;
+using test::prop_of;
 
 std::string text(const Bytes& b) {
   return std::string(b.begin(), b.end());

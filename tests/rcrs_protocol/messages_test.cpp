@@ -369,6 +369,18 @@ TEST(MessageErrors, GarbageAndTruncationAreMalformedNotCrashes) {
   EXPECT_THROW((void)g.value(), std::logic_error);
 }
 
+/// A KASense body for agent 1 at `time`: Updates holding the ChangeSetProto `change_set`, Hearing holding the
+/// MessageListProto `commands`, each in its slot.
+Bytes ka_sense_body(std::int32_t time, const Bytes& change_set, const Bytes& commands) {
+  Bytes updates;
+  test::put_len(updates, 1, change_set);
+  Bytes hearing;
+  test::put_len(hearing, 2, commands);
+  return test::body(urn::msg::kKaSense,
+                    {test::entry(514, test::comp_int(5, 1)), test::entry(526, test::comp_int(9, time)),
+                     test::entry(527, updates), test::entry(528, hearing)});
+}
+
 TEST(MessageErrors, HearingEntryErrorNamesTheEntry) {
   // A heard AKSpeak without its Channel.
   const Bytes speak = test::body(
@@ -376,13 +388,7 @@ TEST(MessageErrors, HearingEntryErrorNamesTheEntry) {
                          test::entry(5126, test::comp_bytes(11, test::bytes_of("x")))});
   Bytes list;
   test::put_len(list, 1, speak);
-  Bytes hearing;
-  test::put_len(hearing, 2, list);
-  Bytes changes;
-  test::put_len(changes, 1, {});
-  const Bytes b = test::body(urn::msg::kKaSense,
-                             {test::entry(514, test::comp_int(5, 1)), test::entry(526, test::comp_int(9, 4)),
-                              test::entry(527, changes), test::entry(528, hearing)});
+  const Bytes b = ka_sense_body(4, {}, list);
   auto r = decode_body(b);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status(), DecodeStatus::kMissingComponent);
@@ -401,13 +407,7 @@ Bytes change_set_with_property(const Bytes& property) {
   test::put_len(change, 3, property);
   Bytes cs;
   test::put_len(cs, 1, change);
-  Bytes comp;
-  test::put_len(comp, 1, cs);
-  Bytes hearing;
-  test::put_len(hearing, 2, {});
-  return test::body(urn::msg::kKaSense,
-                    {test::entry(514, test::comp_int(5, 1)), test::entry(526, test::comp_int(9, 1)),
-                     test::entry(527, comp), test::entry(528, hearing)});
+  return ka_sense_body(1, cs, {});
 }
 
 Property only_property(const Bytes& body) {

@@ -103,6 +103,14 @@ TEST(KernelLogReader, MissingFileIsNamed) {
   }
 }
 
+/// The fixture log repacked into `dir` without the record `name`.
+std::filesystem::path without_record(const std::filesystem::path& dir, const std::string& name) {
+  return test::repacked(dir, [&](Record r) -> std::optional<Record> {
+    if (r.name == name) return std::nullopt;
+    return r;
+  });
+}
+
 void expect_error(const std::filesystem::path& file, const std::vector<std::string>& parts) {
   try {
     read_kernel_log(file);
@@ -152,26 +160,17 @@ TEST(KernelLogReader, RecordOfTheWrongKindIsNamed) {
 }
 
 TEST(KernelLogReader, MissingStepIsNamed) {
-  const auto file = test::repacked(test::scratch("gap"), [](Record r) -> std::optional<Record> {
-    if (r.name == "7/UPDATES") return std::nullopt;
-    return r;
-  });
+  const auto file = without_record(test::scratch("gap"), "7/UPDATES");
   expect_error(file, {"'7/UPDATES' missing"});
 }
 
 TEST(KernelLogReader, NoEndRecordIsAnError) {
-  const auto file = test::repacked(test::scratch("noend"), [](Record r) -> std::optional<Record> {
-    if (r.name == "END_OF_LOG") return std::nullopt;
-    return r;
-  });
+  const auto file = without_record(test::scratch("noend"), "END_OF_LOG");
   expect_error(file, {"END_OF_LOG"});
 }
 
 TEST(KernelLogReader, NoInitialConditionsIsAnError) {
-  const auto file = test::repacked(test::scratch("noinit"), [](Record r) -> std::optional<Record> {
-    if (r.name == "INITIAL_CONDITIONS") return std::nullopt;
-    return r;
-  });
+  const auto file = without_record(test::scratch("noinit"), "INITIAL_CONDITIONS");
   expect_error(file, {"INITIAL_CONDITIONS"});
 }
 

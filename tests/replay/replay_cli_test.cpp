@@ -28,12 +28,18 @@ RunResult run(const std::string& args, const std::filesystem::path& dir) {
 
 const std::string kReplay = RCRS_REPLAY_EXE;
 
+/// rcrs-replay on the fixture game with `options` (each with its leading space), writing `page`, run in `dir`.
+RunResult replay_fixture(const std::string& options, const std::filesystem::path& page,
+                         const std::filesystem::path& dir) {
+  return run(kReplay + " --kernel-log " + test::fixture_log().string() + options + " --out " + page.string(),
+             dir);
+}
+
 TEST(ReplayCli, WritesAPageOfTheRecordedGame) {
   const auto dir = test::scratch("ok");
   const auto page = dir / "game.html";
-  const RunResult r = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --decisions " +
-                        (test::fixture_dir() / "decisions.jsonl").string() + " --out " + page.string(),
-                    dir);
+  const RunResult r =
+      replay_fixture(" --decisions " + (test::fixture_dir() / "decisions.jsonl").string(), page, dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find(page.string()), std::string::npos) << "prints the page's path: " << r.out;
   const std::string html = test::slurp(page);
@@ -71,17 +77,14 @@ TEST(ReplayCli, TheGamesOwnMapIsAccepted) {
   const std::filesystem::path map = std::filesystem::path(RCRS_SHARED_DIR) / "rcrs-maps" / "test" / "map";
   if (!std::filesystem::exists(map / "map.gml")) GTEST_SKIP() << "needs the shared RCRS maps at " << map;
   const auto dir = test::scratch("ownmap");
-  const RunResult r = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --map " + map.string() + " --out " +
-                        (dir / "p.html").string(),
-                    dir);
+  const RunResult r = replay_fixture(" --map " + map.string(), dir / "p.html", dir);
   EXPECT_EQ(r.code, 0) << "the project's GML reader and the kernel agree on the test map's areas: " << r.err;
 }
 
 TEST(ReplayCli, MapOfAnotherGameIsRefused) {
   const auto dir = test::scratch("map");
-  const RunResult r = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --map " + RCRS_SOURCE_DIR +
-                        "/maps/small --out " + (dir / "p.html").string(),
-                    dir);
+  const RunResult r =
+      replay_fixture(std::string(" --map ") + RCRS_SOURCE_DIR + "/maps/small", dir / "p.html", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("not the same map"), std::string::npos) << r.err;
 }
@@ -89,16 +92,12 @@ TEST(ReplayCli, MapOfAnotherGameIsRefused) {
 TEST(ReplayCli, DecisionsOfAnotherGameAreRefused) {
   const auto dir = test::scratch("otherdecisions");
   std::ofstream(dir / "d.jsonl") << R"({"cycle":3,"agent":424242,"role":"brigade"})" << "\n";
-  const RunResult r = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --decisions " +
-                              (dir / "d.jsonl").string() + " --out " + (dir / "p.html").string(),
-                          dir);
+  const RunResult r = replay_fixture(" --decisions " + (dir / "d.jsonl").string(), dir / "p.html", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("agent 424242 (cycle 3) is not in the game"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "p.html"));
   std::ofstream(dir / "late.jsonl") << R"({"cycle":61,"agent":254,"role":"station"})" << "\n";
-  const RunResult late = run(kReplay + " --kernel-log " + test::fixture_log().string() + " --decisions " +
-                                 (dir / "late.jsonl").string() + " --out " + (dir / "p.html").string(),
-                             dir);
+  const RunResult late = replay_fixture(" --decisions " + (dir / "late.jsonl").string(), dir / "p.html", dir);
   EXPECT_EQ(late.code, 2);
   EXPECT_NE(late.err.find("cycle 61"), std::string::npos) << late.err;
 }
