@@ -9,6 +9,7 @@
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "rcrs_protocol/frame_decoder.h"
@@ -49,10 +50,16 @@ struct RunResult {
   std::string agent_err;
 };
 
-/// Runs the mini kernel (fast, short think time) and the team; `kernel_extra` / `team_extra` add flags.
-RunResult run_team(const std::string& tag, const std::vector<std::string>& team_extra,
-                   const std::string& kernel_cfg = "", const std::string& brigades = "8",
-                   const std::string& stations = "1") {
+/// One team process: how many brigades and stations it asks for.
+struct Share {
+  std::string brigades;
+  std::string stations;
+};
+
+/// Runs the mini kernel (fast, short think time) and the team, split over one process per share (all
+/// started at once); `kernel_cfg` / `team_extra` add flags. Decisions of all processes are collected.
+RunResult run_split_team(const std::string& tag, const std::vector<std::string>& team_extra,
+                         const std::vector<Share>& shares, const std::string& kernel_cfg = "") {
   TempDir dir(tag);
   dir.make_map(kTestGml, team_scenario());
   std::vector<std::string> kargs = {RCRS_MINI_KERNEL_BIN,
@@ -85,33 +92,63 @@ RunResult run_team(const std::string& tag, const std::vector<std::string>& team_
     ADD_FAILURE() << "kernel did not start: " << kernel.err();
     return r;
   }
-  std::vector<std::string> aargs = {RCRS_FIRE_AGENT_BIN,
-                                    "-p",
-                                    std::to_string(port),
-                                    "--fire-brigades",
-                                    brigades,
-                                    "--fire-stations",
-                                    stations,
-                                    "-c",
-                                    std::string(RCRS_SOURCE_DIR) + "/config/agent.cfg",
-                                    "--set",
-                                    "kernel.timesteps=" + std::to_string(kSteps),
-                                    "--decision-log",
-                                    (dir.dir() / "decisions.jsonl").string(),
-                                    "--log-level",
-                                    "warn"};
-  aargs.insert(aargs.end(), team_extra.begin(), team_extra.end());
-  Child team(aargs, dir.dir() / "a.out", dir.dir() / "a.err");
-  const auto rc = team.wait(120s);
+  std::vector<std::unique_ptr<Child>> team;
+  for (std::size_t i = 0; i < shares.size(); ++i) {
+    const std::string n = std::to_string(i);
+    std::vector<std::string> aargs = {RCRS_FIRE_AGENT_BIN,
+                                      "-p",
+                                      std::to_string(port),
+                                      "--fire-brigades",
+                                      shares[i].brigades,
+                                      "--fire-stations",
+                                      shares[i].stations,
+                                      "-c",
+                                      std::string(RCRS_SOURCE_DIR) + "/config/agent.cfg",
+                                      "--set",
+                                      "kernel.timesteps=" + std::to_string(kSteps),
+                                      "--decision-log",
+                                      (dir.dir() / ("decisions-" + n + ".jsonl")).string(),
+                                      "--log-level",
+                                      "warn"};
+    aargs.insert(aargs.end(), team_extra.begin(), team_extra.end());
+    team.push_back(std::make_unique<Child>(aargs, dir.dir() / ("a" + n + ".out"), dir.dir() / ("a" + n + ".err")));
+  }
+  r.agent_rc = 0;
+  for (auto& t : team) {
+    const auto rc = t->wait(120s);
+    EXPECT_TRUE(rc.has_value()) << "team did not finish";
+    if (rc.value_or(-1) != 0) r.agent_rc = rc.value_or(-1);
+    r.agent_err += t->err();
+  }
   const auto krc = kernel.wait(30s);
-  EXPECT_TRUE(rc.has_value()) << "team did not finish";
   EXPECT_EQ(krc, std::optional<int>(0)) << kernel.err();
-  r.agent_rc = rc.value_or(-1);
-  r.agent_err = team.err();
   const std::string sj = slurp(dir.dir() / "summary.json");
   if (!sj.empty()) r.summary = nlohmann::json::parse(sj);
-  r.decisions = read_json_lines(dir.dir() / "decisions.jsonl");
+  for (std::size_t i = 0; i < shares.size(); ++i) {
+    for (auto& d : read_json_lines(dir.dir() / ("decisions-" + std::to_string(i) + ".jsonl"))) {
+      r.decisions.push_back(std::move(d));
+    }
+  }
   return r;
+}
+
+/// The whole team in one process (8 brigades and 1 station unless told).
+RunResult run_team(const std::string& tag, const std::vector<std::string>& team_extra,
+                   const std::string& kernel_cfg = "", const std::string& brigades = "8",
+                   const std::string& stations = "1") {
+  return run_split_team(tag, team_extra, {{brigades, stations}}, kernel_cfg);
+}
+
+/// Each agent's decisions by cycle, without the measured times (the only fields that may differ between
+/// two runs of the same game).
+std::map<std::pair<int, int>, nlohmann::json> decisions_by_agent(const RunResult& r) {
+  std::map<std::pair<int, int>, nlohmann::json> out;
+  for (nlohmann::json d : r.decisions) {
+    d.erase("think_ms");
+    d.erase("plan_ms");
+    out[{d["agent"].get<int>(), d["cycle"].get<int>()}] = d;
+  }
+  return out;
 }
 
 /// The score of a team that does nothing (every brigade rests all run), computed once.
@@ -170,6 +207,33 @@ TEST_F(FireTeamE2E, CentreModeBeatsDoingNothing) {
   int station = 0;
   for (const auto& d : r.decisions) station += d["role"] == "station" && d["radio_bytes"].get<int>() > 0;
   EXPECT_GE(station, kSteps - kIgnoreUntil);  // the station spoke its assignments every cycle
+}
+
+TEST_F(FireTeamE2E, FourProcessesPlayTheSameGameAsOne) {
+  // Brigades 3 + 3 + 2 and the station in a fourth process, all connecting at once, against the whole team
+  // in one process: every agent decides the same in every cycle, and the score is the same to the last digit.
+  const RunResult one = run_team("one-process", {"--mode", "centre"});
+  const RunResult four =
+      run_split_team("four-processes", {"--mode", "centre"}, {{"3", "0"}, {"3", "0"}, {"2", "0"}, {"0", "1"}});
+  ASSERT_EQ(one.agent_rc, 0) << one.agent_err;
+  ASSERT_EQ(four.agent_rc, 0) << four.agent_err;
+  EXPECT_EQ(four.summary["agents_acknowledged"], 9);
+  const auto a = decisions_by_agent(one);
+  const auto b = decisions_by_agent(four);
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.size(), static_cast<std::size_t>(9 * (kSteps - kIgnoreUntil + 1)));
+  int differing = 0;
+  for (const auto& [key, d] : a) {
+    const auto it = b.find(key);
+    if (it == b.end() || it->second != d) {
+      if (++differing <= 3) {
+        ADD_FAILURE() << "agent " << key.first << " cycle " << key.second << ": one process " << d.dump()
+                      << " vs four " << (it == b.end() ? std::string("nothing") : it->second.dump());
+      }
+    }
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(one.summary["final_score"].get<double>(), four.summary["final_score"].get<double>());
 }
 
 TEST_F(FireTeamE2E, DecentralisedModeBeatsDoingNothing) {
