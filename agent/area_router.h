@@ -5,10 +5,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
 
+#include "rcrs_map/id_index.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::agent {
@@ -29,7 +31,9 @@ class AreaRouter {
   /// An empty router.
   AreaRouter() = default;
   /// Builds the graph; an edge is used only when both areas exist and list each other (§5.7 rejects others).
-  explicit AreaRouter(const EntityTable& world, double building_penalty = 3.0);
+  /// `areas`: the map's one numbering of its areas (the planning graph's); built here when null.
+  explicit AreaRouter(const EntityTable& world, double building_penalty = 3.0,
+                      std::shared_ptr<const map::IdIndex> areas = nullptr);
 
   /// The cheapest path from `from` to the first area for which `goal(area)` holds; nullopt when none is
   /// reachable. `goal(from)` gives the one-area path.
@@ -44,9 +48,9 @@ class AreaRouter {
                                       const AreaPenalty& penalty = {}) const;
 
   /// Number of areas.
-  std::size_t size() const { return ids_.size(); }
+  std::size_t size() const { return areas_ ? areas_->size() : 0; }
   /// True when the id is an area of the graph.
-  bool contains(EntityId id) const { return index_.count(id) != 0; }
+  bool contains(EntityId id) const { return areas_ && node_of(id) >= 0; }
   /// True when the area is a road or hydrant.
   bool is_road(EntityId id) const;
   /// Ids of the passable neighbours of an area.
@@ -57,11 +61,13 @@ class AreaRouter {
     std::uint32_t to;
     double cost;
   };
-  std::vector<EntityId> ids_;
+  int node_of(EntityId id) const;  // dense index of a routable area, or -1
+
+  std::shared_ptr<const map::IdIndex> areas_;
   std::vector<std::int64_t> x_, y_;
   std::vector<bool> road_;
+  std::vector<bool> placed_;  // the area has a centroid
   std::vector<std::vector<Arc>> arcs_;
-  std::unordered_map<EntityId, std::uint32_t> index_;
 };
 
 }  // namespace rcrs::agent

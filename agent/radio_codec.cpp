@@ -55,27 +55,8 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-std::vector<EntityId> sorted_ids(const EntityTable& world, bool (*pred)(std::int32_t)) {
-  std::vector<EntityId> ids;
-  for (const auto& [id, e] : world.entities()) {
-    if (pred(e.urn())) ids.push_back(id);
-  }
-  std::sort(ids.begin(), ids.end());
-  return ids;
-}
-
-std::unordered_map<EntityId, std::uint32_t> index_of(const std::vector<EntityId>& ids) {
-  std::unordered_map<EntityId, std::uint32_t> m;
-  m.reserve(ids.size());
-  for (std::uint32_t i = 0; i < ids.size(); ++i) m.emplace(ids[i], i);
-  return m;
-}
-
 bool is_brigade(std::int32_t t) {
   return t == urn::entity::kFireBrigade;
-}
-bool is_area(std::int32_t t) {
-  return urn::is_area_type(t);
 }
 bool is_building(std::int32_t t) {
   return urn::is_building_type(t);
@@ -92,35 +73,32 @@ std::uint8_t crc8(std::span<const std::uint8_t> bytes) {
   return crc;
 }
 
-RadioCodec::RadioCodec(const EntityTable& world)
-    : areas_(sorted_ids(world, is_area)),
-      buildings_(sorted_ids(world, is_building)),
-      brigades_(sorted_ids(world, is_brigade)),
-      area_index_(index_of(areas_)),
-      building_index_(index_of(buildings_)),
-      brigade_index_(index_of(brigades_)) {
+RadioCodec::RadioCodec(const EntityTable& world, std::shared_ptr<const map::IdIndex> areas)
+    : areas_(areas ? std::move(areas) : map::IdIndex::areas(world)),
+      buildings_(map::IdIndex::of(world, is_building)),
+      brigades_(map::IdIndex::of(world, is_brigade)) {
   // The fingerprint mixes the list sizes and the id sums, so two different maps rarely agree.
   std::uint32_t h = 2166136261u;
   auto mix = [&h](std::uint32_t v) {
     h ^= v;
     h *= 16777619u;
   };
-  mix(static_cast<std::uint32_t>(areas_.size()));
+  mix(static_cast<std::uint32_t>(areas_->size()));
   mix(static_cast<std::uint32_t>(buildings_.size()));
   mix(static_cast<std::uint32_t>(brigades_.size()));
-  for (const EntityId id : buildings_) mix(static_cast<std::uint32_t>(id));
-  for (const EntityId id : brigades_) mix(static_cast<std::uint32_t>(id));
+  for (const EntityId id : buildings_.ids()) mix(static_cast<std::uint32_t>(id));
+  for (const EntityId id : brigades_.ids()) mix(static_cast<std::uint32_t>(id));
   fingerprint_ = static_cast<std::uint8_t>(h ^ (h >> 8) ^ (h >> 16) ^ (h >> 24));
 }
 
 Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const {
-  const auto pos = area_index_.find(msg.position);
-  if (pos == area_index_.end() || msg.time < 0) return {};
+  const int pos = areas_ ? areas_->index_of(msg.position) : -1;
+  if (pos < 0 || msg.time < 0) return {};
   Bytes out;
   out.push_back(static_cast<std::uint8_t>((kVersion << 4) | kTypeReport));
   out.push_back(fingerprint_);
   put_varint(out, static_cast<std::uint32_t>(msg.time));
-  put_varint(out, pos->second);
+  put_varint(out, static_cast<std::uint32_t>(pos));
   put_varint(out, static_cast<std::uint32_t>(std::max(0, msg.water) / 100));
   out.push_back(msg.immobile ? 1 : 0);  // flags (version 2)
   // Count first: decide how many entries fit (count varint is ≤ 2 bytes for any sane list).
@@ -132,13 +110,14 @@ Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const 
   std::vector<Entry> entries;
   std::size_t size = out.size() + 1 /*crc*/;
   for (const auto& f : msg.fires) {
-    const auto b = building_index_.find(f.building);
-    if (b == building_index_.end() || f.fieryness < 0 || f.fieryness > 8) continue;
-    const std::size_t need = varint_size(b->second) + 2;
+    const int bi = buildings_.index_of(f.building);
+    if (bi < 0 || f.fieryness < 0 || f.fieryness > 8) continue;
+    const auto b = static_cast<std::uint32_t>(bi);
+    const std::size_t need = varint_size(b) + 2;
     if (size + need + varint_size(static_cast<std::uint32_t>(entries.size() + 1)) > max_bytes) break;
     const int age = std::clamp(f.age, 0, kMaxAge);
     const int t10 = f.temperature < 0 ? 255 : std::min(254, f.temperature / 10);
-    entries.push_back({b->second, static_cast<std::uint8_t>((age << 4) | f.fieryness),
+    entries.push_back({b, static_cast<std::uint8_t>((age << 4) | f.fieryness),
                        static_cast<std::uint8_t>(t10)});
     size += need;
   }
@@ -162,17 +141,18 @@ Bytes RadioCodec::encode(const AssignmentMessage& msg, std::size_t max_bytes) co
   std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;
   std::size_t size = out.size() + 1;
   for (const auto& a : msg.assignments) {
-    const auto b = brigade_index_.find(a.brigade);
-    if (b == brigade_index_.end()) continue;
+    const int bi = brigades_.index_of(a.brigade);
+    if (bi < 0) continue;
+    const auto b = static_cast<std::uint32_t>(bi);
     std::uint32_t target = 0;
     if (a.target != 0) {
-      const auto t = building_index_.find(a.target);
-      if (t == building_index_.end()) continue;
-      target = t->second + 1;
+      const int t = buildings_.index_of(a.target);
+      if (t < 0) continue;
+      target = static_cast<std::uint32_t>(t) + 1;
     }
-    const std::size_t need = varint_size(b->second) + varint_size(target);
+    const std::size_t need = varint_size(b) + varint_size(target);
     if (size + need + varint_size(static_cast<std::uint32_t>(entries.size() + 1)) > max_bytes) break;
-    entries.emplace_back(b->second, target);
+    entries.emplace_back(b, target);
     size += need;
   }
   if (entries.empty()) return {};
@@ -201,13 +181,13 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
     m.time = static_cast<int>(time);
     std::uint32_t pos = 0, water = 0, n = 0;
     std::uint8_t flags = 0;
-    if (!r.varint(pos) || pos >= areas_.size() || !r.varint(water) || water > 10000000 || !r.byte(flags) ||
+    if (!r.varint(pos) || !areas_ || pos >= areas_->size() || !r.varint(water) || water > 10000000 || !r.byte(flags) ||
         flags > 1 || !r.varint(n)) {
       return std::nullopt;
     }
     m.immobile = (flags & 1) != 0;
     if (n > buildings_.size()) return std::nullopt;
-    m.position = areas_[pos];
+    m.position = areas_->id_of(pos);
     m.water = static_cast<int>(water) * 100;
     m.fires.reserve(n);
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -216,7 +196,7 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
       if (!r.varint(b) || b >= buildings_.size() || !r.byte(state) || !r.byte(t10)) return std::nullopt;
       const int fieryness = state & 0x0F;
       if (fieryness > 8) return std::nullopt;
-      m.fires.push_back({buildings_[b], fieryness, state >> 4, t10 == 255 ? -1 : t10 * 10});
+      m.fires.push_back({buildings_.id_of(b), fieryness, state >> 4, t10 == 255 ? -1 : t10 * 10});
     }
     if (!r.done()) return std::nullopt;
     return RadioMessage{std::move(m)};
@@ -230,7 +210,7 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
     for (std::uint32_t i = 0; i < n; ++i) {
       std::uint32_t b = 0, t = 0;
       if (!r.varint(b) || b >= brigades_.size() || !r.varint(t) || t > buildings_.size()) return std::nullopt;
-      m.assignments.push_back({brigades_[b], t == 0 ? 0 : buildings_[t - 1]});
+      m.assignments.push_back({brigades_.id_of(b), t == 0 ? 0 : buildings_.id_of(t - 1)});
     }
     if (!r.done()) return std::nullopt;
     return RadioMessage{std::move(m)};

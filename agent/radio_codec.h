@@ -16,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "rcrs_map/id_index.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::agent {
@@ -69,7 +70,8 @@ class RadioCodec {
   /// An empty codec (encodes nothing, decodes nothing).
   RadioCodec() = default;
   /// Builds the index lists (areas, buildings, fire brigades) from the world of KAConnectOK.
-  explicit RadioCodec(const EntityTable& world);
+  /// `areas`: the map's one numbering of its areas (the planning graph's); built here when null.
+  explicit RadioCodec(const EntityTable& world, std::shared_ptr<const map::IdIndex> areas = nullptr);
 
   /// Encodes a report in at most `max_bytes`, dropping trailing fire entries to fit; empty if even the header
   /// does not fit or an id is not in the map.
@@ -83,12 +85,9 @@ class RadioCodec {
   std::uint8_t fingerprint() const { return fingerprint_; }
 
  private:
-  std::vector<EntityId> areas_;
-  std::vector<EntityId> buildings_;
-  std::vector<EntityId> brigades_;
-  std::unordered_map<EntityId, std::uint32_t> area_index_;
-  std::unordered_map<EntityId, std::uint32_t> building_index_;
-  std::unordered_map<EntityId, std::uint32_t> brigade_index_;
+  std::shared_ptr<const map::IdIndex> areas_;  // shared with the planning graph and the router
+  map::IdIndex buildings_;
+  map::IdIndex brigades_;
   std::uint8_t fingerprint_ = 0;
 };
 

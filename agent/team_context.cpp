@@ -23,8 +23,9 @@ std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double bu
   map::PlanningGraphOptions opt;
   opt.near_radius_m = near_radius_m;
   data->graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world, opt));
-  data->router = AreaRouter(world, building_penalty);
-  data->codec = RadioCodec(world);
+  // One numbering of the areas for the planning graph, the router and the radio codec.
+  data->router = AreaRouter(world, building_penalty, data->graph->areas());
+  data->codec = RadioCodec(world, data->graph->areas());
   data->models = std::make_shared<planner::ModelCache>();
   ++builds_;
   cache_[h] = data;

@@ -65,7 +65,7 @@ struct ModelCacheStats {
 class ModelCache {
  public:
   /// A cache of at most about `max_bytes` (estimated).
-  explicit ModelCache(std::size_t max_bytes = 24u << 20);
+  explicit ModelCache(std::size_t max_bytes = 8u << 20);
   /// The entry for an agent at `start_node` in `context`: built by build_local_model, solve_static_tasks
   /// (and boltzmann_occupancy when the context asks for it) on a miss.
   std::shared_ptr<const CachedAgentModel> get(const std::shared_ptr<const ModelContext>& context,

@@ -5,6 +5,7 @@
 rcrs_add_library(rcrs_map
   SOURCES
     gml_map.cpp
+    id_index.cpp
     map_generator.cpp
     planning_graph.cpp
     polygon.cpp

@@ -18,21 +18,12 @@ bool is_centre(std::int32_t t) {
 
 }  // namespace
 
-int PlanningGraph::index_of(EntityId id) const {
-  const auto it = index_.find(id);
-  return it == index_.end() ? -1 : it->second;
-}
-
 PlanningGraph PlanningGraph::build(const EntityTable& entities, const PlanningGraphOptions& options) {
   if (!(options.near_radius_m >= 0)) throw std::invalid_argument("PlanningGraph: near_radius_m must be >= 0");
   PlanningGraph g;
-  for (const auto& [id, e] : entities.entities()) {
-    if (urn::is_area_type(e.urn())) g.ids_.push_back(id);
-  }
-  std::sort(g.ids_.begin(), g.ids_.end());
-  g.index_.reserve(g.ids_.size());
+  g.areas_ = IdIndex::areas(entities);
   auto world = std::make_shared<planner::World>();
-  for (EntityId id : g.ids_) {
+  for (const EntityId id : g.areas_->ids()) {
     const Entity& e = *entities.find(id);
     const auto x = e.x();
     const auto y = e.y();
@@ -49,10 +40,10 @@ PlanningGraph PlanningGraph::build(const EntityTable& entities, const PlanningGr
       }
       ++g.stats_.buildings;
     }
-    g.index_.emplace(id, world->add_vertex(std::move(v)));
+    world->add_vertex(std::move(v));  // vertex i is area i of the index
   }
   for (int a = 0; a < world->size(); ++a) {
-    const Entity& e = *entities.find(g.ids_[static_cast<std::size_t>(a)]);
+    const Entity& e = *entities.find(g.id_of(a));
     for (const Edge& edge : e.edges()) {
       if (!edge.passable()) continue;
       const int b = g.index_of(edge.neighbour);
@@ -66,7 +57,7 @@ PlanningGraph PlanningGraph::build(const EntityTable& entities, const PlanningGr
     }
   }
   world->compute_near_buildings(options.near_radius_m);
-  g.stats_.vertices = g.ids_.size();
+  g.stats_.vertices = g.areas_->size();
   g.world_ = std::move(world);
   return g;
 }

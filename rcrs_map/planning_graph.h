@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/world.h"
+#include "rcrs_map/id_index.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::map {
@@ -41,20 +42,22 @@ class PlanningGraph {
   /// The world, shared read-only with planners.
   const std::shared_ptr<const planner::World>& world() const { return world_; }
   /// Number of vertices.
-  int size() const { return static_cast<int>(ids_.size()); }
+  int size() const { return static_cast<int>(areas_->size()); }
   /// Vertex index of an area id, or -1 when the id is not a vertex.
-  int index_of(EntityId id) const;
+  int index_of(EntityId id) const { return areas_->index_of(id); }
   /// Entity id of a vertex index (must be valid).
-  EntityId id_of(int index) const { return ids_.at(static_cast<std::size_t>(index)); }
+  EntityId id_of(int index) const { return areas_->ids()[static_cast<std::size_t>(index)]; }
   /// Entity ids of all vertices, by index (ascending ids).
-  std::span<const EntityId> ids() const { return ids_; }
+  std::span<const EntityId> ids() const { return areas_->ids(); }
+  /// The numbering of the map's areas the vertices follow (vertex i = area i), to share with the router and
+  /// the radio codec.
+  const std::shared_ptr<const IdIndex>& areas() const { return areas_; }
   /// What the build saw.
   const PlanningGraphStats& stats() const { return stats_; }
 
  private:
   std::shared_ptr<const planner::World> world_;
-  std::vector<EntityId> ids_;
-  std::unordered_map<EntityId, int> index_;
+  std::shared_ptr<const IdIndex> areas_ = std::make_shared<const IdIndex>();
   PlanningGraphStats stats_;
 };
 
