@@ -9,6 +9,7 @@
 #include "planner/model_cache.h"
 #include "planner/registry.h"
 #include "planner/static_task_model.h"
+#include "plan_compare.h"
 
 namespace rcrs::planner {
 namespace {
@@ -136,14 +137,7 @@ TEST(ModelCache, SpatapExtPlansTheSameWithASharedMemo) {
       auto alone = make_planner("spatap_ext", w, {});
       const Plan expect = alone->plan(s);
       for (Planner* p : {a.get(), b.get()}) {
-        const Plan got = p->plan(s);
-        ASSERT_EQ(got.agents.size(), expect.agents.size());
-        for (std::size_t i = 0; i < got.agents.size(); ++i) {
-          EXPECT_EQ(got.agents[i].targets, expect.agents[i].targets) << "agent " << i;
-          EXPECT_EQ(got.agents[i].next_vertex, expect.agents[i].next_vertex) << "agent " << i;
-          EXPECT_EQ(got.agents[i].cluster, expect.agents[i].cluster) << "agent " << i;
-        }
-        EXPECT_EQ(got.model_size.states, expect.model_size.states);
+        testing::expect_same_plan(p->plan(s), expect);
       }
     }
     // The second planner found every model the first had built.
