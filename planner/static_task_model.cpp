@@ -55,11 +55,15 @@ void NodeGraph::set_clusters(const std::vector<std::vector<int>>& clusters) {
 
 namespace {
 
-// Dijkstra inside a local model; with `targets`, it stops once all of them are settled (farther states keep
-// +inf).
-std::vector<double> local_dijkstra(const LocalModel& m, int source, std::span<const int> targets = {}) {
-  std::vector<double> dist(static_cast<std::size_t>(m.size()), std::numeric_limits<double>::infinity());
-  std::vector<std::uint8_t> wanted;
+// Dijkstra inside a local model into `dist` (resized); with `targets`, it stops once all of them are settled
+// (farther states keep +inf). The target marks and the heap are per-thread scratch, so a call allocates
+// nothing once the buffers have grown.
+void local_dijkstra(const LocalModel& m, int source, std::span<const int> targets, std::vector<double>& dist) {
+  dist.assign(static_cast<std::size_t>(m.size()), std::numeric_limits<double>::infinity());
+  thread_local std::vector<std::uint8_t> wanted;
+  thread_local std::vector<std::pair<double, int>> heap;
+  wanted.clear();
+  heap.clear();
   std::size_t remaining = 0;
   if (!targets.empty()) {
     wanted.assign(static_cast<std::size_t>(m.size()), 0);
@@ -72,8 +76,6 @@ std::vector<double> local_dijkstra(const LocalModel& m, int source, std::span<co
   }
   using Item = std::pair<double, int>;
   const auto later = [](const Item& a, const Item& b) { return a.first > b.first; };
-  std::vector<Item> heap;
-  heap.reserve(64);
   dist[static_cast<std::size_t>(source)] = 0;
   heap.emplace_back(0.0, source);
   while (!heap.empty()) {
@@ -98,6 +100,11 @@ std::vector<double> local_dijkstra(const LocalModel& m, int source, std::span<co
       }
     }
   }
+}
+
+std::vector<double> local_dijkstra(const LocalModel& m, int source) {
+  std::vector<double> dist;
+  local_dijkstra(m, source, {}, dist);
   return dist;
 }
 
@@ -110,7 +117,9 @@ void mark_shortest_paths(const LocalModel& m, const std::vector<double>& dist, i
   if (!std::isfinite(dist[static_cast<std::size_t>(target)])) {
     return;
   }
-  std::fill(seen.begin(), seen.end(), 0);
+  // `seen` is all 0 on entry and on return: only the states this walk marked are cleared again.
+  thread_local std::vector<int> marked;
+  marked.assign(1, target);
   stack.assign(1, target);
   seen[static_cast<std::size_t>(target)] = 1;
   while (!stack.empty()) {
@@ -124,9 +133,13 @@ void mark_shortest_paths(const LocalModel& m, const std::vector<double>& dist, i
       }
       if (dw + len <= dist[static_cast<std::size_t>(u)] + kEps && dw < dist[static_cast<std::size_t>(u)]) {
         seen[static_cast<std::size_t>(w)] = 1;
+        marked.push_back(w);
         stack.push_back(w);
       }
     }
+  }
+  for (const int v : marked) {
+    seen[static_cast<std::size_t>(v)] = 0;
   }
 }
 
@@ -261,15 +274,16 @@ LocalModel prune_to_shortest_paths(const LocalModel& m, int cap) {
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(m.size()), 0);
   std::vector<int> stack;
   keep[static_cast<std::size_t>(m.start)] = 1;
-  const std::vector<double> from_start = local_dijkstra(m, m.start, m.tasks);
+  thread_local std::vector<double> dist;
+  local_dijkstra(m, m.start, m.tasks, dist);
   for (int t : m.tasks) {
-    mark_shortest_paths(m, from_start, t, keep, seen, stack);
+    mark_shortest_paths(m, dist, t, keep, seen, stack);
   }
   for (std::size_t a = 0; a + 1 < m.tasks.size(); ++a) {
     const std::span<const int> later(m.tasks.data() + a + 1, m.tasks.size() - a - 1);
-    const std::vector<double> from_task = local_dijkstra(m, m.tasks[a], later);
+    local_dijkstra(m, m.tasks[a], later, dist);
     for (int b : later) {
-      mark_shortest_paths(m, from_task, b, keep, seen, stack);
+      mark_shortest_paths(m, dist, b, keep, seen, stack);
     }
   }
   for (int t : m.tasks) {

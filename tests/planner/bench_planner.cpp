@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "planner/grid_world.h"
+#include "planner/model_cache.h"
 #include "planner/registry.h"
 
 namespace rcrs::planner {
@@ -42,13 +43,17 @@ const Case& city(int buildings, int agents, int burning) {
 }
 
 // budget_ms < 0: no deadline; 0: zero budget; > 0: a deadline that far from the start of each plan().
-void run(benchmark::State& bs, const Case& c, const std::string& name, double budget_ms = -1) {
+// Every plan starts with an empty model memo (a plan from scratch) unless `warm`: then the memo is kept, as
+// when a process's brigades plan the same states one after the other.
+void run(benchmark::State& bs, const Case& c, const std::string& name, double budget_ms = -1,
+         bool warm = false) {
   auto planner = make_planner(name, c.world);
   std::size_t i = 0;
   std::int64_t states = 0;
   int timeouts = 0;
   int fallback = 0;
   for (auto _ : bs) {
+    if (!warm) planner->set_model_cache(std::make_shared<ModelCache>());
     const Deadline deadline =
         budget_ms < 0 ? Deadline::never()
         : budget_ms == 0
@@ -78,6 +83,9 @@ void Town37(benchmark::State& bs, const std::string& name) {
 }
 void City600(benchmark::State& bs, const std::string& name) {
   run(bs, city(600, 48, 100), name);
+}
+void City600Warm(benchmark::State& bs, const std::string& name) {
+  run(bs, city(600, 48, 100), name, -1, true);
 }
 void City10k(benchmark::State& bs, const std::string& name) {
   run(bs, city(10000, 100, 300), name);
@@ -128,6 +136,7 @@ BENCHMARK_CAPTURE(Town37, spatap, std::string("spatap"))->Unit(benchmark::kMicro
 BENCHMARK_CAPTURE(Town37, sa, std::string("sa"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(City600, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600Warm, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kZeroBudget, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
