@@ -39,6 +39,9 @@ rcrs_add_process_test(fire_team_e2e_tests
   SOURCES fire_team_e2e_test.cpp
   LINKS rcrs::rcrs_protocol nlohmann_json::nlohmann_json Boost::headers
   RUNS rcrs-fire-agent rcrs-mini-kernel)
+if(RCRS_ENABLE_SANITIZERS)
+  target_compile_definitions(fire_team_e2e_tests PRIVATE RCRS_SANITIZED=1)
+endif()
 rcrs_add_process_test(fire_team_sakae_tests
   SOURCES fire_team_sakae_test.cpp
   LINKS nlohmann_json::nlohmann_json

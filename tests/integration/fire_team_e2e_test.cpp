@@ -210,6 +210,11 @@ TEST_F(FireTeamE2E, CentreModeBeatsDoingNothing) {
 }
 
 TEST_F(FireTeamE2E, FourProcessesPlayTheSameGameAsOne) {
+#ifdef RCRS_SANITIZED
+  // Under the sanitizers planning is many times slower and the cycle's planning budget binds; each process
+  // splits its own budget, so which plans finish in time (and the game) depends on timing there.
+  GTEST_SKIP() << "the cycle budget binds in a sanitizer build: split and single process plan differently";
+#endif
   // Brigades 3 + 3 + 2 and the station in a fourth process, all connecting at once, against the whole team
   // in one process: every agent decides the same in every cycle, and the score is the same to the last digit.
   const RunResult one = run_team("one-process", {"--mode", "centre"});
