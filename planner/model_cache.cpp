@@ -127,9 +127,4 @@ ModelCacheStats ModelCache::stats() const {
   return s;
 }
 
-void ModelCache::clear() {
-  entries_.clear();
-  bytes_ = 0;
-}
-
 }  // namespace rcrs::planner

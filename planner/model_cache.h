@@ -74,8 +74,6 @@ class ModelCache {
                                               double gamma, double tau, LocalModelScratch& scratch);
   /// Counters.
   ModelCacheStats stats() const;
-  /// Drops every entry (counters stay).
-  void clear();
 
  private:
   struct Entry {
