@@ -17,6 +17,7 @@ rcrs_add_library(agent_core
     search_planner.cpp
     target_selector.cpp
     team_context.cpp
+    spray_log.cpp
     team_planner.cpp
     world_model.cpp
   PUBLIC_LINKS

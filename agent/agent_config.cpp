@@ -120,6 +120,11 @@ const std::vector<ConfigKey>& config_keys() {
       number("water.max-rounds", T::kDouble, "2", 0.5, 100,
              "a fire is fought only when the team can deliver its need within this many cycles (else the water "
              "is wasted: the fire gains energy faster)"),
+      boolean("water.concentrate", "true",
+              "with no refuge or hydrant: fund a fire only when brigades not yet spoken for can deliver its need "
+              "within water.max-rounds cycles (false: as far as the water goes)"),
+      boolean("water.presume-out", "true",
+              "a fire the water sent since it was last seen covers is not planned for until seen burning again"),
       number("search.view-range", T::kDouble, "30000", 1000, 1e7, "assumed line-of-sight range, mm (§7.3)"),
       number("search.spread", T::kDouble, "60000", 0, 1e8, "brigades' search goals are kept this far apart, mm"),
       number("move.range-margin", T::kDouble, "0.9", 0.1, 1, "approach a target to this share of max-distance"),
@@ -200,6 +205,8 @@ AgentSettings ConfigTable::settings() const {
   s.water_heat_rate = get_double("water.heat-rate");
   s.water_reserve = get_double("water.reserve");
   s.water_max_rounds = get_double("water.max-rounds");
+  s.concentrate = get_bool("water.concentrate");
+  s.presume_out = get_bool("water.presume-out");
   s.los_range_mm = get_double("search.view-range");
   s.search_spread_mm = get_double("search.spread");
   s.range_margin = get_double("move.range-margin");

@@ -59,6 +59,8 @@ struct AgentSettings {
   double water_heat_rate = 25;           ///< water.heat-rate: degrees a fire gains per cycle (estimates).
   double water_reserve = 0.1;            ///< water.reserve: share kept for later fires (finite water).
   double water_max_rounds = 2;           ///< water.max-rounds: deliverable within this many cycles.
+  bool concentrate = true;               ///< water.concentrate: fund fires free brigades can put out in time.
+  bool presume_out = true;               ///< water.presume-out: water sent since a sighting counts.
   double los_range_mm = 30000;           ///< search.view-range: assumed line-of-sight range (mm).
   double search_spread_mm = 60000;       ///< search.spread: brigades' search goals at least this apart.
   double range_margin = 0.9;             ///< move.range-margin: approach to this share of max-distance.

@@ -126,6 +126,8 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.water_heat_rate = s.water_heat_rate;
   ps.water_reserve = s.water_reserve;
   ps.water_max_rounds = s.water_max_rounds;
+  ps.concentrate = s.concentrate;
+  ps.presume_out = s.presume_out;
   ps.confidence_min = s.confidence_min;
   ps.timesteps = s.timesteps;
   setup.planner = std::make_unique<TeamPlanner>(setup.map->graph, ps, setup.rules);

@@ -83,6 +83,7 @@ Message FireBrigadeAgent::decide() {
   } else {
     act = pursue(selector_->select(world(), hearing().assignment(), context().budget));
   }
+  if (act.kind == FireAction::Kind::kExtinguish) world().note_own_spray(Spray{act.target, act.water});
   rec.action = action_name(act.kind);
   rec.target = act.target;
   rec.why = act.why;

@@ -86,6 +86,8 @@ EntityId FireExecutor::fire_in_range(const WorldModel& world, std::pair<std::int
   std::pair<int, int> best_key{1 << 30, 1 << 30};
   for (const KnownFire& f : world.fires(0.0)) {
     if (f.age > 1 || !in_extinguish_range(world, xy, f.building, rules_.max_distance)) continue;
+    // Seen a cycle ago and sprayed since: it may well be out already; only a fresh sighting earns water.
+    if (f.age > 0 && world.sprays().water(f.building, world.now() - f.age, world.now()) > 0) continue;
     if (only != nullptr && !only->empty() && std::find(only->begin(), only->end(), f.building) == only->end()) {
       continue;
     }

@@ -100,7 +100,12 @@ Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const 
   put_varint(out, static_cast<std::uint32_t>(msg.time));
   put_varint(out, static_cast<std::uint32_t>(pos));
   put_varint(out, static_cast<std::uint32_t>(std::max(0, msg.water) / 100));
-  out.push_back(msg.immobile ? 1 : 0);  // flags (version 2)
+  const int sprayed = msg.sprayed != 0 && msg.sprayed_water >= 100 ? buildings_.index_of(msg.sprayed) : -1;
+  out.push_back(static_cast<std::uint8_t>((msg.immobile ? 1 : 0) | (sprayed >= 0 ? 2 : 0)));  // flags
+  if (sprayed >= 0) {  // version 3: this cycle's spray
+    put_varint(out, static_cast<std::uint32_t>(sprayed));
+    put_varint(out, static_cast<std::uint32_t>(msg.sprayed_water / 100));
+  }
   // Count first: decide how many entries fit (count varint is ≤ 2 bytes for any sane list).
   struct Entry {
     std::uint32_t index;
@@ -182,10 +187,17 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
     std::uint32_t pos = 0, water = 0, n = 0;
     std::uint8_t flags = 0;
     if (!r.varint(pos) || !areas_ || pos >= areas_->size() || !r.varint(water) || water > 10000000 || !r.byte(flags) ||
-        flags > 1 || !r.varint(n)) {
+        flags > 3) {
       return std::nullopt;
     }
     m.immobile = (flags & 1) != 0;
+    if ((flags & 2) != 0) {
+      std::uint32_t sb = 0, sw = 0;
+      if (!r.varint(sb) || sb >= buildings_.size() || !r.varint(sw) || sw == 0 || sw > 100000) return std::nullopt;
+      m.sprayed = buildings_.id_of(sb);
+      m.sprayed_water = static_cast<int>(sw) * 100;
+    }
+    if (!r.varint(n)) return std::nullopt;
     if (n > buildings_.size()) return std::nullopt;
     m.position = areas_->id_of(pos);
     m.water = static_cast<int>(water) * 100;

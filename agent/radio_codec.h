@@ -37,6 +37,8 @@ struct ReportMessage {
   int water = 0;                       ///< The sender's tank (rounded down to 100).
   std::vector<FireReportEntry> fires;  ///< Buildings, most important first.
   bool immobile = false;               ///< The sender is buried or dead: plan without it.
+  EntityId sprayed = 0;                ///< The building it sprayed at `time` (0: none).
+  int sprayed_water = 0;               ///< The water of that spray (rounded down to 100).
   bool operator==(const ReportMessage&) const = default;
 };
 
@@ -61,7 +63,7 @@ using RadioMessage = std::variant<ReportMessage, AssignmentMessage>;
 class RadioCodec {
  public:
   /// The codec version written in every message; other versions are ignored.
-  static constexpr int kVersion = 2;
+  static constexpr int kVersion = 3;
   /// Bytes of framing around a payload (header byte, fingerprint, CRC).
   static constexpr std::size_t kOverhead = 3;
   /// Largest age a report carries (older observations say 15).

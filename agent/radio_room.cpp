@@ -13,6 +13,7 @@ TeammateReport to_teammate_report(const ReportMessage& report) {
   out.position = report.position;
   out.water = report.water;
   out.immobile = report.immobile;
+  out.sprayed = Spray{report.sprayed, report.sprayed_water};
   out.sightings.reserve(report.fires.size());
   for (const FireReportEntry& f : report.fires) {
     out.sightings.push_back({f.building, f.fieryness, report.time - f.age, f.temperature});
@@ -60,6 +61,10 @@ ReportMessage report_of(const WorldModel& world) {
   r.water = me != nullptr ? me->water().value_or(0) : 0;
   r.immobile = world.self_immobile();
   r.fires = report_entries(world);
+  if (const auto s = world.sprays().of(world.self(), world.now())) {
+    r.sprayed = s->building;
+    r.sprayed_water = s->water;
+  }
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "planner/registry.h"
 #include "rcrs_protocol/logging.h"
@@ -68,12 +69,48 @@ TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,
     s.agent_water.push_back(std::max(0, water));
     team.total += std::max(0, water);
     team.rate += std::min(std::max(0, water), rules_.max_sum);
+    if (water > 0) ++team.brigades;
   }
   return team;
 }
 
+double TeamPlanner::water_sent(EntityId building, int from, int to) const {
+  const auto it = sent_.find(building);
+  if (it == sent_.end()) return 0;
+  double sum = 0;
+  for (auto c = it->second.lower_bound(from); c != it->second.end() && c->first < to; ++c) sum += c->second;
+  return sum;
+}
+
+void TeamPlanner::book_sprays(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan) {
+  const int now = world.now();
+  for (auto it = sent_.begin(); it != sent_.end();) {
+    auto& cycles = it->second;
+    cycles.erase(cycles.begin(), cycles.lower_bound(now - settings_.sent_memory));  // long seen since
+    cycles.erase(now);                                                              // a replan books afresh
+    it = cycles.empty() ? sent_.erase(it) : std::next(it);
+  }
+  for (const EntityId fb : order) {
+    const EntityId target = plan.target_of(fb);
+    if (target == 0) continue;
+    const BrigadeKnowledge* k = world.brigade(fb);
+    EntityId pos = k != nullptr ? k->position : 0;
+    int water = k != nullptr ? k->water : 0;
+    std::optional<std::pair<std::int64_t, std::int64_t>> xy;
+    if (fb == world.self()) {
+      xy = world.xy(fb);
+      if (const Entity* me = world.entity(fb)) water = me->water().value_or(water);
+    } else if (pos != 0) {
+      xy = world.xy(pos);
+    }
+    if (!xy || water <= 0 || !in_extinguish_range(world, *xy, target, rules_.max_distance)) continue;
+    sent_[target][now] += std::min(water, rules_.max_sum);
+  }
+}
+
 std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& world, bool finite,
-                                                            const TeamWater& water, int* hopeless) const {
+                                                            const TeamWater& water, int* hopeless,
+                                                            int* presumed_out) const {
   const planner::World& pw = *graph_->world();
   std::vector<Candidate> fires;
   for (const KnownFire& f : world.fires(settings_.confidence_min)) {
@@ -85,7 +122,20 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
       const BuildingKnowledge* k = world.building(graph_->id_of(nb.vertex));
       if (k != nullptr && !k->burning() && k->fieryness < 4) value += 0.5 * pw.vertex(nb.vertex).area_m2;
     }
-    const double need = water_need(world, f);
+    double need = water_need(world, f);
+    // Water sent since the sighting that still shows it burning (the sprays this agent knows of, or where it
+    // knows less, those its own plans sent): covered fires are presumed out.
+    double sent = 0;
+    for (int c = world.now() - f.age; settings_.presume_out && c < world.now(); ++c) {
+      sent += std::max(world.sprays().water(f.building, c, c + 1), water_sent(f.building, c, c + 1));
+    }
+    if (sent > 0) {
+      if (sent >= need) {
+        if (presumed_out != nullptr) ++*presumed_out;
+        continue;
+      }
+      need = std::max<double>(rules_.max_sum, need - sent);
+    }
     if (finite && need > settings_.water_max_rounds * water.rate) {
       if (hopeless != nullptr) ++*hopeless;  // cannot be put out in time: the water would be wasted
       continue;
@@ -103,13 +153,19 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::fundable(std::vector<Candidate>
     const double va = a.value * a.weight / a.need, vb = b.value * b.weight / b.need;
     return va != vb ? va > vb : a.v < b.v;
   });
+  // Concentrate: a fire is funded only if brigades not yet spoken for can deliver its need within
+  // `water_max_rounds` cycles; the water spread one brigade per fire puts none of them out.
   const double reserve = settings_.water_reserve * water.total;
+  const double per_brigade = std::max(1.0, settings_.water_max_rounds * rules_.max_sum);
   double left = water.total;
+  int brigades = water.brigades;
   std::vector<Candidate> kept;
   for (const auto& c : fires) {
-    if (c.need <= left - (c.young ? 0.0 : reserve)) {
+    const int crew = static_cast<int>(std::ceil(c.need / per_brigade));
+    if (c.need <= left - (c.young ? 0.0 : reserve) && (!settings_.concentrate || crew <= brigades)) {
       kept.push_back(c);
       left -= c.need;
+      brigades -= crew;
     } else {
       ++left_for_water;
     }
@@ -123,7 +179,7 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::fundable(std::vector<Candidate>
 
 planner::State TeamPlanner::build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
                                         std::vector<EntityId>& order, int& left_for_water,
-                                        int* hopeless) const {
+                                        int* hopeless, int* presumed_out) const {
   const auto n = static_cast<std::size_t>(graph_->world()->size());
   planner::State s;
   s.burning.assign(n, 0);
@@ -135,8 +191,9 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
   left_for_water = 0;
   const TeamWater water = place_brigades(world, brigades, s, order);
   if (hopeless != nullptr) *hopeless = 0;
+  if (presumed_out != nullptr) *presumed_out = 0;
   const bool finite = world.water_sources().empty();
-  std::vector<Candidate> fires = candidates(world, finite, water, hopeless);
+  std::vector<Candidate> fires = candidates(world, finite, water, hopeless, presumed_out);
   if (finite && !fires.empty()) fires = fundable(std::move(fires), water, left_for_water);
   for (const auto& c : fires) {
     s.burning[static_cast<std::size_t>(c.v)] = 1;
@@ -177,7 +234,8 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>&
   TeamPlan out;
   std::vector<EntityId> order;
   const auto start = std::chrono::steady_clock::now();
-  const planner::State state = build_state(world, brigades, order, out.fires_left_for_water, &out.fires_hopeless);
+  const planner::State state = build_state(world, brigades, order, out.fires_left_for_water, &out.fires_hopeless,
+                                              &out.fires_presumed_out);
   out.fires = static_cast<int>(state.burning_vertices().size());
   if (order.empty()) {
     out.status = planner::PlannerStatus::kInvalidInput;
@@ -202,6 +260,7 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>&
     const EntityId next = graph_->world()->valid(a.next_vertex) ? graph_->id_of(a.next_vertex) : 0;
     out.steps[order[i]] = PlanStep{next, a.cluster, a.fallback};
   }
+  book_sprays(world, order, out);
   return out;
 }
 

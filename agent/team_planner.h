@@ -6,7 +6,10 @@
 /// only those the team's remaining water can cover are planned for, with a reserve for fires that start
 /// later; a fire whose need the team cannot deliver within `water_max_rounds` cycles is left alone (its
 /// energy grows faster than the water removes it: the calibration's 843 m² building took 144,000 units from
-/// one brigade and still burnt down).
+/// one brigade and still burnt down). Water the team's plan has sent onto a fire since the fire was last
+/// seen counts against its need: a fire whose need that water covers is presumed out and is not planned for
+/// again until someone sees it burning after the water landed (a brigade sprays from up to 50 m and sees only
+/// 30 m, so without this the team pours the next round onto a fire that is already out).
 
 #include <spdlog/logger.h>
 
@@ -36,6 +39,9 @@ struct TeamPlannerSettings {
   double confidence_min = 0.15;               ///< Fires below this confidence are left out.
   int timesteps = 300;                        ///< Run length (for steps_left).
   double spread_risk_m = 20.0;                ///< Near buildings within this count as area a fire threatens.
+  int sent_memory = 10;                       ///< Cycles the plan's sprays are remembered for.
+  bool concentrate = true;                    ///< Finite water: fund only fires free brigades can put out in time.
+  bool presume_out = true;                    ///< Water sent since a fire was seen counts against its need.
 };
 
 /// The planner's own word on one brigade, beyond its targets (planner::AgentPlan as kernel ids).
@@ -55,6 +61,7 @@ struct TeamPlan {
   int fires = 0;                 ///< Burning buildings given to the planner.
   int fires_left_for_water = 0;  ///< Known fires left out because the finite water cannot cover them.
   int fires_hopeless = 0;        ///< Known fires left out because the team cannot deliver their need in time.
+  int fires_presumed_out = 0;    ///< Known fires left out because the water sent since they were seen covers them.
   /// The brigade's first target, or 0.
   EntityId target_of(EntityId brigade) const;
 };
@@ -75,9 +82,14 @@ class TeamPlanner {
 
   /// The state the planner would get, and the brigade ids in its agent order (exposed for tests).
   planner::State build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
-                             std::vector<EntityId>& order, int& left_for_water, int* hopeless = nullptr) const;
-  /// The water a known fire still needs (RCRS units).
+                             std::vector<EntityId>& order, int& left_for_water, int* hopeless = nullptr,
+                             int* presumed_out = nullptr) const;
+  /// The water a known fire still needs (RCRS units), before the water sent since it was seen.
   double water_need(const WorldModel& world, const KnownFire& fire) const;
+  /// The water the team's plans sent onto `building` in cycles `from` to `to` − 1: with `from` the cycle of its
+  /// last sighting and `to` now, the water that sighting cannot show yet (a spray of cycle c shows in what is
+  /// seen from cycle c + 1 on).
+  double water_sent(EntityId building, int from, int to) const;
 
  private:
   /// A known fire the planner may get: its vertex, water need, confidence, area at stake, youth.
@@ -92,11 +104,14 @@ class TeamPlanner {
   struct TeamWater {
     double total = 0;
     double rate = 0;
+    int brigades = 0;  // brigades with water
   };
   TeamWater place_brigades(const WorldModel& world, const std::vector<EntityId>& brigades, planner::State& s,
                            std::vector<EntityId>& order) const;
   std::vector<Candidate> candidates(const WorldModel& world, bool finite, const TeamWater& water,
-                                    int* hopeless) const;
+                                    int* hopeless, int* presumed_out) const;
+  /// Books the water of every brigade whose first target is within its reach this cycle.
+  void book_sprays(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan);
   std::vector<Candidate> fundable(std::vector<Candidate> fires, const TeamWater& water,
                                   int& left_for_water) const;
   std::vector<EntityId> brigade_targets(EntityId brigade, const planner::AgentPlan& a,
@@ -108,6 +123,7 @@ class TeamPlanner {
   std::shared_ptr<spdlog::logger> log_;
   std::unique_ptr<planner::Planner> planner_;
   std::unordered_map<EntityId, EntityId> last_target_;  // brigade -> its first target in the last plan
+  std::unordered_map<EntityId, std::map<int, double>> sent_;  // building -> cycle -> water the plan sent
 };
 
 }  // namespace rcrs::agent

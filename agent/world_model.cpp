@@ -130,6 +130,7 @@ void WorldModel::mark_covered(std::int64_t x, std::int64_t y, int time) {
 
 void WorldModel::apply_sense(int time, const ChangeSet& changes) {
   now_ = time;
+  sprays_.forget_before(time - kSprayMemory);
   table_.apply(changes);
   for (const auto& c : changes.changes) {
     const Entity* e = table_.find(c.id);
@@ -231,6 +232,7 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
     }
     if (const auto p = xy(report.position)) mark_covered(p->first, p->second, report.time);
   }
+  if (known_.count(report.sprayed.building) != 0) sprays_.note(sender, report.time, report.sprayed);
   for (const BuildingSighting& f : report.sightings) {
     const auto it = known_.find(f.building);
     if (it == known_.end() || f.seen_at <= it->second.observed_at) continue;

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "agent/spray_log.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::agent {
@@ -64,6 +65,7 @@ struct TeammateReport {
   int water = 0;                            ///< Its tank.
   bool immobile = false;                    ///< Buried or dead: plan without it.
   std::vector<BuildingSighting> sightings;  ///< Buildings it saw.
+  Spray sprayed;                            ///< What it sprayed at `time` (building 0: nothing).
 };
 
 /// Settings of the knowledge bookkeeping.
@@ -124,6 +126,10 @@ class WorldModel {
   double confidence(EntityId building) const;
   /// The burning buildings with confidence ≥ `min_confidence`, by id.
   std::vector<KnownFire> fires(double min_confidence) const;
+  /// The team's recent sprays as this agent knows them (its own, noted by the agent, and reported ones).
+  const SprayLog& sprays() const { return sprays_; }
+  /// Notes this agent's own spray of the current cycle.
+  void note_own_spray(Spray spray) { sprays_.note(self_, now_, spray); }
 
  private:
   void mark_covered(std::int64_t x, std::int64_t y, int time);
@@ -141,6 +147,8 @@ class WorldModel {
   std::vector<EntityId> stations_;
   std::unordered_map<EntityId, BuildingKnowledge> known_;
   std::unordered_map<EntityId, BrigadeKnowledge> brigade_known_;
+  SprayLog sprays_;
+  static constexpr int kSprayMemory = 20;  // cycles of sprays kept
   std::unordered_map<EntityId, double> cover_;  // roads with known blockades -> covered share
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;

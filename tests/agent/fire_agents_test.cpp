@@ -330,6 +330,74 @@ TEST(TeamPlanner, WaterNeedGrowsWithAreaAndTemperatureAndHopelessFiresAreLeftAlo
   EXPECT_TRUE(st.is_burning(graph->index_of(101)));
 }
 
+TEST(TeamPlanner, AFireTheSentWaterCoversIsPresumedOutUntilSeenBurningAgain) {
+  // Brigade 301 stands 15 m from building 101 (100 m² at 100 degrees: one spray of 3000 puts it out).
+  auto entities = chain_world(2, /*refuge=*/false, true, 15000);
+  WorldModel w(301, entities);
+  ChangeSet cs;
+  cs.changes = {see_building(101, 1)};
+  w.apply_sense(3, cs);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  TeamPlanner tp(graph, s, FireRules{});
+  const auto deadline = [] { return planner::Deadline::in(std::chrono::milliseconds(50)); };
+  const TeamPlan p3 = tp.plan(w, {301, 302}, deadline());
+  ASSERT_EQ(p3.target_of(301), 101);  // both brigades stand within 50 m: each spray is booked
+  EXPECT_EQ(p3.fires, 1);
+  const double booked = 3000.0 * ((p3.target_of(302) == 101) ? 2 : 1);
+  EXPECT_DOUBLE_EQ(tp.water_sent(101, 3, 4), booked);
+  EXPECT_DOUBLE_EQ(tp.water_sent(101, 4, 5), 0.0);
+  // Replanning in the same cycle books afresh instead of adding the same sprays twice, and this cycle's own
+  // sprays (not yet made) do not count against the fire.
+  const TeamPlan again = tp.plan(w, {301, 302}, deadline());
+  EXPECT_EQ(again.target_of(301), 101);
+  EXPECT_DOUBLE_EQ(tp.water_sent(101, 3, 4), booked);
+  // Cycle 4: nobody has seen 101 since the spray; the 3000 sent cover its need, so it is not planned for.
+  w.apply_sense(4, ChangeSet{});
+  ASSERT_EQ(w.fires(0.0).size(), 1u);  // the world model still believes it burns
+  const TeamPlan p4 = tp.plan(w, {301, 302}, deadline());
+  EXPECT_EQ(p4.fires, 0);
+  EXPECT_EQ(p4.fires_presumed_out, 1);
+  EXPECT_EQ(p4.target_of(301), 0);
+  // Cycle 5: seen burning after the water landed: it is planned for again, with its whole need.
+  w.apply_sense(5, cs);
+  const TeamPlan p5 = tp.plan(w, {301, 302}, deadline());
+  EXPECT_EQ(p5.fires, 1);
+  EXPECT_EQ(p5.fires_presumed_out, 0);
+  EXPECT_EQ(p5.target_of(301), 101);
+}
+
+TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
+  // Building 106: 600 m² at 100 degrees needs 10800; one spray of 3000 from 302 does not cover it.
+  auto entities = chain_world(2, /*refuge=*/true, true, 15000);
+  entities.back().set(urn::prop::kPosition, EntityId{6});  // 302 on road 6, 15 m from 106
+  entities.back().set(urn::prop::kX, 100000);
+  WorldModel w(301, entities);
+  ChangeSet cs;
+  cs.changes = {see_building(106, 1)};
+  w.apply_sense(3, cs);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  TeamPlanner tp(graph, s, FireRules{});
+  std::vector<EntityId> order;
+  int left = 0;
+  const double full = tp.build_state(w, {301, 302}, order, left).need(graph->index_of(106));
+  const TeamPlan p3 = tp.plan(w, {301, 302}, planner::Deadline::in(std::chrono::milliseconds(50)));
+  ASSERT_EQ(p3.target_of(302), 106);
+  const double sent = tp.water_sent(106, 3, 4);
+  EXPECT_GE(sent, 3000.0);
+  EXPECT_LT(sent, full);
+  w.apply_sense(4, ChangeSet{});
+  int presumed = 0;
+  const planner::State st = tp.build_state(w, {301, 302}, order, left, nullptr, &presumed);
+  EXPECT_EQ(presumed, 0);
+  ASSERT_TRUE(st.is_burning(graph->index_of(106)));
+  KnownFire f = w.fires(0.0).front();
+  EXPECT_NEAR(st.need(graph->index_of(106)), tp.water_need(w, f) - sent, 1e-6);
+}
+
 TEST(TeamPlanner, BuriedBrigadesDropOutOfThePlan) {
   auto entities = chain_world(3, true, true, 15000);
   WorldModel w(301, entities);

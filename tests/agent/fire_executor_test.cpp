@@ -156,6 +156,35 @@ TEST(FireExecutor, AFireInRangeIsSprayedBeforeWalkingToTheTarget) {
   EXPECT_EQ(a.kind, FireAction::Kind::kMove);
 }
 
+TEST(FireExecutor, AFireSprayedSinceItWasLastSeenWaitsForAFreshSighting) {
+  for (const bool sprayed : {false, true}) {
+    SCOPED_TRACE(sprayed ? "sprayed at cycle 3" : "not sprayed");
+    Fixture f(false);
+    FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
+    ChangeSet cs;
+    cs.changes = {see_self(301, 1, 0, 0, 15000), see_building(102, 1)};
+    f.world.apply_sense(3, cs);
+    if (sprayed) f.world.note_own_spray(Spray{102, 3000});
+    // Cycle 4: 102 was seen burning a cycle ago. Unsprayed since, it gets water; sprayed since, it may be
+    // out already, so no blind water.
+    f.place(1, 0, 0, sprayed ? 12000 : 15000, 4);
+    auto a = ex.act(f.world, 0, 0, {102});
+    if (!sprayed) {
+      ASSERT_EQ(a.kind, FireAction::Kind::kExtinguish);
+      EXPECT_EQ(a.target, 102);
+      EXPECT_EQ(a.why, "extinguish in range");
+      continue;
+    }
+    EXPECT_NE(a.kind, FireAction::Kind::kExtinguish);
+    // Seen burning again: water again.
+    cs.changes = {see_self(301, 1, 0, 0, 12000), see_building(102, 1)};
+    f.world.apply_sense(5, cs);
+    a = ex.act(f.world, 0, 0, {102});
+    ASSERT_EQ(a.kind, FireAction::Kind::kExtinguish);
+    EXPECT_EQ(a.target, 102);
+  }
+}
+
 TEST(FireExecutor, ABuriedBrigadeRests) {
   Fixture f;
   FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});

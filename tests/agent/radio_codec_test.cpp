@@ -124,5 +124,31 @@ TEST(RadioCodec, ReportsCarryTemperatureAndTheImmobileFlag) {
   EXPECT_FALSE(std::get<ReportMessage>(*codec.decode(codec.encode(r, 100))).immobile);
 }
 
+TEST(RadioCodec, ReportsCarryTheSendersSprayOfTheCycle) {
+  const RadioCodec codec(table_of(testing::chain_world(3)));
+  ReportMessage r{7, 2, 9000, {{103, 1, 0, 240}}, false, 105, 3050};
+  const Bytes b = codec.encode(r, 100);
+  const auto got = codec.decode(b);
+  ASSERT_TRUE(got.has_value());
+  const auto& m = std::get<ReportMessage>(*got);
+  EXPECT_EQ(m.sprayed, 105);
+  EXPECT_EQ(m.sprayed_water, 3000);  // rounded down to 100
+  ASSERT_EQ(m.fires.size(), 1u);
+  EXPECT_EQ(m.fires[0], r.fires[0]);
+  for (std::size_t i = 0; i < b.size() * 8; ++i) {  // the spray is under the CRC too
+    Bytes f = b;
+    f[i / 8] ^= static_cast<std::uint8_t>(1u << (i % 8));
+    EXPECT_FALSE(codec.decode(f).has_value()) << "bit " << i;
+  }
+  // No spray, or a spray onto something that is not a building of the map: not sent, the rest still is.
+  for (const EntityId target : {EntityId{0}, EntityId{3}, EntityId{999}}) {
+    r.sprayed = target;
+    const auto d = codec.decode(codec.encode(r, 100));
+    ASSERT_TRUE(d.has_value()) << target;
+    EXPECT_EQ(std::get<ReportMessage>(*d).sprayed, 0) << target;
+    EXPECT_EQ(std::get<ReportMessage>(*d).sprayed_water, 0) << target;
+  }
+}
+
 }  // namespace
 }  // namespace rcrs::agent

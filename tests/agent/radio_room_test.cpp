@@ -44,6 +44,28 @@ TEST(RadioRoom, ReportAgesBecomeAbsoluteCycles) {
   EXPECT_EQ(r.sightings[1].seen_at, 10);
 }
 
+TEST(RadioRoom, SpraysTravelFromTheSpeakersReportIntoTheListenersSprayLog) {
+  WorldModel speaker(301, chain_world(3));
+  speaker.apply_sense(6, ChangeSet{});
+  EXPECT_EQ(report_of(speaker).sprayed, 0);  // nothing sprayed this cycle
+  speaker.note_own_spray(Spray{104, 3000});
+  const ReportMessage said = report_of(speaker);
+  EXPECT_EQ(said.sprayed, 104);
+  EXPECT_EQ(said.sprayed_water, 3000);
+  WorldModel listener(302, chain_world(3));
+  listener.apply_sense(7, ChangeSet{});
+  listener.apply_teammate(301, to_teammate_report(said), 7);
+  EXPECT_DOUBLE_EQ(listener.sprays().water(104, 6, 7), 3000.0);
+  EXPECT_DOUBLE_EQ(listener.sprays().water(104, 7, 8), 0.0);
+  EXPECT_DOUBLE_EQ(listener.sprays().water(105, 0, 100), 0.0);
+  // Hearing the same report twice counts the spray once.
+  listener.apply_teammate(301, to_teammate_report(said), 7);
+  EXPECT_DOUBLE_EQ(listener.sprays().water(104, 0, 100), 3000.0);
+  // Old sprays are forgotten as the cycles pass.
+  listener.apply_sense(40, ChangeSet{});
+  EXPECT_EQ(listener.sprays().size(), 0u);
+}
+
 TEST(RadioRoom, ReportEntriesPutFreshFiresFirst) {
   WorldModel w(301, chain_world(2));
   ChangeSet a;

@@ -66,6 +66,28 @@ TEST(WorldModel, ReportsMergeOnlyNewerInformation) {
   EXPECT_EQ(w.building(106)->observed_at, -1);
 }
 
+TEST(SprayLog, OneSprayPerBrigadeAndCycleCountedInItsWindow) {
+  SprayLog log;
+  log.note(301, 5, Spray{104, 3000});
+  log.note(302, 5, Spray{104, 2000});
+  log.note(301, 6, Spray{105, 3000});
+  log.note(303, 6, Spray{0, 3000});    // no building: ignored
+  log.note(303, 7, Spray{104, 0});     // no water: ignored
+  EXPECT_EQ(log.size(), 3u);
+  EXPECT_DOUBLE_EQ(log.water(104, 5, 6), 5000.0);
+  EXPECT_DOUBLE_EQ(log.water(104, 6, 100), 0.0);
+  EXPECT_DOUBLE_EQ(log.water(105, 0, 100), 3000.0);
+  log.note(302, 5, Spray{105, 1000});  // the same brigade and cycle again: replaced, not added
+  EXPECT_DOUBLE_EQ(log.water(104, 5, 6), 3000.0);
+  EXPECT_DOUBLE_EQ(log.water(105, 0, 100), 4000.0);
+  ASSERT_TRUE(log.of(302, 5).has_value());
+  EXPECT_EQ(*log.of(302, 5), (Spray{105, 1000}));
+  EXPECT_FALSE(log.of(302, 6).has_value());
+  log.forget_before(6);
+  EXPECT_EQ(log.size(), 1u);
+  EXPECT_DOUBLE_EQ(log.water(105, 0, 100), 3000.0);
+}
+
 TEST(AreaRouter, PathsFollowPassableEdgesAndPreferRoads) {
   EntityTable t;
   for (const auto& e : chain_world(1)) t.insert(e);

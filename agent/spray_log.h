@@ -1,0 +1,41 @@
+#pragma once
+/// @file What water the team has put on which building lately, as one agent knows it: its own sprays and
+/// those its team mates report by radio. A brigade sprays from up to 50 m but sees only 30 m, so the effect of
+/// a spray often goes unseen for a while; the team planner counts this water against a fire's need until
+/// someone sees the fire again (team_planner.h).
+
+#include <map>
+#include <optional>
+#include <utility>
+
+#include "rcrs_protocol/entity.h"
+
+namespace rcrs::agent {
+
+/// One brigade's spray: the building and the water.
+struct Spray {
+  EntityId building = 0;  ///< Building sprayed.
+  int water = 0;          ///< Water sent (RCRS units).
+  bool operator==(const Spray&) const = default;
+};
+
+/// The recent sprays of the team, one per brigade and cycle.
+class SprayLog {
+ public:
+  /// Notes that `brigade` sprayed `water` onto `building` at `cycle` (a later note of the same brigade and
+  /// cycle replaces the earlier one); non-positive water or a zero building is ignored.
+  void note(EntityId brigade, int cycle, Spray spray);
+  /// The water put on `building` in cycles `from` to `to` − 1.
+  double water(EntityId building, int from, int to) const;
+  /// What `brigade` sprayed at `cycle`, if anything is known.
+  std::optional<Spray> of(EntityId brigade, int cycle) const;
+  /// Forgets the sprays of cycles before `cycle`.
+  void forget_before(int cycle);
+  /// Sprays held.
+  std::size_t size() const { return sprays_.size(); }
+
+ private:
+  std::map<std::pair<int, EntityId>, Spray> sprays_;  // (cycle, brigade) -> spray
+};
+
+}  // namespace rcrs::agent
