@@ -123,6 +123,12 @@ const std::vector<ConfigKey>& config_keys() {
       boolean("water.concentrate", "true",
               "with no refuge or hydrant: fund a fire only when brigades not yet spoken for can deliver its need "
               "within water.max-rounds cycles (false: as far as the water goes)"),
+      number("search.scouts", T::kInt, "2", 0, 1000,
+             "early game: brigades that search the parts of the map nobody has seen instead of fighting a known "
+             "fire (fires out of sight grow while unseen)"),
+      number("search.scout-until", T::kInt, "15", 0, 100000, "the last cycle with scouts"),
+      number("search.scout-unseen-share", T::kDouble, "0.2", 0, 1,
+             "scouts go only while at least this share of the buildings has never been seen"),
       boolean("water.presume-out", "true",
               "a fire the water sent since it was last seen covers is not planned for until seen burning again"),
       number("search.view-range", T::kDouble, "30000", 1000, 1e7, "assumed line-of-sight range, mm (§7.3)"),
@@ -207,6 +213,9 @@ AgentSettings ConfigTable::settings() const {
   s.water_max_rounds = get_double("water.max-rounds");
   s.concentrate = get_bool("water.concentrate");
   s.presume_out = get_bool("water.presume-out");
+  s.scouts = get_int("search.scouts");
+  s.scout_until = get_int("search.scout-until");
+  s.scout_unseen_share = get_double("search.scout-unseen-share");
   s.los_range_mm = get_double("search.view-range");
   s.search_spread_mm = get_double("search.spread");
   s.range_margin = get_double("move.range-margin");

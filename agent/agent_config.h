@@ -61,6 +61,9 @@ struct AgentSettings {
   double water_max_rounds = 2;           ///< water.max-rounds: deliverable within this many cycles.
   bool concentrate = true;               ///< water.concentrate: fund fires free brigades can put out in time.
   bool presume_out = true;               ///< water.presume-out: water sent since a sighting counts.
+  int scouts = 2;                        ///< search.scouts: early-game brigades that look where nobody has.
+  int scout_until = 15;                  ///< search.scout-until: the last cycle with scouts.
+  double scout_unseen_share = 0.2;       ///< search.scout-unseen-share: scouts while this much is unseen.
   double los_range_mm = 30000;           ///< search.view-range: assumed line-of-sight range (mm).
   double search_spread_mm = 60000;       ///< search.spread: brigades' search goals at least this apart.
   double range_margin = 0.9;             ///< move.range-margin: approach to this share of max-distance.

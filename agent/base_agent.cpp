@@ -128,6 +128,9 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.water_max_rounds = s.water_max_rounds;
   ps.concentrate = s.concentrate;
   ps.presume_out = s.presume_out;
+  ps.scouts = s.scouts;
+  ps.scout_until = s.scout_until;
+  ps.scout_unseen_share = s.scout_unseen_share;
   ps.confidence_min = s.confidence_min;
   ps.timesteps = s.timesteps;
   setup.planner = std::make_unique<TeamPlanner>(setup.map->graph, ps, setup.rules);

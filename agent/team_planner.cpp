@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "planner/registry.h"
 #include "rcrs_protocol/logging.h"
@@ -80,6 +81,51 @@ double TeamPlanner::water_sent(EntityId building, int from, int to) const {
   double sum = 0;
   for (auto c = it->second.lower_bound(from); c != it->second.end() && c->first < to; ++c) sum += c->second;
   return sum;
+}
+
+namespace {
+
+/// Where a brigade is as `world` knows it (its own position for the agent itself), and its water.
+std::optional<std::pair<std::int64_t, std::int64_t>> brigade_xy(const WorldModel& world, EntityId fb) {
+  if (fb == world.self()) return world.xy(fb);
+  const BrigadeKnowledge* k = world.brigade(fb);
+  return k != nullptr && k->position != 0 ? world.xy(k->position) : std::nullopt;
+}
+
+}  // namespace
+
+void TeamPlanner::choose_scouts(const WorldModel& world, const std::vector<EntityId>& order,
+                                TeamPlan& plan) const {
+  if (settings_.scouts <= 0 || world.now() > settings_.scout_until || order.size() < 2) return;
+  std::vector<std::pair<std::int64_t, std::int64_t>> unseen;
+  for (const EntityId b : world.buildings()) {
+    const BuildingKnowledge* k = world.building(b);
+    if (k == nullptr || k->covered_at >= 0 || k->observed_at >= 0) continue;
+    if (const auto p = world.xy(b)) unseen.push_back(*p);
+  }
+  if (world.buildings().empty() ||
+      static_cast<double>(unseen.size()) < settings_.scout_unseen_share * static_cast<double>(world.buildings().size())) {
+    return;
+  }
+  std::vector<std::pair<double, EntityId>> near;  // (distance² to the nearest unseen building, brigade)
+  for (const EntityId fb : order) {
+    const auto xy = brigade_xy(world, fb);
+    if (!xy) continue;
+    const EntityId target = plan.target_of(fb);
+    if (target != 0 && in_extinguish_range(world, *xy, target, rules_.max_distance)) continue;  // sprays now
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& u : unseen) {
+      const double dx = static_cast<double>(u.first - xy->first), dy = static_cast<double>(u.second - xy->second);
+      best = std::min(best, dx * dx + dy * dy);
+    }
+    near.emplace_back(best, fb);
+  }
+  std::sort(near.begin(), near.end());
+  const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(settings_.scouts), near.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    plan.targets[near[i].second].clear();
+    ++plan.scouts;
+  }
 }
 
 void TeamPlanner::book_sprays(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan) {
@@ -260,6 +306,7 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>&
     const EntityId next = graph_->world()->valid(a.next_vertex) ? graph_->id_of(a.next_vertex) : 0;
     out.steps[order[i]] = PlanStep{next, a.cluster, a.fallback};
   }
+  choose_scouts(world, order, out);
   book_sprays(world, order, out);
   return out;
 }

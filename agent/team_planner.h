@@ -42,6 +42,9 @@ struct TeamPlannerSettings {
   int sent_memory = 10;                       ///< Cycles the plan's sprays are remembered for.
   bool concentrate = true;                    ///< Finite water: fund only fires free brigades can put out in time.
   bool presume_out = true;                    ///< Water sent since a fire was seen counts against its need.
+  int scouts = 2;                             ///< Early game: brigades sent to look where nobody has been.
+  int scout_until = 15;                       ///< ... up to this cycle,
+  double scout_unseen_share = 0.2;            ///< ... while at least this share of buildings is unseen.
 };
 
 /// The planner's own word on one brigade, beyond its targets (planner::AgentPlan as kernel ids).
@@ -62,6 +65,7 @@ struct TeamPlan {
   int fires_left_for_water = 0;  ///< Known fires left out because the finite water cannot cover them.
   int fires_hopeless = 0;        ///< Known fires left out because the team cannot deliver their need in time.
   int fires_presumed_out = 0;    ///< Known fires left out because the water sent since they were seen covers them.
+  int scouts = 0;                ///< Brigades sent to search unseen parts of the map instead of a fire.
   /// The brigade's first target, or 0.
   EntityId target_of(EntityId brigade) const;
 };
@@ -110,6 +114,9 @@ class TeamPlanner {
                            std::vector<EntityId>& order) const;
   std::vector<Candidate> candidates(const WorldModel& world, bool finite, const TeamWater& water,
                                     int* hopeless, int* presumed_out) const;
+  /// Early game, much of the map unseen: the `scouts` brigades nearest to unseen buildings (and not about
+  /// to spray) drop their targets and search, so that fires burning out of sight are found while still young.
+  void choose_scouts(const WorldModel& world, const std::vector<EntityId>& order, TeamPlan& plan) const;
   /// Books the water of every brigade whose first target is within its reach this cycle.
   void book_sprays(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan);
   std::vector<Candidate> fundable(std::vector<Candidate> fires, const TeamWater& water,

@@ -398,6 +398,47 @@ TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   EXPECT_NEAR(st.need(graph->index_of(106)), tp.water_need(w, f) - sent, 1e-6);
 }
 
+TEST(TeamPlanner, EarlyScoutsSearchWhereNobodyHasLooked) {
+  // 301 and 302 stand within 50 m of the fire at 101 (they spray); 303 stands on road 5, 81 m away and 15 m
+  // from building 105, which nobody has seen.
+  auto entities = chain_world(3, /*refuge=*/false, true, 15000);
+  entities.back().set(urn::prop::kPosition, EntityId{5});
+  entities.back().set(urn::prop::kX, 80000);
+  WorldModel w(301, entities);
+  ChangeSet cs;
+  cs.changes = {see_building(101, 1)};
+  w.apply_sense(3, cs);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  const auto deadline = [] { return planner::Deadline::in(std::chrono::milliseconds(50)); };
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  s.scouts = 1;
+  s.scout_until = 10;
+  TeamPlanner tp(graph, s, FireRules{});
+  const TeamPlan p = tp.plan(w, {301, 302, 303}, deadline());
+  EXPECT_EQ(p.scouts, 1);
+  EXPECT_EQ(p.target_of(301), 101);  // in range of its fire: it sprays, it does not scout
+  EXPECT_EQ(p.target_of(302), 101);
+  ASSERT_EQ(p.targets.count(303), 1u);
+  EXPECT_TRUE(p.targets.at(303).empty());
+  // No scouts when switched off, after scout_until, or once (nearly) every building has been seen.
+  s.scouts = 0;
+  EXPECT_EQ(TeamPlanner(graph, s, FireRules{}).plan(w, {301, 302, 303}, deadline()).scouts, 0);
+  s.scouts = 1;
+  WorldModel late(301, entities);
+  late.apply_sense(11, cs);
+  EXPECT_EQ(TeamPlanner(graph, s, FireRules{}).plan(late, {301, 302, 303}, deadline()).scouts, 0);
+  ChangeSet all = cs;
+  for (const EntityId b : w.buildings()) {
+    if (b != 101) all.changes.push_back(see_building(b, 0));
+  }
+  WorldModel seen(301, entities);
+  seen.apply_sense(3, all);
+  const TeamPlan q = TeamPlanner(graph, s, FireRules{}).plan(seen, {301, 302, 303}, deadline());
+  EXPECT_EQ(q.scouts, 0);
+  EXPECT_EQ(q.target_of(301), 101);
+}
+
 TEST(TeamPlanner, BuriedBrigadesDropOutOfThePlan) {
   auto entities = chain_world(3, true, true, 15000);
   WorldModel w(301, entities);
