@@ -129,6 +129,9 @@ const std::vector<ConfigKey>& config_keys() {
       number("search.scout-until", T::kInt, "15", 0, 100000, "the last cycle with scouts"),
       number("search.scout-unseen-share", T::kDouble, "0.2", 0, 1,
              "scouts go only while at least this share of the buildings has never been seen"),
+      boolean("water.hold-thin", "true",
+              "a brigade in range of its fire waits while the crew in range this cycle delivers less than the "
+              "fire's need over water.max-rounds cycles (such water only slows the fire)"),
       boolean("water.presume-out", "true",
               "a fire the water sent since it was last seen covers is not planned for until seen burning again"),
       number("search.view-range", T::kDouble, "30000", 1000, 1e7, "assumed line-of-sight range, mm (§7.3)"),
@@ -213,6 +216,7 @@ AgentSettings ConfigTable::settings() const {
   s.water_max_rounds = get_double("water.max-rounds");
   s.concentrate = get_bool("water.concentrate");
   s.presume_out = get_bool("water.presume-out");
+  s.hold_thin = get_bool("water.hold-thin");
   s.scouts = get_int("search.scouts");
   s.scout_until = get_int("search.scout-until");
   s.scout_unseen_share = get_double("search.scout-unseen-share");

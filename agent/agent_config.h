@@ -61,6 +61,7 @@ struct AgentSettings {
   double water_max_rounds = 2;           ///< water.max-rounds: deliverable within this many cycles.
   bool concentrate = true;               ///< water.concentrate: fund fires free brigades can put out in time.
   bool presume_out = true;               ///< water.presume-out: water sent since a sighting counts.
+  bool hold_thin = true;                 ///< water.hold-thin: wait for the crew instead of thin water.
   int scouts = 2;                        ///< search.scouts: early-game brigades that look where nobody has.
   int scout_until = 15;                  ///< search.scout-until: the last cycle with scouts.
   double scout_unseen_share = 0.2;       ///< search.scout-unseen-share: scouts while this much is unseen.

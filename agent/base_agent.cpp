@@ -128,6 +128,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.water_max_rounds = s.water_max_rounds;
   ps.concentrate = s.concentrate;
   ps.presume_out = s.presume_out;
+  ps.hold_thin = s.hold_thin;
   ps.scouts = s.scouts;
   ps.scout_until = s.scout_until;
   ps.scout_unseen_share = s.scout_unseen_share;

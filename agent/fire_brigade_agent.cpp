@@ -71,7 +71,7 @@ FireAction FireBrigadeAgent::pursue(const TargetChoice& c) {
     std::sort(searchers.begin(), searchers.end());
     goal = search_.goal_for_self(world(), searchers);
   }
-  return executor_->act(world(), c.target, goal, c.planned_fires());
+  return executor_->act(world(), c.target, goal, c.planned_fires(), c.held);
 }
 
 Message FireBrigadeAgent::decide() {

@@ -80,7 +80,7 @@ double FireExecutor::penalty(const WorldModel& world, EntityId area) const {
 }
 
 EntityId FireExecutor::fire_in_range(const WorldModel& world, std::pair<std::int64_t, std::int64_t> xy,
-                                     const std::vector<EntityId>* only) const {
+                                     const std::vector<EntityId>* only, const std::vector<EntityId>* held) const {
   // The cheapest fire to put out first: lowest fieryness, then smallest total area; fresh knowledge only.
   EntityId best = 0;
   std::pair<int, int> best_key{1 << 30, 1 << 30};
@@ -88,6 +88,7 @@ EntityId FireExecutor::fire_in_range(const WorldModel& world, std::pair<std::int
     if (f.age > 1 || !in_extinguish_range(world, xy, f.building, rules_.max_distance)) continue;
     // Seen a cycle ago and sprayed since: it may well be out already; only a fresh sighting earns water.
     if (f.age > 0 && world.sprays().water(f.building, world.now() - f.age, world.now()) > 0) continue;
+    if (held != nullptr && std::binary_search(held->begin(), held->end(), f.building)) continue;
     if (only != nullptr && !only->empty() && std::find(only->begin(), only->end(), f.building) == only->end()) {
       continue;
     }
@@ -155,7 +156,7 @@ std::optional<FireAction> FireExecutor::search(const WorldModel& world, const He
 }
 
 FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId search_goal,
-                             const std::vector<EntityId>& planned) {
+                             const std::vector<EntityId>& planned, const std::vector<EntityId>& held) {
   FireAction rest;
   const Entity* me = world.entity(world.self());
   const auto xy = world.xy(world.self());
@@ -177,11 +178,16 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
   const bool target_ok = t != nullptr && urn::is_building_type(t->urn()) && world.xy(target).has_value();
   // A target in range gets water whenever there is some, even while refilling (refill happens whatever the
   // action, §10.3, and the last water in the tank is best spent before the trip).
-  if (target_ok && h.shot > 0 && in_extinguish_range(world, h.xy, target, rules_.max_distance)) {
+  const bool in_range = target_ok && h.shot > 0 && in_extinguish_range(world, h.xy, target, rules_.max_distance);
+  if (in_range && !std::binary_search(held.begin(), held.end(), target)) {
     return spray(target, h.shot, refilling_ ? "extinguish (then refill)" : "extinguish");
   }
+  if (in_range) {  // held: water now would only slow the fire; wait in range for the rest of the crew
+    rest.why = "hold (crew assembling)";
+    return rest;
+  }
   if (h.shot > 0 && !refilling_) {  // (a target in range was sprayed above)
-    if (const EntityId near = fire_in_range(world, h.xy, &planned); near != 0) {
+    if (const EntityId near = fire_in_range(world, h.xy, &planned, &held); near != 0) {
       return spray(near, h.shot, "extinguish in range");
     }
   }

@@ -62,9 +62,10 @@ class FireExecutor {
   /// `search_goal` a building to go and look at when there is no target (0 = none).
   /// `planned` are the fires the team's plan covers: when the target is out of range, a planned fire within
   /// range is sprayed first (every fire in range when `planned` is empty), as a brigade that walks past a
-  /// fire it could put out loses the step it walks.
+  /// fire it could put out loses the step it walks. `held` are fires the plan holds this cycle (their crew
+  /// in range is too thin to beat their growth): a brigade in range of a held target waits for the others.
   FireAction act(const WorldModel& world, EntityId target, EntityId search_goal,
-                 const std::vector<EntityId>& planned = {});
+                 const std::vector<EntityId>& planned = {}, const std::vector<EntityId>& held = {});
   /// True while the brigade is on its way to, or resting at, a water source.
   bool refilling() const { return refilling_; }
   /// Moves in a row that made no progress (blockades, §traffic3 gives no error).
@@ -94,7 +95,8 @@ class FireExecutor {
   void note_progress(EntityId pos, std::pair<std::int64_t, std::int64_t> xy, int now);
   double penalty(const WorldModel& world, EntityId area) const;
   EntityId fire_in_range(const WorldModel& world, std::pair<std::int64_t, std::int64_t> xy,
-                         const std::vector<EntityId>* only = nullptr) const;
+                         const std::vector<EntityId>* only = nullptr,
+                         const std::vector<EntityId>* held = nullptr) const;
 
   const AreaRouter* router_;
   FireRules rules_;

@@ -23,6 +23,7 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
     if (list.empty()) c.searchers.push_back(fb);
   }
   if (const auto it = p.steps.find(world.self()); it != p.steps.end()) c.own_step = it->second;
+  c.held = p.held;
   if (p.status == planner::PlannerStatus::kInvalidInput) c.warning = p.message;
 }
 
@@ -33,6 +34,7 @@ bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a,
   c.targets.clear();
   c.searchers.clear();
   c.own_step.reset();
+  c.held.clear();
   c.target = mine->target;
   // The station's picture is older than ours: drop a target we have since seen out.
   const BuildingKnowledge* k = c.target != 0 ? world.building(c.target) : nullptr;

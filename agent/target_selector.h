@@ -37,6 +37,7 @@ struct TargetChoice {
       targets;                       ///< Brigade → ordered targets of the plan or assignment.
   std::optional<PlanStep> own_step;  ///< This brigade's entry of the own plan, when it ran and covered it.
   std::string warning;               ///< The planner's message when its input was invalid.
+  std::vector<EntityId> held;        ///< Fires the own plan holds this cycle (crew in range too thin), ascending.
   /// Every fire of `targets`, ascending, without repeats.
   std::vector<EntityId> planned_fires() const;
 };

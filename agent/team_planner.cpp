@@ -128,6 +128,38 @@ void TeamPlanner::choose_scouts(const WorldModel& world, const std::vector<Entit
   }
 }
 
+std::unordered_map<EntityId, double> TeamPlanner::crews_in_range(const WorldModel& world,
+                                                                 const std::vector<EntityId>& order,
+                                                                 const TeamPlan& plan) const {
+  std::unordered_map<EntityId, double> crew;
+  for (const EntityId fb : order) {
+    const EntityId target = plan.target_of(fb);
+    if (target == 0) continue;
+    const BrigadeKnowledge* k = world.brigade(fb);
+    int water = k != nullptr ? k->water : 0;
+    if (fb == world.self()) {
+      if (const Entity* me = world.entity(fb)) water = me->water().value_or(water);
+    }
+    const auto xy = brigade_xy(world, fb);
+    if (!xy || water <= 0 || !in_extinguish_range(world, *xy, target, rules_.max_distance)) continue;
+    crew[target] += std::min(water, rules_.max_sum);
+  }
+  return crew;
+}
+
+void TeamPlanner::hold_thin_attacks(const WorldModel& world, const std::vector<EntityId>& order,
+                                    const planner::State& state, TeamPlan& plan) const {
+  plan.held.clear();
+  if (!settings_.hold_thin) return;
+  for (const auto& [fire, water] : crews_in_range(world, order, plan)) {
+    const int v = graph_->index_of(fire);
+    if (v < 0 || !state.is_burning(v)) continue;
+    const double need = state.need(v);
+    if (water < std::min(need, need / std::max(1.0, settings_.water_max_rounds))) plan.held.push_back(fire);
+  }
+  std::sort(plan.held.begin(), plan.held.end());
+}
+
 void TeamPlanner::book_sprays(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan) {
   const int now = world.now();
   for (auto it = sent_.begin(); it != sent_.end();) {
@@ -136,21 +168,8 @@ void TeamPlanner::book_sprays(const WorldModel& world, const std::vector<EntityI
     cycles.erase(now);                                                              // a replan books afresh
     it = cycles.empty() ? sent_.erase(it) : std::next(it);
   }
-  for (const EntityId fb : order) {
-    const EntityId target = plan.target_of(fb);
-    if (target == 0) continue;
-    const BrigadeKnowledge* k = world.brigade(fb);
-    EntityId pos = k != nullptr ? k->position : 0;
-    int water = k != nullptr ? k->water : 0;
-    std::optional<std::pair<std::int64_t, std::int64_t>> xy;
-    if (fb == world.self()) {
-      xy = world.xy(fb);
-      if (const Entity* me = world.entity(fb)) water = me->water().value_or(water);
-    } else if (pos != 0) {
-      xy = world.xy(pos);
-    }
-    if (!xy || water <= 0 || !in_extinguish_range(world, *xy, target, rules_.max_distance)) continue;
-    sent_[target][now] += std::min(water, rules_.max_sum);
+  for (const auto& [fire, water] : crews_in_range(world, order, plan)) {
+    if (!std::binary_search(plan.held.begin(), plan.held.end(), fire)) sent_[fire][now] += water;
   }
 }
 
@@ -307,6 +326,7 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>&
     out.steps[order[i]] = PlanStep{next, a.cluster, a.fallback};
   }
   choose_scouts(world, order, out);
+  hold_thin_attacks(world, order, state, out);
   book_sprays(world, order, out);
   return out;
 }

@@ -43,6 +43,7 @@ struct TeamPlannerSettings {
   bool concentrate = true;                    ///< Finite water: fund only fires free brigades can put out in time.
   bool presume_out = true;                    ///< Water sent since a fire was seen counts against its need.
   int scouts = 2;                             ///< Early game: brigades sent to look where nobody has been.
+  bool hold_thin = true;                      ///< Hold a fire while its crew in range is too thin to matter.
   int scout_until = 15;                       ///< ... up to this cycle,
   double scout_unseen_share = 0.2;            ///< ... while at least this share of buildings is unseen.
 };
@@ -66,6 +67,9 @@ struct TeamPlan {
   int fires_hopeless = 0;        ///< Known fires left out because the team cannot deliver their need in time.
   int fires_presumed_out = 0;    ///< Known fires left out because the water sent since they were seen covers them.
   int scouts = 0;                ///< Brigades sent to search unseen parts of the map instead of a fire.
+  /// Fires held this cycle, ascending: the water their crew in range can deliver now is below both their need
+  /// and their need over `water_max_rounds` cycles, so it would only slow them; the crew waits for the rest.
+  std::vector<EntityId> held;
   /// The brigade's first target, or 0.
   EntityId target_of(EntityId brigade) const;
 };
@@ -117,7 +121,13 @@ class TeamPlanner {
   /// Early game, much of the map unseen: the `scouts` brigades nearest to unseen buildings (and not about
   /// to spray) drop their targets and search, so that fires burning out of sight are found while still young.
   void choose_scouts(const WorldModel& world, const std::vector<EntityId>& order, TeamPlan& plan) const;
-  /// Books the water of every brigade whose first target is within its reach this cycle.
+  /// The water each fire's crew within reach can deliver this cycle (brigade → first target in range).
+  std::unordered_map<EntityId, double> crews_in_range(const WorldModel& world, const std::vector<EntityId>& order,
+                                                      const TeamPlan& plan) const;
+  /// Marks the fires whose crew in range is too thin (TeamPlan::held).
+  void hold_thin_attacks(const WorldModel& world, const std::vector<EntityId>& order,
+                         const planner::State& state, TeamPlan& plan) const;
+  /// Books the water of every brigade whose first target is within its reach this cycle and not held.
   void book_sprays(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan);
   std::vector<Candidate> fundable(std::vector<Candidate> fires, const TeamWater& water,
                                   int& left_for_water) const;

@@ -380,6 +380,7 @@ TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
   TeamPlannerSettings s;
   s.planner = "greedy";
+  s.hold_thin = false;  // (one brigade's 3000 a cycle is a thin attack on it: see the next test)
   TeamPlanner tp(graph, s, FireRules{});
   std::vector<EntityId> order;
   int left = 0;
@@ -396,6 +397,36 @@ TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   ASSERT_TRUE(st.is_burning(graph->index_of(106)));
   KnownFire f = w.fires(0.0).front();
   EXPECT_NEAR(st.need(graph->index_of(106)), tp.water_need(w, f) - sent, 1e-6);
+}
+
+TEST(TeamPlanner, AThinAttackOnABigFireWaitsForItsCrew) {
+  // Building 106: 600 m² at 100 degrees needs 10800, i.e. 5400 a cycle over water.max-rounds = 2 cycles.
+  for (const int in_range : {1, 2}) {
+    SCOPED_TRACE(std::to_string(in_range) + " brigade(s) within reach");
+    auto entities = chain_world(2, /*refuge=*/true, true, 15000);
+    for (int i = 0; i < in_range; ++i) {  // the last `in_range` brigades stand on road 6, 15 m from 106
+      Entity& fb = entities[entities.size() - 1 - static_cast<std::size_t>(i)];
+      fb.set(urn::prop::kPosition, EntityId{6});
+      fb.set(urn::prop::kX, 100000);
+    }
+    WorldModel w(301, entities);
+    ChangeSet cs;
+    cs.changes = {see_building(106, 1)};
+    w.apply_sense(3, cs);
+    auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+    TeamPlannerSettings s;
+    s.planner = "greedy";
+    TeamPlanner tp(graph, s, FireRules{});
+    const TeamPlan p = tp.plan(w, {301, 302}, planner::Deadline::in(std::chrono::milliseconds(50)));
+    ASSERT_EQ(p.target_of(302), 106);
+    if (in_range == 1) {  // 3000 now would only slow it: held, and no water booked
+      EXPECT_EQ(p.held, (std::vector<EntityId>{106}));
+      EXPECT_DOUBLE_EQ(tp.water_sent(106, 3, 4), 0.0);
+    } else {  // 6000 ≥ 5400: the crew sprays
+      EXPECT_TRUE(p.held.empty());
+      EXPECT_DOUBLE_EQ(tp.water_sent(106, 3, 4), 6000.0);
+    }
+  }
 }
 
 TEST(TeamPlanner, EarlyScoutsSearchWhereNobodyHasLooked) {

@@ -185,6 +185,22 @@ TEST(FireExecutor, AFireSprayedSinceItWasLastSeenWaitsForAFreshSighting) {
   }
 }
 
+TEST(FireExecutor, AHeldTargetInRangeWaitsAndIsNotSprayedInPassing) {
+  Fixture f(false);
+  FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
+  ChangeSet cs;
+  cs.changes = {see_self(301, 1, 0, 0, 15000), see_building(102, 1)};
+  f.world.apply_sense(3, cs);
+  auto a = ex.act(f.world, 102, 0, {102}, {102});  // target in range, held: wait
+  EXPECT_EQ(a.kind, FireAction::Kind::kRest);
+  EXPECT_EQ(a.why, "hold (crew assembling)");
+  a = ex.act(f.world, 105, 0, {102, 105}, {102});  // on the way to 105: the held 102 is not sprayed in passing
+  EXPECT_NE(a.kind, FireAction::Kind::kExtinguish);
+  a = ex.act(f.world, 102, 0, {102}, {});  // not held: water
+  ASSERT_EQ(a.kind, FireAction::Kind::kExtinguish);
+  EXPECT_EQ(a.target, 102);
+}
+
 TEST(FireExecutor, ABuriedBrigadeRests) {
   Fixture f;
   FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
