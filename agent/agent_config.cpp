@@ -130,8 +130,8 @@ const std::vector<ConfigKey>& config_keys() {
       number("search.scout-unseen-share", T::kDouble, "0.2", 0, 1,
              "scouts go only while at least this share of the buildings has never been seen"),
       boolean("water.hold-thin", "true",
-              "a brigade in range of its fire waits while the crew in range this cycle delivers less than the "
-              "fire's need over water.max-rounds cycles (such water only slows the fire)"),
+              "a brigade in range of its fire waits while the crew in range this cycle delivers less than both "
+              "the fire's need and 1.5 times what it gains in a cycle (such water only slows the fire)"),
       boolean("water.presume-out", "true",
               "a fire the water sent since it was last seen covers is not planned for until seen burning again"),
       number("search.view-range", T::kDouble, "30000", 1000, 1e7, "assumed line-of-sight range, mm (§7.3)"),

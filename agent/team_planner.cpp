@@ -154,8 +154,12 @@ void TeamPlanner::hold_thin_attacks(const WorldModel& world, const std::vector<E
   for (const auto& [fire, water] : crews_in_range(world, order, plan)) {
     const int v = graph_->index_of(fire);
     if (v < 0 || !state.is_burning(v)) continue;
-    const double need = state.need(v);
-    if (water < std::min(need, need / std::max(1.0, settings_.water_max_rounds))) plan.held.push_back(fire);
+    // What the fire gains per cycle (the need's growth at water.heat-rate degrees a cycle), with a margin:
+    // water below it only slows the fire; water that covers the whole need puts it out now.
+    const Entity* e = world.entity(fire);
+    const double area = std::max(10.0, e != nullptr ? e->total_area().value_or(e->ground_area().value_or(100)) : 100.0);
+    const double growth = settings_.water_per_m2_degree * area * settings_.water_heat_rate;
+    if (water < std::min(state.need(v), settings_.hold_margin * growth)) plan.held.push_back(fire);
   }
   std::sort(plan.held.begin(), plan.held.end());
 }

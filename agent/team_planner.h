@@ -44,6 +44,7 @@ struct TeamPlannerSettings {
   bool presume_out = true;                    ///< Water sent since a fire was seen counts against its need.
   int scouts = 2;                             ///< Early game: brigades sent to look where nobody has been.
   bool hold_thin = true;                      ///< Hold a fire while its crew in range is too thin to matter.
+  double hold_margin = 1.5;                   ///< ... i.e. delivers less than this times the fire's growth.
   int scout_until = 15;                       ///< ... up to this cycle,
   double scout_unseen_share = 0.2;            ///< ... while at least this share of buildings is unseen.
 };
@@ -68,7 +69,7 @@ struct TeamPlan {
   int fires_presumed_out = 0;    ///< Known fires left out because the water sent since they were seen covers them.
   int scouts = 0;                ///< Brigades sent to search unseen parts of the map instead of a fire.
   /// Fires held this cycle, ascending: the water their crew in range can deliver now is below both their need
-  /// and their need over `water_max_rounds` cycles, so it would only slow them; the crew waits for the rest.
+  /// and `hold_margin` times what they gain in a cycle, so it would only slow them; the crew waits for the rest.
   std::vector<EntityId> held;
   /// The brigade's first target, or 0.
   EntityId target_of(EntityId brigade) const;

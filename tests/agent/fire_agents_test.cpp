@@ -400,7 +400,8 @@ TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
 }
 
 TEST(TeamPlanner, AThinAttackOnABigFireWaitsForItsCrew) {
-  // Building 106: 600 m² at 100 degrees needs 10800, i.e. 5400 a cycle over water.max-rounds = 2 cycles.
+  // Building 106: 600 m² at 100 degrees needs 10800 and gains 0.18 x 600 x 25 = 2700 a cycle; with a margin of
+  // 1.5 a crew must bring 4050 a cycle.
   for (const int in_range : {1, 2}) {
     SCOPED_TRACE(std::to_string(in_range) + " brigade(s) within reach");
     auto entities = chain_world(2, /*refuge=*/true, true, 15000);
@@ -422,7 +423,7 @@ TEST(TeamPlanner, AThinAttackOnABigFireWaitsForItsCrew) {
     if (in_range == 1) {  // 3000 now would only slow it: held, and no water booked
       EXPECT_EQ(p.held, (std::vector<EntityId>{106}));
       EXPECT_DOUBLE_EQ(tp.water_sent(106, 3, 4), 0.0);
-    } else {  // 6000 ≥ 5400: the crew sprays
+    } else {  // 6000 ≥ 4050: the crew sprays
       EXPECT_TRUE(p.held.empty());
       EXPECT_DOUBLE_EQ(tp.water_sent(106, 3, 4), 6000.0);
     }
