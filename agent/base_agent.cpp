@@ -248,6 +248,7 @@ void BaseAgent::connected(KAConnectOK& ok) {
 
 void BaseAgent::set_up(KAConnectOK& ok) {
   const AgentSettings& st = context_->settings;
+  const std::size_t shared = context_->initial_world.share(ok.entities);
   world_ = WorldModel(id_, ok.entities,
                       WorldModelSettings{st.report_max_age, st.confidence_half_life, st.los_range_mm});
   // The world model holds its own copy now: free the message's entities before the planning data is built,
@@ -267,8 +268,9 @@ void BaseAgent::set_up(KAConnectOK& ok) {
   if (radio.channel == 0) {
     log_->warn("{}: no radio channel in the kernel config: no reports, no assignments", prefix());
   }
-  log_->debug("{}: {} entities, {} brigades, radio channel {} ({} bytes)", prefix(), entity_count,
-              world_.brigades().size(), radio.channel, radio.bandwidth);
+  log_->debug("{}: {} entities ({} shared with the process's other agents), {} brigades, radio channel {} ({} "
+              "bytes)",
+              prefix(), entity_count, shared, world_.brigades().size(), radio.channel, radio.bandwidth);
   handle_start(ok);
 }
 

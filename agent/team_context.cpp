@@ -6,6 +6,19 @@
 
 namespace rcrs::agent {
 
+std::size_t SharedEntities::share(std::vector<Entity>& entities) {
+  std::size_t shared = 0;
+  for (Entity& e : entities) {
+    const auto [it, added] = kept_.try_emplace(e.id(), e);
+    if (added || it->second.shares_properties_with(e)) continue;
+    if (it->second == e) {
+      e = it->second;  // the copy shares the kept properties; the decoded ones are freed
+      ++shared;
+    }
+  }
+  return shared;
+}
+
 std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double building_penalty,
                                              double near_radius_m) {
   std::vector<EntityId> ids;

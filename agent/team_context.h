@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "agent/agent_config.h"
@@ -44,6 +45,24 @@ class MapCache {
  private:
   std::map<std::uint64_t, std::shared_ptr<const MapData>> cache_;
   std::size_t builds_ = 0;
+};
+
+/// The static world once per process (issue 11): the entities of the first KAConnectOK by id; a later
+/// agent's entity equal to the kept one is replaced by a copy of it, which shares its properties (Entity is
+/// copy-on-write), so the map's geometry (edges, apexes, neighbours) is held once however many agents the
+/// process connects. Sharing is by equal content only: an entity an agent saw differently (its own brigade,
+/// say) stays as its own KAConnectOK gave it, and any later change an agent makes copies the entity for that
+/// agent alone, so no agent reads another's perception.
+class SharedEntities {
+ public:
+  /// Replaces every entity of `entities` that equals the kept one of its id by a copy of that one; keeps
+  /// those of ids not seen before. Returns how many were replaced.
+  std::size_t share(std::vector<Entity>& entities);
+  /// Entities kept.
+  std::size_t size() const { return kept_.size(); }
+
+ private:
+  std::unordered_map<EntityId, Entity> kept_;
 };
 
 /// Splits one cycle's planning budget over the agents of a process that plan in that cycle (they run one
@@ -84,6 +103,7 @@ struct TeamContext {
   AgentSettings settings;                    ///< From config file and flags.
   std::shared_ptr<DecisionLog> decisions;    ///< May be null (no decision log).
   MapCache maps;                             ///< Per-map structures.
+  SharedEntities initial_world;              ///< The KAConnectOK entities, shared when equal.
   CycleBudget budget;                        ///< The planning budget of each cycle.
   int planning_agents = 1;                   ///< Agents of this process that run the planner each cycle.
   std::map<int, double> think_ms_per_cycle;  ///< Sum over this process's agents of cycle handling, ms.

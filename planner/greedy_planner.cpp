@@ -70,6 +70,9 @@ void GreedyAssigner::assign(const State& s, std::span<const int> agents, std::ve
       join_nearest(s, agents[slot], *searches_[slot], nearest[slot], load, plans);
     }
   }
+  if (searches_.size() > kKeptSearches) {
+    searches_.resize(kKeptSearches);  // a big team's searches are made again when needed
+  }
 }
 
 void GreedyAssigner::join_nearest(const State& s, int agent, const IncrementalDijkstra& search, int nearest,

@@ -29,6 +29,11 @@ class GreedyAssigner {
   /// counts agents already heading to v (sized world.size()); it is updated.
   void assign(const State& s, std::span<const int> agents, std::vector<int>& load, bool multi_agent_targets,
               double water_per_agent_step, std::vector<AgentPlan>& plans);
+  /// Shortest-path searches kept between calls (at most kKeptSearches: each is sized to the world, and a
+  /// process of 48 agents, each with its own planner, kept 48 of them per planner, 21 MB on Sakae).
+  std::size_t kept_searches() const { return searches_.size(); }
+  /// The most searches kept between calls.
+  static constexpr std::size_t kKeptSearches = 4;
 
  private:
   // An agent that got no free target joins its nearest burning building (or stays when none is reachable).

@@ -10,7 +10,7 @@ namespace rcrs {
 
 namespace {
 /// Buffers above this size are released after use rather than kept as spare capacity.
-constexpr std::size_t kKeepCapacity = std::size_t{1} << 20;
+constexpr std::size_t kKeepCapacity = std::size_t{64} << 10;
 }  // namespace
 
 std::shared_ptr<Connection> Connection::create(boost::asio::io_context& io, Options options) {

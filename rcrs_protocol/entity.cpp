@@ -6,18 +6,45 @@
 
 namespace rcrs {
 
+namespace {
+const std::vector<Property>& no_properties() {
+  static const std::vector<Property> none;
+  return none;
+}
+}  // namespace
+
+const std::vector<Property>& Entity::properties() const {
+  return properties_ != nullptr ? *properties_ : no_properties();
+}
+
+std::vector<Property>& Entity::own_properties() {
+  if (properties_ == nullptr) {
+    properties_ = std::make_shared<std::vector<Property>>();
+  } else if (properties_.use_count() > 1) {
+    properties_ = std::make_shared<std::vector<Property>>(*properties_);  // copy on write
+  }
+  return *properties_;
+}
+
+bool Entity::operator==(const Entity& other) const {
+  return id_ == other.id_ && urn_ == other.urn_ &&
+         (properties_ == other.properties_ || properties() == other.properties());
+}
+
 void Entity::set(std::int32_t prop_urn, PropertyValue value) {
-  for (auto& p : properties_) {
-    if (p.urn == prop_urn) {
-      p.value = std::move(value);
+  const auto& current = properties();
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    if (current[i].urn == prop_urn) {
+      if (current[i].value == value) return;  // unchanged: a shared list stays shared
+      own_properties()[i].value = std::move(value);
       return;
     }
   }
-  properties_.push_back(Property{prop_urn, std::move(value)});
+  own_properties().push_back(Property{prop_urn, std::move(value)});
 }
 
 const Property* Entity::find(std::int32_t prop_urn) const {
-  for (const auto& p : properties_) {
+  for (const auto& p : properties()) {
     if (p.urn == prop_urn) return &p;
   }
   return nullptr;

@@ -6,6 +6,7 @@
 /// (agent/) fills the same table from GML, so the kernel's view and the file's view can be compared.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -56,6 +57,11 @@ struct Property {
 };
 
 /// An entity: id, type URN and its properties (defined or explicitly undefined).
+///
+/// A value type whose properties are shared copy-on-write: a copy shares the property list with the original
+/// until either is changed (set() copies a shared list first, and a set() that does not change the value
+/// changes nothing), so the agents of one process can share the map's geometry (edges, apexes) of one
+/// KAConnectOK while each keeps its own perception (issue 11). Not for concurrent use of one entity.
 class Entity {
  public:
   Entity() = default;
@@ -76,7 +82,11 @@ class Entity {
   /// True when the property is present and defined.
   bool is_defined(std::int32_t prop_urn) const;
   /// Every property, defined or not, in insertion order.
-  const std::vector<Property>& properties() const { return properties_; }
+  const std::vector<Property>& properties() const;
+  /// True when this entity and `other` share one property list (a copy neither has changed since).
+  bool shares_properties_with(const Entity& other) const {
+    return properties_ != nullptr && properties_ == other.properties_;
+  }
 
   /// An int property, or nullopt when absent, undefined or not an int.
   std::optional<std::int32_t> get_int(std::int32_t prop_urn) const;
@@ -109,12 +119,16 @@ class Entity {
   /// Ids of the areas across passable edges, in edge order, without duplicates.
   std::vector<EntityId> neighbours() const;
 
-  bool operator==(const Entity&) const = default;
+  /// Same id, type and properties (in order).
+  bool operator==(const Entity& other) const;
 
  private:
+  /// The property list for writing: this entity's own (copied first when shared).
+  std::vector<Property>& own_properties();
+
   EntityId id_ = 0;
   std::int32_t urn_ = 0;
-  std::vector<Property> properties_;
+  std::shared_ptr<std::vector<Property>> properties_;  // null: none; shared between copies until a write
 };
 
 /// One entity's changes in a change set (ChangeSetProto.EntityChangeProto).

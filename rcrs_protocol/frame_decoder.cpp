@@ -5,8 +5,10 @@
 namespace rcrs {
 
 namespace {
-/// Buffers above this size are released after use rather than kept as spare capacity.
-constexpr std::size_t kKeepCapacity = std::size_t{1} << 20;
+/// Buffers above this size are released after use rather than kept as spare capacity: a cycle's frames are
+/// well below it, the map's KAConnectOK (300 KB on Sakae) is not, and 48 connections each keeping one such
+/// buffer in the decoder and one in the socket's body held 31 MB of a Sakae team's peak heap (issue 11).
+constexpr std::size_t kKeepCapacity = std::size_t{64} << 10;
 }  // namespace
 
 std::int32_t read_be32(const std::uint8_t* p) {

@@ -10,7 +10,7 @@ namespace rcrs {
 
 namespace {
 /// Buffers above this size are released after use rather than kept as spare capacity.
-constexpr std::size_t kKeepCapacity = std::size_t{1} << 20;
+constexpr std::size_t kKeepCapacity = std::size_t{64} << 10;
 constexpr std::size_t kReadChunk = std::size_t{64} << 10;
 
 boost::system::error_code frame_error(const FrameDecoder& d) {

@@ -6,6 +6,7 @@ rcrs_add_test(agent_fire_test
     fire_executor_test.cpp
     radio_codec_test.cpp
     radio_room_test.cpp
+    shared_entities_test.cpp
     target_selector_test.cpp
     world_model_test.cpp
   LINKS rcrs::agent_core nlohmann_json::nlohmann_json)

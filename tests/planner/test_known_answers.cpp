@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "planner/greedy_planner.h"
 #include "planner/registry.h"
 #include "planner/spatap_ext_planner.h"
 #include "test_worlds.h"
@@ -58,6 +59,26 @@ TEST(Corridor, GreedyTakesTheNearestSpatapExtTheLargestFire) {
 
 // Two agents in the corridor on roads 3 and 4 with the two fires: each takes its own target (one agent per
 // target). Greedy: agent on 3 -> S (2 moves), agent on 4 -> B (3 moves).
+TEST(Corridor, TheGreedyAssignerKeepsFewSearchesForABigTeam) {
+  auto w = corridor();
+  const std::vector<int> fires{10, 11};
+  const State s = State::make(*w, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, fires);
+  GreedyAssigner greedy(*w);
+  std::vector<int> all(10);
+  for (int i = 0; i < 10; ++i) all[static_cast<std::size_t>(i)] = i;
+  std::vector<int> load(static_cast<std::size_t>(w->size()), 0);
+  std::vector<AgentPlan> plans(10);
+  greedy.assign(s, all, load, false, 1000, plans);
+  EXPECT_LE(greedy.kept_searches(), GreedyAssigner::kKeptSearches);
+  EXPECT_EQ(plans[2].targets, (std::vector<int>{10})) << "the plan itself is unchanged";
+  EXPECT_EQ(plans[6].targets, (std::vector<int>{11}));
+  // Again, with the scratch it kept: the same plan.
+  std::vector<int> load2(static_cast<std::size_t>(w->size()), 0);
+  std::vector<AgentPlan> again(10);
+  greedy.assign(s, all, load2, false, 1000, again);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(again[static_cast<std::size_t>(i)].targets, plans[static_cast<std::size_t>(i)].targets);
+}
+
 TEST(Corridor, TwoAgentsNeverShareATarget) {
   auto w = corridor();
   const std::vector<int> fires{10, 11};

@@ -54,5 +54,31 @@ TEST(Entity, NeighboursSkipWallsAndDuplicates) {
   EXPECT_EQ(a.edges().size(), 4u);
 }
 
+TEST(Entity, CopiesShareTheirPropertiesUntilOneChanges) {
+  Entity a(7, urn::entity::kBuilding);
+  a.set(urn::prop::kFieryness, 1);
+  a.set(urn::prop::kEdges, std::vector<Edge>{{0, 0, 10, 0, 0}, {10, 0, 10, 10, 8}});
+  Entity b = a;
+  EXPECT_TRUE(a.shares_properties_with(b));
+  EXPECT_EQ(a, b);
+  b.set(urn::prop::kFieryness, 1);  // the same value: nothing changes, still shared
+  EXPECT_TRUE(a.shares_properties_with(b));
+  b.set(urn::prop::kFieryness, 3);
+  EXPECT_FALSE(a.shares_properties_with(b));
+  EXPECT_EQ(a.fieryness(), 1) << "the original keeps its value";
+  EXPECT_EQ(b.fieryness(), 3);
+  EXPECT_EQ(b.edges().size(), 2u);
+  EXPECT_NE(a, b);
+  b.set(urn::prop::kFieryness, 1);
+  EXPECT_EQ(a, b) << "equal by content even when not shared";
+  Entity c = a;
+  c.undefine(urn::prop::kEdges);
+  EXPECT_EQ(a.edges().size(), 2u);
+  EXPECT_TRUE(c.edges().empty());
+  const Entity empty;
+  EXPECT_TRUE(empty.properties().empty());
+  EXPECT_FALSE(empty.shares_properties_with(Entity{}));
+}
+
 }  // namespace
 }  // namespace rcrs

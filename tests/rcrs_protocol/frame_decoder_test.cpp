@@ -173,6 +173,27 @@ TEST(FrameDecoder, BufferNeverGrowsBeyondTheAnnouncedFrame) {
   EXPECT_EQ(body.size(), len);
 }
 
+TEST(FrameDecoder, ABigFrameDoesNotStayAsCapacity) {
+  // A KAConnectOK-sized frame (300 KB): once it is returned, the decoder gives the memory back, while small
+  // frames keep their buffer.
+  const std::size_t len = 300000;
+  FrameDecoder d(len);
+  Bytes frame(len + 4, 0x42);
+  write_be32(static_cast<std::int32_t>(len), frame.data());
+  d.feed(frame);
+  EXPECT_GE(d.buffer_capacity(), len);
+  Bytes body;
+  ASSERT_EQ(d.next(body), FrameDecoder::Status::kFrame);
+  EXPECT_EQ(body.size(), len);
+  EXPECT_LE(d.buffer_capacity(), std::size_t{64} << 10);
+  Bytes small(1004, 0x01);
+  write_be32(1000, small.data());
+  d.feed(small);
+  d.feed(small);
+  ASSERT_EQ(d.next(body), FrameDecoder::Status::kFrame);
+  EXPECT_GT(d.buffer_capacity(), 0u) << "a small frame's buffer is kept for the next";
+}
+
 TEST(FrameDecoder, GarbageGivesErrorsNotCrashes) {
   for (unsigned seed = 1; seed <= 200; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
