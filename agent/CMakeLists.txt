@@ -12,6 +12,7 @@ rcrs_add_library(agent_core
     fire_executor.cpp
     fire_station_agent.cpp
     launcher.cpp
+    plan_key.cpp
     radio_codec.cpp
     radio_room.cpp
     search_planner.cpp

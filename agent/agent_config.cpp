@@ -92,6 +92,19 @@ const std::vector<ConfigKey>& config_keys() {
       number("team.think-time", T::kInt, "1000", 10, 60000,
              "think time in ms when the kernel config has no kernel.agents.think-time"),
       number("team.seed", T::kInt, "1", 0, 2147483647, "seed for tie-breaking and search"),
+      boolean("team.keep-plan", "true",
+              "a brigade keeps its last own team plan while its known world has not changed in a way that "
+              "matters (the same fires in the same fieryness and water-need bands, brigades where the plan "
+              "left them or on their way; ours)"),
+      number("team.keep-plan-max-age", T::kInt, "10", 0, 100000,
+             "with team.keep-plan: plan again at least every this many cycles; 0: only on a change"),
+      number("team.keep-plan-interval", T::kInt, "1", 1, 1000,
+             "with team.keep-plan: a change that does not concern the brigade itself (its target, its tank, a "
+             "new fire while it has none) waits for the next cycle that is a multiple of this; 1: plan again "
+             "on every change"),
+      number("team.keep-plan-slack", T::kDouble, "20000", 0, 1e8,
+             "with team.keep-plan: mm a brigade may move away from its planned target before the team plans "
+             "again"),
       boolean("centre.own-plan-first", "true",
               "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's "
               "assignment serves brigades the own plan leaves idle"),
@@ -196,6 +209,10 @@ AgentSettings ConfigTable::settings() const {
   s.refill_low = get_double("water.refill-low");
   s.refill_full = get_double("water.refill-full");
   s.own_plan_first = get_bool("centre.own-plan-first");
+  s.keep_plan = get_bool("team.keep-plan");
+  s.keep_plan_max_age = get_int("team.keep-plan-max-age");
+  s.keep_plan_slack_mm = get_double("team.keep-plan-slack");
+  s.keep_plan_interval = get_int("team.keep-plan-interval");
   s.water_per_m2_degree = get_double("water.per-m2-degree");
   s.water_heat_rate = get_double("water.heat-rate");
   s.water_reserve = get_double("water.reserve");

@@ -55,6 +55,10 @@ struct AgentSettings {
   double refill_low = 0.25;              ///< water.refill-low: go refill below this share of the tank.
   double refill_full = 0.95;             ///< water.refill-full: rest in the refuge until this share.
   bool own_plan_first = true;            ///< centre.own-plan-first: own plan before the station's assignment.
+  bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
+  int keep_plan_max_age = 10;            ///< team.keep-plan-max-age: plan again at least this often (0: never).
+  int keep_plan_interval = 1;            ///< team.keep-plan-interval: other brigades' changes wait for this clock.
+  double keep_plan_slack_mm = 20000;     ///< team.keep-plan-slack: mm a brigade may move away from its target.
   double water_per_m2_degree = 0.18;     ///< water.per-m2-degree: need per m² of total area and degree.
   double water_heat_rate = 25;           ///< water.heat-rate: degrees a fire gains per cycle (estimates).
   double water_reserve = 0.1;            ///< water.reserve: share kept for later fires (finite water).

@@ -158,6 +158,8 @@ class BaseAgent {
   bool centre_mode_asked() const { return context_->settings.mode == "centre"; }
   /// The logger; every line should carry id and cycle (use the prefix()).
   spdlog::logger& log() { return *log_; }
+  /// The logger, to hand to the agent's parts.
+  const std::shared_ptr<spdlog::logger>& logger() const { return log_; }
   /// "fb 123 c45" for log lines.
   std::string prefix() const;
 

@@ -46,6 +46,7 @@ std::string DecisionLog::to_json(const DecisionRecord& r) {
   if (r.plan_fallback) j["plan_fallback"] = *r.plan_fallback;
   if (r.plan_next != 0) j["plan_next"] = r.plan_next;
   if (r.route_next != 0) j["route_next"] = r.route_next;
+  if (!r.replan.empty()) j["replan"] = r.replan;
   return j.dump();
 }
 

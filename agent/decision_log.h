@@ -38,6 +38,8 @@ struct DecisionRecord {
   std::optional<bool> plan_fallback;
   EntityId plan_next = 0;   ///< With plan_cluster: the planner's next area for them (0: none, not written).
   EntityId route_next = 0;  ///< A move's first step on the executor's own route (0: no move, not written).
+  std::string replan;       ///< Why the own plan called the planner instead of keeping the last one ("": not
+                            ///< written).
 };
 
 class WorldModel;

@@ -34,6 +34,7 @@ void note_choice(DecisionRecord& rec, const TargetChoice& c) {
   rec.plan_ms = c.plan_ms;
   rec.fires = c.fires;
   rec.targets = c.targets;
+  rec.replan = c.replan;
   if (c.own_step) {
     rec.plan_cluster = c.own_step->cluster;
     rec.plan_fallback = c.own_step->fallback;
@@ -58,7 +59,14 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
                prefix());
     centre_ = false;
   }
-  selector_.emplace(&planner(), SelectorSettings{centre_, s.own_plan_first, s.assignment_timeout});
+  SelectorSettings sel{centre_, s.own_plan_first, s.assignment_timeout, {}};
+  sel.keep.enabled = s.keep_plan;
+  sel.keep.max_age = s.keep_plan_max_age;
+  sel.keep.slack_mm = s.keep_plan_slack_mm;
+  sel.keep.interval = s.keep_plan_interval;
+  sel.keep.max_sum = rules().max_sum;
+  sel.keep.refill_below = s.refill_low * rules().tank_max;
+  selector_.emplace(&planner(), sel, map().graph, logger());
 }
 
 FireAction FireBrigadeAgent::pursue(const TargetChoice& c) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "rcrs_protocol/logging.h"
+
 namespace rcrs::agent {
 
 std::vector<EntityId> TargetChoice::planned_fires() const {
@@ -12,18 +14,84 @@ std::vector<EntityId> TargetChoice::planned_fires() const {
   return out;
 }
 
-void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c) {
-  const TeamPlan p = planner_->plan(world, world.active_brigades(), budget.next(world.now()));
+TargetSelector::TargetSelector(TeamPlanner* planner, SelectorSettings settings,
+                               std::shared_ptr<const map::PlanningGraph> graph,
+                               std::shared_ptr<spdlog::logger> logger)
+    : planner_(planner),
+      settings_(settings),
+      graph_(std::move(graph)),
+      log_(or_null_logger(std::move(logger))) {}
+
+void TargetSelector::take(const WorldModel& world, const TeamPlan& p, TargetChoice& c) const {
   c.target = p.target_of(world.self());
   c.status = std::string(planner::to_string(p.status));
   c.plan_ms = p.plan_ms;
   c.fires = p.fires;
+  c.targets.clear();
+  c.searchers.clear();
   for (const auto& [fb, list] : p.targets) {
     c.targets[fb] = list;
     if (list.empty()) c.searchers.push_back(fb);
   }
+  c.own_step.reset();
   if (const auto it = p.steps.find(world.self()); it != p.steps.end()) c.own_step = it->second;
   if (p.status == planner::PlannerStatus::kInvalidInput) c.warning = p.message;
+}
+
+PlanKey TargetSelector::key_now(const WorldModel& world) const {
+  std::vector<EntityId> order;
+  int left = 0;
+  const planner::State s = planner_->build_state(world, world.active_brigades(), order, left);
+  return PlanKey::of(s, order, *graph_, world, settings_.keep);
+}
+
+bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, TargetChoice& c) {
+  if (!kept_) {
+    replan_reason_ = "no plan yet";
+    return false;
+  }
+  if (settings_.keep.max_age > 0 && world.now() - kept_at_ >= settings_.keep.max_age) {
+    replan_reason_ = "the plan is " + std::to_string(world.now() - kept_at_) + " cycles old";
+    return false;
+  }
+  replan_reason_ = plan_change(kept_key_, key, kept_first_, *graph_, settings_.keep);
+  if (!replan_reason_.empty()) {
+    const int every = std::max(1, settings_.keep.interval);
+    if (every == 1 || world.now() % every == 0 || concerns_self(kept_key_, key, world.self(), kept_first_)) {
+      return false;
+    }
+    log_->debug("fb {} c{}: {}: waiting for the planning interval ({} cycles)", world.self(), world.now(),
+                replan_reason_, every);
+    replan_reason_.clear();
+  }
+  take(world, *kept_, c);
+  c.status = "reused";
+  c.plan_ms = 0;
+  c.warning.clear();
+  ++reused_plans_;
+  log_->debug("fb {} c{}: team plan of c{} kept (nothing that matters changed)", world.self(), world.now(),
+              kept_at_);
+  return true;
+}
+
+void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c) {
+  const bool keeping = settings_.keep.enabled && graph_ != nullptr;
+  PlanKey key;
+  if (keeping) {
+    key = key_now(world);
+    if (reuse(world, key, c)) return;
+  }
+  const TeamPlan p = planner_->plan(world, world.active_brigades(), budget.next(world.now()));
+  ++planner_calls_;
+  take(world, p, c);
+  if (!keeping) return;
+  c.replan = replan_reason_;
+  log_->debug("fb {} c{}: planning again: {}", world.self(), world.now(), replan_reason_);
+  kept_first_.clear();
+  for (const auto& [fb, list] : p.targets) kept_first_[fb] = list.empty() ? 0 : list.front();
+  kept_ = p;
+  kept_key_ = std::move(key);
+  kept_at_ = world.now();
 }
 
 bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c) {
@@ -65,15 +133,27 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
   TargetChoice c;
   bool planned = false;
   bool own_done = false;
-  if (settings_.centre && settings_.own_plan_first && !budget.exhausted(t)) {
-    plan_own(world, budget, c);
-    c.mode = "own plan (centre)";
-    own_done = true;
-    planned = c.target != 0;
+  const bool keeping = settings_.keep.enabled && graph_ != nullptr;
+  if (settings_.centre && settings_.own_plan_first) {
+    if (!budget.exhausted(t)) {
+      plan_own(world, budget, c);
+      own_done = true;
+    } else if (keeping) {
+      own_done = reuse(world, key_now(world), c);  // a kept plan costs no planning
+    }
+    if (own_done) {
+      c.mode = "own plan (centre)";
+      planned = c.target != 0;
+    }
   }
   const bool fresh = settings_.centre && heard && t - heard->time <= settings_.assignment_timeout;
   if (!planned && fresh) planned = follow(world, *heard, c);
-  if (!planned) planned = budget.exhausted(t) && keep_last(world, c);
+  bool reused_late = false;
+  if (!planned && !own_done && budget.exhausted(t) && keeping) {
+    // Spent, but the last own plan still fits: keep it (it costs no planning).
+    reused_late = own_done = reuse(world, key_now(world), c);
+  }
+  if (!planned && !reused_late) planned = budget.exhausted(t) && keep_last(world, c);
   if (!planned && !own_done && budget.exhausted(t)) {
     // Spent, and nothing to keep: no plan this cycle (even a fallback plan costs hundreds of ms at Sakae's
     // size); the brigade searches, and plans again next cycle.

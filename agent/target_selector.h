@@ -7,10 +7,15 @@
 /// "decentralised").
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
+#include <spdlog/logger.h>
+
+#include "agent/plan_key.h"
 #include "agent/radio_codec.h"
 #include "agent/team_context.h"
 #include "agent/team_planner.h"
@@ -23,6 +28,7 @@ struct SelectorSettings {
   bool centre = false;         ///< Follow a station's assignments (centre mode with a station on the map).
   bool own_plan_first = true;  ///< centre.own-plan-first.
   int assignment_timeout = 5;  ///< centre.assignment-timeout: cycles an assignment stays fresh.
+  PlanKeySettings keep;        ///< When the last own plan is kept instead of planning again (plan_key.h).
 };
 
 /// One cycle's choice, with what the decision log shows of it.
@@ -30,13 +36,15 @@ struct TargetChoice {
   EntityId target = 0;              ///< Building to put out, 0: none (search).
   std::vector<EntityId> searchers;  ///< Brigades the plan or assignment left without fire (not sorted).
   std::string mode;          ///< "own plan (centre)", "assigned", "kept (budget spent)", "fallback", ...
-  std::string status = "-";  ///< Planner status, "skipped" when the target was kept, "-" no plan.
+  std::string status = "-";  ///< Planner status, "skipped" when the target was kept, "reused" when the last
+                             ///< own plan was kept (nothing that matters changed), "-" no plan.
   double plan_ms = 0;        ///< Planner wall time, ms.
   int fires = 0;             ///< Fires planned for.
   std::map<EntityId, std::vector<EntityId>>
       targets;                       ///< Brigade → ordered targets of the plan or assignment.
   std::optional<PlanStep> own_step;  ///< This brigade's entry of the own plan, when it ran and covered it.
   std::string warning;               ///< The planner's message when its input was invalid.
+  std::string replan;                ///< Why the own plan called the planner rather than keeping the last.
   /// Every fire of `targets`, ascending, without repeats.
   std::vector<EntityId> planned_fires() const;
 };
@@ -44,8 +52,11 @@ struct TargetChoice {
 /// Chooses a brigade's target each cycle; keeps the last target for "kept (budget spent)".
 class TargetSelector {
  public:
-  /// Selects with `planner` (which must outlive it).
-  TargetSelector(TeamPlanner* planner, SelectorSettings settings) : planner_(planner), settings_(settings) {}
+  /// Selects with `planner` (which must outlive it). With the planner's `graph`, the last own plan is kept
+  /// while nothing that matters changed (settings.keep); without it every own plan calls the planner.
+  TargetSelector(TeamPlanner* planner, SelectorSettings settings,
+                 std::shared_ptr<const map::PlanningGraph> graph = nullptr,
+                 std::shared_ptr<spdlog::logger> logger = nullptr);
 
   /// The choice of cycle `world.now()` for `world.self()`, given the newest station assignment heard (if
   /// any) and the process's planning budget.
@@ -56,15 +67,35 @@ class TargetSelector {
   int fallback_cycles() const { return fallback_cycles_; }
   /// Cycles in which it followed an assignment.
   int assigned_cycles() const { return assigned_cycles_; }
+  /// Own plans that called the planner.
+  int planner_calls() const { return planner_calls_; }
+  /// Own plans that kept the last plan (nothing that matters changed).
+  int reused_plans() const { return reused_plans_; }
+  /// Why the last own plan called the planner instead of keeping the last one ("" none yet / kept).
+  const std::string& replan_reason() const { return replan_reason_; }
 
  private:
   void plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c);
+  /// Keeps the last own plan when nothing that matters changed since (fills `c`); `key`: the key of now.
+  bool reuse(const WorldModel& world, const PlanKey& key, TargetChoice& c);
+  /// The key of the state the planner would get now.
+  PlanKey key_now(const WorldModel& world) const;
+  void take(const WorldModel& world, const TeamPlan& p, TargetChoice& c) const;
   bool follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c);
   bool keep_last(const WorldModel& world, TargetChoice& c) const;
 
   TeamPlanner* planner_;
   SelectorSettings settings_;
+  std::shared_ptr<const map::PlanningGraph> graph_;
+  std::shared_ptr<spdlog::logger> log_;
   EntityId last_target_ = 0;
+  std::optional<TeamPlan> kept_;                    // the last own plan from the planner
+  PlanKey kept_key_;                                // its key
+  int kept_at_ = -1;                                // its cycle
+  std::unordered_map<EntityId, EntityId> kept_first_;  // brigade -> first target in it
+  std::string replan_reason_;
+  int planner_calls_ = 0;
+  int reused_plans_ = 0;
   int fallback_cycles_ = 0;
   int assigned_cycles_ = 0;
 };
