@@ -298,6 +298,14 @@ std::vector<EntityId> TeamPlanner::brigade_targets(EntityId brigade, const plann
   return ids;
 }
 
+void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& brigades, TeamPlan& plan) {
+  std::vector<EntityId> order;
+  int left = 0;
+  const planner::State state = build_state(world, brigades, order, left);
+  hold_thin_attacks(world, order, state, plan);
+  book_sprays(world, order, plan);
+}
+
 TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>& brigades,
                            const planner::Deadline& deadline) {
   TeamPlan out;

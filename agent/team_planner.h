@@ -40,10 +40,10 @@ struct TeamPlannerSettings {
   int timesteps = 300;                        ///< Run length (for steps_left).
   double spread_risk_m = 20.0;                ///< Near buildings within this count as area a fire threatens.
   int sent_memory = 10;                       ///< Cycles the plan's sprays are remembered for.
-  bool concentrate = true;                    ///< Finite water: fund only fires free brigades can put out in time.
+  bool concentrate = false;                   ///< Finite water: fund only fires free brigades can put out in time.
   bool presume_out = true;                    ///< Water sent since a fire was seen counts against its need.
-  int scouts = 2;                             ///< Early game: brigades sent to look where nobody has been.
-  bool hold_thin = true;                      ///< Hold a fire while its crew in range is too thin to matter.
+  int scouts = 0;                             ///< Early game: brigades sent to look where nobody has been.
+  bool hold_thin = false;                     ///< Hold a fire while its crew in range is too thin to matter.
   double hold_margin = 1.5;                   ///< ... i.e. delivers less than this times the fire's growth.
   int scout_until = 15;                       ///< ... up to this cycle,
   double scout_unseen_share = 0.2;            ///< ... while at least this share of buildings is unseen.
@@ -88,6 +88,9 @@ class TeamPlanner {
   /// Plans for `brigades` (those with a known position) by `deadline`; never throws.
   TeamPlan plan(const WorldModel& world, const std::vector<EntityId>& brigades,
                 const planner::Deadline& deadline);
+  /// A plan kept from an earlier cycle brought up to this one without the planner: which fires are held and
+  /// which sprays are booked follow from where the brigades are now.
+  void refresh(const WorldModel& world, const std::vector<EntityId>& brigades, TeamPlan& plan);
 
   /// The state the planner would get, and the brigade ids in its agent order (exposed for tests).
   planner::State build_state(const WorldModel& world, const std::vector<EntityId>& brigades,

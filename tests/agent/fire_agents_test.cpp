@@ -399,6 +399,35 @@ TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   EXPECT_NEAR(st.need(graph->index_of(106)), tp.water_need(w, f) - sent, 1e-6);
 }
 
+TEST(TeamPlanner, ConcentratedWaterFundsOnlyFiresTheFreeBrigadesCanPutOut) {
+  // Three brigades, no refuge (45000 water): 105 (500 m², need 9000) and 106 (600 m², 10800) each need two
+  // brigades' water over water.max-rounds = 2 cycles; the water covers both, the brigades only one.
+  auto entities = chain_world(3, /*refuge=*/false, true, 15000);
+  WorldModel w(301, entities);
+  ChangeSet cs;
+  cs.changes = {see_building(105, 1), see_building(106, 1)};
+  w.apply_sense(3, cs);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  for (const bool concentrate : {false, true}) {
+    SCOPED_TRACE(concentrate ? "concentrated" : "as far as the water goes");
+    TeamPlannerSettings s;
+    s.planner = "greedy";
+    s.concentrate = concentrate;
+    TeamPlanner tp(graph, s, FireRules{});
+    std::vector<EntityId> order;
+    int left = 0;
+    const planner::State st = tp.build_state(w, {301, 302, 303}, order, left);
+    const bool b105 = st.is_burning(graph->index_of(105)), b106 = st.is_burning(graph->index_of(106));
+    if (concentrate) {
+      EXPECT_NE(b105, b106);  // exactly one
+      EXPECT_EQ(left, 1);
+    } else {
+      EXPECT_TRUE(b105 && b106);
+      EXPECT_EQ(left, 0);
+    }
+  }
+}
+
 TEST(TeamPlanner, AThinAttackOnABigFireWaitsForItsCrew) {
   // Building 106: 600 m² at 100 degrees needs 10800 and gains 0.18 x 600 x 25 = 2700 a cycle; with a margin of
   // 1.5 a crew must bring 4050 a cycle.
@@ -417,12 +446,21 @@ TEST(TeamPlanner, AThinAttackOnABigFireWaitsForItsCrew) {
     auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
     TeamPlannerSettings s;
     s.planner = "greedy";
+    s.hold_thin = true;
     TeamPlanner tp(graph, s, FireRules{});
-    const TeamPlan p = tp.plan(w, {301, 302}, planner::Deadline::in(std::chrono::milliseconds(50)));
+    TeamPlan p = tp.plan(w, {301, 302}, planner::Deadline::in(std::chrono::milliseconds(50)));
     ASSERT_EQ(p.target_of(302), 106);
     if (in_range == 1) {  // 3000 now would only slow it: held, and no water booked
       EXPECT_EQ(p.held, (std::vector<EntityId>{106}));
       EXPECT_DOUBLE_EQ(tp.water_sent(106, 3, 4), 0.0);
+      // Kept to the next cycle, when 301 has come within reach as well: refreshed, the crew sprays.
+      ASSERT_EQ(p.target_of(301), 106);
+      ChangeSet moved;
+      moved.changes = {see_self(301, 6, 100000, 0, 15000)};
+      w.apply_sense(4, moved);
+      tp.refresh(w, {301, 302}, p);
+      EXPECT_TRUE(p.held.empty());
+      EXPECT_DOUBLE_EQ(tp.water_sent(106, 4, 5), 6000.0);
     } else {  // 6000 ≥ 4050: the crew sprays
       EXPECT_TRUE(p.held.empty());
       EXPECT_DOUBLE_EQ(tp.water_sent(106, 3, 4), 6000.0);
