@@ -35,10 +35,43 @@ TeamPlanner::TeamPlanner(std::shared_ptr<const map::PlanningGraph> graph, TeamPl
   });
 }
 
+namespace {
+
+/// A building's total area (its ground area, 100 m² when neither is known), at least 10 m².
+double fire_area(const WorldModel& world, EntityId building) {
+  const Entity* e = world.entity(building);
+  const double area = e != nullptr ? e->total_area().value_or(e->ground_area().value_or(100)) : 100;
+  return std::max(area, 10.0);
+}
+
+/// A brigade's area and water as `world` knows them (the agent's own from its entity).
+struct BrigadeNow {
+  EntityId position = 0;
+  int water = 0;
+};
+BrigadeNow brigade_now(const WorldModel& world, EntityId fb) {
+  const BrigadeKnowledge* k = world.brigade(fb);
+  BrigadeNow b{k != nullptr ? k->position : 0, k != nullptr ? k->water : 0};
+  if (fb == world.self()) {
+    if (const Entity* me = world.entity(fb)) {
+      b.position = me->position().value_or(b.position);
+      b.water = me->water().value_or(b.water);
+    }
+  }
+  return b;
+}
+
+/// Where a brigade is as `world` knows it (its own position for the agent itself).
+std::optional<std::pair<std::int64_t, std::int64_t>> brigade_xy(const WorldModel& world, EntityId fb) {
+  if (fb == world.self()) return world.xy(fb);
+  const BrigadeKnowledge* k = world.brigade(fb);
+  return k != nullptr && k->position != 0 ? world.xy(k->position) : std::nullopt;
+}
+
+}  // namespace
+
 double TeamPlanner::water_need(const WorldModel& world, const KnownFire& fire) const {
-  const Entity* e = world.entity(fire.building);
-  double area = e != nullptr ? e->total_area().value_or(e->ground_area().value_or(100)) : 100;
-  area = std::max(area, 10.0);
+  const double area = fire_area(world, fire.building);
   // resq-fire: water removes 20 energy per unit and the energy is temperature x capacity (∝ volume), so the
   // need grows with total area and temperature (calibration: 500 m² at 100° -> 9000 in one step, 200 m² at
   // 286° -> 12000). An unseen temperature is estimated from how long the fire has burnt.
@@ -54,15 +87,7 @@ TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,
                                                    std::vector<EntityId>& order) const {
   TeamWater team;
   for (const EntityId fb : brigades) {
-    const BrigadeKnowledge* k = world.brigade(fb);
-    EntityId pos = k != nullptr ? k->position : 0;
-    int water = k != nullptr ? k->water : 0;
-    if (fb == world.self()) {
-      if (const Entity* me = world.entity(fb)) {
-        pos = me->position().value_or(pos);
-        water = me->water().value_or(water);
-      }
-    }
+    const auto [pos, water] = brigade_now(world, fb);
     const int v = graph_->index_of(pos);
     if (v < 0) continue;
     order.push_back(fb);
@@ -82,17 +107,6 @@ double TeamPlanner::water_sent(EntityId building, int from, int to) const {
   for (auto c = it->second.lower_bound(from); c != it->second.end() && c->first < to; ++c) sum += c->second;
   return sum;
 }
-
-namespace {
-
-/// Where a brigade is as `world` knows it (its own position for the agent itself), and its water.
-std::optional<std::pair<std::int64_t, std::int64_t>> brigade_xy(const WorldModel& world, EntityId fb) {
-  if (fb == world.self()) return world.xy(fb);
-  const BrigadeKnowledge* k = world.brigade(fb);
-  return k != nullptr && k->position != 0 ? world.xy(k->position) : std::nullopt;
-}
-
-}  // namespace
 
 void TeamPlanner::choose_scouts(const WorldModel& world, const std::vector<EntityId>& order,
                                 TeamPlan& plan) const {
@@ -135,11 +149,7 @@ std::unordered_map<EntityId, double> TeamPlanner::crews_in_range(const WorldMode
   for (const EntityId fb : order) {
     const EntityId target = plan.target_of(fb);
     if (target == 0) continue;
-    const BrigadeKnowledge* k = world.brigade(fb);
-    int water = k != nullptr ? k->water : 0;
-    if (fb == world.self()) {
-      if (const Entity* me = world.entity(fb)) water = me->water().value_or(water);
-    }
+    const int water = brigade_now(world, fb).water;
     const auto xy = brigade_xy(world, fb);
     if (!xy || water <= 0 || !in_extinguish_range(world, *xy, target, rules_.max_distance)) continue;
     crew[target] += std::min(water, rules_.max_sum);
@@ -147,32 +157,29 @@ std::unordered_map<EntityId, double> TeamPlanner::crews_in_range(const WorldMode
   return crew;
 }
 
-void TeamPlanner::hold_thin_attacks(const WorldModel& world, const std::vector<EntityId>& order,
-                                    const planner::State& state, TeamPlan& plan) const {
+void TeamPlanner::hold_thin_attacks(const WorldModel& world, const Crews& crews, const planner::State& state,
+                                    TeamPlan& plan) const {
   plan.held.clear();
   if (!settings_.hold_thin) return;
-  for (const auto& [fire, water] : crews_in_range(world, order, plan)) {
+  for (const auto& [fire, water] : crews) {
     const int v = graph_->index_of(fire);
     if (v < 0 || !state.is_burning(v)) continue;
     // What the fire gains per cycle (the need's growth at water.heat-rate degrees a cycle), with a margin:
     // water below it only slows the fire; water that covers the whole need puts it out now.
-    const Entity* e = world.entity(fire);
-    const double area = std::max(10.0, e != nullptr ? e->total_area().value_or(e->ground_area().value_or(100)) : 100.0);
-    const double growth = settings_.water_per_m2_degree * area * settings_.water_heat_rate;
+    const double growth = settings_.water_per_m2_degree * fire_area(world, fire) * settings_.water_heat_rate;
     if (water < std::min(state.need(v), settings_.hold_margin * growth)) plan.held.push_back(fire);
   }
   std::sort(plan.held.begin(), plan.held.end());
 }
 
-void TeamPlanner::book_sprays(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan) {
-  const int now = world.now();
+void TeamPlanner::book_sprays(int now, const Crews& crews, const TeamPlan& plan) {
   for (auto it = sent_.begin(); it != sent_.end();) {
     auto& cycles = it->second;
     cycles.erase(cycles.begin(), cycles.lower_bound(now - settings_.sent_memory));  // long seen since
     cycles.erase(now);                                                              // a replan books afresh
     it = cycles.empty() ? sent_.erase(it) : std::next(it);
   }
-  for (const auto& [fire, water] : crews_in_range(world, order, plan)) {
+  for (const auto& [fire, water] : crews) {
     if (!std::binary_search(plan.held.begin(), plan.held.end(), fire)) sent_[fire][now] += water;
   }
 }
@@ -222,8 +229,8 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::fundable(std::vector<Candidate>
     const double va = a.value * a.weight / a.need, vb = b.value * b.weight / b.need;
     return va != vb ? va > vb : a.v < b.v;
   });
-  // Concentrate: a fire is funded only if brigades not yet spoken for can deliver its need within
-  // `water_max_rounds` cycles; the water spread one brigade per fire puts none of them out.
+  // With `concentrate`, a fire is funded only if brigades not yet spoken for can deliver its need within
+  // `water_max_rounds` cycles.
   const double reserve = settings_.water_reserve * water.total;
   const double per_brigade = std::max(1.0, settings_.water_max_rounds * rules_.max_sum);
   double left = water.total;
@@ -299,11 +306,16 @@ std::vector<EntityId> TeamPlanner::brigade_targets(EntityId brigade, const plann
 }
 
 void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& brigades, TeamPlan& plan) {
-  std::vector<EntityId> order;
-  int left = 0;
-  const planner::State state = build_state(world, brigades, order, left);
-  hold_thin_attacks(world, order, state, plan);
-  book_sprays(world, order, plan);
+  // Only the brigades the plan covers have targets, so `brigades` serves as the plan's order here.
+  const Crews crews = crews_in_range(world, brigades, plan);
+  planner::State state;
+  if (settings_.hold_thin) {  // the state only decides which fires a crew may hold
+    std::vector<EntityId> order;
+    int left = 0;
+    state = build_state(world, brigades, order, left);
+  }
+  hold_thin_attacks(world, crews, state, plan);
+  book_sprays(world.now(), crews, plan);
 }
 
 TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>& brigades,
@@ -338,8 +350,9 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>&
     out.steps[order[i]] = PlanStep{next, a.cluster, a.fallback};
   }
   choose_scouts(world, order, out);
-  hold_thin_attacks(world, order, state, out);
-  book_sprays(world, order, out);
+  const Crews crews = crews_in_range(world, order, out);
+  hold_thin_attacks(world, crews, state, out);
+  book_sprays(world.now(), crews, out);
   return out;
 }
 

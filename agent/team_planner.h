@@ -125,14 +125,14 @@ class TeamPlanner {
   /// Early game, much of the map unseen: the `scouts` brigades nearest to unseen buildings (and not about
   /// to spray) drop their targets and search, so that fires burning out of sight are found while still young.
   void choose_scouts(const WorldModel& world, const std::vector<EntityId>& order, TeamPlan& plan) const;
-  /// The water each fire's crew within reach can deliver this cycle (brigade → first target in range).
-  std::unordered_map<EntityId, double> crews_in_range(const WorldModel& world, const std::vector<EntityId>& order,
-                                                      const TeamPlan& plan) const;
+  /// Fire → the water its crew within reach can deliver this cycle (brigades whose first target is in range).
+  using Crews = std::unordered_map<EntityId, double>;
+  Crews crews_in_range(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan) const;
   /// Marks the fires whose crew in range is too thin (TeamPlan::held).
-  void hold_thin_attacks(const WorldModel& world, const std::vector<EntityId>& order,
-                         const planner::State& state, TeamPlan& plan) const;
-  /// Books the water of every brigade whose first target is within its reach this cycle and not held.
-  void book_sprays(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan);
+  void hold_thin_attacks(const WorldModel& world, const Crews& crews, const planner::State& state,
+                         TeamPlan& plan) const;
+  /// Books the crews' water of cycle `now`, except on held fires.
+  void book_sprays(int now, const Crews& crews, const TeamPlan& plan);
   std::vector<Candidate> fundable(std::vector<Candidate> fires, const TeamWater& water,
                                   int& left_for_water) const;
   std::vector<EntityId> brigade_targets(EntityId brigade, const planner::AgentPlan& a,
