@@ -96,6 +96,9 @@ const std::vector<ConfigKey>& config_keys() {
               "a brigade keeps its last own team plan while its known world has not changed in a way that "
               "matters (the same fires in the same fieryness and water-need bands, brigades where the plan "
               "left them or on their way; ours)"),
+      boolean("team.plan-memo", "true",
+              "the brigades of one process that plan the same team state in a cycle solve it once (a pure "
+              "planner's plan for an exactly equal state; changes no decision; ours)"),
       number("team.keep-plan-max-age", T::kInt, "10", 0, 100000,
              "with team.keep-plan: plan again at least every this many cycles; 0: only on a change"),
       number("team.keep-plan-interval", T::kInt, "1", 1, 1000,
@@ -224,6 +227,7 @@ AgentSettings ConfigTable::settings() const {
   s.refill_full = get_double("water.refill-full");
   s.own_plan_first = get_bool("centre.own-plan-first");
   s.keep_plan = get_bool("team.keep-plan");
+  s.plan_memo = get_bool("team.plan-memo");
   s.keep_plan_max_age = get_int("team.keep-plan-max-age");
   s.keep_plan_slack_mm = get_double("team.keep-plan-slack");
   s.keep_plan_interval = get_int("team.keep-plan-interval");

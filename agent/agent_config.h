@@ -56,6 +56,7 @@ struct AgentSettings {
   double refill_full = 0.95;             ///< water.refill-full: rest in the refuge until this share.
   bool own_plan_first = true;            ///< centre.own-plan-first: own plan before the station's assignment.
   bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
+  bool plan_memo = true;                 ///< team.plan-memo: equal team states of a process are planned once.
   int keep_plan_max_age = 10;            ///< team.keep-plan-max-age: plan again at least this often (0: never).
   int keep_plan_interval = 1;            ///< team.keep-plan-interval: other brigades' changes wait for this clock.
   double keep_plan_slack_mm = 20000;     ///< team.keep-plan-slack: mm a brigade may move away from its target.

@@ -136,6 +136,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.timesteps = s.timesteps;
   setup.planner = std::make_unique<TeamPlanner>(setup.map->graph, ps, setup.rules);
   setup.planner->share_models(setup.map->models);
+  if (s.plan_memo) setup.planner->share_plans(setup.map->plans);
   return setup;
 }
 

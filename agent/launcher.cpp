@@ -326,6 +326,12 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
              m.hits, m.misses, 100.0 * static_cast<double>(m.hits) / static_cast<double>(m.hits + m.misses),
              m.evictions, static_cast<double>(m.bytes) / (1024.0 * 1024.0));
   }
+  const planner::PlanMemoStats pm = ctx.maps.plan_stats();
+  if (pm.hits + pm.misses > 0) {
+    log.info("launcher: team plan memo: {} plans served, {} solved ({:.1f} % served), {} evicted",
+             pm.hits, pm.misses, 100.0 * static_cast<double>(pm.hits) / static_cast<double>(pm.hits + pm.misses),
+             pm.evictions);
+  }
   report.exit_code = ok ? kExitNormal : kExitAgentFailed;
   if (!ok) log.error("launcher: the run did not end normally (exit code {})", report.exit_code);
 }

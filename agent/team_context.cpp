@@ -40,6 +40,7 @@ std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double bu
   data->router = AreaRouter(world, building_penalty, data->graph->areas());
   data->codec = RadioCodec(world, data->graph->areas());
   data->models = std::make_shared<planner::ModelCache>();
+  data->plans = std::make_shared<planner::PlanMemo>();
   ++builds_;
   cache_[h] = data;
   return data;
@@ -51,6 +52,20 @@ planner::ModelCacheStats MapCache::model_stats() const {
     const planner::ModelCacheStats s = data->models->stats();
     sum.hits += s.hits;
     sum.misses += s.misses;
+    sum.evictions += s.evictions;
+    sum.entries += s.entries;
+    sum.bytes += s.bytes;
+  }
+  return sum;
+}
+
+planner::PlanMemoStats MapCache::plan_stats() const {
+  planner::PlanMemoStats sum;
+  for (const auto& [key, data] : cache_) {
+    const planner::PlanMemoStats s = data->plans->stats();
+    sum.hits += s.hits;
+    sum.misses += s.misses;
+    sum.stored += s.stored;
     sum.evictions += s.evictions;
     sum.entries += s.entries;
     sum.bytes += s.bytes;

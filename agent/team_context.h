@@ -17,6 +17,7 @@
 #include "rcrs_map/planning_graph.h"
 #include "agent/radio_codec.h"
 #include "planner/model_cache.h"
+#include "planner/plan_memo.h"
 #include "planner/planner.h"
 #include "rcrs_protocol/entity.h"
 
@@ -30,6 +31,9 @@ struct MapData {
   /// The planners' memo of single-agent models, one for every agent of the process on this map (a pure
   /// function of the graph and the planner's inputs: sharing it shares no agent's perception).
   std::shared_ptr<planner::ModelCache> models;
+  /// The planners' memo of whole plans (plan_memo.h), one for every agent of the process on this map: a plan
+  /// comes back only for a state exactly equal to the caller's own, so it shares no agent's perception.
+  std::shared_ptr<planner::PlanMemo> plans;
 };
 
 /// Builds MapData once per map (keyed by the sorted area and brigade ids) for all agents of a process.
@@ -41,6 +45,8 @@ class MapCache {
   std::size_t builds() const { return builds_; }
   /// The planners' model memos of every map, summed.
   planner::ModelCacheStats model_stats() const;
+  /// The planners' plan memos of every map, summed.
+  planner::PlanMemoStats plan_stats() const;
 
  private:
   std::map<std::uint64_t, std::shared_ptr<const MapData>> cache_;

@@ -84,6 +84,8 @@ class TeamPlanner {
               std::shared_ptr<spdlog::logger> logger = nullptr);
   /// Shares the planner's memo of single-agent models with the other agents of the process.
   void share_models(std::shared_ptr<planner::ModelCache> cache) { planner_->set_model_cache(std::move(cache)); }
+  /// Shares a memo of whole plans with the other agents of the process (planner::PlanMemo).
+  void share_plans(std::shared_ptr<planner::PlanMemo> memo) { planner_->set_plan_memo(std::move(memo)); }
 
   /// Plans for `brigades` (those with a known position) by `deadline`; never throws.
   TeamPlan plan(const WorldModel& world, const std::vector<EntityId>& brigades,

@@ -13,6 +13,7 @@ rcrs_add_library(planner
     task_clustering.cpp
     static_task_model.cpp
     model_cache.cpp
+    plan_memo.cpp
     spatap_planner.cpp
     spatap_ext_planner.cpp
     optimal_planner.cpp

@@ -137,6 +137,8 @@ std::vector<std::vector<double>> perturbed_utilities(const DcopModel& model, std
 /// allocate(); the best assignment is turned into targets and one move along the shortest path.
 class DcopPlanner : public Planner {
  public:
+  /// Pure: the plan depends on the world, the parameters and the state only (a plan memo may serve it).
+  bool pure() const override { return true; }
   /// The DCOP planner `name`; declares domain_size, travel_discount, over_penalty, under_penalty
   /// (multi_agent_targets on by default).
   DcopPlanner(std::string name, std::shared_ptr<const World> world);

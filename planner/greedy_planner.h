@@ -46,6 +46,8 @@ class GreedyAssigner {
 /// The Greedy baseline.
 class GreedyPlanner final : public Planner {
  public:
+  /// Pure: the plan depends on the world, the parameters and the state only (a plan memo may serve it).
+  bool pure() const override { return true; }
   /// The shared parameters only (multi_agent_targets off: the paper's one agent per target).
   explicit GreedyPlanner(std::shared_ptr<const World> world);
 

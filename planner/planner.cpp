@@ -3,10 +3,12 @@
 #include <cstdint>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "planner/greedy_planner.h"
 #include "planner/model_cache.h"
+#include "planner/plan_memo.h"
 
 namespace rcrs::planner {
 
@@ -81,6 +83,13 @@ Plan Planner::plan(const State& state, const Deadline& deadline) {
   common_.seed = static_cast<std::uint64_t>(params_.get_int("seed"));
   common_.multi_agent_targets = params_.get_bool("multi_agent_targets");
   common_.water_per_agent_step = params_.get_double("water_per_agent_step");
+  std::optional<PlanKey> key;
+  if (memo_ && pure()) {
+    key.emplace(*this, state);
+    if (std::optional<Plan> hit = memo_->find(*key)) {
+      return std::move(*hit);
+    }
+  }
   Plan p;
   try {
     p = solve(state, deadline);
@@ -97,6 +106,10 @@ Plan Planner::plan(const State& state, const Deadline& deadline) {
     if (p.message.empty()) {
       p.message = std::to_string(fallbacks) + " agents planned by the greedy fallback";
     }
+  }
+  if (key && (p.status == PlannerStatus::kExact || p.status == PlannerStatus::kApproximate) &&
+      !deadline.is_expired()) {
+    memo_->put(*key, p);
   }
   if (p.status == PlannerStatus::kTimeout || p.status == PlannerStatus::kInvalidInput) {
     log(LogLevel::kInfo, "cycle " + std::to_string(state.cycle) + " " + std::string(name()) + ": " +

@@ -103,6 +103,7 @@ using LogSink = std::function<void(LogLevel, const std::string&)>;
 
 class GreedyAssigner;
 class ModelCache;
+class PlanMemo;
 
 /// The parameters every planner has ("seed", "multi_agent_targets", "water_per_agent_step"), read once per
 /// plan() call. Planners that plan no targets themselves (random, sa, spatap, optimal) use the last two for
@@ -141,6 +142,12 @@ class Planner {
   /// Shares a memo of single-agent models with other planners on the same world (the agents of one
   /// process); without one, a planner that builds such models keeps its own.
   void set_model_cache(std::shared_ptr<ModelCache> cache) { cache_ = std::move(cache); }
+  /// Shares a memo of whole plans with other planners (the agents of one process): a pure planner
+  /// (pure()) asked for a state already planned returns the stored plan (plan_memo.h). nullptr: none.
+  void set_plan_memo(std::shared_ptr<PlanMemo> memo) { memo_ = std::move(memo); }
+  /// True when the plan is a function of the world, the parameters and the state alone (no randomness
+  /// carried between calls, no history), so that a plan memo may serve it. Off unless a planner says so.
+  virtual bool pure() const { return false; }
 
  protected:
   /// Planner-specific work; `state` is valid. Must fill one AgentPlan per agent (next_vertex -1 = "fallback").
@@ -163,6 +170,7 @@ class Planner {
   LogSink log_;
   std::unique_ptr<GreedyAssigner> fallback_;
   std::shared_ptr<ModelCache> cache_;  // scratch of the greedy fallback, built on first use
+  std::shared_ptr<PlanMemo> memo_;
 };
 
 }  // namespace rcrs::planner

@@ -31,6 +31,8 @@ namespace rcrs::planner {
 /// The SPATAP-Ext planner "spatap_ext".
 class SpatapExtPlanner final : public Planner {
  public:
+  /// Pure: the plan depends on the world, the parameters and the state only (a plan memo may serve it).
+  bool pure() const override { return true; }
   /// Declares the parameters listed in registry.h.
   explicit SpatapExtPlanner(std::shared_ptr<const World> world);
 

@@ -18,6 +18,8 @@ namespace rcrs::planner {
 /// Shared implementation of SA and SPATAP.
 class ValueFunctionPlanner : public Planner {
  public:
+  /// Pure: the plan depends on the world, the parameters and the state only (a plan memo may serve it).
+  bool pure() const override { return true; }
   /// `presence_mass` selects SPATAP (true) or SA (false).
   ValueFunctionPlanner(std::string name, std::shared_ptr<const World> world, bool presence_mass);
 

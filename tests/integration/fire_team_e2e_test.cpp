@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <regex>
+
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read.hpp>
@@ -107,9 +110,10 @@ RunResult run_split_team(const std::string& tag, const std::vector<std::string>&
                                       "--set",
                                       "kernel.timesteps=" + std::to_string(kSteps),
                                       "--decision-log",
-                                      (dir.dir() / ("decisions-" + n + ".jsonl")).string(),
-                                      "--log-level",
-                                      "warn"};
+                                      (dir.dir() / ("decisions-" + n + ".jsonl")).string()};
+    if (std::find(team_extra.begin(), team_extra.end(), "--log-level") == team_extra.end()) {
+      aargs.insert(aargs.end(), {"--log-level", "warn"});
+    }
     aargs.insert(aargs.end(), team_extra.begin(), team_extra.end());
     team.push_back(std::make_unique<Child>(aargs, dir.dir() / ("a" + n + ".out"), dir.dir() / ("a" + n + ".err")));
   }
@@ -149,6 +153,25 @@ std::map<std::pair<int, int>, nlohmann::json> decisions_by_agent(const RunResult
     out[{d["agent"].get<int>(), d["cycle"].get<int>()}] = d;
   }
   return out;
+}
+
+/// How many (agent, cycle) decisions differ between two runs (timings aside); the first three are reported.
+int differing_decisions(const RunResult& one, const RunResult& two, const std::string& name_one,
+                        const std::string& name_two) {
+  const auto a = decisions_by_agent(one);
+  const auto b = decisions_by_agent(two);
+  EXPECT_EQ(a.size(), b.size());
+  int differing = 0;
+  for (const auto& [key, d] : a) {
+    const auto it = b.find(key);
+    if (it == b.end() || it->second != d) {
+      if (++differing <= 3) {
+        ADD_FAILURE() << "agent " << key.first << " cycle " << key.second << ": " << name_one << " " << d.dump()
+                      << " vs " << name_two << " " << (it == b.end() ? std::string("nothing") : it->second.dump());
+      }
+    }
+  }
+  return differing;
 }
 
 /// The score of a team that does nothing (every brigade rests all run), computed once.
@@ -223,22 +246,28 @@ TEST_F(FireTeamE2E, FourProcessesPlayTheSameGameAsOne) {
   ASSERT_EQ(one.agent_rc, 0) << one.agent_err;
   ASSERT_EQ(four.agent_rc, 0) << four.agent_err;
   EXPECT_EQ(four.summary["agents_acknowledged"], 9);
-  const auto a = decisions_by_agent(one);
-  const auto b = decisions_by_agent(four);
-  EXPECT_EQ(a.size(), b.size());
-  EXPECT_EQ(a.size(), static_cast<std::size_t>(9 * (kSteps - kIgnoreUntil + 1)));
-  int differing = 0;
-  for (const auto& [key, d] : a) {
-    const auto it = b.find(key);
-    if (it == b.end() || it->second != d) {
-      if (++differing <= 3) {
-        ADD_FAILURE() << "agent " << key.first << " cycle " << key.second << ": one process " << d.dump()
-                      << " vs four " << (it == b.end() ? std::string("nothing") : it->second.dump());
-      }
-    }
-  }
-  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(decisions_by_agent(one).size(), static_cast<std::size_t>(9 * (kSteps - kIgnoreUntil + 1)));
+  EXPECT_EQ(differing_decisions(one, four, "one process", "four"), 0);
   EXPECT_EQ(one.summary["final_score"].get<double>(), four.summary["final_score"].get<double>());
+}
+
+TEST_F(FireTeamE2E, ThePlanMemoChangesNoDecision) {
+#ifdef RCRS_SANITIZED
+  GTEST_SKIP() << "the cycle budget binds in a sanitizer build: which plans finish in time depends on timing";
+#endif
+  // Decentralised: every brigade plans the whole team, and those whose states are equal are served one plan.
+  const RunResult with = run_team("memo", {"--mode", "decentralised", "--log-level", "info"});
+  const RunResult without =
+      run_team("no-memo", {"--mode", "decentralised", "--set", "team.plan-memo=false", "--log-level", "info"});
+  ASSERT_EQ(with.agent_rc, 0) << with.agent_err;
+  ASSERT_EQ(without.agent_rc, 0) << without.agent_err;
+  const std::regex served(R"(team plan memo: (\d+) plans served)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(with.agent_err, m, served)) << with.agent_err.substr(0, 2000);
+  EXPECT_GT(std::stoi(m[1].str()), 0);
+  EXPECT_FALSE(std::regex_search(without.agent_err, m, served));
+  EXPECT_EQ(differing_decisions(with, without, "memo", "no memo"), 0);
+  EXPECT_EQ(with.summary["final_score"].get<double>(), without.summary["final_score"].get<double>());
 }
 
 TEST_F(FireTeamE2E, DecentralisedModeBeatsDoingNothing) {

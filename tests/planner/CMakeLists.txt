@@ -4,6 +4,7 @@ rcrs_add_test(planner_model_tests
   LINKS rcrs::planner)
 rcrs_add_test(planner_known_answer_tests
   SOURCES test_static_task_model.cpp test_known_answers.cpp test_ablations.cpp test_model_cache.cpp
+    test_plan_memo.cpp
   LINKS rcrs::planner)
 rcrs_add_test(planner_suite_tests
   SOURCES test_planner_suite.cpp

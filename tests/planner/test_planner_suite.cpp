@@ -9,6 +9,7 @@
 
 #include "planner/dynamics.h"
 #include "planner/grid_world.h"
+#include "planner/plan_memo.h"
 #include "planner/registry.h"
 #include "plan_compare.h"
 #include "test_worlds.h"
@@ -122,6 +123,31 @@ TEST_P(PlannerSuite, APlanDoesNotDependOnThePreviousCalls) {
     } else {
       expect_same_plan(third, first);
     }
+  }
+}
+
+// A shared plan memo (plan_memo.h) changes no plan: A, B, A planned by two instances sharing a memo give what
+// one instance without a memo gives; a pure planner is served the repeated states, an impure one never.
+TEST_P(PlannerSuite, APlanMemoChangesNoPlan) {
+  const auto w = town();
+  const State a = make_random_state(*w, 3, 12, 5);
+  const State b = make_random_state(*w, 3, 14, 9);
+  auto memo = std::make_shared<PlanMemo>();
+  auto first = make(w);
+  auto second = make(w);
+  first->set_plan_memo(memo);
+  second->set_plan_memo(memo);
+  auto alone = make(w);
+  for (const State* s : {&a, &b, &a}) {
+    const Plan reference = alone->plan(*s);
+    expect_same_plan(first->plan(*s), reference);
+    expect_same_plan(second->plan(*s), reference);
+  }
+  if (first->pure()) {
+    EXPECT_EQ(memo->stats().hits, 4u);  // second's three, first's repeat of A
+    EXPECT_EQ(memo->stats().stored, 2u);
+  } else {
+    EXPECT_EQ(memo->stats().hits + memo->stats().stored, 0u);
   }
 }
 
