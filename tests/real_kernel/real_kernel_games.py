@@ -6,6 +6,10 @@
       with more steps ours is compared at step 100). Passes when ours ends above the do-nothing team and the
       kernel rejected none of our commands except those of agents it reports buried, and every non-buried
       brigade acted in every cycle from ignore-until on.
+  real_kernel_games.py split --seed N [--processes 3,3,2,S]
+      Ours in one process, then split over processes started at once (brigades per process, S = the
+      station), on one fire-only scenario: the same final score to the last digit and the same decision of
+      every agent in every cycle (timings aside).
   real_kernel_games.py kill --seed N
       Ours alone; the kernel is killed (SIGKILL) at about step 10: every agent must exit within 2 s, non-zero.
 
@@ -201,6 +205,45 @@ def cmd_kill(arena, a) -> int:
     return 1 if failures else 0
 
 
+def decisions_by_agent(path: Path) -> dict[tuple[int, int], dict]:
+    out = {}
+    for line in path.read_text().splitlines():
+        d = json.loads(line)
+        d.pop("think_ms", None)
+        d.pop("plan_ms", None)
+        out[(int(d["agent"]), int(d["cycle"]))] = d
+    return out
+
+
+def cmd_split(arena, a) -> int:
+    work = Path(tempfile.mkdtemp(prefix=f"rk-split-{a.seed}-"))
+    scn = make_scenario(arena, a.seed, work)
+    agent_copy = work / "rcrs-fire-agent"
+    shutil.copy2(arena.BUILD / "agent" / "rcrs-fire-agent", agent_copy)
+    args = Args(100, a.port, str(agent_copy))
+    split = [x for x in a.processes.split(",") if x]
+    one = arena.play_real(scn.name, scn, "fire", arena.Team("one", "ours"), args, work / "one")
+    many = arena.play_real(scn.name, scn, "fire", arena.Team("split", "ours", [], split), args, work / "split")
+    failures = [f"{g.team} game failed: {g.why} (logs in {g.log})" for g in (one, many) if not g.ok]
+    print(f"scenario {scn.name} (fire): one process {one.score} (CPU {one.team_cpu_s} s, peak {one.team_rss_mb} MB),"
+          f" {len(split)} processes [{a.processes}] {many.score} (CPU {many.team_cpu_s} s, largest peak "
+          f"{many.team_rss_mb} MB)", flush=True)
+    if not failures:
+        if one.score != many.score:
+            failures.append(f"final scores differ: one process {one.score}, split {many.score}")
+        d1 = decisions_by_agent(work / "one" / "decisions.jsonl")
+        d2 = decisions_by_agent(work / "split" / "decisions.jsonl")
+        differ = sorted(k for k in set(d1) | set(d2) if d1.get(k) != d2.get(k))
+        print(f"decisions: {len(d1)} records in one process, {len(d2)} split, {len(differ)} differ", flush=True)
+        if not d1 or differ:
+            failures.append(f"{len(differ)} (agent, cycle) decisions differ, first {differ[:3]}")
+    for f in failures:
+        print("FAIL:", f, flush=True)
+    if not failures:
+        shutil.rmtree(work, ignore_errors=True)
+    return 1 if failures else 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -210,13 +253,17 @@ def main() -> int:
     g.add_argument("--mode", default="centre", choices=["centre", "decentralised"])
     g.add_argument("--steps", type=int, default=100)
     g.add_argument("--port", type=int, default=31000)
+    sp = sub.add_parser("split")
+    sp.add_argument("--seed", type=int, required=True)
+    sp.add_argument("--processes", default="3,3,2,S")
+    sp.add_argument("--port", type=int, default=31600)
     k = sub.add_parser("kill")
     k.add_argument("--seed", type=int, required=True)
     k.add_argument("--port", type=int, default=31500)
     a = ap.parse_args()
     arena = load_arena()
     require_server(arena)
-    return cmd_game(arena, a) if a.cmd == "game" else cmd_kill(arena, a)
+    return {"game": cmd_game, "split": cmd_split, "kill": cmd_kill}[a.cmd](arena, a)
 
 
 if __name__ == "__main__":
