@@ -191,6 +191,18 @@ void BaseAgent::on_error(boost::system::error_code ec, const std::string& what) 
 
 void BaseAgent::on_close() {
   if (finished()) return;
+  // The game is over once the last step's sense came: a kernel that then closes the connection before its
+  // Shutdown reached us (the real one does with many agents) ended the game normally.
+  int last_step = context().settings.timesteps;
+  try {
+    last_step = kernel_config().get_int("kernel.timesteps", last_step);
+  } catch (const std::exception&) {  // a malformed value: the team's own setting stands
+  }
+  if (connected_ && last_step > 0 && cycle_ >= last_step) {
+    finish(AgentEnd::kShutdown, "the kernel closed the connection after the last step (" +
+                                    std::to_string(last_step) + ") without a Shutdown");
+    return;
+  }
   if (!connected_ && !last_error_.empty()) {
     finish(AgentEnd::kKernelGone, "cannot reach the kernel: " + last_error_);
   } else {

@@ -160,6 +160,23 @@ class TestKernel {
     std::lock_guard lock(mu_);
     return ok_sent_.has_value();
   }
+  /// Sends the KASense of step `time` (nothing seen, nothing heard) to every session.
+  void sense_all(int time) {
+    asio::post(io_, [this, time] {
+      for (auto& s : sessions_) {
+        KASense k;
+        k.agent_id = kBrigade;
+        k.time = time;
+        s->send_sense(std::move(k));
+      }
+    });
+  }
+  /// Closes every session without a Shutdown.
+  void close_all() {
+    asio::post(io_, [this] {
+      for (auto& s : sessions_) s->close();
+    });
+  }
   /// Sends Shutdown to every session.
   void shutdown_all() {
     asio::post(io_, [this] {
@@ -305,6 +322,37 @@ TEST(HostileKernel, SilentKernelAfterConnectOKGetsAWarningEveryTenSecondsAndTheA
   const auto rc = agent.wait(10s);
   ASSERT_TRUE(rc);
   EXPECT_EQ(*rc, 0) << agent.err();
+}
+
+// The real kernel, with many agents, sometimes closes a connection at the end of the game before its Shutdown
+// reached the agent: after the last step's sense that is the game's normal end (exit 0); before it, the
+// kernel is gone (exit non-zero).
+TEST(HostileKernel, AConnectionClosedAfterTheLastStepIsANormalEnd) {
+  for (const int last_sensed : {3, 2}) {
+    SCOPED_TRACE("closed after step " + std::to_string(last_sensed) + " of 3");
+    Config cfg = kernel_config(200);
+    cfg.load_text("kernel.timesteps: 3\n", "KAConnectOK");
+    TestKernel k(grid_world(6), cfg);
+    TempDir dir("closed-at-end");
+    Child agent(agent_args(k.port()), dir.dir() / "out", dir.dir() / "err");
+    ASSERT_TRUE(k.wait_ack(10s));
+    for (int t = 1; t <= last_sensed; ++t) {
+      k.sense_all(t);
+      std::this_thread::sleep_for(250ms);
+    }
+    k.close_all();
+    const auto rc = agent.wait(10s);
+    ASSERT_TRUE(rc) << "the agent did not exit when the kernel closed";
+    if (last_sensed == 3) {
+      EXPECT_EQ(*rc, 0) << agent.err();
+      EXPECT_NE(agent.err().find("closed the connection after the last step (3) without a Shutdown"),
+                std::string::npos)
+          << agent.err();
+    } else {
+      EXPECT_NE(*rc, 0) << agent.err();
+      EXPECT_NE(agent.err().find("kernel gone"), std::string::npos) << agent.err();
+    }
+  }
 }
 
 TEST(HostileKernel, StopSignalIsHonouredWithinOneSecondWhileWaitingAndWhileBusy) {
