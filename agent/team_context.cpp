@@ -48,28 +48,13 @@ std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double bu
 
 planner::ModelCacheStats MapCache::model_stats() const {
   planner::ModelCacheStats sum;
-  for (const auto& [key, data] : cache_) {
-    const planner::ModelCacheStats s = data->models->stats();
-    sum.hits += s.hits;
-    sum.misses += s.misses;
-    sum.evictions += s.evictions;
-    sum.entries += s.entries;
-    sum.bytes += s.bytes;
-  }
+  for (const auto& [key, data] : cache_) sum += data->models->stats();
   return sum;
 }
 
 planner::PlanMemoStats MapCache::plan_stats() const {
   planner::PlanMemoStats sum;
-  for (const auto& [key, data] : cache_) {
-    const planner::PlanMemoStats s = data->plans->stats();
-    sum.hits += s.hits;
-    sum.misses += s.misses;
-    sum.stored += s.stored;
-    sum.evictions += s.evictions;
-    sum.entries += s.entries;
-    sum.bytes += s.bytes;
-  }
+  for (const auto& [key, data] : cache_) sum += data->plans->stats();
   return sum;
 }
 

@@ -1,23 +1,16 @@
 #include "planner/model_cache.h"
 
 #include <algorithm>
-#include <bit>
+
+#include "planner/key_words.h"
 
 namespace rcrs::planner {
 
 namespace {
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
-  // splitmix64's finaliser over the running hash and the next word.
-  std::uint64_t z = h ^ (x + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2));
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-
-std::uint64_t word(int x) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(x)); }
+using key::bits;
+using key::mix;
+using key::word;
 
 std::size_t bytes_of(const CachedAgentModel& m) {
   std::size_t b = sizeof(CachedAgentModel);
@@ -56,10 +49,7 @@ ModelContext::ModelContext(const NodeGraph& graph, std::span<const double> rewar
       key_.push_back(bits(reward[i]));
     }
   }
-  hash_ = 0x243F6A8885A308D3ULL;
-  for (const std::uint64_t w : key_) {
-    hash_ = mix(hash_, w);
-  }
+  hash_ = key::hash(key_);
 }
 
 ModelCache::ModelCache(std::size_t max_bytes) : max_bytes_(max_bytes) {}

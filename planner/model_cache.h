@@ -59,6 +59,15 @@ struct ModelCacheStats {
   std::uint64_t evictions = 0;  ///< Entries dropped for space.
   std::size_t entries = 0;      ///< Entries held now.
   std::size_t bytes = 0;        ///< Estimated bytes held now.
+  /// Adds another cache's counters (the caches of several maps together).
+  ModelCacheStats& operator+=(const ModelCacheStats& o) {
+    hits += o.hits;
+    misses += o.misses;
+    evictions += o.evictions;
+    entries += o.entries;
+    bytes += o.bytes;
+    return *this;
+  }
 };
 
 /// The memo. get() returns the cached entry or builds, stores and returns it.

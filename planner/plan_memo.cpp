@@ -1,23 +1,15 @@
 #include "planner/plan_memo.h"
 
-#include <bit>
 #include <string_view>
+
+#include "planner/key_words.h"
 
 namespace rcrs::planner {
 
 namespace {
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
-  // splitmix64's finaliser over the running hash and the next word.
-  std::uint64_t z = h ^ (x + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2));
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-
-std::uint64_t word(std::int64_t x) { return static_cast<std::uint64_t>(x); }
+using key::bits;
+using key::word;
 
 void add_text(std::vector<std::uint64_t>& w, std::string_view s) {
   w.push_back(s.size());
@@ -72,35 +64,34 @@ PlanKey::PlanKey(const Planner& planner, const State& state) {
   add_sparse<double>(words_, state.water_need, 0.0);
   add_sparse<double>(words_, state.fire_weight, 1.0);
   words_.push_back(word(state.steps_left));
-  hash_ = 0x243F6A8885A308D3ULL;
-  for (const std::uint64_t w : words_) {
-    hash_ = mix(hash_, w);
-  }
+  hash_ = key::hash(words_);
 }
 
 PlanMemo::PlanMemo(std::size_t max_bytes) : max_bytes_(max_bytes) {}
 
-std::optional<Plan> PlanMemo::find(const PlanKey& key) {
+PlanMemo::Index::iterator PlanMemo::locate(const PlanKey& key) {
   const auto [lo, hi] = index_.equal_range(key.hash());
   for (auto it = lo; it != hi; ++it) {
-    if (it->second->key == key) {
-      ++stats_.hits;
-      return it->second->plan;
-    }
+    if (it->second->key == key) return it;
   }
-  ++stats_.misses;
-  return std::nullopt;
+  return index_.end();
+}
+
+std::optional<Plan> PlanMemo::find(const PlanKey& key) {
+  const auto it = locate(key);
+  if (it == index_.end()) {
+    ++stats_.misses;
+    return std::nullopt;
+  }
+  ++stats_.hits;
+  return it->second->plan;
 }
 
 void PlanMemo::put(const PlanKey& key, const Plan& plan) {
-  const auto [lo, hi] = index_.equal_range(key.hash());
-  for (auto it = lo; it != hi; ++it) {
-    if (it->second->key == key) {
-      bytes_ -= it->second->bytes;
-      entries_.erase(it->second);
-      index_.erase(it);
-      break;
-    }
+  if (const auto it = locate(key); it != index_.end()) {
+    bytes_ -= it->second->bytes;
+    entries_.erase(it->second);
+    index_.erase(it);
   }
   const std::size_t b = sizeof(Entry) + key.bytes() + bytes_of(plan);
   entries_.push_front(Entry{key, plan, b});
@@ -109,13 +100,7 @@ void PlanMemo::put(const PlanKey& key, const Plan& plan) {
   ++stats_.stored;
   while (bytes_ > max_bytes_ && entries_.size() > 1) {  // the newest plan always stays
     const auto last = std::prev(entries_.end());
-    const auto [l, h] = index_.equal_range(last->key.hash());
-    for (auto it = l; it != h; ++it) {
-      if (it->second == last) {
-        index_.erase(it);
-        break;
-      }
-    }
+    index_.erase(locate(last->key));  // keys are unique in the memo: this is the oldest's own entry
     bytes_ -= last->bytes;
     entries_.erase(last);
     ++stats_.evictions;

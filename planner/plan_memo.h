@@ -54,6 +54,16 @@ struct PlanMemoStats {
   std::uint64_t evictions = 0;  ///< Plans dropped for space.
   std::size_t entries = 0;      ///< Plans held now.
   std::size_t bytes = 0;        ///< Estimated bytes held now.
+  /// Adds another memo's counters (the memos of several maps together).
+  PlanMemoStats& operator+=(const PlanMemoStats& o) {
+    hits += o.hits;
+    misses += o.misses;
+    stored += o.stored;
+    evictions += o.evictions;
+    entries += o.entries;
+    bytes += o.bytes;
+    return *this;
+  }
 };
 
 /// The memo.
@@ -74,8 +84,12 @@ class PlanMemo {
     Plan plan;
     std::size_t bytes = 0;
   };
+  using Index = std::unordered_multimap<std::uint64_t, std::list<Entry>::iterator>;
+  /// The index entry of `key`, or index_.end().
+  Index::iterator locate(const PlanKey& key);
+
   std::list<Entry> entries_;  // newest first
-  std::unordered_multimap<std::uint64_t, std::list<Entry>::iterator> index_;
+  Index index_;
   std::size_t max_bytes_;
   std::size_t bytes_ = 0;
   PlanMemoStats stats_;

@@ -102,14 +102,19 @@ def buried_agents(kernel_log: Path) -> set[int]:
     return out
 
 
-def cmd_game(arena, a) -> int:
-    work = Path(tempfile.mkdtemp(prefix=f"rk-{a.setting}-{a.seed}-"))
+def prepare(arena, a, tag: str, steps: int) -> tuple[Path, Path, Args]:
+    """A work folder with the seed's scenario and a copy of the agent (a rebuild mid-game cannot touch it)."""
+    work = Path(tempfile.mkdtemp(prefix=f"rk-{tag}-{a.seed}-"))
     scn = make_scenario(arena, a.seed, work)
     agent_copy = work / "rcrs-fire-agent"
     shutil.copy2(arena.BUILD / "agent" / "rcrs-fire-agent", agent_copy)
-    args = Args(a.steps, a.port, str(agent_copy))
+    return work, scn, Args(steps, a.port, str(agent_copy))
+
+
+def cmd_game(arena, a) -> int:
+    work, scn, args = prepare(arena, a, a.setting, a.steps)
     failures = []
-    dummy_args = Args(100, a.port, str(agent_copy))
+    dummy_args = Args(100, a.port, args.agent_bin)
     dummy = arena.play_real(scn.name, scn, a.setting, arena.Team("dummy", "dummy"), dummy_args, work / "dummy")
     flags = ["--mode", a.mode]
     ours = arena.play_real(scn.name, scn, a.setting, arena.Team("ours", "ours", flags), args, work / "ours")
@@ -216,11 +221,7 @@ def decisions_by_agent(path: Path) -> dict[tuple[int, int], dict]:
 
 
 def cmd_split(arena, a) -> int:
-    work = Path(tempfile.mkdtemp(prefix=f"rk-split-{a.seed}-"))
-    scn = make_scenario(arena, a.seed, work)
-    agent_copy = work / "rcrs-fire-agent"
-    shutil.copy2(arena.BUILD / "agent" / "rcrs-fire-agent", agent_copy)
-    args = Args(100, a.port, str(agent_copy))
+    work, scn, args = prepare(arena, a, "split", 100)
     split = [x for x in a.processes.split(",") if x]
     one = arena.play_real(scn.name, scn, "fire", arena.Team("one", "ours"), args, work / "one")
     many = arena.play_real(scn.name, scn, "fire", arena.Team("split", "ours", [], split), args, work / "split")
