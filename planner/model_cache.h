@@ -10,6 +10,13 @@
 /// what a build would have returned, to the last bit). A planner without a shared cache keeps its own, so a
 /// model also survives from one cycle to the next while its inputs stay the same.
 ///
+/// A model's shape (its states, edges, tasks and horizon) depends on the rewards only through which nodes are
+/// tasks (reward > 0); their values enter only its reward vector and what is solved on it. Fire confidences
+/// decay and water needs grow every cycle, so the rewards of one cycle are rarely those of the last while the
+/// burning buildings are the same: the cache also keeps shapes, keyed by the inputs but the reward values,
+/// and a model whose shape it holds is the shape with the new rewards, solved again (the breadth-first search,
+/// the shortest-path pruning and their allocations are skipped; the result is the same to the last bit).
+///
 /// Not thread-safe on purpose: the agents of a process plan one after the other on one thread. The cache is
 /// bounded by an estimate of its bytes; the least recently used entries go first.
 
@@ -45,11 +52,18 @@ class ModelContext {
   std::uint64_t hash() const { return hash_; }
   /// True when the occupancy is part of the entry.
   bool occupancy() const { return occupancy_; }
+  /// The key of the shape: the inputs but the reward values, gamma, tau and the occupancy (the task nodes
+  /// instead of the rewards), shared by the contexts made from it.
+  const std::shared_ptr<const std::vector<std::uint64_t>>& shape_key() const { return shape_key_; }
+  /// The shape key's hash.
+  std::uint64_t shape_hash() const { return shape_hash_; }
 
  private:
   std::vector<std::uint64_t> key_;
   std::uint64_t hash_ = 0;
   bool occupancy_ = false;
+  std::shared_ptr<const std::vector<std::uint64_t>> shape_key_;
+  std::uint64_t shape_hash_ = 0;
 };
 
 /// Counters of a cache.
@@ -57,6 +71,7 @@ struct ModelCacheStats {
   std::uint64_t hits = 0;       ///< Models returned from the cache.
   std::uint64_t misses = 0;     ///< Models built.
   std::uint64_t evictions = 0;  ///< Entries dropped for space.
+  std::uint64_t shape_hits = 0;  ///< Models built on a kept shape (of the misses).
   std::size_t entries = 0;      ///< Entries held now.
   std::size_t bytes = 0;        ///< Estimated bytes held now.
   /// Adds another cache's counters (the caches of several maps together).
@@ -64,6 +79,7 @@ struct ModelCacheStats {
     hits += o.hits;
     misses += o.misses;
     evictions += o.evictions;
+    shape_hits += o.shape_hits;
     entries += o.entries;
     bytes += o.bytes;
     return *this;
@@ -73,10 +89,12 @@ struct ModelCacheStats {
 /// The memo. get() returns the cached entry or builds, stores and returns it.
 class ModelCache {
  public:
-  /// A cache of at most about `max_bytes` (estimated).
-  explicit ModelCache(std::size_t max_bytes = 8u << 20);
-  /// The entry for an agent at `start_node` in `context`: built by build_local_model, solve_static_tasks
-  /// (and boltzmann_occupancy when the context asks for it) on a miss.
+  /// A cache of at most about `max_bytes` (estimated); `shapes`: also keep model shapes (off: every miss
+  /// builds, as before the shapes; for measurements).
+  explicit ModelCache(std::size_t max_bytes = 8u << 20, bool shapes = true);
+  /// The entry for an agent at `start_node` in `context`: on a miss the model is the kept shape with these
+  /// rewards, or else built by build_local_model (and its shape kept); then solve_static_tasks (and
+  /// boltzmann_occupancy when the context asks for it).
   std::shared_ptr<const CachedAgentModel> get(const std::shared_ptr<const ModelContext>& context,
                                               const NodeGraph& graph, int start_node,
                                               std::span<const double> reward, const LocalModelOptions& options,
@@ -92,12 +110,24 @@ class ModelCache {
     std::size_t bytes = 0;
     std::uint64_t used = 0;
   };
+  struct Shape {
+    std::shared_ptr<const std::vector<std::uint64_t>> key;
+    int start = 0;
+    std::shared_ptr<const LocalModel> model;  // rewards as first built (replaced on use)
+    std::size_t bytes = 0;
+    std::uint64_t used = 0;
+  };
+  /// The kept shape for `start_node` in `context`, or nullptr.
+  const LocalModel* find_shape(const ModelContext& context, int start_node);
+  void keep_shape(const ModelContext& context, int start_node, const LocalModel& model);
   void evict();
 
   std::size_t max_bytes_;
+  bool shapes_on_ = true;
   std::size_t bytes_ = 0;
   std::uint64_t tick_ = 0;
   std::unordered_multimap<std::uint64_t, Entry> entries_;
+  std::unordered_multimap<std::uint64_t, Shape> shapes_;
   ModelCacheStats stats_;
 };
 

@@ -87,6 +87,24 @@ void City600(benchmark::State& bs, const std::string& name) {
 void City600Warm(benchmark::State& bs, const std::string& name) {
   run(bs, city(600, 48, 100), name, -1, true);
 }
+// The next cycle: the same burning buildings with other confidences (every fire's weight decays a little
+// each plan), the memo kept: models are solved again, on kept shapes.
+void City600Reweighted(benchmark::State& bs, const std::string& name, bool shapes) {
+  const Case& c = city(600, 48, 100);
+  auto planner = make_planner(name, c.world);
+  planner->set_model_cache(std::make_shared<ModelCache>(8u << 20, shapes));
+  State s = c.states[0];
+  if (s.fire_weight.empty()) s.fire_weight.assign(static_cast<std::size_t>(c.world->size()), 1.0);
+  std::int64_t states = 0;
+  for (auto _ : bs) {
+    for (const int v : s.burning_vertices()) s.fire_weight[static_cast<std::size_t>(v)] *= 0.999;
+    const Plan p = planner->plan(s);
+    states += p.model_size.states;
+    benchmark::DoNotOptimize(p.agents.data());
+  }
+  bs.counters["model_states"] =
+      benchmark::Counter(static_cast<double>(states), benchmark::Counter::kAvgIterations);
+}
 void City10k(benchmark::State& bs, const std::string& name) {
   run(bs, city(10000, 100, 300), name);
 }
@@ -137,6 +155,9 @@ BENCHMARK_CAPTURE(Town37, sa, std::string("sa"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(City600, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600Warm, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600Reweighted, spatap_ext, std::string("spatap_ext"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600Reweighted, spatap_ext_no_shapes, std::string("spatap_ext"), false)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kZeroBudget, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <set>
 #include <vector>
 
 #include "planner/grid_world.h"
@@ -98,6 +99,52 @@ TEST(ModelCache, DifferentInputsNeverShareAnEntry) {
   EXPECT_EQ(cache.stats().hits, 0u);
   g.set_clusters({});
   EXPECT_EQ(get(r, o, 0.95).get(), base.get());  // contraction undone: the first entry again
+}
+
+TEST(ModelCache, AModelOnAKeptShapeIsExactlyWhatABuildGives) {
+  // The fires of one cycle with the next cycle's rewards (other confidences, same burning buildings): the
+  // model is a miss, its shape a hit, and the result equals a fresh build. Another set of burning buildings
+  // never uses the shape.
+  const auto w = grid(6, 80);
+  const State s = make_random_state(*w, 8, 10, 6);
+  const std::vector<double> r = rewards(*w, s);
+  NodeGraph g(*w);
+  LocalModelOptions o;
+  ModelCache cache;
+  LocalModelScratch scratch;
+  const auto ctx = std::make_shared<const ModelContext>(g, r, o, 0.95, 0.1, true);
+  for (int start : s.agent_vertex) cache.get(ctx, g, start, r, o, 0.95, 0.1, scratch);
+  std::vector<double> later = r;
+  for (double& x : later) x *= 0.8125;  // every reward other, every task still a task
+  const auto ctx2 = std::make_shared<const ModelContext>(g, later, o, 0.95, 0.1, true);
+  EXPECT_NE(ctx2->hash(), ctx->hash());
+  EXPECT_EQ(ctx2->shape_hash(), ctx->shape_hash());
+  const auto before = cache.stats();
+  for (int start : s.agent_vertex) {
+    const auto got = cache.get(ctx2, g, start, later, o, 0.95, 0.1, scratch);
+    LocalModelScratch fresh;
+    const LocalModel m = build_local_model(g, start, later, o, fresh);
+    const StaticTaskValues v = solve_static_tasks(m, 0.95, nullptr);
+    expect_same(*got, m, v);
+    EXPECT_TRUE(got->occupancy == boltzmann_occupancy(m, v, 0.95, 0.1));
+  }
+  const auto after = cache.stats();
+  const std::set<int> starts(s.agent_vertex.begin(), s.agent_vertex.end());
+  EXPECT_EQ(after.misses - before.misses, starts.size());      // new rewards: every model solved again
+  EXPECT_EQ(after.shape_hits - before.shape_hits, starts.size());  // on the kept shapes
+  // One task fewer: another shape.
+  std::vector<double> fewer = r;
+  fewer[static_cast<std::size_t>(s.burning_vertices().front())] = 0.0;
+  const auto ctx3 = std::make_shared<const ModelContext>(g, fewer, o, 0.95, 0.1, true);
+  EXPECT_NE(ctx3->shape_hash(), ctx->shape_hash());
+  const auto hits = cache.stats().shape_hits;
+  for (int start : s.agent_vertex) {
+    const auto got = cache.get(ctx3, g, start, fewer, o, 0.95, 0.1, scratch);
+    LocalModelScratch fresh;
+    const LocalModel m = build_local_model(g, start, fewer, o, fresh);
+    expect_same(*got, m, solve_static_tasks(m, 0.95, nullptr));
+  }
+  EXPECT_EQ(cache.stats().shape_hits, hits);
 }
 
 TEST(ModelCache, StaysWithinItsBound) {
