@@ -322,9 +322,11 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
       static_cast<double>(report.peak_rss_kb) / 1024.0);
   const planner::ModelCacheStats m = ctx.maps.model_stats();
   if (m.hits + m.misses > 0) {
-    log.info("launcher: planner model memo: {} hits, {} builds ({:.1f} % hits), {} evicted, {:.1f} MB held",
-             m.hits, m.misses, 100.0 * static_cast<double>(m.hits) / static_cast<double>(m.hits + m.misses),
-             m.evictions, static_cast<double>(m.bytes) / (1024.0 * 1024.0));
+    log.info(
+        "launcher: planner model memo: {} hits, {} solved ({:.1f} % hits; {} of them on a kept shape), {} "
+        "evicted, {:.1f} MB held",
+        m.hits, m.misses, 100.0 * static_cast<double>(m.hits) / static_cast<double>(m.hits + m.misses), m.shape_hits,
+        m.evictions, static_cast<double>(m.bytes) / (1024.0 * 1024.0));
   }
   const planner::PlanMemoStats pm = ctx.maps.plan_stats();
   if (pm.hits + pm.misses > 0) {

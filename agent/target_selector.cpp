@@ -39,11 +39,9 @@ void TargetSelector::take(const WorldModel& world, const TeamPlan& p, TargetChoi
   if (p.status == planner::PlannerStatus::kInvalidInput) c.warning = p.message;
 }
 
-PlanKey TargetSelector::key_now(const WorldModel& world) const {
-  std::vector<EntityId> order;
-  int left = 0;
-  const planner::State s = planner_->build_state(world, world.active_brigades(), order, left);
-  return PlanKey::of(s, order, *graph_, world, settings_.keep);
+PlanKey TargetSelector::key_now(const WorldModel& world, TeamState& input) const {
+  input = planner_->team_state(world, world.active_brigades());
+  return PlanKey::of(input.state, input.order, *graph_, world, settings_.keep);
 }
 
 bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, TargetChoice& c) {
@@ -79,11 +77,14 @@ bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, TargetCh
 void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c) {
   const bool keeping = settings_.keep.enabled && graph_ != nullptr;
   PlanKey key;
+  TeamState input;
   if (keeping) {
-    key = key_now(world);
+    key = key_now(world, input);
     if (reuse(world, key, c)) return;
   }
-  const TeamPlan p = planner_->plan(world, world.active_brigades(), budget.next(world.now()));
+  // The state the key was taken from is the planner's input (the world has not changed since).
+  const TeamPlan p = keeping ? planner_->plan(world, input, budget.next(world.now()))
+                             : planner_->plan(world, world.active_brigades(), budget.next(world.now()));
   ++planner_calls_;
   take(world, p, c);
   if (!keeping) return;
@@ -142,7 +143,8 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
       plan_own(world, budget, c);
       own_done = true;
     } else if (keeping) {
-      own_done = reuse(world, key_now(world), c);  // a kept plan costs no planning
+      TeamState input;
+      own_done = reuse(world, key_now(world, input), c);  // a kept plan costs no planning
     }
     if (own_done) {
       c.mode = "own plan (centre)";
@@ -154,7 +156,8 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
   bool reused_late = false;
   if (!planned && !own_done && budget.exhausted(t) && keeping) {
     // Spent, but the last own plan still fits: keep it (it costs no planning).
-    reused_late = own_done = reuse(world, key_now(world), c);
+    TeamState input;
+    reused_late = own_done = reuse(world, key_now(world, input), c);
   }
   if (!planned && !reused_late) planned = budget.exhausted(t) && keep_last(world, c);
   if (!planned && !own_done && budget.exhausted(t)) {

@@ -79,8 +79,8 @@ class TargetSelector {
   void plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c);
   /// Keeps the last own plan when nothing that matters changed since (fills `c`); `key`: the key of now.
   bool reuse(const WorldModel& world, const PlanKey& key, TargetChoice& c);
-  /// The key of the state the planner would get now.
-  PlanKey key_now(const WorldModel& world) const;
+  /// The key of the state the planner would get now (`input`: that state).
+  PlanKey key_now(const WorldModel& world, TeamState& input) const;
   void take(const WorldModel& world, const TeamPlan& p, TargetChoice& c) const;
   bool follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c);
   bool keep_last(const WorldModel& world, TargetChoice& c) const;

@@ -318,13 +318,31 @@ void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& 
   book_sprays(world.now(), crews, plan);
 }
 
+TeamState TeamPlanner::team_state(const WorldModel& world, const std::vector<EntityId>& brigades) const {
+  TeamState in;
+  in.state = build_state(world, brigades, in.order, in.fires_left_for_water, &in.fires_hopeless,
+                         &in.fires_presumed_out);
+  return in;
+}
+
 TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>& brigades,
                            const planner::Deadline& deadline) {
-  TeamPlan out;
-  std::vector<EntityId> order;
   const auto start = std::chrono::steady_clock::now();
-  const planner::State state = build_state(world, brigades, order, out.fires_left_for_water, &out.fires_hopeless,
-                                              &out.fires_presumed_out);
+  const TeamState input = team_state(world, brigades);
+  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  TeamPlan out = plan(world, input, deadline);
+  if (out.plan_ms > 0) out.plan_ms += build_ms;  // the planner ran: its time and the state's
+  return out;
+}
+
+TeamPlan TeamPlanner::plan(const WorldModel& world, const TeamState& input, const planner::Deadline& deadline) {
+  TeamPlan out;
+  const auto start = std::chrono::steady_clock::now();
+  const planner::State& state = input.state;
+  const std::vector<EntityId>& order = input.order;
+  out.fires_left_for_water = input.fires_left_for_water;
+  out.fires_hopeless = input.fires_hopeless;
+  out.fires_presumed_out = input.fires_presumed_out;
   out.fires = static_cast<int>(state.burning_vertices().size());
   if (order.empty()) {
     out.status = planner::PlannerStatus::kInvalidInput;

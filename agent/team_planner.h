@@ -75,6 +75,15 @@ struct TeamPlan {
   EntityId target_of(EntityId brigade) const;
 };
 
+/// The planner's input built from one agent's world model, with what build_state counts on the way.
+struct TeamState {
+  planner::State state;          ///< The Rescue-SPATAP state.
+  std::vector<EntityId> order;   ///< Brigade ids in the state's agent order.
+  int fires_left_for_water = 0;  ///< TeamPlan::fires_left_for_water.
+  int fires_hopeless = 0;        ///< TeamPlan::fires_hopeless.
+  int fires_presumed_out = 0;    ///< TeamPlan::fires_presumed_out.
+};
+
 /// Plans for a set of brigades on one agent's world model.
 class TeamPlanner {
  public:
@@ -90,6 +99,11 @@ class TeamPlanner {
   /// Plans for `brigades` (those with a known position) by `deadline`; never throws.
   TeamPlan plan(const WorldModel& world, const std::vector<EntityId>& brigades,
                 const planner::Deadline& deadline);
+  /// The same on a state team_state() built from `world` this cycle (so a caller that looked at the state
+  /// first does not build it twice).
+  TeamPlan plan(const WorldModel& world, const TeamState& input, const planner::Deadline& deadline);
+  /// The planner's input for `brigades` on `world` (build_state with its counts).
+  TeamState team_state(const WorldModel& world, const std::vector<EntityId>& brigades) const;
   /// A plan kept from an earlier cycle brought up to this one without the planner: which fires are held and
   /// which sprays are booked follow from where the brigades are now.
   void refresh(const WorldModel& world, const std::vector<EntityId>& brigades, TeamPlan& plan);

@@ -27,6 +27,9 @@ struct SpatapExtPlanner::Config {
   double water = kRcrsWaterPerAgentStep;
   bool optimal_assignment = true;
   bool cluster_share = true;
+  bool target_share = false;
+  int cluster_k = 0;
+  double spray_range_mm = 0;
   double score_discount = 0.5;
 };
 
@@ -235,6 +238,16 @@ SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
                  "off: rounds of first choices, higher scores first)");
   p.declare_bool("cluster_share", true,
                  "step 2: an agent's score for a cluster is its reward per agent slot (reward / capacity)");
+  p.declare_bool("target_share", false,
+                 "step 3: an agent's score for a fire is its reward per agent slot (reward / capacity): area saved "
+                 "per spray, so a near brigade is not drawn from a small young fire to a big hot one (ours)");
+  p.declare_int("cluster_k", 0, 0, 1000,
+                "step 3: inside a cluster the BFS looks for min(cluster size, cluster_k) burning vertices, at "
+                "least k, so every fire of a small cluster is a candidate (0: k; ours: 16)");
+  p.declare_double("spray_range", 0.0, 0.0, 100000.0,
+                   "step 3: a fire whose centroid is within this many metres of the agent's area counts 0 moves "
+                   "in its coordination score: it can be sprayed from where the agent stands (0: off; the team "
+                   "sets fire.extinguish.max-distance)");
   p.declare_double("score_discount", 0.5, 0.0, 1.0,
                    "coordination score of a task = reward x score_discount^moves to it");
 }
@@ -258,6 +271,9 @@ SpatapExtPlanner::Config SpatapExtPlanner::read_config() const {
   c.optimal_assignment = p.get_bool("optimal_assignment");
   c.score_discount = p.get_double("score_discount");
   c.cluster_share = p.get_bool("cluster_share");
+  c.target_share = p.get_bool("target_share");
+  c.cluster_k = static_cast<int>(p.get_int("cluster_k"));
+  c.spray_range_mm = p.get_double("spray_range") * 1000.0;
   return c;
 }
 
@@ -348,8 +364,13 @@ bool SpatapExtPlanner::apply_presence_mass(const Config& c, const Deadline& dead
   return true;
 }
 
-void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) {
+void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) const {
   const LocalModel& m = a.model();
+  const int at = m.node[static_cast<std::size_t>(m.start)];
+  const auto in_range = [&](int node) {
+    return c.spray_range_mm > 0 && at < world().size() && node < world().size() && world().is_building(node) &&
+           world().centroid_distance_mm(at, node) <= c.spray_range_mm;
+  };
   a.w = m.horizon > 0 ? move_values(m, a.values(), m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
                       : m.reward;
   const std::vector<int> hops = hop_distances(m);
@@ -367,9 +388,12 @@ void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) {
   }
   a.ranked.clear();
   for (int t : order) {
-    const int h = hops[static_cast<std::size_t>(t)];
+    int h = hops[static_cast<std::size_t>(t)];
     if (h < 0) {
       continue;
+    }
+    if (in_range(m.node[static_cast<std::size_t>(t)])) {
+      h = 0;  // sprayed from where it stands
     }
     // The coordination score: reward discounted per move by score_discount.
     a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.score_discount, h));
@@ -444,6 +468,10 @@ bool SpatapExtPlanner::plan_cluster(const State& state, const std::vector<int>& 
   }
   Config c2 = c;
   c2.local.total_tasks = static_cast<int>(cluster.size());
+  // Which fires of the cluster an agent may get must not hang on the adjacency order of one hop tier: with
+  // cluster_k the BFS looks for every fire of a small cluster (the buildings of a block are often one hop
+  // apart).
+  c2.local.k = std::max(c.local.k, std::min(static_cast<int>(cluster.size()), c.cluster_k));
   std::vector<AgentModel> level2;
   const bool done = solve_level(state, members, slots.reward, c2, deadline, level2, plan.model_size);
   for (int b : cluster) {
@@ -455,6 +483,12 @@ bool SpatapExtPlanner::plan_cluster(const State& state, const std::vector<int>& 
   RankedLists lists;
   for (const AgentModel& a : level2) {
     lists.push_back(a.ranked);
+    if (c.target_share) {
+      // Area saved per spray: a fire's reward shared over the agent slots its water need calls for.
+      for (auto& [node, score] : lists.back()) {
+        score /= std::max(1, slots.capacity[static_cast<std::size_t>(node)]);
+      }
+    }
   }
   const std::vector<int> assigned = match(lists, slots.capacity, slots.load, c.optimal_assignment);
   for (std::size_t j = 0; j < members.size(); ++j) {

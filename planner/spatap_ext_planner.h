@@ -16,7 +16,9 @@
 ///     towards the first one (off: it acts on the value function directly, like SPATAP).
 /// Targets inside a cluster are matched the same way. Coordination: two agents never share a target unless
 /// `multi_agent_targets` is on and the building's water need calls for more (capacity ceil(need /
-/// water_per_agent_step)); beyond the paper. When all capacity is taken, a spare agent joins its first
+/// water_per_agent_step)); beyond the paper. Off by default, tried on the real kernel's Table 2: `cluster_k`
+/// (inside a cluster the BFS looks for every fire, up to cluster_k), `target_share` (a fire's score per agent
+/// slot) and `spray_range` (a fire within it of the agent's area counts no moves). When all capacity is taken, a spare agent joins its first
 /// choice. With clustering off, step 2 is skipped and all agents plan over all burning buildings at once.
 /// Model size = all local models' states and sweeps (both levels).
 
@@ -63,7 +65,7 @@ class SpatapExtPlanner final : public Planner {
   bool apply_presence_mass(const Config& config, const Deadline& deadline, std::vector<AgentModel>& models,
                            ModelSize& size);
   /// Step 5: the agent's tasks in priority order (or by value) with their coordination scores.
-  static void rank_tasks(const Config& config, AgentModel& model);
+  void rank_tasks(const Config& config, AgentModel& model) const;
   /// The target list and first move of an agent matched to `target`.
   static void act_on_target(const AgentModel& model, int target, const Config& config, AgentPlan& out);
   /// An agent whose cluster lies beyond its horizon heads for the cluster's nearest member.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <random>
 #include <string>
 
@@ -351,6 +352,87 @@ TEST(Coordination, ClusterShareCountsOneSlotOfAClusterPerAgent) {
   EXPECT_EQ(whole.agents[0].cluster, whole.agents[1].cluster);
   EXPECT_NE(whole.agents[1].targets.front(), 11);
   EXPECT_EQ(whole.next_vertices()[1], 4);
+}
+
+// Five fires of one block, all one hop from road 5 (and so all at the same BFS depth from the agent on
+// road 3): with the paper's k = 3 the dynamic horizon stops after three of them, which three by adjacency
+// order; with cluster_k every fire of the cluster is a candidate.
+TEST(ClusterK, EveryFireOfASmallClusterIsACandidate) {
+  std::vector<testing::DrawnVertex> vs;
+  std::vector<std::pair<int, int>> edges;
+  testing::add_road_row(10, vs, edges);
+  std::vector<int> fires;
+  for (int i = 0; i < 5; ++i) {
+    fires.push_back(static_cast<int>(vs.size()));
+    vs.push_back(building(46.0 + 2.0 * i, 8, 50));
+    edges.emplace_back(5, fires.back());
+  }
+  auto w = testing::drawn_world(vs, edges, 30);
+  const State s = State::make(*w, {3}, fires);
+  const Plan k3 = make_planner("spatap_ext", w, {{"cluster_k", "0"}})->plan(s);
+  EXPECT_EQ(k3.agents[0].targets.size(), 3u);
+  const Plan all = make_planner("spatap_ext", w, {{"cluster_k", "16"}})->plan(s);
+  std::vector<int> got = all.agents[0].targets;
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, fires);
+  const Plan four = make_planner("spatap_ext", w, {{"cluster_k", "4"}})->plan(s);
+  EXPECT_EQ(four.agents[0].targets.size(), 4u);
+}
+
+// One agent on road 3 (x = 30 m). Fire N stands 15 m from it but its door is on road 8 (6 moves); fire F is
+// 3 moves away (road 1). Same areas, one cluster. By moves F scores 0.5^3 against N's 0.5^6; with
+// spray_range = 20 m, N can be sprayed from where the agent stands: 0 moves, first.
+TEST(SprayRange, AFireInRangeCountsNoMoves) {
+  std::vector<testing::DrawnVertex> vs;
+  std::vector<std::pair<int, int>> edges;
+  testing::add_road_row(10, vs, edges);
+  vs.push_back(building(30, 15, 100));  // 10 = N
+  vs.push_back(building(12, 12, 100));  // 11 = F
+  edges.emplace_back(8, 10);
+  edges.emplace_back(1, 11);
+  auto w = testing::drawn_world(vs, edges, 30);
+  const State s = State::make(*w, {3}, std::vector<int>{10, 11});
+  const Plan by_moves = make_planner("spatap_ext", w, {{"spray_range", "0"}})->plan(s);
+  ASSERT_FALSE(by_moves.agents[0].targets.empty());
+  EXPECT_EQ(by_moves.agents[0].targets.front(), 11);
+  const Plan in_range = make_planner("spatap_ext", w, {{"spray_range", "20"}})->plan(s);
+  ASSERT_FALSE(in_range.agents[0].targets.empty());
+  EXPECT_EQ(in_range.agents[0].targets.front(), 10);
+  // 10 m is short of N (15 m): moves decide again.
+  const Plan short_range = make_planner("spatap_ext", w, {{"spray_range", "10"}})->plan(s);
+  EXPECT_EQ(short_range.agents[0].targets.front(), 11);
+}
+
+// Two agents next to two fires of one cluster: a small cool one S (needs one agent) and a big hot one B
+// (needs three). Agent 0 stands by both, agent 1 three moves from both. By total reward the near agent
+// takes B and the far one is sent to S; with target_share, a fire's score is its reward per agent slot
+// (area saved per spray): the near agent finishes S, the far one heads for B.
+TEST(TargetShare, ASmallFireNeedingOneAgentKeepsTheNearAgent) {
+  std::vector<testing::DrawnVertex> vs;
+  std::vector<std::pair<int, int>> edges;
+  testing::add_road_row(10, vs, edges);
+  vs.push_back(building(20, 8, 60));   // 10 = S
+  vs.push_back(building(24, 8, 150));  // 11 = B
+  edges.emplace_back(2, 10);
+  edges.emplace_back(2, 11);
+  auto w = testing::drawn_world(vs, edges, 30);
+  State s = State::make(*w, {2, 5}, std::vector<int>{10, 11});
+  s.water_need.assign(static_cast<std::size_t>(w->size()), 0.0);
+  s.water_need[10] = 800;   // one agent's step
+  s.water_need[11] = 2500;  // three
+  const std::map<std::string, std::string> base{{"water_per_agent_step", "1000"}, {"spray_range", "0"}};
+  auto with = base;
+  with["target_share"] = "true";
+  auto without = base;
+  without["target_share"] = "false";
+  const Plan total = make_planner("spatap_ext", w, without)->plan(s);
+  ASSERT_FALSE(total.agents[0].targets.empty());
+  EXPECT_EQ(total.agents[0].targets.front(), 11);
+  const Plan shared = make_planner("spatap_ext", w, with)->plan(s);
+  ASSERT_FALSE(shared.agents[0].targets.empty());
+  ASSERT_FALSE(shared.agents[1].targets.empty());
+  EXPECT_EQ(shared.agents[0].targets.front(), 10);
+  EXPECT_EQ(shared.agents[1].targets.front(), 11);
 }
 
 }  // namespace
