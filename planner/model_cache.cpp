@@ -27,31 +27,6 @@ std::size_t bytes_of(const CachedAgentModel& m) {
          static_cast<std::size_t>(m.values.v.size() + m.occupancy.size()) * sizeof(double);
 }
 
-// Drops the least recently used entries of `map` until `bytes` is at most `target`.
-template <typename Map>
-void drop_least_used(Map& map, std::size_t& bytes, std::size_t target, std::uint64_t& evictions) {
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> by_use;  // (used, key)
-  by_use.reserve(map.size());
-  for (const auto& [key, e] : map) {
-    by_use.emplace_back(e.used, key);
-  }
-  std::sort(by_use.begin(), by_use.end());
-  for (const auto& [used, key] : by_use) {
-    if (bytes <= target) {
-      break;
-    }
-    const auto [lo, hi] = map.equal_range(key);
-    for (auto it = lo; it != hi; ++it) {
-      if (it->second.used == used) {
-        bytes -= it->second.bytes;
-        map.erase(it);
-        ++evictions;
-        break;
-      }
-    }
-  }
-}
-
 }  // namespace
 
 ModelContext::ModelContext(const NodeGraph& graph, std::span<const double> reward,
@@ -97,14 +72,11 @@ std::shared_ptr<const CachedAgentModel> ModelCache::get(const std::shared_ptr<co
                                                         const LocalModelOptions& options, double gamma,
                                                         double tau, LocalModelScratch& scratch) {
   const std::uint64_t key = mix(context->hash(), word(start_node));
-  const auto [lo, hi] = entries_.equal_range(key);
-  for (auto it = lo; it != hi; ++it) {
-    if (it->second.start == start_node &&
-        (it->second.context == context || *it->second.context == *context)) {
-      it->second.used = ++tick_;
-      ++stats_.hits;
-      return it->second.value;
-    }
+  if (const Entry* e = entries_.find(key, [&](const Entry& x) {
+        return x.start == start_node && (x.context == context || *x.context == *context);
+      })) {
+    ++stats_.hits;
+    return e->value;
   }
   ++stats_.misses;
   auto built = std::make_shared<CachedAgentModel>();
@@ -124,9 +96,9 @@ std::shared_ptr<const CachedAgentModel> ModelCache::get(const std::shared_ptr<co
   if (context->occupancy()) {
     built->occupancy = boltzmann_occupancy(built->model, built->values, gamma, tau);
   }
-  Entry e{context, start_node, built, bytes_of(*built), ++tick_};
-  bytes_ += e.bytes;
-  entries_.emplace(key, std::move(e));
+  const std::size_t bytes = bytes_of(*built);
+  bytes_ += bytes;
+  entries_.put(key, Entry{context, start_node, built}, bytes);
   if (bytes_ > max_bytes_) {
     evict();
   }
@@ -134,32 +106,27 @@ std::shared_ptr<const CachedAgentModel> ModelCache::get(const std::shared_ptr<co
 }
 
 const LocalModel* ModelCache::find_shape(const ModelContext& context, int start_node) {
-  const auto [lo, hi] = shapes_.equal_range(mix(context.shape_hash(), word(start_node)));
-  for (auto it = lo; it != hi; ++it) {
-    if (it->second.start == start_node &&
-        (it->second.key == context.shape_key() || *it->second.key == *context.shape_key())) {
-      it->second.used = ++tick_;
-      return it->second.model.get();
-    }
-  }
-  return nullptr;
+  const Shape* s = shapes_.find(mix(context.shape_hash(), word(start_node)), [&](const Shape& x) {
+    return x.start == start_node && (x.key == context.shape_key() || *x.key == *context.shape_key());
+  });
+  return s != nullptr ? s->model.get() : nullptr;
 }
 
 void ModelCache::keep_shape(const ModelContext& context, int start_node, const LocalModel& model) {
   // The context's shape key is shared, not copied (the shapes of one level all point to it); each shape
   // counts it in full, so the estimate errs on the large side.
-  Shape s{context.shape_key(), start_node, std::make_shared<const LocalModel>(model), 0, ++tick_};
-  s.bytes = sizeof(Shape) + bytes_of(model) + s.key->size() * sizeof(std::uint64_t);
-  bytes_ += s.bytes;
-  shapes_.emplace(mix(context.shape_hash(), word(start_node)), std::move(s));
+  const std::size_t bytes = sizeof(Shape) + bytes_of(model) + context.shape_key()->size() * sizeof(std::uint64_t);
+  bytes_ += bytes;
+  shapes_.put(mix(context.shape_hash(), word(start_node)),
+              Shape{context.shape_key(), start_node, std::make_shared<const LocalModel>(model)}, bytes);
 }
 
 void ModelCache::evict() {
   // Drops the least recently used models, then shapes, until the cache holds at most three quarters of its
   // bound (a shape outlives the models built on it: it is what the next cycle's rewards can still use).
   const std::size_t target = max_bytes_ / 4 * 3;
-  drop_least_used(entries_, bytes_, target, stats_.evictions);
-  drop_least_used(shapes_, bytes_, target, stats_.evictions);
+  entries_.shrink(bytes_, target, stats_.evictions);
+  shapes_.shrink(bytes_, target, stats_.evictions);
 }
 
 ModelCacheStats ModelCache::stats() const {

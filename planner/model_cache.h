@@ -23,6 +23,8 @@
 #include <Eigen/Dense>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
+#include <list>
 #include <memory>
 #include <span>
 #include <unordered_map>
@@ -103,19 +105,65 @@ class ModelCache {
   ModelCacheStats stats() const;
 
  private:
+  /// Items in least-recently-used order with a hash index: a hit moves its item to the front, eviction takes
+  /// from the back (no sort).
+  template <typename V>
+  class Lru {
+   public:
+    /// The value under `key` for which `same(value)` holds, made the most recent; nullptr when none.
+    template <typename Same>
+    V* find(std::uint64_t key, Same&& same) {
+      const auto [lo, hi] = index_.equal_range(key);
+      for (auto it = lo; it != hi; ++it) {
+        if (same(it->second->value)) {
+          order_.splice(order_.begin(), order_, it->second);
+          return &it->second->value;
+        }
+      }
+      return nullptr;
+    }
+    /// Stores `value` as the most recent item.
+    void put(std::uint64_t key, V value, std::size_t bytes) {
+      order_.push_front(Item{key, std::move(value), bytes});
+      index_.emplace(key, order_.begin());
+    }
+    /// Drops the least recent items until `bytes` (the cache's total) is at most `target`.
+    void shrink(std::size_t& bytes, std::size_t target, std::uint64_t& evictions) {
+      while (bytes > target && !order_.empty()) {
+        const auto last = std::prev(order_.end());
+        const auto [lo, hi] = index_.equal_range(last->key);
+        for (auto it = lo; it != hi; ++it) {
+          if (it->second == last) {
+            index_.erase(it);
+            break;
+          }
+        }
+        bytes -= last->bytes;
+        order_.erase(last);
+        ++evictions;
+      }
+    }
+    /// Items held.
+    std::size_t size() const { return order_.size(); }
+
+   private:
+    struct Item {
+      std::uint64_t key;
+      V value;
+      std::size_t bytes;
+    };
+    std::list<Item> order_;
+    std::unordered_multimap<std::uint64_t, typename std::list<Item>::iterator> index_;
+  };
   struct Entry {
     std::shared_ptr<const ModelContext> context;
     int start = 0;
     std::shared_ptr<const CachedAgentModel> value;
-    std::size_t bytes = 0;
-    std::uint64_t used = 0;
   };
   struct Shape {
     std::shared_ptr<const std::vector<std::uint64_t>> key;
     int start = 0;
     std::shared_ptr<const LocalModel> model;  // rewards as first built (replaced on use)
-    std::size_t bytes = 0;
-    std::uint64_t used = 0;
   };
   /// The kept shape for `start_node` in `context`, or nullptr.
   const LocalModel* find_shape(const ModelContext& context, int start_node);
@@ -125,9 +173,8 @@ class ModelCache {
   std::size_t max_bytes_;
   bool shapes_on_ = true;
   std::size_t bytes_ = 0;
-  std::uint64_t tick_ = 0;
-  std::unordered_multimap<std::uint64_t, Entry> entries_;
-  std::unordered_multimap<std::uint64_t, Shape> shapes_;
+  Lru<Entry> entries_;
+  Lru<Shape> shapes_;
   ModelCacheStats stats_;
 };
 

@@ -170,6 +170,29 @@ TEST(ModelCache, StaysWithinItsBound) {
   expect_same(*again, m, solve_static_tasks(m, 0.95, nullptr));
 }
 
+TEST(ModelCache, TheLeastRecentlyUsedGoFirst) {
+  // Entry `kept` is asked for after every other insertion, entry `idle` only once: when the bound forces
+  // evictions, `idle` goes and `kept` stays.
+  const auto w = grid(5, 120);
+  const State s = make_random_state(*w, 1, 20, 5);
+  const std::vector<double> r = rewards(*w, s);
+  NodeGraph g(*w);
+  LocalModelOptions o;
+  o.pruning = false;
+  ModelCache cache(64 << 10, false);
+  LocalModelScratch scratch;
+  const auto ctx = std::make_shared<const ModelContext>(g, r, o, 0.95, 0.1, true);
+  const auto kept = cache.get(ctx, g, 0, r, o, 0.95, 0.1, scratch);
+  const auto idle = cache.get(ctx, g, 1, r, o, 0.95, 0.1, scratch);
+  for (int v = 2; v < w->size(); ++v) {
+    cache.get(ctx, g, v, r, o, 0.95, 0.1, scratch);
+    EXPECT_EQ(cache.get(ctx, g, 0, r, o, 0.95, 0.1, scratch).get(), kept.get());
+  }
+  ASSERT_GT(cache.stats().evictions, 0u);
+  EXPECT_EQ(cache.get(ctx, g, 0, r, o, 0.95, 0.1, scratch).get(), kept.get());
+  EXPECT_NE(cache.get(ctx, g, 1, r, o, 0.95, 0.1, scratch).get(), idle.get());  // rebuilt
+}
+
 TEST(ModelCache, SpatapExtPlansTheSameWithASharedMemo) {
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
