@@ -14,10 +14,8 @@ using key::word;
 
 std::size_t bytes_of(const LocalModel& m) {
   std::size_t b = sizeof(LocalModel);
-  b += m.node.size() * (sizeof(int) + sizeof(double) + sizeof(m.adj[0]));
-  for (const auto& a : m.adj) {
-    b += a.size() * sizeof(a[0]);
-  }
+  b += m.node.size() * (sizeof(int) + sizeof(double) + sizeof(std::size_t));
+  b += m.adj.edge_count() * sizeof(LocalAdjacency::Edge);
   b += m.tasks.size() * sizeof(int);
   return b;
 }

@@ -153,18 +153,19 @@ LocalModel compact(const LocalModel& m, const std::vector<std::uint8_t>& keep) {
       out.node.push_back(m.node[static_cast<std::size_t>(i)]);
     }
   }
-  out.adj.resize(out.node.size());
+  out.adj.reserve(out.node.size(), m.adj.edge_count());
   out.reward.resize(static_cast<Eigen::Index>(out.node.size()));
-  for (int i = 0; i < m.size(); ++i) {
+  for (int i = 0; i < m.size(); ++i) {  // kept states in order, so the rows open in order
     const int ni = new_index[static_cast<std::size_t>(i)];
     if (ni < 0) {
       continue;
     }
     out.reward[ni] = m.reward[i];
+    out.adj.open_row();
     for (const auto& [w, len] : m.adj[static_cast<std::size_t>(i)]) {
       const int nw = new_index[static_cast<std::size_t>(w)];
       if (nw >= 0) {
-        out.adj[static_cast<std::size_t>(ni)].emplace_back(nw, len);
+        out.adj.add(nw, len);
       }
     }
   }
@@ -246,22 +247,17 @@ void breadth_first_ball(const NodeGraph& graph, int start_node, std::span<const 
 // Local adjacency among the visited nodes (shortest parallel edge kept) and the rewards.
 void link_ball(const NodeGraph& graph, std::span<const double> task_reward, const LocalModelScratch& scratch,
                LocalModel& m) {
-  m.adj.resize(m.node.size());
+  m.adj.reserve(m.node.size(), 4 * m.node.size());
   m.reward.resize(static_cast<Eigen::Index>(m.node.size()));
   for (std::size_t i = 0; i < m.node.size(); ++i) {
     m.reward[static_cast<Eigen::Index>(i)] = task_reward[static_cast<std::size_t>(m.node[i])];
-    auto& adj = m.adj[i];
+    m.adj.open_row();
     graph.for_each_neighbour(m.node[i], [&](int w, double len) {
       const int lw = scratch.local_of[static_cast<std::size_t>(w)];
       if (lw < 0 || lw == static_cast<int>(i)) {
         return;
       }
-      auto it = std::find_if(adj.begin(), adj.end(), [lw](const auto& p) { return p.first == lw; });
-      if (it == adj.end()) {
-        adj.emplace_back(lw, len);
-      } else {
-        it->second = std::min(it->second, len);
-      }
+      m.adj.add_or_shorten(lw, len);
     });
   }
 }

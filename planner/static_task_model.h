@@ -15,6 +15,7 @@
 /// world.size() + c.
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <span>
 #include <utility>
 #include <vector>
@@ -73,10 +74,53 @@ struct LocalModelOptions {
   int total_tasks = -1;  ///< Task nodes in the whole graph if known (-1): the BFS stops once all are found.
 };
 
+/// Neighbour lists of a local model in one flat array (compressed rows): copying a model copies two vectors,
+/// not one per state.
+class LocalAdjacency {
+ public:
+  using Edge = std::pair<int, double>;  ///< Local neighbour and edge length, mm.
+  /// Neighbours of local state `i`.
+  std::span<const Edge> operator[](std::size_t i) const {
+    return {edges_.data() + start_[i], edges_.data() + start_[i + 1]};
+  }
+  /// Number of states.
+  std::size_t size() const { return start_.size() - 1; }
+  /// Edges of all states.
+  std::size_t edge_count() const { return edges_.size(); }
+  /// Starts the next state's list (states are filled in order 0, 1, ...).
+  void open_row() { start_.push_back(start_.back()); }
+  /// Adds `w` to the open state's list, or shortens the edge when `w` is there already.
+  void add_or_shorten(int w, double length_mm) {
+    const auto first = edges_.begin() + start_[start_.size() - 2];
+    const auto it = std::find_if(first, edges_.end(), [w](const Edge& e) { return e.first == w; });
+    if (it == edges_.end()) {
+      edges_.emplace_back(w, length_mm);
+      ++start_.back();
+    } else {
+      it->second = std::min(it->second, length_mm);
+    }
+  }
+  /// Adds `w` to the open state's list.
+  void add(int w, double length_mm) {
+    edges_.emplace_back(w, length_mm);
+    ++start_.back();
+  }
+  /// Reserves room for `states` states and `edges` edges.
+  void reserve(std::size_t states, std::size_t edges) {
+    start_.reserve(states + 1);
+    edges_.reserve(edges);
+  }
+  bool operator==(const LocalAdjacency&) const = default;
+
+ private:
+  std::vector<std::size_t> start_{0};
+  std::vector<Edge> edges_;
+};
+
 /// A small single-agent model in local indices 0..size()-1.
 struct LocalModel {
-  std::vector<int> node;                                 ///< Local -> node id.
-  std::vector<std::vector<std::pair<int, double>>> adj;  ///< Local neighbours (no self) with edge length, mm.
+  std::vector<int> node;  ///< Local -> node id.
+  LocalAdjacency adj;     ///< Local neighbours (no self) with edge length, mm.
   Eigen::VectorXd reward;                                ///< R per local state.
   std::vector<int> tasks;                                ///< Local indices of task nodes.
   int start = 0;                                         ///< Local index of the agent.
