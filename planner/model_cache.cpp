@@ -94,10 +94,8 @@ std::shared_ptr<const CachedAgentModel> ModelCache::get(const std::shared_ptr<co
   if (context->occupancy()) {
     built->occupancy = boltzmann_occupancy(built->model, built->values, gamma, tau);
   }
-  const std::size_t bytes = bytes_of(*built);
-  bytes_ += bytes;
-  entries_.put(key, Entry{context, start_node, built}, bytes);
-  if (bytes_ > max_bytes_) {
+  entries_.put(key, Entry{context, start_node, built}, bytes_of(*built));
+  if (entries_.bytes() + shapes_.bytes() > max_bytes_) {
     evict();
   }
   return built;
@@ -114,23 +112,24 @@ void ModelCache::keep_shape(const ModelContext& context, int start_node, const L
   // The context's shape key is shared, not copied (the shapes of one level all point to it); each shape
   // counts it in full, so the estimate errs on the large side.
   const std::size_t bytes = sizeof(Shape) + bytes_of(model) + context.shape_key()->size() * sizeof(std::uint64_t);
-  bytes_ += bytes;
   shapes_.put(mix(context.shape_hash(), word(start_node)),
               Shape{context.shape_key(), start_node, std::make_shared<const LocalModel>(model)}, bytes);
 }
 
 void ModelCache::evict() {
-  // Drops the least recently used models, then shapes, until the cache holds at most three quarters of its
-  // bound (a shape outlives the models built on it: it is what the next cycle's rewards can still use).
+  // Shapes may hold a quarter of the bound (they serve the next cycles, models mostly the agents of this
+  // one); then the least recently used models go until the cache holds at most three quarters of its
+  // bound, and shapes after them if that is not enough.
   const std::size_t target = max_bytes_ / 4 * 3;
-  entries_.shrink(bytes_, target, stats_.evictions);
-  shapes_.shrink(bytes_, target, stats_.evictions);
+  shapes_.shrink(max_bytes_ / 4, stats_.evictions);
+  entries_.shrink(target > shapes_.bytes() ? target - shapes_.bytes() : 0, stats_.evictions);
+  shapes_.shrink(target > entries_.bytes() ? target - entries_.bytes() : 0, stats_.evictions);
 }
 
 ModelCacheStats ModelCache::stats() const {
   ModelCacheStats s = stats_;
   s.entries = entries_.size();
-  s.bytes = bytes_;
+  s.bytes = entries_.bytes() + shapes_.bytes();
   return s;
 }
 

@@ -126,10 +126,11 @@ class ModelCache {
     void put(std::uint64_t key, V value, std::size_t bytes) {
       order_.push_front(Item{key, std::move(value), bytes});
       index_.emplace(key, order_.begin());
+      bytes_ += bytes;
     }
-    /// Drops the least recent items until `bytes` (the cache's total) is at most `target`.
-    void shrink(std::size_t& bytes, std::size_t target, std::uint64_t& evictions) {
-      while (bytes > target && !order_.empty()) {
+    /// Drops the least recent items until the items' bytes are at most `target`.
+    void shrink(std::size_t target, std::uint64_t& evictions) {
+      while (bytes_ > target && !order_.empty()) {
         const auto last = std::prev(order_.end());
         const auto [lo, hi] = index_.equal_range(last->key);
         for (auto it = lo; it != hi; ++it) {
@@ -138,13 +139,15 @@ class ModelCache {
             break;
           }
         }
-        bytes -= last->bytes;
+        bytes_ -= last->bytes;
         order_.erase(last);
         ++evictions;
       }
     }
     /// Items held.
     std::size_t size() const { return order_.size(); }
+    /// Their estimated bytes.
+    std::size_t bytes() const { return bytes_; }
 
    private:
     struct Item {
@@ -154,6 +157,7 @@ class ModelCache {
     };
     std::list<Item> order_;
     std::unordered_multimap<std::uint64_t, typename std::list<Item>::iterator> index_;
+    std::size_t bytes_ = 0;
   };
   struct Entry {
     std::shared_ptr<const ModelContext> context;
@@ -172,7 +176,6 @@ class ModelCache {
 
   std::size_t max_bytes_;
   bool shapes_on_ = true;
-  std::size_t bytes_ = 0;
   Lru<Entry> entries_;
   Lru<Shape> shapes_;
   ModelCacheStats stats_;

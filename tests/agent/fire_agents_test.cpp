@@ -522,7 +522,7 @@ TEST(TeamPlanner, BuriedBrigadesDropOutOfThePlan) {
   EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301, 303}));
   EXPECT_FALSE(w.self_immobile());
   // A report from 303 saying it is buried takes it out too; a later report that it can act brings it back.
-  TeammateReport r{3, 3, 15000, true, {}};
+  TeammateReport r{3, 3, 15000, true, {}, {}};
   w.apply_teammate(303, r, 4);
   EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301}));
   r.time = 4;

@@ -29,7 +29,7 @@ struct Selection {
       : world(301, chain_world(2)),
         graph(std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world.table()))),
         planner(graph, greedy(), FireRules{}),
-        selector(&planner, SelectorSettings{centre, true, 3}) {
+        selector(&planner, SelectorSettings{centre, true, 3, {}}) {
     budget.configure(1e6, 1);
   }
   TargetChoice at(int t, std::vector<EntityChange> seen, const std::optional<AssignmentMessage>& heard = {}) {

@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <functional>
 #include <mutex>
-#include <regex>
 #include <thread>
 
 #include <spdlog/sinks/ostream_sink.h>
@@ -202,13 +201,6 @@ std::vector<std::string> agent_args(std::uint16_t port) {
   const char* other = std::getenv("RCRS_FIRE_AGENT_UNDER_TEST");
   return {other ? other : RCRS_FIRE_AGENT_BIN, "-h",           "127.0.0.1", "-p", std::to_string(port), "--fire-brigades", "1",
           "--fire-stations",   "0",            "--mode",    "decentralised", "-c", "/dev/null"};
-}
-
-/// The launcher's "peak memory X MB", or -1.
-double peak_mb(const std::string& err) {
-  std::smatch m;
-  static const std::regex re("peak memory ([0-9.]+) MB");
-  return std::regex_search(err, m, re) ? std::stod(m[1]) : -1;
 }
 
 double cpu_ms_self() {
