@@ -1,7 +1,8 @@
 #pragma once
 /// @file The mini kernel's own fire model (not resq-fire): per-building energy, fuel and a water store, heat
 /// radiated to buildings within a footprint gap, fieryness from the fuel fraction (rcrs-protocol.md §8).
-/// Calibrated on ../shared/calibration (see README "mini kernel"); deterministic for a seed.
+/// Calibrated on ../shared/calibration (see README "mini kernel"), the spread re-fitted with
+/// scripts/fire-calibrate to resq-fire's do-nothing games on table2-301..310; deterministic for a seed.
 
 #include <cstdint>
 #include <optional>
@@ -19,19 +20,19 @@ class KernelConfig;
 struct FireParams {
   double ignition_temperature = 47.0;  ///< A flammable building with fuel burns at or above this.
   double ignite_temperature = 100.0;   ///< Temperature given to a scenario ignition.
-  double burn_coefficient = 1.3e-4;  ///< Fuel burnt per step = coeff × material factor × fuel × temperature.
+  double burn_coefficient = 1.2e-4;  ///< Fuel burnt per step = coeff × material factor × fuel × temperature.
   double burn_factor_wood = 1.0;     ///< Material factor, building code 0.
   double burn_factor_steel = 2.0;    ///< Material factor, building code 1.
   double burn_factor_concrete = 3.0;  ///< Material factor, building code 2.
-  double burn_floor = 0.005;        ///< Minimum fuel burnt per step while burning, fraction of initial fuel.
+  double burn_floor = 0.0058;       ///< Minimum fuel burnt per step while burning, fraction of initial fuel.
   double burn_variance = 0.05;      ///< Seeded multiplicative jitter of the burn, uniform ±variance.
-  double loss_base = 0.03;          ///< Energy lost to the air per step: E × (base + per_degree × T).
+  double loss_base = 0.029;         ///< Energy lost to the air per step: E × (base + per_degree × T).
   double loss_per_degree = 2.0e-4;  ///< See loss_base.
-  double radiation_coefficient = 1.2;         ///< Radiated power = coeff × total area × (T / 100)^exponent.
+  double radiation_coefficient = 4.8;         ///< Radiated power = coeff × total area × (T / 100)^exponent.
   double radiation_exponent = 2.0;            ///< See radiation_coefficient.
   double radiation_gap_scale = 1.5;           ///< Metres; received = power / (1 + (gap / scale_i)^2).
-  double radiation_gap_area_exponent = 0.35;  ///< scale_i = gap_scale × (total area_i / 100)^this.
-  double radiation_max_gap = 40.0;            ///< Metres; no heat crosses a larger footprint gap.
+  double radiation_gap_area_exponent = 0.29;  ///< scale_i = gap_scale × (total area_i / 100)^this.
+  double radiation_max_gap = 13.0;            ///< Metres; no heat crosses a larger footprint gap.
   double water_energy = 20.0;      ///< Energy removed per unit of water (resq-fire water_thermal_capacity).
   double water_gamma = 0.2;        ///< Water efficiency on a building that is not burning.
   double volume_per_area = 3.0;    ///< Volume (m³) per m² of total area.

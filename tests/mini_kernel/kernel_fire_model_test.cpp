@@ -125,6 +125,8 @@ TEST_F(KernelFireModelTest, FreeBurnSpreadsAcrossSmallGapsOnly) {
   std::printf("free burn: 956 fieryness 2 at %d, 8 at %d; 957 caught at %d; %d buildings burnt\n",
               first_f2_956, first_f8_956, caught_957, ever);
   // Measured: 956 fieryness 2 at step 11, burnt out at 56; 957 (1 m gap) caught at 15; 15 buildings in all.
+  // Since issue 9's recalibration on resq-fire's table2-301..310 do-nothing games (which burn 17-37 of the
+  // 37 buildings in 100 steps) the spread is faster: about 31 buildings here.
   EXPECT_GE(first_f2_956, 6);
   EXPECT_LE(first_f2_956, 20);
   EXPECT_GE(first_f8_956, 40);
@@ -132,7 +134,7 @@ TEST_F(KernelFireModelTest, FreeBurnSpreadsAcrossSmallGapsOnly) {
   EXPECT_GE(caught_957, 8);
   EXPECT_LE(caught_957, 25);
   EXPECT_GE(ever, 8);
-  EXPECT_LE(ever, 25);
+  EXPECT_LE(ever, 34);
   for (EntityId far : {247, 248, 249, 250}) EXPECT_EQ(ignited.count(far), 0u) << far;
   EXPECT_EQ(ignited.count(298), 0u);  // refuge
 }
