@@ -44,6 +44,11 @@ PlanKey TargetSelector::key_now(const WorldModel& world, TeamState& input) const
   return PlanKey::of(input.state, input.order, *graph_, world, settings_.keep);
 }
 
+bool TargetSelector::reuse_now(const WorldModel& world, TargetChoice& c) {
+  TeamState input;
+  return reuse(world, key_now(world, input), c);
+}
+
 bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, TargetChoice& c) {
   if (!kept_) {
     replan_reason_ = "no plan yet";
@@ -143,8 +148,7 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
       plan_own(world, budget, c);
       own_done = true;
     } else if (keeping) {
-      TeamState input;
-      own_done = reuse(world, key_now(world, input), c);  // a kept plan costs no planning
+      own_done = reuse_now(world, c);  // a kept plan costs no planning
     }
     if (own_done) {
       c.mode = "own plan (centre)";
@@ -156,8 +160,7 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
   bool reused_late = false;
   if (!planned && !own_done && budget.exhausted(t) && keeping) {
     // Spent, but the last own plan still fits: keep it (it costs no planning).
-    TeamState input;
-    reused_late = own_done = reuse(world, key_now(world, input), c);
+    reused_late = own_done = reuse_now(world, c);
   }
   if (!planned && !reused_late) planned = budget.exhausted(t) && keep_last(world, c);
   if (!planned && !own_done && budget.exhausted(t)) {

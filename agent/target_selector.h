@@ -81,6 +81,8 @@ class TargetSelector {
   bool reuse(const WorldModel& world, const PlanKey& key, TargetChoice& c);
   /// The key of the state the planner would get now (`input`: that state).
   PlanKey key_now(const WorldModel& world, TeamState& input) const;
+  /// reuse() on the key of now, when no plan follows (the state is not needed after).
+  bool reuse_now(const WorldModel& world, TargetChoice& c);
   void take(const WorldModel& world, const TeamPlan& p, TargetChoice& c) const;
   bool follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c);
   bool keep_last(const WorldModel& world, TargetChoice& c) const;

@@ -319,20 +319,17 @@ void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& 
 }
 
 TeamState TeamPlanner::team_state(const WorldModel& world, const std::vector<EntityId>& brigades) const {
+  const auto start = std::chrono::steady_clock::now();
   TeamState in;
   in.state = build_state(world, brigades, in.order, in.fires_left_for_water, &in.fires_hopeless,
                          &in.fires_presumed_out);
+  in.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return in;
 }
 
 TeamPlan TeamPlanner::plan(const WorldModel& world, const std::vector<EntityId>& brigades,
                            const planner::Deadline& deadline) {
-  const auto start = std::chrono::steady_clock::now();
-  const TeamState input = team_state(world, brigades);
-  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  TeamPlan out = plan(world, input, deadline);
-  if (out.plan_ms > 0) out.plan_ms += build_ms;  // the planner ran: its time and the state's
-  return out;
+  return plan(world, team_state(world, brigades), deadline);
 }
 
 TeamPlan TeamPlanner::plan(const WorldModel& world, const TeamState& input, const planner::Deadline& deadline) {
@@ -357,7 +354,8 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const TeamState& input, cons
     out.message = std::string("planner threw: ") + e.what();
     return out;
   }
-  out.plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.plan_ms =
+      input.build_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   out.status = p.status;
   out.message = p.message;
   std::unordered_map<int, int> load;  // fire vertex -> brigades kept on it

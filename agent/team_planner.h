@@ -60,7 +60,7 @@ struct PlanStep {
 struct TeamPlan {
   planner::PlannerStatus status = planner::PlannerStatus::kApproximate;  ///< The planner's status.
   std::string message;                                                   ///< The planner's message.
-  double plan_ms = 0;                                                    ///< Wall time of plan(), ms.
+  double plan_ms = 0;                                                    ///< Wall time of plan() and its state, ms.
   std::unordered_map<EntityId, std::vector<EntityId>> targets;           ///< Brigade → ordered buildings.
   std::unordered_map<EntityId, PlanStep> steps;                          ///< Brigade → next area, cluster.
   int fires = 0;                 ///< Burning buildings given to the planner.
@@ -82,6 +82,7 @@ struct TeamState {
   int fires_left_for_water = 0;  ///< TeamPlan::fires_left_for_water.
   int fires_hopeless = 0;        ///< TeamPlan::fires_hopeless.
   int fires_presumed_out = 0;    ///< TeamPlan::fires_presumed_out.
+  double build_ms = 0;           ///< Wall time of building it, ms (part of TeamPlan::plan_ms).
 };
 
 /// Plans for a set of brigades on one agent's world model.

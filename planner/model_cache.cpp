@@ -30,24 +30,19 @@ std::size_t bytes_of(const CachedAgentModel& m) {
 ModelContext::ModelContext(const NodeGraph& graph, std::span<const double> reward,
                            const LocalModelOptions& options, double gamma, double tau, bool occupancy)
     : occupancy_(occupancy) {
-  key_ = {word(graph.world().size()),
-          word(graph.node_count()),
-          word(options.dynamic_horizon ? 1 : 0),
-          word(options.k),
-          word(options.horizon),
-          word(options.horizon_cap),
-          word(options.pruning ? 1 : 0),
-          word(options.total_tasks),
-          bits(gamma),
-          bits(occupancy ? tau : 0.0),
-          word(occupancy ? 1 : 0),
-          word(static_cast<int>(graph.contraction().size()))};
+  // The shape's key: the graph's contraction, the options and the task nodes. The model's key: the same
+  // words but the task nodes, then gamma, tau, the occupancy and every non-zero reward with its bit pattern.
+  auto shape = std::make_shared<std::vector<std::uint64_t>>(std::initializer_list<std::uint64_t>{
+      word(graph.world().size()), word(graph.node_count()), word(options.dynamic_horizon ? 1 : 0),
+      word(options.k), word(options.horizon), word(options.horizon_cap), word(options.pruning ? 1 : 0),
+      word(options.total_tasks), word(static_cast<int>(graph.contraction().size()))});
   for (const int v : graph.contraction()) {
-    key_.push_back(word(v));
+    shape->push_back(word(v));
   }
-  // The shape: the same but the reward values, gamma, tau and the occupancy (words 8 to 10).
-  auto shape = std::make_shared<std::vector<std::uint64_t>>(key_);
-  shape->erase(shape->begin() + 8, shape->begin() + 11);
+  key_ = *shape;
+  key_.push_back(bits(gamma));
+  key_.push_back(bits(occupancy ? tau : 0.0));
+  key_.push_back(word(occupancy ? 1 : 0));
   for (std::size_t i = 0; i < reward.size(); ++i) {
     if (reward[i] != 0.0) {
       key_.push_back(i);

@@ -246,8 +246,8 @@ SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
                 "least k, so every fire of a small cluster is a candidate (0: k; ours: 16)");
   p.declare_double("spray_range", 0.0, 0.0, 100000.0,
                    "step 3: a fire whose centroid is within this many metres of the agent's area counts 0 moves "
-                   "in its coordination score: it can be sprayed from where the agent stands (0: off; the team "
-                   "sets fire.extinguish.max-distance)");
+                   "in its coordination score: it can be sprayed from where the agent stands (0: off; the kernel's "
+                   "fire.extinguish.max-distance is 50 m)");
   p.declare_double("score_discount", 0.5, 0.0, 1.0,
                    "coordination score of a task = reward x score_discount^moves to it");
 }

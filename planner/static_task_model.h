@@ -94,8 +94,7 @@ class LocalAdjacency {
     const auto first = edges_.begin() + start_[start_.size() - 2];
     const auto it = std::find_if(first, edges_.end(), [w](const Edge& e) { return e.first == w; });
     if (it == edges_.end()) {
-      edges_.emplace_back(w, length_mm);
-      ++start_.back();
+      add(w, length_mm);
     } else {
       it->second = std::min(it->second, length_mm);
     }

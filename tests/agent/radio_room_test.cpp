@@ -85,7 +85,7 @@ TEST(RadioRoom, ReportEntriesPutFreshFiresFirst) {
   EXPECT_EQ(e[3].building, 104);  // seen put out two cycles ago: told too, after the fires
   EXPECT_EQ(e[3].fieryness, 5);
   // A team mate's newer word on 102 means ours is not worth the bytes any more.
-  w.apply_teammate(302, TeammateReport{5, 2, 9000, false, {{102, 1, 4, -1}}}, 5);
+  w.apply_teammate(302, TeammateReport{5, 2, 9000, false, {{102, 1, 4, -1}}, {}}, 5);
   for (const auto& x : report_entries(w)) EXPECT_NE(x.building, 102);
 }
 

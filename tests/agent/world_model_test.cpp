@@ -53,16 +53,16 @@ TEST(WorldModel, ReportsMergeOnlyNewerInformation) {
   cs.changes = {see_building(104, 0)};
   w.apply_sense(10, cs);
   // 302 saw 104 burning at 8: older than our own look at 10 → ignored.
-  w.apply_teammate(302, TeammateReport{10, 2, 9000, false, {{104, 1, 8, -1}, {105, 2, 10, -1}}}, 11);
+  w.apply_teammate(302, TeammateReport{10, 2, 9000, false, {{104, 1, 8, -1}, {105, 2, 10, -1}}, {}}, 11);
   EXPECT_EQ(w.building(104)->fieryness, 0);
   EXPECT_EQ(w.building(105)->fieryness, 2);
   EXPECT_EQ(w.building(105)->observed_at, 10);
   EXPECT_EQ(w.brigade(302)->position, 2);
   EXPECT_EQ(w.brigade(302)->water, 9000);
   // Reports from a non-brigade or from the future are not trusted.
-  w.apply_teammate(400, TeammateReport{11, 2, 0, false, {{106, 3, 11, -1}}}, 11);
-  w.apply_teammate(303, TeammateReport{50, 2, 0, false, {{106, 3, 50, -1}}}, 11);
-  w.apply_teammate(301, TeammateReport{11, 2, 0, false, {{106, 3, 11, -1}}}, 11);  // itself
+  w.apply_teammate(400, TeammateReport{11, 2, 0, false, {{106, 3, 11, -1}}, {}}, 11);
+  w.apply_teammate(303, TeammateReport{50, 2, 0, false, {{106, 3, 50, -1}}, {}}, 11);
+  w.apply_teammate(301, TeammateReport{11, 2, 0, false, {{106, 3, 11, -1}}, {}}, 11);  // itself
   EXPECT_EQ(w.building(106)->observed_at, -1);
 }
 

@@ -24,14 +24,7 @@ const std::vector<std::string> kDcopPlanners{"dcop_greedy", "dsa", "max_sum", "b
 
 // Roads 0..9 in a row, 10 m apart; building 10 hangs off road `a`, building 11 off road `b`.
 std::shared_ptr<World> corridor(int a, int b, double area_a, double area_b) {
-  std::vector<testing::DrawnVertex> vs;
-  std::vector<std::pair<int, int>> edges;
-  testing::add_road_row(10, vs, edges);
-  vs.push_back(building(a * 10.0, 10, area_a));
-  vs.push_back(building(b * 10.0, 10, area_b));
-  edges.emplace_back(a, 10);
-  edges.emplace_back(b, 11);
-  return testing::drawn_world(vs, edges, 5);
+  return testing::row_world(10, {{a * 10.0, 10, area_a, a}, {b * 10.0, 10, area_b, b}}, 5);
 }
 
 // Two agents at the two ends, a fire near each: each takes its own and steps towards it.

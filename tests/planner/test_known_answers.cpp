@@ -26,14 +26,7 @@ using testing::road;
 // collected every step after reaching a fire; dynamic horizon = depth of the last of the 2 fires = 4):
 //   via S: R_S (1 + g + g^2) ~ 2.85 R_S;  via B: g^3 R_B = 8.57 R_S  ->  towards B (road 4).
 std::shared_ptr<World> corridor() {
-  std::vector<testing::DrawnVertex> vs;
-  std::vector<std::pair<int, int>> edges;
-  testing::add_road_row(10, vs, edges);
-  vs.push_back(building(20, 10, 10));   // 10 = S
-  vs.push_back(building(60, 10, 100));  // 11 = B
-  edges.emplace_back(2, 10);
-  edges.emplace_back(6, 11);
-  return testing::drawn_world(vs, edges, 30);
+  return testing::row_world(10, {{20, 10, 10, 2}, {60, 10, 100, 6}}, 30);  // 10 = S, 11 = B
 }
 
 TEST(Corridor, GreedyTakesTheNearestSpatapExtTheLargestFire) {
@@ -332,16 +325,7 @@ TEST(Coordination, OptimalAssignmentMatchesBruteForce) {
 // without the share B rates the cluster at 100 / 16 above 11 at 60 / 16 and both go to the cluster; with the
 // share (50 / 16 per slot) B takes the bigger single fire 11 and steps to road 6.
 TEST(Coordination, ClusterShareCountsOneSlotOfAClusterPerAgent) {
-  std::vector<testing::DrawnVertex> vs;
-  std::vector<std::pair<int, int>> edges;
-  testing::add_road_row(10, vs, edges);
-  vs.push_back(building(20, 10, 50));
-  vs.push_back(building(80, 10, 60));
-  vs.push_back(building(25, 10, 50));
-  edges.emplace_back(2, 10);
-  edges.emplace_back(8, 11);
-  edges.emplace_back(2, 12);
-  auto w = testing::drawn_world(vs, edges, 30);
+  auto w = testing::row_world(10, {{20, 10, 50, 2}, {80, 10, 60, 8}, {25, 10, 50, 2}}, 30);
   const State s = State::make(*w, {2, 5}, std::vector<int>{10, 11, 12});
   const Plan shared = make_planner("spatap_ext", w, {{"multi_agent_targets", "false"}})->plan(s);
   EXPECT_EQ(shared.next_vertices()[1], 6);
@@ -358,16 +342,13 @@ TEST(Coordination, ClusterShareCountsOneSlotOfAClusterPerAgent) {
 // road 3): with the paper's k = 3 the dynamic horizon stops after three of them, which three by adjacency
 // order; with cluster_k every fire of the cluster is a candidate.
 TEST(ClusterK, EveryFireOfASmallClusterIsACandidate) {
-  std::vector<testing::DrawnVertex> vs;
-  std::vector<std::pair<int, int>> edges;
-  testing::add_road_row(10, vs, edges);
+  std::vector<testing::RowBuilding> block;
   std::vector<int> fires;
   for (int i = 0; i < 5; ++i) {
-    fires.push_back(static_cast<int>(vs.size()));
-    vs.push_back(building(46.0 + 2.0 * i, 8, 50));
-    edges.emplace_back(5, fires.back());
+    block.push_back({46.0 + 2.0 * i, 8, 50, 5});
+    fires.push_back(10 + i);
   }
-  auto w = testing::drawn_world(vs, edges, 30);
+  auto w = testing::row_world(10, block, 30);
   const State s = State::make(*w, {3}, fires);
   const Plan k3 = make_planner("spatap_ext", w, {{"cluster_k", "0"}})->plan(s);
   EXPECT_EQ(k3.agents[0].targets.size(), 3u);
@@ -383,14 +364,7 @@ TEST(ClusterK, EveryFireOfASmallClusterIsACandidate) {
 // 3 moves away (road 1). Same areas, one cluster. By moves F scores 0.5^3 against N's 0.5^6; with
 // spray_range = 20 m, N can be sprayed from where the agent stands: 0 moves, first.
 TEST(SprayRange, AFireInRangeCountsNoMoves) {
-  std::vector<testing::DrawnVertex> vs;
-  std::vector<std::pair<int, int>> edges;
-  testing::add_road_row(10, vs, edges);
-  vs.push_back(building(30, 15, 100));  // 10 = N
-  vs.push_back(building(12, 12, 100));  // 11 = F
-  edges.emplace_back(8, 10);
-  edges.emplace_back(1, 11);
-  auto w = testing::drawn_world(vs, edges, 30);
+  auto w = testing::row_world(10, {{30, 15, 100, 8}, {12, 12, 100, 1}}, 30);  // 10 = N, 11 = F
   const State s = State::make(*w, {3}, std::vector<int>{10, 11});
   const Plan by_moves = make_planner("spatap_ext", w, {{"spray_range", "0"}})->plan(s);
   ASSERT_FALSE(by_moves.agents[0].targets.empty());
@@ -408,14 +382,7 @@ TEST(SprayRange, AFireInRangeCountsNoMoves) {
 // takes B and the far one is sent to S; with target_share, a fire's score is its reward per agent slot
 // (area saved per spray): the near agent finishes S, the far one heads for B.
 TEST(TargetShare, ASmallFireNeedingOneAgentKeepsTheNearAgent) {
-  std::vector<testing::DrawnVertex> vs;
-  std::vector<std::pair<int, int>> edges;
-  testing::add_road_row(10, vs, edges);
-  vs.push_back(building(20, 8, 60));   // 10 = S
-  vs.push_back(building(24, 8, 150));  // 11 = B
-  edges.emplace_back(2, 10);
-  edges.emplace_back(2, 11);
-  auto w = testing::drawn_world(vs, edges, 30);
+  auto w = testing::row_world(10, {{20, 8, 60, 2}, {24, 8, 150, 2}}, 30);  // 10 = S, 11 = B
   State s = State::make(*w, {2, 5}, std::vector<int>{10, 11});
   s.water_need.assign(static_cast<std::size_t>(w->size()), 0.0);
   s.water_need[10] = 800;   // one agent's step

@@ -38,29 +38,47 @@ void expect_same(const CachedAgentModel& a, const LocalModel& m, const StaticTas
   EXPECT_TRUE(a.values.v == v.v);
 }
 
-TEST(ModelCache, AHitIsExactlyWhatABuildGives) {
-  const auto w = grid(3);
-  const State s = make_random_state(*w, 6, 8, 3);
-  const std::vector<double> r = rewards(*w, s);
-  NodeGraph g(*w);
-  LocalModelOptions o;
-  ModelCache cache;
-  LocalModelScratch scratch;
-  for (int start : s.agent_vertex) {
-    // Two contexts built separately from equal inputs: the second lookup is a hit.
-    const auto c1 = std::make_shared<const ModelContext>(g, r, o, 0.95, 0.1, true);
-    const auto c2 = std::make_shared<const ModelContext>(g, r, o, 0.95, 0.1, true);
-    const auto a = cache.get(c1, g, start, r, o, 0.95, 0.1, scratch);
-    const auto b = cache.get(c2, g, start, r, o, 0.95, 0.1, scratch);
-    EXPECT_EQ(a.get(), b.get());
-    LocalModelScratch fresh;
-    const LocalModel m = build_local_model(g, start, r, o, fresh);
-    const StaticTaskValues v = solve_static_tasks(m, 0.95, nullptr);
-    expect_same(*b, m, v);
-    EXPECT_TRUE(b->occupancy == boltzmann_occupancy(m, v, 0.95, 0.1));
+// A grid world with a random state (world and state seeded by `seed`), its rewards, and what every look-up
+// takes besides (gamma 0.95, tau 0.1).
+struct Grid {
+  Grid(std::uint64_t seed, int buildings, int agents, int fires)
+      : w(grid(seed, buildings)), s(make_random_state(*w, agents, fires, seed)), r(rewards(*w, s)), g(*w) {}
+  std::shared_ptr<const ModelContext> context(const std::vector<double>& rw) const {
+    return std::make_shared<const ModelContext>(g, rw, o, 0.95, 0.1, true);
   }
-  EXPECT_EQ(cache.stats().misses, s.agent_vertex.size());
-  EXPECT_EQ(cache.stats().hits, s.agent_vertex.size());
+  std::shared_ptr<const CachedAgentModel> get(ModelCache& cache, const std::shared_ptr<const ModelContext>& c,
+                                              int start, const std::vector<double>& rw) {
+    return cache.get(c, g, start, rw, o, 0.95, 0.1, scratch);
+  }
+  // `got` is what a fresh build for `start` over `rw` gives, occupancy included.
+  void expect_as_built(const CachedAgentModel& got, int start, const std::vector<double>& rw) const {
+    LocalModelScratch fresh;
+    const LocalModel m = build_local_model(g, start, rw, o, fresh);
+    const StaticTaskValues v = solve_static_tasks(m, 0.95, nullptr);
+    expect_same(got, m, v);
+    EXPECT_TRUE(got.occupancy == boltzmann_occupancy(m, v, 0.95, 0.1));
+  }
+
+  std::shared_ptr<const World> w;
+  State s;
+  std::vector<double> r;
+  NodeGraph g;
+  LocalModelOptions o;
+  LocalModelScratch scratch;
+};
+
+TEST(ModelCache, AHitIsExactlyWhatABuildGives) {
+  Grid x(3, 60, 6, 8);
+  ModelCache cache;
+  for (int start : x.s.agent_vertex) {
+    // Two contexts built separately from equal inputs: the second lookup is a hit.
+    const auto a = x.get(cache, x.context(x.r), start, x.r);
+    const auto b = x.get(cache, x.context(x.r), start, x.r);
+    EXPECT_EQ(a.get(), b.get());
+    x.expect_as_built(*b, start, x.r);
+  }
+  EXPECT_EQ(cache.stats().misses, x.s.agent_vertex.size());
+  EXPECT_EQ(cache.stats().hits, x.s.agent_vertex.size());
 }
 
 TEST(ModelCache, DifferentInputsNeverShareAnEntry) {
@@ -105,92 +123,62 @@ TEST(ModelCache, AModelOnAKeptShapeIsExactlyWhatABuildGives) {
   // The fires of one cycle with the next cycle's rewards (other confidences, same burning buildings): the
   // model is a miss, its shape a hit, and the result equals a fresh build. Another set of burning buildings
   // never uses the shape.
-  const auto w = grid(6, 80);
-  const State s = make_random_state(*w, 8, 10, 6);
-  const std::vector<double> r = rewards(*w, s);
-  NodeGraph g(*w);
-  LocalModelOptions o;
+  Grid x(6, 80, 8, 10);
   ModelCache cache;
-  LocalModelScratch scratch;
-  const auto ctx = std::make_shared<const ModelContext>(g, r, o, 0.95, 0.1, true);
-  for (int start : s.agent_vertex) cache.get(ctx, g, start, r, o, 0.95, 0.1, scratch);
-  std::vector<double> later = r;
-  for (double& x : later) x *= 0.8125;  // every reward other, every task still a task
-  const auto ctx2 = std::make_shared<const ModelContext>(g, later, o, 0.95, 0.1, true);
+  const auto ctx = x.context(x.r);
+  for (int start : x.s.agent_vertex) x.get(cache, ctx, start, x.r);
+  std::vector<double> later = x.r;
+  for (double& v : later) v *= 0.8125;  // every reward other, every task still a task
+  const auto ctx2 = x.context(later);
   EXPECT_NE(ctx2->hash(), ctx->hash());
   EXPECT_EQ(ctx2->shape_hash(), ctx->shape_hash());
   const auto before = cache.stats();
-  for (int start : s.agent_vertex) {
-    const auto got = cache.get(ctx2, g, start, later, o, 0.95, 0.1, scratch);
-    LocalModelScratch fresh;
-    const LocalModel m = build_local_model(g, start, later, o, fresh);
-    const StaticTaskValues v = solve_static_tasks(m, 0.95, nullptr);
-    expect_same(*got, m, v);
-    EXPECT_TRUE(got->occupancy == boltzmann_occupancy(m, v, 0.95, 0.1));
-  }
+  for (int start : x.s.agent_vertex) x.expect_as_built(*x.get(cache, ctx2, start, later), start, later);
   const auto after = cache.stats();
-  const std::set<int> starts(s.agent_vertex.begin(), s.agent_vertex.end());
+  const std::set<int> starts(x.s.agent_vertex.begin(), x.s.agent_vertex.end());
   EXPECT_EQ(after.misses - before.misses, starts.size());      // new rewards: every model solved again
   EXPECT_EQ(after.shape_hits - before.shape_hits, starts.size());  // on the kept shapes
   // One task fewer: another shape.
-  std::vector<double> fewer = r;
-  fewer[static_cast<std::size_t>(s.burning_vertices().front())] = 0.0;
-  const auto ctx3 = std::make_shared<const ModelContext>(g, fewer, o, 0.95, 0.1, true);
+  std::vector<double> fewer = x.r;
+  fewer[static_cast<std::size_t>(x.s.burning_vertices().front())] = 0.0;
+  const auto ctx3 = x.context(fewer);
   EXPECT_NE(ctx3->shape_hash(), ctx->shape_hash());
   const auto hits = cache.stats().shape_hits;
-  for (int start : s.agent_vertex) {
-    const auto got = cache.get(ctx3, g, start, fewer, o, 0.95, 0.1, scratch);
-    LocalModelScratch fresh;
-    const LocalModel m = build_local_model(g, start, fewer, o, fresh);
-    expect_same(*got, m, solve_static_tasks(m, 0.95, nullptr));
-  }
+  for (int start : x.s.agent_vertex) x.expect_as_built(*x.get(cache, ctx3, start, fewer), start, fewer);
   EXPECT_EQ(cache.stats().shape_hits, hits);
 }
 
 TEST(ModelCache, StaysWithinItsBound) {
-  const auto w = grid(5, 120);
-  const State s = make_random_state(*w, 1, 20, 5);
-  const std::vector<double> r = rewards(*w, s);
-  NodeGraph g(*w);
-  LocalModelOptions o;
-  o.pruning = false;  // big models
+  Grid x(5, 120, 1, 20);
+  x.o.pruning = false;  // big models
   ModelCache cache(64 << 10);
-  LocalModelScratch scratch;
-  const auto ctx = std::make_shared<const ModelContext>(g, r, o, 0.95, 0.1, true);
-  for (int v = 0; v < w->size(); ++v) {
-    cache.get(ctx, g, v, r, o, 0.95, 0.1, scratch);
+  const auto ctx = x.context(x.r);
+  for (int v = 0; v < x.w->size(); ++v) {
+    x.get(cache, ctx, v, x.r);
     ASSERT_LE(cache.stats().bytes, std::size_t{64} << 10);
   }
   EXPECT_GT(cache.stats().evictions, 0u);
-  EXPECT_LT(cache.stats().entries, static_cast<std::size_t>(w->size()));
+  EXPECT_LT(cache.stats().entries, static_cast<std::size_t>(x.w->size()));
   // A model evicted and asked for again is rebuilt, equal to the first build.
-  const auto again = cache.get(ctx, g, 0, r, o, 0.95, 0.1, scratch);
-  LocalModelScratch fresh;
-  const LocalModel m = build_local_model(g, 0, r, o, fresh);
-  expect_same(*again, m, solve_static_tasks(m, 0.95, nullptr));
+  x.expect_as_built(*x.get(cache, ctx, 0, x.r), 0, x.r);
 }
 
 TEST(ModelCache, TheLeastRecentlyUsedGoFirst) {
   // Entry `kept` is asked for after every other insertion, entry `idle` only once: when the bound forces
   // evictions, `idle` goes and `kept` stays.
-  const auto w = grid(5, 120);
-  const State s = make_random_state(*w, 1, 20, 5);
-  const std::vector<double> r = rewards(*w, s);
-  NodeGraph g(*w);
-  LocalModelOptions o;
-  o.pruning = false;
+  Grid x(5, 120, 1, 20);
+  x.o.pruning = false;
   ModelCache cache(64 << 10, false);
-  LocalModelScratch scratch;
-  const auto ctx = std::make_shared<const ModelContext>(g, r, o, 0.95, 0.1, true);
-  const auto kept = cache.get(ctx, g, 0, r, o, 0.95, 0.1, scratch);
-  const auto idle = cache.get(ctx, g, 1, r, o, 0.95, 0.1, scratch);
-  for (int v = 2; v < w->size(); ++v) {
-    cache.get(ctx, g, v, r, o, 0.95, 0.1, scratch);
-    EXPECT_EQ(cache.get(ctx, g, 0, r, o, 0.95, 0.1, scratch).get(), kept.get());
+  const auto ctx = x.context(x.r);
+  const auto kept = x.get(cache, ctx, 0, x.r);
+  const auto idle = x.get(cache, ctx, 1, x.r);
+  for (int v = 2; v < x.w->size(); ++v) {
+    x.get(cache, ctx, v, x.r);
+    EXPECT_EQ(x.get(cache, ctx, 0, x.r).get(), kept.get());
   }
   ASSERT_GT(cache.stats().evictions, 0u);
-  EXPECT_EQ(cache.get(ctx, g, 0, r, o, 0.95, 0.1, scratch).get(), kept.get());
-  EXPECT_NE(cache.get(ctx, g, 1, r, o, 0.95, 0.1, scratch).get(), idle.get());  // rebuilt
+  EXPECT_EQ(x.get(cache, ctx, 0, x.r).get(), kept.get());
+  EXPECT_NE(x.get(cache, ctx, 1, x.r).get(), idle.get());  // rebuilt
 }
 
 TEST(ModelCache, SpatapExtPlansTheSameWithASharedMemo) {

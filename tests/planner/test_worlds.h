@@ -60,4 +60,26 @@ inline void add_road_row(int n, std::vector<DrawnVertex>& vs, std::vector<std::p
   }
 }
 
+/// A building of a row world: where it stands, its area and the road of the row its door is on.
+struct RowBuilding {
+  double x_m = 0;      ///< X, m.
+  double y_m = 0;      ///< Y, m.
+  double area_m2 = 0;  ///< Area.
+  int road = 0;        ///< The road (0..roads-1) it is linked to.
+};
+
+/// Roads 0..roads-1 in a row (add_road_row), then the buildings as vertices roads, roads + 1, ..., each
+/// linked to its road.
+inline std::shared_ptr<World> row_world(int roads, const std::vector<RowBuilding>& buildings,
+                                        double near_radius_m) {
+  std::vector<DrawnVertex> vs;
+  std::vector<std::pair<int, int>> edges;
+  add_road_row(roads, vs, edges);
+  for (const RowBuilding& b : buildings) {
+    edges.emplace_back(b.road, static_cast<int>(vs.size()));
+    vs.push_back(building(b.x_m, b.y_m, b.area_m2));
+  }
+  return drawn_world(vs, edges, near_radius_m);
+}
+
 }  // namespace rcrs::planner::testing
