@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <numeric>
 
@@ -99,6 +98,11 @@ struct FlowGraph {
   };
   std::vector<Arc> arcs;
   std::vector<std::vector<int>> out;
+  // augment's work space, kept between its calls.
+  std::vector<std::int64_t> dist;
+  std::vector<int> via;
+  std::vector<std::uint8_t> queued;
+  std::vector<int> ring;
   explicit FlowGraph(int nodes) : out(static_cast<std::size_t>(nodes)) {}
   void add(int a, int b, int cap, std::int64_t cost) {
     out[static_cast<std::size_t>(a)].push_back(static_cast<int>(arcs.size()));
@@ -112,16 +116,25 @@ struct FlowGraph {
   bool augment(int s, int t) {
     const std::size_t n = out.size();
     constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
-    std::vector<std::int64_t> dist(n, kInf);
-    std::vector<int> via(n, -1);
-    std::vector<std::uint8_t> queued(n, 0);
-    std::deque<int> queue{s};
+    dist.assign(n, kInf);
+    via.assign(n, -1);
+    queued.assign(n, 0);
+    // FIFO ring: a node is queued at most once at a time, so n slots suffice.
+    ring.resize(n);
+    std::size_t head = 0;
+    std::size_t size = 0;
+    const auto push = [&](int v) {
+      ring[(head + size) % n] = v;
+      ++size;
+    };
+    push(s);
     dist[static_cast<std::size_t>(s)] = 0;
     queued[static_cast<std::size_t>(s)] = 1;
     std::size_t budget = n * (arcs.size() + 1);
-    while (!queue.empty()) {
-      const auto u = static_cast<std::size_t>(queue.front());
-      queue.pop_front();
+    while (size > 0) {
+      const auto u = static_cast<std::size_t>(ring[head]);
+      head = (head + 1) % n;
+      --size;
       queued[u] = 0;
       for (int e : out[u]) {
         const Arc& a = arcs[static_cast<std::size_t>(e)];
@@ -132,7 +145,7 @@ struct FlowGraph {
           via[v] = e;
           if (!queued[v]) {
             queued[v] = 1;
-            queue.push_back(a.to);
+            push(a.to);
           }
         }
       }

@@ -334,8 +334,15 @@ StaticTaskValues solve_static_tasks(const LocalModel& model, double gamma,
   out.horizon = model.horizon;
   const auto n = static_cast<Eigen::Index>(model.size());
   out.v = Eigen::MatrixXd::Zero(n, model.horizon + 1);
+  Eigen::VectorXd w(n);
   for (int k = 1; k <= model.horizon; ++k) {
-    const Eigen::VectorXd w = move_values(model, out, k, gamma, presence_factor);
+    // move_values(model, out, k, gamma, presence_factor), into one buffer for all sweeps.
+    const int t = out.horizon - k + 1;
+    if (presence_factor != nullptr && t >= 1 && t < presence_factor->cols()) {
+      w.noalias() = model.reward + gamma * presence_factor->col(t).cwiseProduct(out.v.col(k - 1));
+    } else {
+      w.noalias() = model.reward + gamma * out.v.col(k - 1);
+    }
     for (Eigen::Index s = 0; s < n; ++s) {
       double best = w[s];  // stay
       for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {
@@ -354,8 +361,9 @@ Eigen::MatrixXd boltzmann_occupancy(const LocalModel& model, const StaticTaskVal
   Eigen::MatrixXd occ = Eigen::MatrixXd::Zero(n, h + 1);
   occ(model.start, 0) = 1.0;
   std::vector<double> q;
+  Eigen::VectorXd w(n);
   for (int t = 0; t < h; ++t) {
-    const Eigen::VectorXd w = move_values(model, values, h - t, gamma, nullptr);
+    w.noalias() = model.reward + gamma * values.v.col(h - t - 1);  // move_values(model, values, h - t, ...)
     for (Eigen::Index s = 0; s < n; ++s) {
       const double mass = occ(s, t);
       if (mass <= 0) {
@@ -416,17 +424,20 @@ void PresenceField::add(const LocalModel& model, const Eigen::MatrixXd& occupanc
   }
 }
 
-double PresenceField::get(int node, int t) const {
+const double* PresenceField::row(int node) const {
   if (node < 0 || static_cast<std::size_t>(node) >= slot_of_.size()) {
-    return 0;
+    return nullptr;
   }
   const int slot = slot_of_[static_cast<std::size_t>(node)];
   if (slot < 0) {
-    return 0;
+    return nullptr;
   }
-  t = std::clamp(t, 0, max_time_);
-  return data_[static_cast<std::size_t>(slot) * static_cast<std::size_t>(max_time_ + 1) +
-               static_cast<std::size_t>(t)];
+  return data_.data() + static_cast<std::size_t>(slot) * static_cast<std::size_t>(max_time_ + 1);
+}
+
+double PresenceField::get(int node, int t) const {
+  const double* r = row(node);
+  return r != nullptr ? r[std::clamp(t, 0, max_time_)] : 0.0;
 }
 
 Eigen::MatrixXd presence_factor(const LocalModel& model, const Eigen::MatrixXd& own_occupancy,
@@ -435,9 +446,10 @@ Eigen::MatrixXd presence_factor(const LocalModel& model, const Eigen::MatrixXd& 
   Eigen::MatrixXd c = Eigen::MatrixXd::Ones(model.size(), h + 1);
   const auto last = static_cast<int>(own_occupancy.cols()) - 1;
   for (int s = 0; s < model.size(); ++s) {
-    const int node = model.node[static_cast<std::size_t>(s)];
+    const double* row = field.row(model.node[static_cast<std::size_t>(s)]);
     for (int t = 1; t <= h; ++t) {
-      const double others = field.get(node, t) - own_occupancy(s, std::min(t, last));
+      const double all = row != nullptr ? row[std::min(t, field.max_time())] : 0.0;
+      const double others = all - own_occupancy(s, std::min(t, last));
       c(s, t) = std::clamp(1.0 - f * std::max(0.0, others), 0.0, 1.0);
     }
   }
@@ -452,45 +464,47 @@ double presence_scale(const LocalModel& model, const StaticTaskValues& values) {
 
 std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& key) {
   std::vector<int> order;
-  std::vector<std::uint8_t> visited(static_cast<std::size_t>(model.size()), 0);
-  std::vector<std::uint8_t> is_task(static_cast<std::size_t>(model.size()), 0);
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(model.size()), 0);  // bit 0 visited, bit 1 task
   for (int t : model.tasks) {
-    is_task[static_cast<std::size_t>(t)] = 1;
+    state[static_cast<std::size_t>(t)] |= 2;
   }
-  auto children = [&](int s) {
-    std::vector<int> c;
-    for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {
-      c.push_back(a);
-    }
-    std::sort(c.begin(), c.end(),
-              [&](int x, int y) { return key[x] > key[y] || (key[x] == key[y] && x < y); });
-    return c;
-  };
+  // The DFS's frames are LIFO, so every open frame's children sit in one buffer, the newest frame's last:
+  // popping a frame truncates the buffer to where its children began.
+  std::vector<int> children;
   struct Frame {
-    std::vector<int> children;
+    std::size_t begin = 0;  ///< Its children: children[begin, end).
+    std::size_t end = 0;
     std::size_t next = 0;
   };
   std::vector<Frame> stack;
-  visited[static_cast<std::size_t>(model.start)] = 1;
-  if (is_task[static_cast<std::size_t>(model.start)]) {
-    order.push_back(model.start);
-  }
-  stack.push_back({children(model.start), 0});
+  const auto open = [&](int s) {
+    const std::size_t begin = children.size();
+    for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {
+      children.push_back(a);
+    }
+    std::sort(children.begin() + static_cast<std::ptrdiff_t>(begin), children.end(),
+              [&](int x, int y) { return key[x] > key[y] || (key[x] == key[y] && x < y); });
+    stack.push_back({begin, children.size(), begin});
+  };
+  const auto visit = [&](int s) {
+    state[static_cast<std::size_t>(s)] |= 1;
+    if (state[static_cast<std::size_t>(s)] & 2) {
+      order.push_back(s);
+    }
+    open(s);
+  };
+  visit(model.start);
   while (!stack.empty()) {
     Frame& f = stack.back();
-    if (f.next >= f.children.size()) {
+    if (f.next >= f.end) {
+      children.resize(f.begin);
       stack.pop_back();
       continue;
     }
-    const int c = f.children[f.next++];
-    if (visited[static_cast<std::size_t>(c)]) {
-      continue;
+    const int c = children[f.next++];
+    if ((state[static_cast<std::size_t>(c)] & 1) == 0) {
+      visit(c);  // may grow `children` and `stack`: `f` is not used after this
     }
-    visited[static_cast<std::size_t>(c)] = 1;
-    if (is_task[static_cast<std::size_t>(c)]) {
-      order.push_back(c);
-    }
-    stack.push_back({children(c), 0});
   }
   return order;
 }

@@ -166,6 +166,8 @@ class PresenceField {
   void add(const LocalModel& model, const Eigen::MatrixXd& occupancy);
   /// Total presence at a node at time t.
   double get(int node, int t) const;
+  /// A node's presence at times 0..max_time(), or nullptr when no agent reaches it (0 everywhere).
+  const double* row(int node) const;
   /// The maximum time stored.
   int max_time() const { return max_time_; }
 
