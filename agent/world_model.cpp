@@ -110,7 +110,8 @@ void WorldModel::observe(EntityId b, int fieryness, int time, bool own, int temp
   }
 }
 
-void WorldModel::mark_covered(std::int64_t x, std::int64_t y, int time) {
+std::vector<EntityId> WorldModel::in_view(std::int64_t x, std::int64_t y) const {
+  std::vector<EntityId> out;
   const double r = settings_.view_range_mm;
   const std::int64_t cx = x / cell_, cy = y / cell_;
   for (std::int64_t i = cx - 1; i <= cx + 1; ++i) {
@@ -119,12 +120,29 @@ void WorldModel::mark_covered(std::int64_t x, std::int64_t y, int time) {
       if (it == grid_.end()) continue;
       for (const EntityId b : it->second) {
         const auto p = xy(b);
-        if (p && distance_mm(*p, {x, y}) <= r) {
-          auto& k = known_[b];
-          k.covered_at = std::max(k.covered_at, time);
-        }
+        if (p && distance_mm(*p, {x, y}) <= r) out.push_back(b);
       }
     }
+  }
+  return out;
+}
+
+void WorldModel::mark_covered(std::int64_t x, std::int64_t y, int time) {
+  for (const EntityId b : in_view(x, y)) {
+    auto& k = known_[b];
+    k.covered_at = std::max(k.covered_at, time);
+  }
+}
+
+void WorldModel::mark_covered_at(EntityId area, int time) {
+  auto it = in_view_of_area_.find(area);
+  if (it == in_view_of_area_.end()) {
+    const auto p = xy(area);
+    it = in_view_of_area_.emplace(area, p ? in_view(p->first, p->second) : std::vector<EntityId>{}).first;
+  }
+  for (const EntityId b : it->second) {
+    auto& k = known_[b];
+    k.covered_at = std::max(k.covered_at, time);
   }
 }
 
@@ -230,7 +248,7 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
     } else {
       bk.buriedness = 0;  // the sender says it can act
     }
-    if (const auto p = xy(report.position)) mark_covered(p->first, p->second, report.time);
+    mark_covered_at(report.position, report.time);
   }
   if (known_.count(report.sprayed.building) != 0) sprays_.note(sender, report.time, report.sprayed);
   for (const BuildingSighting& f : report.sightings) {

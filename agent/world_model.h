@@ -133,6 +133,11 @@ class WorldModel {
 
  private:
   void mark_covered(std::int64_t x, std::int64_t y, int time);
+  /// mark_covered at the centre of `area` (a teammate's reported position), from the area's buildings in
+  /// view, found once per area and kept (the map does not change).
+  void mark_covered_at(EntityId area, int time);
+  /// The buildings within view range of (x, y).
+  std::vector<EntityId> in_view(std::int64_t x, std::int64_t y) const;
   void observe(EntityId b, int fieryness, int time, bool own, int temperature = -1);
   void observe_brigade(EntityId fb, const Entity& e, int time);
   void update_cover(EntityId road);
@@ -153,6 +158,7 @@ class WorldModel {
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;
   std::int64_t cell_ = 30000;
+  std::unordered_map<EntityId, std::vector<EntityId>> in_view_of_area_;  // mark_covered_at's lists
 };
 
 /// Straight-line distance between two points, mm.

@@ -1,8 +1,13 @@
 #include "mini_kernel/kernel_engine.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <set>
+#include <stdexcept>
+#include <string_view>
 #include <type_traits>
 
 #include "rcrs_map/scenario.h"
@@ -77,6 +82,62 @@ KernelScenario load_kernel_scenario(const std::filesystem::path& dir, const Kern
   for (EntityId id : loaded.scenario.fire_stations) ks.agents.push_back({id, u::entity::kFireStation, false});
   ks.fires = loaded.scenario.fires;
   return ks;
+}
+
+int apply_buildings(EntityTable& world, const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw std::runtime_error("buildings file " + csv.string() + ": cannot be read");
+  struct Change {
+    Entity* building;
+    std::int32_t floors;
+    std::optional<std::int32_t> code;
+  };
+  std::vector<Change> todo;  // applied once the whole file has been read
+  std::string line;
+  int line_no = 0;
+  const auto number = [](std::string_view text, long long& out) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return !text.empty() && ec == std::errc{} && end == text.data() + text.size();
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    const auto where = [&] {
+      return "buildings file " + csv.string() + " line " + std::to_string(line_no) + ": ";
+    };
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line.front() == '#' || line.rfind("building,", 0) == 0) continue;
+    std::vector<std::string_view> cells;
+    std::string_view rest(line);
+    for (auto comma = rest.find(','); comma != std::string_view::npos; comma = rest.find(',')) {
+      cells.push_back(rest.substr(0, comma));
+      rest.remove_prefix(comma + 1);
+    }
+    cells.push_back(rest);
+    long long id = 0, floors = 0, code = 0;
+    if (cells.size() < 2 || cells.size() > 3 || !number(cells[0], id) || !number(cells[1], floors) ||
+        (cells.size() == 3 && !number(cells[2], code))) {
+      throw std::runtime_error(where() + "expected 'building,floors[,code]', got '" + line + "'");
+    }
+    Entity* e = id > 0 && id <= std::numeric_limits<EntityId>::max() ? world.find_mutable(static_cast<EntityId>(id))
+                                                                     : nullptr;
+    if (e == nullptr || !u::is_building_type(e->urn())) {
+      throw std::runtime_error(where() + std::to_string(id) + " is not a building of the map");
+    }
+    if (floors < 1 || floors > 100) {
+      throw std::runtime_error(where() + "floors " + std::to_string(floors) + " outside 1..100");
+    }
+    if (code < 0 || code > 2) {
+      throw std::runtime_error(where() + "building code " + std::to_string(code) + " outside 0..2");
+    }
+    todo.push_back({e, static_cast<std::int32_t>(floors),
+                    cells.size() == 3 ? std::optional<std::int32_t>(static_cast<std::int32_t>(code)) : std::nullopt});
+  }
+  for (const Change& c : todo) {
+    c.building->set(u::prop::kFloors, c.floors);
+    if (const auto ground = c.building->ground_area()) c.building->set(u::prop::kBuildingAreaTotal, *ground * c.floors);
+    if (c.code) c.building->set(u::prop::kBuildingCode, *c.code);
+  }
+  return static_cast<int>(todo.size());
 }
 
 EngineOptions EngineOptions::from_config(const KernelConfig& c) {

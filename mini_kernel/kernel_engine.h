@@ -47,6 +47,16 @@ struct KernelScenario {
 /// new ids, stations keep their building's id; tanks are filled to fire.tank.maximum. Throws on bad files.
 KernelScenario load_kernel_scenario(const std::filesystem::path& dir, const KernelConfig& config);
 
+/// Sets the floors (and, with a third column, the BUILDING_CODE: 0 wood, 1 steel, 2 concrete) of the buildings
+/// a CSV lists (`building,floors[,code]` per line; `#` comments and a header line allowed) and their
+/// TOTAL_AREA to ground area x floors. The stock GIS draws every building's floors and code at random
+/// (gis.map.floor-placement.random, gis.map.building-code-placement.random, seeded by random.seed), so a
+/// map's buildings in the real kernel differ from its GML's; the real fire simulator logs the ones it got
+/// (scripts/real-buildings reads them). Returns the number of buildings set. Throws std::runtime_error naming
+/// the file and line for an unreadable file, a malformed line, an id that is not a building of `world`,
+/// floors outside 1..100 or a code outside 0..2; then nothing of the world is changed.
+int apply_buildings(EntityTable& world, const std::filesystem::path& csv);
+
 /// Parameters the engine reads from the config.
 struct EngineOptions {
   int ignore_until = 3;          ///< kernel.agents.ignoreuntil.

@@ -7,6 +7,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "mini_kernel/kernel_config.h"
 #include "mini_kernel/kernel_engine.h"
@@ -27,6 +28,7 @@ struct CliOptions {
   std::optional<int> steps, think, ignore_until, connect_time;
   std::optional<std::int64_t> seed;
   std::string log_level = "info";
+  std::string buildings;
 };
 
 void add_options(CLI::App& app, CliOptions& o) {
@@ -55,6 +57,9 @@ void add_options(CLI::App& app, CliOptions& o) {
                  "write a JSON summary (score, rejected commands by reason, timing)");
   app.add_option("--record", o.so.record,
                  "write the game (per-step changes, extinguish commands, score) as JSON lines for rcrs-replay");
+  app.add_option("--buildings", o.buildings,
+                 "CSV of building,floors[,code]: the floors and materials the real kernel's GIS drew (its "
+                 "fire.log; scripts/real-buildings), instead of the GML's");
   app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, off");
 }
 
@@ -104,7 +109,12 @@ int main(int argc, char** argv) {
   log->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   try {
     const rcrs::kernel::KernelConfig config = make_config(o);
-    rcrs::kernel::KernelEngine engine(rcrs::kernel::load_kernel_scenario(o.map_dir, config), config, log);
+    rcrs::kernel::KernelScenario scenario = rcrs::kernel::load_kernel_scenario(o.map_dir, config);
+    if (!o.buildings.empty()) {
+      const int n = rcrs::kernel::apply_buildings(scenario.world, o.buildings);
+      log->info("floors and materials of {} buildings from {}", n, o.buildings);
+    }
+    rcrs::kernel::KernelEngine engine(std::move(scenario), config, log);
     rcrs::kernel::KernelServer server(engine, o.so, log);
     std::printf("rcrs-mini-kernel listening on %s:%u (map %s, %zu agent slot(s))\n", o.so.bind.c_str(),
                 static_cast<unsigned>(server.port()), o.map_dir.c_str(), engine.agents().size());

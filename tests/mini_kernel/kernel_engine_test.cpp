@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
 
 #include "kernel_test_world.h"
 #include "rcrs_protocol/urn.h"
@@ -270,6 +274,57 @@ TEST(KernelGeometry, WalkStopsPartWayAndCrossesAtEdgeMidpoints) {
   EXPECT_TRUE(g.wall_between(5000, 5000, 5000, 25000, 0, 0));
   EXPECT_FALSE(g.wall_between(5000, 5000, 45000, 5000, 0, 0));
   EXPECT_EQ(g.areas_within(5000, 5000, 6000), (std::vector<EntityId>{1, 2, 101}));
+}
+
+}  // namespace
+}  // namespace rcrs::kernel
+
+namespace rcrs::kernel {
+namespace {
+
+/// Writes `text` to a fresh file under the test's temporary folder.
+std::filesystem::path floors_file(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::path(::testing::TempDir()) / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(KernelBuildings, SetFloorsTotalAreaAndCodeOfListedBuildingsOnly) {
+  KernelScenario s = test::row_world();
+  const auto csv = floors_file("floors-ok.csv", "# the GIS's draw\nbuilding,floors,code\n101,3,1\r\n102,2\n");
+  EXPECT_EQ(apply_buildings(s.world, csv), 2);
+  EXPECT_EQ(s.world.find(101)->get_int(urn::prop::kBuildingCode), 1);  // steel
+  EXPECT_EQ(s.world.find(102)->get_int(urn::prop::kBuildingCode), 0);  // no code column: the GML's
+  EXPECT_EQ(s.world.find(101)->get_int(urn::prop::kFloors), 3);
+  EXPECT_EQ(s.world.find(101)->total_area(), 300);  // ground 100 m2 x 3
+  EXPECT_EQ(s.world.find(102)->total_area(), 200);
+  EXPECT_EQ(s.world.find(103)->get_int(urn::prop::kFloors), 1);  // not listed: the GML's
+  EXPECT_EQ(s.world.find(103)->total_area(), 100);
+}
+
+TEST(KernelBuildings, BadFilesNameTheProblemAndLine) {
+  const auto message = [](const std::string& name, const std::string& text) {
+    KernelScenario s = test::row_world();
+    try {
+      apply_buildings(s.world, floors_file(name, text));
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("f1.csv", "101,2\n1,2\n").find("line 2: 1 is not a building"), std::string::npos);
+  EXPECT_NE(message("f2.csv", "101;2\n").find("line 1: expected 'building,floors[,code]'"), std::string::npos);
+  EXPECT_NE(message("f7.csv", "101,2,3\n").find("building code 3 outside 0..2"), std::string::npos);
+  EXPECT_NE(message("f8.csv", "101,2,1,4\n").find("expected"), std::string::npos);
+  EXPECT_NE(message("f3.csv", "101,0\n").find("floors 0 outside 1..100"), std::string::npos);
+  EXPECT_NE(message("f4.csv", "101,2x\n").find("expected"), std::string::npos);
+  EXPECT_NE(message("f5.csv", "99999999999,2\n").find("is not a building"), std::string::npos);
+  KernelScenario s = test::row_world();
+  EXPECT_THROW(apply_buildings(s.world, "/nonexistent/floors.csv"), std::runtime_error);
+  // A bad line anywhere leaves the whole world as it was, the good lines before it included.
+  EXPECT_THROW(apply_buildings(s.world, floors_file("f6.csv", "101,2\n102,3\n1,2\n")), std::runtime_error);
+  EXPECT_EQ(s.world.find(101)->get_int(urn::prop::kFloors), 1);
+  EXPECT_EQ(s.world.find(102)->total_area(), 100);
 }
 
 }  // namespace
