@@ -101,10 +101,10 @@ const std::vector<ConfigKey>& config_keys() {
               "planner's plan for an exactly equal state; changes no decision; ours)"),
       number("team.keep-plan-max-age", T::kInt, "10", 0, 100000,
              "with team.keep-plan: plan again at least every this many cycles; 0: only on a change"),
-      number("team.keep-plan-interval", T::kInt, "1", 1, 1000,
+      number("team.keep-plan-interval", T::kInt, "0", 0, 1000,
              "with team.keep-plan: a change that does not concern the brigade itself (its target, its tank, a "
              "new fire while it has none) waits for the next cycle that is a multiple of this; 1: plan again "
-             "on every change"),
+             "on every change; 0: by team size, 1 up to 16 brigades and 2 above (ours)"),
       number("team.keep-plan-slack", T::kDouble, "20000", 0, 1e8,
              "with team.keep-plan: mm a brigade may move away from its planned target before the team plans "
              "again"),

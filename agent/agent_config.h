@@ -59,7 +59,8 @@ struct AgentSettings {
   bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
   bool plan_memo = true;                 ///< team.plan-memo: equal team states of a process are planned once.
   int keep_plan_max_age = 10;            ///< team.keep-plan-max-age: plan again at least this often (0: never).
-  int keep_plan_interval = 1;            ///< team.keep-plan-interval: other brigades' changes wait for this clock.
+  int keep_plan_interval = 0;            ///< team.keep-plan-interval: other brigades' changes wait for this clock
+                                         ///< (0: by team size, plan_interval()).
   double keep_plan_slack_mm = 20000;     ///< team.keep-plan-slack: mm a brigade may move away from its target.
   double water_per_m2_degree = 0.18;     ///< water.per-m2-degree: need per m² of total area and degree.
   double water_heat_rate = 25;           ///< water.heat-rate: degrees a fire gains per cycle (estimates).

@@ -63,7 +63,7 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   sel.keep.enabled = s.keep_plan;
   sel.keep.max_age = s.keep_plan_max_age;
   sel.keep.slack_mm = s.keep_plan_slack_mm;
-  sel.keep.interval = s.keep_plan_interval;
+  sel.keep.interval = plan_interval(s.keep_plan_interval, world().brigades().size());
   sel.keep.max_sum = rules().max_sum;
   sel.keep.refill_below = s.refill_low * rules().tank_max;
   selector_.emplace(&planner(), sel, map().graph, logger());

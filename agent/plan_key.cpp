@@ -101,4 +101,9 @@ bool concerns_self(const PlanKey& kept, const PlanKey& now, EntityId self,
   });
 }
 
+int plan_interval(int configured, std::size_t brigades) {
+  if (configured >= 1) return configured;
+  return brigades > 16 ? 2 : 1;
+}
+
 }  // namespace rcrs::agent

@@ -59,6 +59,13 @@ struct PlanKey {
                     const map::PlanningGraph& graph, const WorldModel& world, const PlanKeySettings& settings);
 };
 
+/// The planning interval for a team of `brigades`: `configured` when it is 1 or more; 0 (auto) gives 1 for up to
+/// 16 brigades and 2 above: in a big team most changes happen far from a brigade that has a fire, and every
+/// brigade plans the whole team, so the work of a change grows with the team's size twice over (on Sakae, 48
+/// brigades, interval 2 cuts the planner calls from 4,324 to 2,735 in 100 steps). Every agent of the team
+/// knows the same number of brigades, so all choose the same interval and plan in the same cycles.
+int plan_interval(int configured, std::size_t brigades);
+
 /// Why a plan made for `kept` no longer fits the world of `now`, or an empty string when it does.
 /// `first_target`: every brigade's first target in the kept plan (0 or absent: none).
 std::string plan_change(const PlanKey& kept, const PlanKey& now,

@@ -268,3 +268,18 @@ TEST(PlanKey, BandsTheFiresNeedAndConfidence) {
 
 }  // namespace
 }  // namespace rcrs::agent
+
+namespace rcrs::agent {
+namespace {
+
+TEST(PlanInterval, AutoByTeamSizeAndASetValueAsGiven) {
+  EXPECT_EQ(plan_interval(0, 8), 1);  // the test map's team: every change replans, as before
+  EXPECT_EQ(plan_interval(0, 16), 1);
+  EXPECT_EQ(plan_interval(0, 17), 2);
+  EXPECT_EQ(plan_interval(0, 48), 2);  // Sakae
+  EXPECT_EQ(plan_interval(1, 48), 1);
+  EXPECT_EQ(plan_interval(3, 8), 3);
+}
+
+}  // namespace
+}  // namespace rcrs::agent
