@@ -111,10 +111,6 @@ const std::vector<ConfigKey>& config_keys() {
       boolean("centre.own-plan-first", "true",
               "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's "
               "assignment serves brigades the own plan leaves idle"),
-      boolean("centre.follow-planned", "true",
-              "centre mode with centre.own-plan-first: a brigade its own plan leaves idle also follows an "
-              "assignment to a fire that plan had; false: only to fires its own plan did not know (the station "
-              "adds knowledge, never overrules the brigade's fresher choice)"),
       number("centre.assignment-timeout", T::kInt, "5", 1, 1000,
              "cycles without an assignment after which a brigade plans for itself"),
       number("radio.channel", T::kInt, "0", 0, 64, "radio channel to use; 0 = the first radio channel offered"),
@@ -230,7 +226,6 @@ AgentSettings ConfigTable::settings() const {
   s.refill_low = get_double("water.refill-low");
   s.refill_full = get_double("water.refill-full");
   s.own_plan_first = get_bool("centre.own-plan-first");
-  s.follow_planned = get_bool("centre.follow-planned");
   s.keep_plan = get_bool("team.keep-plan");
   s.plan_memo = get_bool("team.plan-memo");
   s.keep_plan_max_age = get_int("team.keep-plan-max-age");

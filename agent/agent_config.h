@@ -55,7 +55,6 @@ struct AgentSettings {
   double refill_low = 0.25;              ///< water.refill-low: go refill below this share of the tank.
   double refill_full = 0.95;             ///< water.refill-full: rest in the refuge until this share.
   bool own_plan_first = true;            ///< centre.own-plan-first: own plan before the station's assignment.
-  bool follow_planned = true;            ///< centre.follow-planned: also follow assignments to the own plan's fires.
   bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
   bool plan_memo = true;                 ///< team.plan-memo: equal team states of a process are planned once.
   int keep_plan_max_age = 10;            ///< team.keep-plan-max-age: plan again at least this often (0: never).

@@ -59,7 +59,7 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
                prefix());
     centre_ = false;
   }
-  SelectorSettings sel{centre_, s.own_plan_first, s.assignment_timeout, s.follow_planned, {}};
+  SelectorSettings sel{centre_, s.own_plan_first, s.assignment_timeout, {}};
   sel.keep.enabled = s.keep_plan;
   sel.keep.max_age = s.keep_plan_max_age;
   sel.keep.slack_mm = s.keep_plan_slack_mm;

@@ -102,15 +102,10 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
   kept_at_ = world.now();
 }
 
-bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c,
-                            const std::vector<EntityId>& own_fires) {
+bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c) {
   const auto mine = std::find_if(a.assignments.begin(), a.assignments.end(),
                                  [&](const Assignment& x) { return x.brigade == world.self(); });
   if (mine == a.assignments.end()) return false;
-  if (!settings_.follow_planned && mine->target != 0 &&
-      std::binary_search(own_fires.begin(), own_fires.end(), mine->target)) {
-    return false;  // the own plan had that fire and left this brigade off it
-  }
   c.targets.clear();
   c.searchers.clear();
   c.own_step.reset();
@@ -161,7 +156,7 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
     }
   }
   const bool fresh = settings_.centre && heard && t - heard->time <= settings_.assignment_timeout;
-  if (!planned && fresh) planned = follow(world, *heard, c, own_done ? c.planned_fires() : std::vector<EntityId>{});
+  if (!planned && fresh) planned = follow(world, *heard, c);
   bool reused_late = false;
   if (!planned && !own_done && budget.exhausted(t) && keeping) {
     // Spent, but the last own plan still fits: keep it (it costs no planning).

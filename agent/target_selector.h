@@ -28,10 +28,6 @@ struct SelectorSettings {
   bool centre = false;         ///< Follow a station's assignments (centre mode with a station on the map).
   bool own_plan_first = true;  ///< centre.own-plan-first.
   int assignment_timeout = 5;  ///< centre.assignment-timeout: cycles an assignment stays fresh.
-  /// centre.follow-planned: with own_plan_first, a brigade its own plan leaves idle also follows an assignment
-  /// to a fire that plan had (false: only to fires its own plan did not know, so the station adds knowledge
-  /// but does not overrule the brigade's own, fresher, choice).
-  bool follow_planned = true;
   PlanKeySettings keep;        ///< When the last own plan is kept instead of planning again (plan_key.h).
 };
 
@@ -88,10 +84,7 @@ class TargetSelector {
   /// reuse() on the key of now, when no plan follows (the state is not needed after).
   bool reuse_now(const WorldModel& world, TargetChoice& c);
   void take(const WorldModel& world, const TeamPlan& p, TargetChoice& c) const;
-  /// Follows the station's assignment `a` (fills `c`); false when it has none for this brigade, or when its
-  /// target is one of `own_fires` (the fires the own plan had) and follow_planned is off.
-  bool follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c,
-              const std::vector<EntityId>& own_fires);
+  bool follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c);
   bool keep_last(const WorldModel& world, TargetChoice& c) const;
 
   TeamPlanner* planner_;

@@ -26,7 +26,7 @@ struct Keeper {
       : world(self, chain_world(2)),
         graph(std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world.table()))),
         planner(graph, settings(planner_name), FireRules{}),
-        selector(&planner, SelectorSettings{false, true, 3, true, with_rules(keep)}, graph) {
+        selector(&planner, SelectorSettings{false, true, 3, with_rules(keep)}, graph) {
     budget.configure(1e6, 1);
   }
   static TeamPlannerSettings settings(const std::string& name) {

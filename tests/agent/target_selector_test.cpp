@@ -25,17 +25,17 @@ TeamPlannerSettings greedy() {
 
 /// Brigade 301 of the two-brigade chain world, selecting with the greedy planner.
 struct Selection {
-  explicit Selection(bool centre, bool follow_planned = true)
+  explicit Selection(bool centre)
       : world(301, chain_world(2)),
         graph(std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world.table()))),
         planner(graph, greedy(), FireRules{}),
-        selector(&planner, SelectorSettings{centre, true, 3, follow_planned, {}}) {
+        selector(&planner, SelectorSettings{centre, true, 3, {}}) {
     budget.configure(1e6, 1);
   }
   TargetChoice at(int t, std::vector<EntityChange> seen, const std::optional<AssignmentMessage>& heard = {}) {
     ChangeSet cs;
     cs.changes = std::move(seen);
-    cs.changes.insert(cs.changes.begin(), see_self(301, 1, 0, 0, 15000));  // a later change of 301 wins
+    cs.changes.push_back(see_self(301, 1, 0, 0, 15000));
     world.apply_sense(t, cs);
     budget.begin(t);
     TargetChoice c = selector.select(world, heard, budget);
@@ -93,28 +93,6 @@ TEST(TargetSelector, AFreshAssignmentServesABrigadeItsOwnPlanLeavesIdle) {
   EXPECT_EQ(stale.mode, "fallback");
   EXPECT_EQ(s.selector.fallback_cycles(), 1);
   EXPECT_EQ(s.selector.assigned_cycles(), 2);
-}
-
-TEST(TargetSelector, WithoutFollowPlannedTheStationOnlyAddsFiresTheOwnPlanDidNotHave) {
-  for (const bool follow_planned : {true, false}) {
-    Selection s(true, follow_planned);
-    // 301 sees itself buried, so its own team plan leaves it out and sends 302 to the fire it knows.
-    EntityChange buried = see_self(301, 1, 0, 0, 15000);
-    buried.properties.push_back(Property{urn::prop::kBuriedness, 30});
-    const TargetChoice c = s.at(4, {see_building(101, 1), buried}, AssignmentMessage{3, {{301, 101}, {302, 0}}});
-    if (follow_planned) {
-      EXPECT_EQ(c.mode, "assigned");
-      EXPECT_EQ(c.target, 101);
-    } else {
-      EXPECT_EQ(c.mode, "fallback") << "101 is the own plan's fire: its choice stands";
-      EXPECT_EQ(c.target, 0);
-      EXPECT_EQ(c.planned_fires(), std::vector<EntityId>{101});
-      // A fire the own plan did not know is the station's to give.
-      const TargetChoice d = s.at(5, {buried}, AssignmentMessage{4, {{301, 105}, {302, 101}}});
-      EXPECT_EQ(d.mode, "assigned");
-      EXPECT_EQ(d.target, 105);
-    }
-  }
 }
 
 TEST(TargetSelector, ASpentBudgetKeepsTheLastTargetWhileItBurns) {
