@@ -127,8 +127,8 @@ std::vector<EntityId> WorldModel::in_view(std::int64_t x, std::int64_t y) const 
   return out;
 }
 
-void WorldModel::mark_covered(std::int64_t x, std::int64_t y, int time) {
-  for (const EntityId b : in_view(x, y)) {
+void WorldModel::mark_covered(const std::vector<EntityId>& buildings, int time) {
+  for (const EntityId b : buildings) {
     auto& k = known_[b];
     k.covered_at = std::max(k.covered_at, time);
   }
@@ -140,10 +140,7 @@ void WorldModel::mark_covered_at(EntityId area, int time) {
     const auto p = xy(area);
     it = in_view_of_area_.emplace(area, p ? in_view(p->first, p->second) : std::vector<EntityId>{}).first;
   }
-  for (const EntityId b : it->second) {
-    auto& k = known_[b];
-    k.covered_at = std::max(k.covered_at, time);
-  }
+  mark_covered(it->second, time);
 }
 
 void WorldModel::apply_sense(int time, const ChangeSet& changes) {
@@ -174,7 +171,7 @@ void WorldModel::apply_sense(int time, const ChangeSet& changes) {
     for (const auto& [road, share] : cover_) roads.push_back(road);
     for (const EntityId road : roads) update_cover(road);
   }
-  if (const auto me = xy(self_)) mark_covered(me->first, me->second, time);
+  if (const auto me = xy(self_)) mark_covered(in_view(me->first, me->second), time);
 }
 
 void WorldModel::observe_brigade(EntityId fb, const Entity& e, int time) {

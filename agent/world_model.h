@@ -132,7 +132,8 @@ class WorldModel {
   void note_own_spray(Spray spray) { sprays_.note(self_, now_, spray); }
 
  private:
-  void mark_covered(std::int64_t x, std::int64_t y, int time);
+  /// Notes `buildings` as seen (covered) at `time`.
+  void mark_covered(const std::vector<EntityId>& buildings, int time);
   /// mark_covered at the centre of `area` (a teammate's reported position), from the area's buildings in
   /// view, found once per area and kept (the map does not change).
   void mark_covered_at(EntityId area, int time);

@@ -321,11 +321,19 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
 
 Eigen::VectorXd move_values(const LocalModel& model, const StaticTaskValues& values, int k, double gamma,
                             const Eigen::MatrixXd* presence_factor) {
+  Eigen::VectorXd w(model.size());
+  move_values_into(model, values, k, gamma, presence_factor, w);
+  return w;
+}
+
+void move_values_into(const LocalModel& model, const StaticTaskValues& values, int k, double gamma,
+                      const Eigen::MatrixXd* presence_factor, Eigen::VectorXd& out) {
   const int t = values.horizon - k + 1;
   if (presence_factor != nullptr && t >= 1 && t < presence_factor->cols()) {
-    return model.reward + gamma * presence_factor->col(t).cwiseProduct(values.v.col(k - 1));
+    out.noalias() = model.reward + gamma * presence_factor->col(t).cwiseProduct(values.v.col(k - 1));
+  } else {
+    out.noalias() = model.reward + gamma * values.v.col(k - 1);
   }
-  return model.reward + gamma * values.v.col(k - 1);
 }
 
 StaticTaskValues solve_static_tasks(const LocalModel& model, double gamma,
@@ -336,13 +344,7 @@ StaticTaskValues solve_static_tasks(const LocalModel& model, double gamma,
   out.v = Eigen::MatrixXd::Zero(n, model.horizon + 1);
   Eigen::VectorXd w(n);
   for (int k = 1; k <= model.horizon; ++k) {
-    // move_values(model, out, k, gamma, presence_factor), into one buffer for all sweeps.
-    const int t = out.horizon - k + 1;
-    if (presence_factor != nullptr && t >= 1 && t < presence_factor->cols()) {
-      w.noalias() = model.reward + gamma * presence_factor->col(t).cwiseProduct(out.v.col(k - 1));
-    } else {
-      w.noalias() = model.reward + gamma * out.v.col(k - 1);
-    }
+    move_values_into(model, out, k, gamma, presence_factor, w);
     for (Eigen::Index s = 0; s < n; ++s) {
       double best = w[s];  // stay
       for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {
@@ -363,7 +365,7 @@ Eigen::MatrixXd boltzmann_occupancy(const LocalModel& model, const StaticTaskVal
   std::vector<double> q;
   Eigen::VectorXd w(n);
   for (int t = 0; t < h; ++t) {
-    w.noalias() = model.reward + gamma * values.v.col(h - t - 1);  // move_values(model, values, h - t, ...)
+    move_values_into(model, values, h - t, gamma, nullptr, w);
     for (Eigen::Index s = 0; s < n; ++s) {
       const double mass = occ(s, t);
       if (mass <= 0) {

@@ -151,6 +151,9 @@ StaticTaskValues solve_static_tasks(const LocalModel& model, double gamma,
 /// W_k = R + gamma c_t V_{k-1} (t = horizon - k + 1): the value of moving into each state with k steps to go.
 Eigen::VectorXd move_values(const LocalModel& model, const StaticTaskValues& values, int k, double gamma,
                             const Eigen::MatrixXd* presence_factor);
+/// move_values into `out` (its storage reused: the value iteration's sweeps share one buffer).
+void move_values_into(const LocalModel& model, const StaticTaskValues& values, int k, double gamma,
+                      const Eigen::MatrixXd* presence_factor, Eigen::VectorXd& out);
 
 /// Occupancy of the agent under its Boltzmann policy pi(a|s) ~ exp(Q(s,a)/tau_s), tau_s = tau * (max Q - min
 /// Q) at s (uniform when all equal): column t = Pr(agent at s at time t), t = 0..horizon.

@@ -283,7 +283,7 @@ namespace rcrs::kernel {
 namespace {
 
 /// Writes `text` to a fresh file under the test's temporary folder.
-std::filesystem::path floors_file(const std::string& name, const std::string& text) {
+std::filesystem::path buildings_file(const std::string& name, const std::string& text) {
   const auto p = std::filesystem::path(::testing::TempDir()) / name;
   std::ofstream(p) << text;
   return p;
@@ -291,7 +291,7 @@ std::filesystem::path floors_file(const std::string& name, const std::string& te
 
 TEST(KernelBuildings, SetFloorsTotalAreaAndCodeOfListedBuildingsOnly) {
   KernelScenario s = test::row_world();
-  const auto csv = floors_file("floors-ok.csv", "# the GIS's draw\nbuilding,floors,code\n101,3,1\r\n102,2\n");
+  const auto csv = buildings_file("buildings-ok.csv", "# the GIS's draw\nbuilding,floors,code\n101,3,1\r\n102,2\n");
   EXPECT_EQ(apply_buildings(s.world, csv), 2);
   EXPECT_EQ(s.world.find(101)->get_int(urn::prop::kBuildingCode), 1);  // steel
   EXPECT_EQ(s.world.find(102)->get_int(urn::prop::kBuildingCode), 0);  // no code column: the GML's
@@ -306,7 +306,7 @@ TEST(KernelBuildings, BadFilesNameTheProblemAndLine) {
   const auto message = [](const std::string& name, const std::string& text) {
     KernelScenario s = test::row_world();
     try {
-      apply_buildings(s.world, floors_file(name, text));
+      apply_buildings(s.world, buildings_file(name, text));
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }
@@ -320,9 +320,9 @@ TEST(KernelBuildings, BadFilesNameTheProblemAndLine) {
   EXPECT_NE(message("f4.csv", "101,2x\n").find("expected"), std::string::npos);
   EXPECT_NE(message("f5.csv", "99999999999,2\n").find("is not a building"), std::string::npos);
   KernelScenario s = test::row_world();
-  EXPECT_THROW(apply_buildings(s.world, "/nonexistent/floors.csv"), std::runtime_error);
+  EXPECT_THROW(apply_buildings(s.world, "/nonexistent/buildings.csv"), std::runtime_error);
   // A bad line anywhere leaves the whole world as it was, the good lines before it included.
-  EXPECT_THROW(apply_buildings(s.world, floors_file("f6.csv", "101,2\n102,3\n1,2\n")), std::runtime_error);
+  EXPECT_THROW(apply_buildings(s.world, buildings_file("f6.csv", "101,2\n102,3\n1,2\n")), std::runtime_error);
   EXPECT_EQ(s.world.find(101)->get_int(urn::prop::kFloors), 1);
   EXPECT_EQ(s.world.find(102)->total_area(), 100);
 }
