@@ -81,6 +81,11 @@ const std::vector<ConfigKey>& config_keys() {
            "log level of the team's stderr log", "--log-level"),
       text("launcher.decision-log", "", {}, "write the per-cycle decision log (JSON lines) to this file; empty: none",
            "--decision-log"),
+      number("launcher.threads", T::kInt, "0", 0, 64,
+             "threads the process's agents handle their senses on (each agent on one at a time; the team's "
+             "memos are shared and exact, so the decisions do not depend on it); 0: the machine's cores, at "
+             "most 4",
+             "--threads"),
       text("team.mode", "centre", {"centre", "decentralised"},
            "centre: the fire station plans for all; decentralised: every brigade plans", "--mode"),
       text("team.planner", "spatap_ext", {}, "registered planner name (see --list-planners)", "--planner"),
@@ -99,6 +104,10 @@ const std::vector<ConfigKey>& config_keys() {
       boolean("team.plan-memo", "true",
               "the brigades of one process that plan the same team state in a cycle solve it once (a pure "
               "planner's plan for an exactly equal state; changes no decision; ours)"),
+      boolean("team.common-knowledge", "false",
+              "plan from what the team knows alike: every brigade where its last radio report puts it (its "
+              "own too), fire confidences and water needs in coarse steps, so brigades plan the same team plan "
+              "when they differ only in their own fresher sights (ours)"),
       number("team.keep-plan-max-age", T::kInt, "10", 0, 100000,
              "with team.keep-plan: plan again at least every this many cycles; 0: only on a change"),
       number("team.keep-plan-interval", T::kInt, "0", 0, 1000,
@@ -212,6 +221,7 @@ AgentSettings ConfigTable::settings() const {
   s.mode = get("team.mode");
   s.planner = get("team.planner");
   s.planner_params = get("team.planner-params");
+  s.threads = get_int("launcher.threads");
   s.start_time = get_int("team.start-time");
   s.think_share = get_double("team.think-share");
   s.think_time_ms = get_int("team.think-time");
@@ -228,6 +238,7 @@ AgentSettings ConfigTable::settings() const {
   s.own_plan_first = get_bool("centre.own-plan-first");
   s.keep_plan = get_bool("team.keep-plan");
   s.plan_memo = get_bool("team.plan-memo");
+  s.common_knowledge = get_bool("team.common-knowledge");
   s.keep_plan_max_age = get_int("team.keep-plan-max-age");
   s.keep_plan_slack_mm = get_double("team.keep-plan-slack");
   s.keep_plan_interval = get_int("team.keep-plan-interval");

@@ -39,6 +39,7 @@ struct AgentSettings {
   int fire_stations = -1;                ///< launcher.fire-stations: stations to connect; -1 = until refused.
   std::string log_level = "info";        ///< launcher.log-level.
   std::string decision_log;              ///< launcher.decision-log: JSON-lines file; empty = none.
+  int threads = 0;                       ///< launcher.threads: threads for the agents (0: by the machine).
   std::string mode = "centre";           ///< team.mode: centre | decentralised.
   std::string planner = "spatap_ext";    ///< team.planner: a registered planner name.
   std::string planner_params;            ///< team.planner-params: "name=value,name=value".
@@ -57,6 +58,7 @@ struct AgentSettings {
   bool own_plan_first = true;            ///< centre.own-plan-first: own plan before the station's assignment.
   bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
   bool plan_memo = true;                 ///< team.plan-memo: equal team states of a process are planned once.
+  bool common_knowledge = false;         ///< team.common-knowledge: plan from what the team knows alike.
   int keep_plan_max_age = 10;            ///< team.keep-plan-max-age: plan again at least this often (0: never).
   int keep_plan_interval = 0;            ///< team.keep-plan-interval: other brigades' changes wait for this clock
                                          ///< (0: by team size, plan_interval()).

@@ -134,6 +134,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.scout_unseen_share = s.scout_unseen_share;
   ps.confidence_min = s.confidence_min;
   ps.timesteps = s.timesteps;
+  ps.common_knowledge = s.common_knowledge;
   setup.planner = std::make_unique<TeamPlanner>(setup.map->graph, ps, setup.rules);
   setup.planner->share_models(setup.map->models);
   if (s.plan_memo) setup.planner->share_plans(setup.map->plans);
@@ -170,6 +171,7 @@ void BaseAgent::finish(AgentEnd end, std::string reason) {
   exit_.end = end;
   exit_.cycle = cycle_;
   exit_.reason = std::move(reason);
+  finished_.store(true, std::memory_order_release);
   const auto level =
       end == AgentEnd::kShutdown || end == AgentEnd::kNoMoreAgents ? spdlog::level::info : spdlog::level::err;
   log_->log(level, "{}: agent ends at cycle {}: {} ({})", prefix(), cycle_, to_string(end), exit_.reason);
@@ -335,7 +337,7 @@ void BaseAgent::sense(const KASense& s) {
   hearing_.hear(s, world_);
   // Nothing sent before ignore-until counts (§0.5).
   if (s.time >= ignore_until_) send_cycle(run_cycle(s.time, start), s.time);
-  context_->add_think(s.time, context_->budget.end());  // the budget timed this handling
+  context_->budget.end();  // the budget times this handling (CycleBudget::times)
 }
 
 CycleOutput BaseAgent::run_cycle(int t, std::chrono::steady_clock::time_point start) {

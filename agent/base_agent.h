@@ -17,6 +17,7 @@
 
 #include <spdlog/logger.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -102,10 +103,13 @@ class BaseAgent {
   void start();
   /// Ends the agent (e.g. when the process is told to stop); closes the link.
   void stop(const std::string& reason);
+  /// Runs `work` later where the agent's handlers run (its link's context); safe from any thread. The
+  /// agent's other methods are called there.
+  void run_in_context(std::function<void()> work) { link_->run_in_context(std::move(work)); }
 
-  /// True once the session has ended.
-  bool finished() const { return exit_.end != AgentEnd::kRunning; }
-  /// How the session ended.
+  /// True once the session has ended (safe to ask from another thread).
+  bool finished() const { return finished_.load(std::memory_order_acquire); }
+  /// How the session ended (read it on the agent's own thread, or once every thread is done).
   const AgentExit& exit() const { return exit_; }
   /// The agent's entity id (0 before KAConnectOK).
   EntityId id() const { return id_; }
@@ -226,6 +230,7 @@ class BaseAgent {
   RadioReporter reporter_;
   DecisionRecord record_;
   AgentExit exit_;
+  std::atomic<bool> finished_{false};  // exit_.end != kRunning, for other threads
   std::string last_error_;
 };
 

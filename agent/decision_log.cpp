@@ -51,9 +51,17 @@ std::string DecisionLog::to_json(const DecisionRecord& r) {
 }
 
 void DecisionLog::write(const DecisionRecord& record) {
-  out_ << to_json(record) << '\n';
+  std::string line = to_json(record);  // outside the lock
+  line += '\n';
+  const std::lock_guard lock(mutex_);
+  out_ << line;
   out_.flush();
   ++lines_;
+}
+
+std::size_t DecisionLog::lines() const {
+  const std::lock_guard lock(mutex_);
+  return lines_;
 }
 
 }  // namespace rcrs::agent

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,7 +49,7 @@ class WorldModel;
 /// confidence) and, when the model has the agent's own entity with them, its water and position.
 void note_beliefs(DecisionRecord& record, const WorldModel& world);
 
-/// A JSON-lines sink shared by the agents of a process (single-threaded use).
+/// A JSON-lines sink shared by the agents of a process (thread-safe: whole lines, in the order written).
 class DecisionLog {
  public:
   /// Opens (truncates) `path`; throws std::runtime_error naming the file when it cannot.
@@ -56,11 +57,12 @@ class DecisionLog {
   /// Writes one record as one line (flushed).
   void write(const DecisionRecord& record);
   /// Lines written.
-  std::size_t lines() const { return lines_; }
+  std::size_t lines() const;
   /// The JSON text of one record (no newline).
   static std::string to_json(const DecisionRecord& record);
 
  private:
+  mutable std::mutex mutex_;  // guards out_ and lines_
   std::ofstream out_;
   std::size_t lines_ = 0;
 };

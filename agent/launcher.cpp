@@ -9,6 +9,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -18,6 +19,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <pthread.h>
 #include <thread>
 
@@ -35,7 +37,8 @@ class AgentChain {
  public:
   AgentChain(std::string role, int count, boost::asio::io_context& io, std::shared_ptr<TeamContext> ctx,
              std::shared_ptr<spdlog::logger> log, int& next_request_id,
-             std::vector<std::unique_ptr<BaseAgent>>& agents, std::function<void()> on_agent_end)
+             std::vector<std::unique_ptr<BaseAgent>>& agents, std::mutex& agents_mutex,
+             std::function<void()> on_agent_end)
       : role_(std::move(role)),
         count_(count),
         io_(io),
@@ -43,6 +46,7 @@ class AgentChain {
         log_(std::move(log)),
         next_request_id_(next_request_id),
         agents_(agents),
+        agents_mutex_(agents_mutex),
         on_agent_end_(std::move(on_agent_end)) {}
 
   void start() {
@@ -60,13 +64,16 @@ class AgentChain {
     o.host = ctx_->settings.host;
     o.port = static_cast<std::uint16_t>(ctx_->settings.port);
     o.logger = log_;
-    o.label = role_ + " #" + std::to_string(next_request_id_);
+    // Called from the agent thread of the agent that just connected (a chain) or before the threads run.
+    std::unique_lock lock(agents_mutex_);
+    const int request_id = next_request_id_++;
+    o.label = role_ + " #" + std::to_string(request_id);
     auto link = Connection::create(io_, o);
     std::unique_ptr<BaseAgent> a;
     if (role_ == "station") {
-      a = std::make_unique<FireStationAgent>(link, ctx_, log_, next_request_id_++);
+      a = std::make_unique<FireStationAgent>(link, ctx_, log_, request_id);
     } else {
-      a = std::make_unique<FireBrigadeAgent>(link, ctx_, log_, next_request_id_++);
+      a = std::make_unique<FireBrigadeAgent>(link, ctx_, log_, request_id);
     }
     const bool chain = count_ < 0;
     a->on_connected = [this, chain, weak = std::weak_ptr<Connection>(link)](BaseAgent& agent) {
@@ -76,7 +83,9 @@ class AgentChain {
     a->on_finished = [this](BaseAgent&) { on_agent_end_(); };
     BaseAgent* raw = a.get();
     agents_.push_back(std::move(a));
-    raw->start();
+    lock.unlock();
+    // The new agent's connection is on its own strand: start it there (its handlers run only there).
+    link->run_in_context([raw] { raw->start(); });
   }
 
   std::string role_;
@@ -86,6 +95,7 @@ class AgentChain {
   std::shared_ptr<spdlog::logger> log_;
   int& next_request_id_;
   std::vector<std::unique_ptr<BaseAgent>>& agents_;
+  std::mutex& agents_mutex_;
   std::function<void()> on_agent_end_;
 };
 
@@ -94,6 +104,13 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// The threads to run the agents on: launcher.threads, or (0) the machine's hardware threads, at most 4.
+int agent_threads(int setting) {
+  if (setting > 0) return setting;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return static_cast<int>(std::clamp(hw == 0 ? 1u : hw, 1u, 4u));
 }
 
 /// Defaults < the config file < --set (in order) < flags, into `settings`; false (the error logged, naming
@@ -216,19 +233,19 @@ std::shared_ptr<TeamContext> make_context(const AgentSettings& settings, spdlog:
   return ctx;
 }
 
-/// SIGINT/SIGTERM taken on their own thread (blocked on the agents' one) while it lives, so a stop is
-/// honoured whatever the agents' thread is doing: the agents are stopped on their thread, and if it is still
-/// busy 800 ms later the process ends at once (a second signal ends it at once too).
+/// SIGINT/SIGTERM taken on their own thread (blocked on the agents' ones) while it lives, so a stop is
+/// honoured whatever the agents' threads are doing: each agent is stopped on its own strand, and if they are
+/// still busy 800 ms later the process ends at once (a second signal ends it at once too).
 class StopSignals {
  public:
   StopSignals(boost::asio::io_context& io, std::vector<std::unique_ptr<BaseAgent>>& agents,
-              std::shared_ptr<spdlog::logger> log)
+              std::mutex& agents_mutex, std::shared_ptr<spdlog::logger> log)
       : log_(std::move(log)) {
     sigemptyset(&signals_);
     sigaddset(&signals_, SIGINT);
     sigaddset(&signals_, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &signals_, &old_mask_);
-    thread_ = std::thread([this, &io, &agents] { watch(io, agents); });
+    pthread_sigmask(SIG_BLOCK, &signals_, &old_mask_);  // inherited by the agents' threads started later
+    thread_ = std::thread([this, &io, &agents, &agents_mutex] { watch(io, agents, agents_mutex); });
   }
   ~StopSignals() {
     done_ = true;
@@ -243,15 +260,19 @@ class StopSignals {
   int signalled() const { return signalled_.load(); }
 
  private:
-  void watch(boost::asio::io_context& io, std::vector<std::unique_ptr<BaseAgent>>& agents) {
+  void watch(boost::asio::io_context& io, std::vector<std::unique_ptr<BaseAgent>>& agents,
+             std::mutex& agents_mutex) {
     const timespec poll{0, 50'000'000};
     while (!done_.load()) {
       const int sig = sigtimedwait(&signals_, nullptr, &poll);
       if (sig <= 0) continue;
       if (signalled_.exchange(sig) != 0) exit_now("second signal " + std::to_string(sig));
       log_->warn("launcher: signal {}: stopping every agent", sig);
-      boost::asio::post(io, [&agents, sig] {
-        for (auto& a : agents) a->stop("stopped by signal " + std::to_string(sig));
+      boost::asio::post(io, [&agents, &agents_mutex, sig] {
+        const std::lock_guard lock(agents_mutex);
+        for (auto& a : agents) {
+          a->run_in_context([agent = a.get(), sig] { agent->stop("stopped by signal " + std::to_string(sig)); });
+        }
       });
       const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(800);
       while (!done_.load() && std::chrono::steady_clock::now() < deadline) {
@@ -308,17 +329,25 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
     ok = false;
   }
   std::vector<double> think;
-  for (const auto& [t, ms] : ctx.think_ms_per_cycle) think.push_back(ms);
+  std::vector<double> handling;
+  for (const auto& [t, times] : ctx.budget.times()) {
+    think.push_back(times.busy_ms);
+    handling.push_back(times.handling_ms);
+  }
   report.cycles = static_cast<int>(think.size());
   report.think_median_ms = median(think);
   report.think_max_ms = think.empty() ? 0 : *std::max_element(think.begin(), think.end());
+  report.handling_median_ms = median(handling);
+  report.handling_max_ms = handling.empty() ? 0 : *std::max_element(handling.begin(), handling.end());
   report.peak_rss_kb = peak_rss_kb();
   int shutdowns = 0;
   for (const auto& e : report.exits) shutdowns += e.end == AgentEnd::kShutdown;
   log.info(
       "launcher: {} agents, {} ended with Shutdown; team think time per cycle: median {:.1f} ms, max {:.1f} "
-      "ms over {} cycles; peak memory {:.1f} MB",
-      agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles,
+      "ms over {} cycles (wall time with an agent handling, on {} thread{}, the handlings summed: median "
+      "{:.1f} ms, max {:.1f} ms); peak memory {:.1f} MB",
+      agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles, report.threads,
+      report.threads == 1 ? "" : "s", report.handling_median_ms, report.handling_max_ms,
       static_cast<double>(report.peak_rss_kb) / 1024.0);
   const planner::ModelCacheStats m = ctx.maps.model_stats();
   if (m.hits + m.misses > 0) {
@@ -357,36 +386,49 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
   }
   boost::asio::io_context io;
   std::vector<std::unique_ptr<BaseAgent>> agents;
+  std::mutex agents_mutex;  // agents and next_request_id: agents connect, and end, on several threads
   int next_request_id = 1;
-  bool all_ended = false;
-  boost::asio::steady_timer watchdog(io);
+  std::atomic<bool> all_ended{false};
+  auto watchdog_strand = boost::asio::make_strand(io);
+  boost::asio::steady_timer watchdog(watchdog_strand);
   auto on_end = [&] {
     bool all = true;
-    for (const auto& a : agents) all = all && a->finished();
-    if (all) {
-      all_ended = true;
-      watchdog.cancel();
+    {
+      const std::lock_guard lock(agents_mutex);
+      for (const auto& a : agents) all = all && a->finished();
+    }
+    if (all && !all_ended.exchange(true)) {
+      boost::asio::post(watchdog_strand, [&watchdog] { watchdog.cancel(); });
     }
   };
-  AgentChain fb("brigade", ctx->settings.fire_brigades, io, ctx, log, next_request_id, agents, on_end);
-  AgentChain fs("station", ctx->settings.fire_stations, io, ctx, log, next_request_id, agents, on_end);
-  // The no-sense watchdog: once a second, every connected agent checks how long its kernel has been silent.
+  AgentChain fb("brigade", ctx->settings.fire_brigades, io, ctx, log, next_request_id, agents, agents_mutex, on_end);
+  AgentChain fs("station", ctx->settings.fire_stations, io, ctx, log, next_request_id, agents, agents_mutex, on_end);
+  // The no-sense watchdog: once a second, every connected agent checks (on its own strand) how long its
+  // kernel has been silent.
   std::function<void()> arm_watchdog = [&] {
     watchdog.expires_after(std::chrono::seconds(1));
     watchdog.async_wait([&](const boost::system::error_code& ec) {
       if (ec || all_ended) return;
       const auto now = std::chrono::steady_clock::now();
-      for (auto& a : agents) a->check_sense_wait(now);
+      {
+        const std::lock_guard lock(agents_mutex);
+        for (auto& a : agents) a->run_in_context([agent = a.get(), now] { agent->check_sense_wait(now); });
+      }
       arm_watchdog();
     });
   };
-  arm_watchdog();
+  boost::asio::post(watchdog_strand, arm_watchdog);
+  const int threads = agent_threads(ctx->settings.threads);
+  report.threads = threads;
   int signalled = 0;
   {
-    StopSignals stop(io, agents, log);
+    StopSignals stop(io, agents, agents_mutex, log);
     if (ctx->settings.fire_stations != 0) fs.start();
     if (ctx->settings.fire_brigades != 0) fb.start();
+    std::vector<std::thread> pool;
+    for (int i = 1; i < threads; ++i) pool.emplace_back([&io] { io.run(); });
     io.run();
+    for (auto& t : pool) t.join();
     stop.run_done();
     signalled = stop.signalled();
   }

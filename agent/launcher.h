@@ -1,7 +1,8 @@
 #pragma once
-/// @file The `rcrs-fire-agent` launcher: command line and config file into AgentSettings, one io_context, one
-/// connection per agent (brigades and stations; a count of -1 connects until the kernel answers "No more
-/// agents"), a summary at the end (exits, the team's think time per cycle, peak memory) and the exit code.
+/// @file The `rcrs-fire-agent` launcher: command line and config file into AgentSettings, one io_context run by
+/// `launcher.threads` threads, one connection per agent on its own strand (brigades and stations; a count of
+/// -1 connects until the kernel answers "No more agents"), a summary at the end (exits, the team's think time
+/// per cycle, peak memory) and the exit code.
 
 #include <string>
 #include <vector>
@@ -23,8 +24,13 @@ struct LauncherReport {
   std::vector<AgentExit> exits;    ///< One per agent started.
   std::vector<std::string> roles;  ///< Role per agent.
   std::vector<EntityId> ids;       ///< Entity id per agent (0 when never connected).
-  double think_median_ms = 0;      ///< Median over cycles of the team's think time per cycle.
+  /// Median over cycles of the team's think time per cycle: the wall time during which some agent of the
+  /// process was handling its sense (CycleTimes::busy_ms).
+  double think_median_ms = 0;
   double think_max_ms = 0;         ///< Max over cycles.
+  double handling_median_ms = 0;   ///< Median over cycles of the agents' handling times summed.
+  double handling_max_ms = 0;      ///< Max over cycles.
+  int threads = 1;                 ///< Threads the agents ran on.
   int cycles = 0;                  ///< Cycles measured.
   long peak_rss_kb = 0;            ///< Peak resident set of the process (kB).
 };

@@ -83,9 +83,14 @@ AssignmentMessage assignments_of(const TeamPlan& plan, const std::vector<EntityI
 void RadioHearing::hear(const KASense& sense, WorldModel& world) {
   if (codec_ == nullptr || channel_ == 0) return;
   for (const AKSpeak& h : sense.hearing) {
-    if (h.agent_id == world.self() || h.channel != channel_) continue;
+    if (h.channel != channel_) continue;
     const auto msg = codec_->decode(h.message);
     if (!msg) continue;  // empty, garbled, foreign: ignored
+    if (h.agent_id == world.self()) {
+      // Its own report back: only what the team heard of its position is news.
+      if (const auto* r = std::get_if<ReportMessage>(&*msg)) world.apply_own_report(r->position, r->time, sense.time);
+      continue;
+    }
     if (const auto* r = std::get_if<ReportMessage>(&*msg)) {
       world.apply_teammate(h.agent_id, to_teammate_report(*r), sense.time);
       ++reports_heard_;

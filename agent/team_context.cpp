@@ -7,6 +7,7 @@
 namespace rcrs::agent {
 
 std::size_t SharedEntities::share(std::vector<Entity>& entities) {
+  const std::lock_guard lock(mutex_);
   std::size_t shared = 0;
   for (Entity& e : entities) {
     const auto [it, added] = kept_.try_emplace(e.id(), e);
@@ -19,6 +20,11 @@ std::size_t SharedEntities::share(std::vector<Entity>& entities) {
   return shared;
 }
 
+std::size_t SharedEntities::size() const {
+  const std::lock_guard lock(mutex_);
+  return kept_.size();
+}
+
 std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double building_penalty,
                                              double near_radius_m) {
   std::vector<EntityId> ids;
@@ -26,6 +32,9 @@ std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double bu
     if (urn::is_area_type(e.urn()) || e.urn() == urn::entity::kFireBrigade) ids.push_back(id);
   }
   std::sort(ids.begin(), ids.end());
+  // Held while a map is built: an agent of another thread wanting the same map waits for it, not builds it
+  // again.
+  const std::lock_guard lock(mutex_);
   std::uint64_t h = 1469598103934665603ull;
   for (const EntityId id : ids) {
     h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(id));
@@ -46,52 +55,106 @@ std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double bu
   return data;
 }
 
+std::size_t MapCache::builds() const {
+  const std::lock_guard lock(mutex_);
+  return builds_;
+}
+
 planner::ModelCacheStats MapCache::model_stats() const {
+  const std::lock_guard lock(mutex_);
   planner::ModelCacheStats sum;
   for (const auto& [key, data] : cache_) sum += data->models->stats();
   return sum;
 }
 
 planner::PlanMemoStats MapCache::plan_stats() const {
+  const std::lock_guard lock(mutex_);
   planner::PlanMemoStats sum;
   for (const auto& [key, data] : cache_) sum += data->plans->stats();
   return sum;
 }
 
 void CycleBudget::configure(double budget_ms, int planners) {
+  const std::lock_guard lock(mutex_);
   budget_ms_ = std::max(0.0, budget_ms);
   planners_ = std::max(1, planners);
 }
 
-void CycleBudget::begin(int t) {
+void CycleBudget::begin_locked(int t, Clock::time_point now) {
   if (t != cycle_) {
     cycle_ = t;
     used_ = 0;
     charged_ms_ = 0;
   }
-  running_ = Clock::now();
+  const std::thread::id me = std::this_thread::get_id();
+  for (Running& r : running_) {
+    if (r.thread == me) {  // begun twice without end(): the first handling is over
+      r.since = now;
+      return;
+    }
+  }
+  if (running_.empty()) {
+    busy_since_ = now;
+    busy_cycle_ = t;
+  }
+  running_.push_back(Running{me, now});
+}
+
+void CycleBudget::begin(int t) {
+  const std::lock_guard lock(mutex_);
+  begin_locked(t, Clock::now());
 }
 
 double CycleBudget::end() {
-  if (!running_) return 0;
-  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - *running_).count();
+  const std::lock_guard lock(mutex_);
+  const std::thread::id me = std::this_thread::get_id();
+  const auto it = std::find_if(running_.begin(), running_.end(), [&](const Running& r) { return r.thread == me; });
+  if (it == running_.end()) return 0;
+  const Clock::time_point now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - it->since).count();
   charged_ms_ += ms;
-  running_.reset();
+  times_[cycle_].handling_ms += ms;
+  running_.erase(it);
+  if (running_.empty()) {
+    times_[busy_cycle_].busy_ms += std::chrono::duration<double, std::milli>(now - busy_since_).count();
+  }
+  return ms;
+}
+
+double CycleBudget::spent_locked(int t, Clock::time_point now) const {
+  if (t != cycle_) return 0;
+  double ms = charged_ms_;
+  for (const Running& r : running_) ms += std::chrono::duration<double, std::milli>(now - r.since).count();
   return ms;
 }
 
 double CycleBudget::spent_ms(int t) const {
-  if (t != cycle_) return 0;
-  double ms = charged_ms_;
-  if (running_) ms += std::chrono::duration<double, std::milli>(Clock::now() - *running_).count();
-  return ms;
+  const std::lock_guard lock(mutex_);
+  return spent_locked(t, Clock::now());
 }
 
-bool CycleBudget::exhausted(int t) const { return spent_ms(t) >= budget_ms_; }
+bool CycleBudget::exhausted(int t) const {
+  const std::lock_guard lock(mutex_);
+  return spent_locked(t, Clock::now()) >= budget_ms_;
+}
+
+double CycleBudget::budget_ms() const {
+  const std::lock_guard lock(mutex_);
+  return budget_ms_;
+}
+
+std::map<int, CycleTimes> CycleBudget::times() const {
+  const std::lock_guard lock(mutex_);
+  return times_;
+}
 
 planner::Deadline CycleBudget::next(int t) {
-  if (t != cycle_ || !running_) begin(t);
-  const double left_ms = budget_ms_ - spent_ms(t);
+  const std::lock_guard lock(mutex_);
+  const Clock::time_point now = Clock::now();
+  const std::thread::id me = std::this_thread::get_id();
+  const bool running = std::any_of(running_.begin(), running_.end(), [&](const Running& r) { return r.thread == me; });
+  if (t != cycle_ || !running) begin_locked(t, now);
+  const double left_ms = budget_ms_ - spent_locked(t, now);
   const int left = std::max(1, planners_ - used_);
   ++used_;
   if (left_ms <= 0) return planner::Deadline::expired();

@@ -1,13 +1,14 @@
 #pragma once
 /// @file What the agents of one process share: the settings, the decision log, one planning graph, router and
-/// radio codec per map (built once, not once per agent), the cycle's planning budget, and the think-time
-/// statistics of the team.
+/// radio codec per map (built once, not once per agent), the cycle's planning budget and the think-time
+/// statistics of the team. All of it is safe to use from the agents of several threads.
 
 #include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <optional>
+#include <mutex>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -42,13 +43,14 @@ class MapCache {
   /// The data for this world (built on first use).
   std::shared_ptr<const MapData> get(const EntityTable& world, double building_penalty, double near_radius_m);
   /// Maps built so far.
-  std::size_t builds() const { return builds_; }
+  std::size_t builds() const;
   /// The planners' model memos of every map, summed.
   planner::ModelCacheStats model_stats() const;
   /// The planners' plan memos of every map, summed.
   planner::PlanMemoStats plan_stats() const;
 
  private:
+  mutable std::mutex mutex_;  // guards everything below (agents connect on several threads)
   std::map<std::uint64_t, std::shared_ptr<const MapData>> cache_;
   std::size_t builds_ = 0;
 };
@@ -65,43 +67,68 @@ class SharedEntities {
   /// those of ids not seen before. Returns how many were replaced.
   std::size_t share(std::vector<Entity>& entities);
   /// Entities kept.
-  std::size_t size() const { return kept_.size(); }
+  std::size_t size() const;
 
  private:
+  mutable std::mutex mutex_;  // guards kept_ (agents connect on several threads)
   std::unordered_map<EntityId, Entity> kept_;
 };
 
-/// Splits one cycle's planning budget over the agents of a process that plan in that cycle (they run one
-/// after the other on one thread). The budget is charged with this process's own handling time only: the
-/// time the kernel takes between the senses of one cycle is not ours to spend, and charging it made a plan's
-/// outcome depend on the kernel's timing (the same game scored 0.845 and 0.619). An agent's handling runs
-/// from begin() to end(); its planner's deadline is a share of what the cycle has left.
+/// The time one cycle took this process (CycleBudget::times).
+struct CycleTimes {
+  double handling_ms = 0;  ///< Summed over the agents' handlings (each agent's sense to its commands).
+  /// Wall time during which at least one agent was handling: the team's think time as the kernel waits for
+  /// it. Equal to handling_ms on one thread; less when the agents handle on several (`team.threads`).
+  double busy_ms = 0;
+};
+
+/// Splits one cycle's planning budget over the agents of a process that plan in that cycle. The budget is
+/// charged with this process's own handling time only: the time the kernel takes between the senses of one
+/// cycle is not ours to spend, and charging it made a plan's outcome depend on the kernel's timing (the same
+/// game scored 0.845 and 0.619). An agent's handling runs from begin() to end() on one thread; the agents of
+/// a process may handle on several threads at once (`team.threads`), and then their handlings are charged
+/// summed, so the budget binds as it does on one thread. An agent's planner's deadline is a share of what the
+/// cycle has left. Thread-safe.
 class CycleBudget {
  public:
   /// Total planning share per cycle (ms) and the number of agents that will plan per cycle.
   void configure(double budget_ms, int planners);
-  /// An agent starts handling its sense of cycle `t` (the first one of a cycle starts a new budget).
+  /// The calling thread's agent starts handling its sense of cycle `t` (the first one of a cycle starts a new
+  /// budget).
   void begin(int t);
-  /// The agent that called begin() has finished handling its sense: its time is charged to the cycle and
-  /// returned (ms; 0 when no handling was running).
+  /// The calling thread's handling (begun by begin()) has finished: its time is charged to the cycle and
+  /// returned (ms; 0 when no handling was running on this thread).
   double end();
   /// The deadline for the next planner in cycle `t` (call just before planning).
   planner::Deadline next(int t);
   /// True when cycle `t`'s budget is spent: planning now would only delay the cycle's commands.
   bool exhausted(int t) const;
   /// The cycle's budget in ms.
-  double budget_ms() const { return budget_ms_; }
-  /// Handling time charged to cycle `t` so far, ms (the running agent's included).
+  double budget_ms() const;
+  /// Handling time charged to cycle `t` so far, ms (the handlings running now included).
   double spent_ms(int t) const;
+  /// What every cycle took, by cycle.
+  std::map<int, CycleTimes> times() const;
 
  private:
   using Clock = std::chrono::steady_clock;
+  struct Running {
+    std::thread::id thread;
+    Clock::time_point since;
+  };
+  void begin_locked(int t, Clock::time_point now);
+  double spent_locked(int t, Clock::time_point now) const;
+
+  mutable std::mutex mutex_;  // guards everything below
   double budget_ms_ = 500;
   int planners_ = 1;
   int cycle_ = -1;
   int used_ = 0;
   double charged_ms_ = 0;          // finished handlings of cycle_
-  std::optional<Clock::time_point> running_;  // the handling in progress, if any
+  std::vector<Running> running_;   // the handlings in progress, one per thread at most
+  Clock::time_point busy_since_;   // when running_ last became non-empty
+  int busy_cycle_ = -1;            // the cycle of the handling that opened the busy spell
+  std::map<int, CycleTimes> times_;
 };
 
 /// Everything the agents of one process share.
@@ -112,9 +139,6 @@ struct TeamContext {
   SharedEntities initial_world;              ///< The KAConnectOK entities, shared when equal.
   CycleBudget budget;                        ///< The planning budget of each cycle.
   int planning_agents = 1;                   ///< Agents of this process that run the planner each cycle.
-  std::map<int, double> think_ms_per_cycle;  ///< Sum over this process's agents of cycle handling, ms.
-  /// Adds one agent's handling time of cycle t.
-  void add_think(int t, double ms) { think_ms_per_cycle[t] += ms; }
 };
 
 }  // namespace rcrs::agent

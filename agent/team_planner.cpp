@@ -87,7 +87,10 @@ TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,
                                                    std::vector<EntityId>& order) const {
   TeamWater team;
   for (const EntityId fb : brigades) {
-    const auto [pos, water] = brigade_now(world, fb);
+    auto [pos, water] = brigade_now(world, fb);
+    if (settings_.common_knowledge) {
+      if (const BrigadeKnowledge* k = world.brigade(fb); k != nullptr && k->heard_at >= 0) pos = k->heard_position;
+    }
     const int v = graph_->index_of(pos);
     if (v < 0) continue;
     order.push_back(fb);
@@ -216,7 +219,14 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
       if (hopeless != nullptr) ++*hopeless;  // cannot be put out in time: the water would be wasted
       continue;
     }
-    fires.push_back({v, need, f.confidence, value, f.burning_for <= settings_.young_cycles});
+    double weight = f.confidence;
+    if (settings_.common_knowledge) {
+      // Steps of 1/8 in confidence (rounded up: a fire seen now and one heard of a cycle later weigh alike)
+      // and of 2^(1/8) (9 %) in water need.
+      weight = std::ceil(weight * 8.0) / 8.0;
+      need = std::max<double>(rules_.max_sum, std::exp2(std::round(std::log2(need) * 8.0) / 8.0));
+    }
+    fires.push_back({v, need, weight, value, f.burning_for <= settings_.young_cycles});
   }
   return fires;
 }

@@ -47,6 +47,10 @@ struct TeamPlannerSettings {
   double hold_margin = 1.5;                   ///< ... i.e. delivers less than this times the fire's growth.
   int scout_until = 15;                       ///< ... up to this cycle,
   double scout_unseen_share = 0.2;            ///< ... while at least this share of buildings is unseen.
+  /// Plan from what the whole team knows alike: every brigade (this one too) where its newest report heard on
+  /// the radio puts it, fire confidences and water needs in coarse steps, so brigades whose knowledge differs
+  /// only in their own fresher sights plan the same team plan.
+  bool common_knowledge = false;
 };
 
 /// The planner's own word on one brigade, beyond its targets (planner::AgentPlan as kernel ids).

@@ -236,6 +236,10 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
   const Entity* s = table_.find(sender);
   if (s == nullptr || s->urn() != urn::entity::kFireBrigade || sender == self_) return;
   auto& bk = brigade_known_[sender];
+  if (report.time >= bk.heard_at) {
+    bk.heard_position = report.position;
+    bk.heard_at = report.time;
+  }
   if (report.time >= bk.observed_at) {
     bk.position = report.position;
     bk.water = report.water;
@@ -253,6 +257,14 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
     if (it == known_.end() || f.seen_at <= it->second.observed_at) continue;
     observe(f.building, f.fieryness, f.seen_at, false, f.temperature);
   }
+}
+
+void WorldModel::apply_own_report(EntityId position, int time, int now) {
+  if (time > now || time < 0) return;
+  const auto it = brigade_known_.find(self_);
+  if (it == brigade_known_.end() || time < it->second.heard_at) return;
+  it->second.heard_position = position;
+  it->second.heard_at = time;
 }
 
 double WorldModel::confidence(EntityId building) const {

@@ -35,6 +35,10 @@ struct BrigadeKnowledge {
   int observed_at = -1;   ///< Cycle of the information.
   int buriedness = 0;     ///< BURIEDNESS last seen or reported (> 0: the kernel drops all its commands).
   int hp = 10000;         ///< HP last seen (0: dead).
+  /// The area of the brigade's newest report heard on the radio, its own included (what the team as a whole
+  /// knows of where it is; 0: none heard yet), and the report's cycle.
+  EntityId heard_position = 0;
+  int heard_at = -1;
   /// True when the brigade can act (not buried, not dead).
   bool can_act() const { return buriedness <= 0 && hp > 0; }
 };
@@ -88,6 +92,9 @@ class WorldModel {
   /// Merges what fire brigade `sender` told at cycle `now`; a report from the future, from a non-brigade or
   /// from this agent itself is ignored, and so is information older than the model's.
   void apply_teammate(EntityId sender, const TeammateReport& report, int now);
+  /// This agent's own report of cycle `time` came back on the radio (the kernel delivers a subscriber its own
+  /// message): what the others heard of its position, `position`.
+  void apply_own_report(EntityId position, int time, int now);
 
   /// The agent's own id.
   EntityId self() const { return self_; }

@@ -65,30 +65,40 @@ std::shared_ptr<const CachedAgentModel> ModelCache::get(const std::shared_ptr<co
                                                         const LocalModelOptions& options, double gamma,
                                                         double tau, LocalModelScratch& scratch) {
   const std::uint64_t key = mix(context->hash(), word(start_node));
-  if (const Entry* e = entries_.find(key, [&](const Entry& x) {
-        return x.start == start_node && (x.context == context || *x.context == *context);
-      })) {
-    ++stats_.hits;
-    return e->value;
+  auto same = [&](const Entry& x) {
+    return x.start == start_node && (x.context == context || *x.context == *context);
+  };
+  std::shared_ptr<const LocalModel> shape;
+  {
+    // The lookups under the lock; the build and the solve outside it, so the agents of other threads are
+    // not held up (two of them may build the same model at once: both get the same values to the bit).
+    const std::lock_guard lock(mutex_);
+    if (const Entry* e = entries_.find(key, same)) {
+      ++stats_.hits;
+      return e->value;
+    }
+    ++stats_.misses;
+    if (shapes_on_) shape = find_shape(*context, start_node);
+    if (shape) ++stats_.shape_hits;
   }
-  ++stats_.misses;
   auto built = std::make_shared<CachedAgentModel>();
-  if (const LocalModel* shape = shapes_on_ ? find_shape(*context, start_node) : nullptr) {
+  if (shape) {
     // The shape with these rewards: what build_local_model would give (its rewards are task_reward at each
     // state's node).
-    ++stats_.shape_hits;
     built->model = *shape;
     for (int i = 0; i < built->model.size(); ++i) {
       built->model.reward[i] = reward[static_cast<std::size_t>(built->model.node[static_cast<std::size_t>(i)])];
     }
   } else {
     built->model = build_local_model(graph, start_node, reward, options, scratch);
-    if (shapes_on_) keep_shape(*context, start_node, built->model);
   }
   built->values = solve_static_tasks(built->model, gamma, nullptr);
   if (context->occupancy()) {
     built->occupancy = boltzmann_occupancy(built->model, built->values, gamma, tau);
   }
+  const std::lock_guard lock(mutex_);
+  if (const Entry* e = entries_.find(key, same)) return e->value;  // another thread stored it meanwhile
+  if (!shape && shapes_on_ && find_shape(*context, start_node) == nullptr) keep_shape(*context, start_node, built->model);
   entries_.put(key, Entry{context, start_node, built}, bytes_of(*built));
   if (entries_.bytes() + shapes_.bytes() > max_bytes_) {
     evict();
@@ -96,11 +106,11 @@ std::shared_ptr<const CachedAgentModel> ModelCache::get(const std::shared_ptr<co
   return built;
 }
 
-const LocalModel* ModelCache::find_shape(const ModelContext& context, int start_node) {
+std::shared_ptr<const LocalModel> ModelCache::find_shape(const ModelContext& context, int start_node) {
   const Shape* s = shapes_.find(mix(context.shape_hash(), word(start_node)), [&](const Shape& x) {
     return x.start == start_node && (x.key == context.shape_key() || *x.key == *context.shape_key());
   });
-  return s != nullptr ? s->model.get() : nullptr;
+  return s != nullptr ? s->model : nullptr;
 }
 
 void ModelCache::keep_shape(const ModelContext& context, int start_node, const LocalModel& model) {
@@ -122,6 +132,7 @@ void ModelCache::evict() {
 }
 
 ModelCacheStats ModelCache::stats() const {
+  const std::lock_guard lock(mutex_);
   ModelCacheStats s = stats_;
   s.entries = entries_.size();
   s.bytes = entries_.bytes() + shapes_.bytes();

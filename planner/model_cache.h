@@ -17,8 +17,9 @@
 /// and a model whose shape it holds is the shape with the new rewards, solved again (the breadth-first search,
 /// the shortest-path pruning and their allocations are skipped; the result is the same to the last bit).
 ///
-/// Not thread-safe on purpose: the agents of a process plan one after the other on one thread. The cache is
-/// bounded by an estimate of its bytes; the least recently used entries go first.
+/// Thread-safe: the agents of a process may plan on several threads (`team.threads`). Lookups and stores take
+/// a lock; a model is built and solved outside it. The cache is bounded by an estimate of its bytes; the least
+/// recently used entries go first.
 
 #include <Eigen/Dense>
 #include <cstddef>
@@ -26,6 +27,7 @@
 #include <iterator>
 #include <list>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -169,11 +171,12 @@ class ModelCache {
     int start = 0;
     std::shared_ptr<const LocalModel> model;  // rewards as first built (replaced on use)
   };
-  /// The kept shape for `start_node` in `context`, or nullptr.
-  const LocalModel* find_shape(const ModelContext& context, int start_node);
+  /// The kept shape for `start_node` in `context`, or nullptr (the lock held).
+  std::shared_ptr<const LocalModel> find_shape(const ModelContext& context, int start_node);
   void keep_shape(const ModelContext& context, int start_node, const LocalModel& model);
   void evict();
 
+  mutable std::mutex mutex_;  // guards everything below
   std::size_t max_bytes_;
   bool shapes_on_ = true;
   Lru<Entry> entries_;

@@ -78,6 +78,7 @@ PlanMemo::Index::iterator PlanMemo::locate(const PlanKey& key) {
 }
 
 std::optional<Plan> PlanMemo::find(const PlanKey& key) {
+  const std::lock_guard lock(mutex_);
   const auto it = locate(key);
   if (it == index_.end()) {
     ++stats_.misses;
@@ -88,6 +89,7 @@ std::optional<Plan> PlanMemo::find(const PlanKey& key) {
 }
 
 void PlanMemo::put(const PlanKey& key, const Plan& plan) {
+  const std::lock_guard lock(mutex_);
   if (const auto it = locate(key); it != index_.end()) {
     bytes_ -= it->second->bytes;
     entries_.erase(it->second);
@@ -108,6 +110,7 @@ void PlanMemo::put(const PlanKey& key, const Plan& plan) {
 }
 
 PlanMemoStats PlanMemo::stats() const {
+  const std::lock_guard lock(mutex_);
   PlanMemoStats s = stats_;
   s.entries = entries_.size();
   s.bytes = bytes_;

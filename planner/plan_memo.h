@@ -15,12 +15,13 @@
 /// inside the solve fired and the plan is the one an unlimited budget gives.
 ///
 /// No agent reads another's knowledge through it: a plan comes back only for a state equal to the caller's
-/// own, i.e. the caller gets exactly what it would have computed. Not thread-safe (the agents of a process
-/// plan one after the other on one thread); bounded by an estimate of its bytes, oldest entries first out.
+/// own, i.e. the caller gets exactly what it would have computed. Thread-safe (the agents of a process may
+/// plan on several threads: `team.threads`); bounded by an estimate of its bytes, oldest entries first out.
 
 #include <cstddef>
 #include <cstdint>
 #include <list>
+#include <mutex>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -88,6 +89,7 @@ class PlanMemo {
   /// The index entry of `key`, or index_.end().
   Index::iterator locate(const PlanKey& key);
 
+  mutable std::mutex mutex_;  // guards everything below (find and put may come from several threads)
   std::list<Entry> entries_;  // newest first
   Index index_;
   std::size_t max_bytes_;

@@ -18,7 +18,9 @@ std::shared_ptr<Connection> Connection::create(boost::asio::io_context& io, Opti
 }
 
 Connection::Connection(boost::asio::io_context& io, Options options)
-    : io_(io), options_(std::move(options)), log_(or_null_logger(options_.logger)) {}
+    : strand_(boost::asio::make_strand(io)), options_(std::move(options)), log_(or_null_logger(options_.logger)) {}
+
+void Connection::run_in_context(std::function<void()> work) { boost::asio::post(strand_, std::move(work)); }
 
 Connection::~Connection() {
   if (socket_) socket_->close();
@@ -35,7 +37,7 @@ void Connection::set_handlers(LinkHandlers handlers) {
 void Connection::start() {
   if (started_ || closed_) return;
   started_ = true;
-  resolver_ = std::make_shared<boost::asio::ip::tcp::resolver>(io_);
+  resolver_ = std::make_shared<boost::asio::ip::tcp::resolver>(strand_);
   log_->debug("{}: connecting to {}:{}", options_.label, options_.host, options_.port);
   resolver_->async_resolve(
       options_.host, std::to_string(options_.port),
@@ -47,7 +49,7 @@ void Connection::start() {
           self->finish();
           return;
         }
-        self->connecting_ = std::make_shared<boost::asio::ip::tcp::socket>(self->io_);
+        self->connecting_ = std::make_shared<boost::asio::ip::tcp::socket>(self->strand_);
         boost::asio::async_connect(
             *self->connecting_, results,
             [self](boost::system::error_code ec2, const boost::asio::ip::tcp::endpoint&) {
@@ -146,7 +148,7 @@ void Connection::finish() {
   if (connecting_) connecting_->close(ignored);
   if (socket_) socket_->close();
   pending_.clear();
-  boost::asio::post(io_, [self = shared_from_this()] {
+  boost::asio::post(strand_, [self = shared_from_this()] {
     LinkHandlers h = std::move(self->handlers_);
     self->handlers_ = {};
     if (h.on_close) h.on_close();

@@ -4,12 +4,15 @@
 /// frame written whole: the kernel drops a frame that stalls for 1 s), TCP_NODELAY, errors as error_code, and
 /// a clean close on Shutdown or EOF. One Connection per agent; many Connections may share one io_context.
 ///
-/// Threading: as every KernelLink, use it from the io_context's thread only.
+/// Threading: each Connection runs on its own strand of the io_context (its resolver, socket, timers and
+/// callbacks), so the io_context may be run by several threads, the handlers of one connection never running
+/// at once. Call its methods from its callbacks or through run_in_context() (before start(), from anywhere).
 
 #include <spdlog/logger.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/strand.hpp>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -49,6 +52,7 @@ class Connection : public KernelLink, public std::enable_shared_from_this<Connec
   void send_frame(Bytes frame);
   void close() override;
   bool is_open() const override { return !closed_ && socket_ != nullptr && socket_->is_open(); }
+  void run_in_context(std::function<void()> work) override;
 
   /// Changes the log label (e.g. once the agent id is known).
   void set_label(std::string label) { options_.label = std::move(label); }
@@ -64,7 +68,7 @@ class Connection : public KernelLink, public std::enable_shared_from_this<Connec
   void report(boost::system::error_code ec, const std::string& what);
   void finish();
 
-  boost::asio::io_context& io_;
+  boost::asio::strand<boost::asio::io_context::executor_type> strand_;
   Options options_;
   std::shared_ptr<spdlog::logger> log_;
   LinkHandlers handlers_;

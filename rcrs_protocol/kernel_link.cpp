@@ -17,6 +17,8 @@ void InMemoryLink::set_handlers(LinkHandlers handlers) {
   handlers_ = std::move(handlers);
 }
 
+void InMemoryLink::run_in_context(std::function<void()> work) { boost::asio::post(io_, std::move(work)); }
+
 void InMemoryLink::start() {
   if (open_ || closed_) return;
   open_ = true;

@@ -3,9 +3,10 @@
 /// implementation for agent unit tests (a fake kernel without sockets). The TCP one is rcrs::Connection
 /// (connection.h).
 ///
-/// Threading: every method must be called, and every callback runs, on the thread running the link's
-/// io_context (run it from one thread, as the project does for all agents). Callbacks are never invoked from
-/// inside a method call: they are posted to the io_context.
+/// Threading: every method must be called, and every callback runs, in the link's own execution context:
+/// the io_context's thread for InMemoryLink; the Connection's strand (one per connection, so several threads
+/// may run one io_context for many agents). Callbacks are never invoked from inside a method call: they are
+/// posted. Work for the link's context from elsewhere goes through run_in_context().
 
 #include <spdlog/logger.h>
 
@@ -51,6 +52,8 @@ class KernelLink {
   virtual void close() = 0;
   /// True between open and close.
   virtual bool is_open() const = 0;
+  /// Runs `work` later in the link's execution context (where its callbacks run); safe from any thread.
+  virtual void run_in_context(std::function<void()> work) = 0;
 };
 
 /// A KernelLink without sockets: the test plays the kernel. Kernel → agent messages are `deliver()`ed, agent
@@ -75,6 +78,7 @@ class InMemoryLink : public KernelLink, public std::enable_shared_from_this<InMe
   void send(const Message& message) override;
   void close() override;
   bool is_open() const override { return open_; }
+  void run_in_context(std::function<void()> work) override;
 
   // ---- the kernel's side ----
   /// Delivers a kernel → agent message (posted).

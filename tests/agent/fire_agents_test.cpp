@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <latch>
 #include <thread>
 #include <utility>
 
@@ -567,6 +568,39 @@ TEST(CycleBudget, ChargesOnlyTheProcesssOwnHandlingTime) {
   EXPECT_TRUE(b.exhausted(7));
   EXPECT_TRUE(b.next(7).is_expired());
   b.end();
+}
+
+TEST(CycleBudget, ChargesTheHandlingsOfSeveralThreadsSummedAndTheirWallTimeOnce) {
+  // Two agents handle cycle 4 at once on two threads: both handlings are charged (the budget binds as on one
+  // thread), and the cycle's wall time counts their overlap once.
+  CycleBudget b;
+  b.configure(1000, 2);
+  std::latch both_begun(2);
+  std::vector<double> charged(2, 0.0);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 2; ++i) {
+    threads.emplace_back([&, i] {
+      b.begin(4);
+      both_begun.arrive_and_wait();
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+      EXPECT_GE(b.spent_ms(4), 60.0);  // both running handlings count, the other's too
+      charged[static_cast<std::size_t>(i)] = b.end();
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(b.end(), 0.0);  // this thread began nothing
+  const auto times = b.times();
+  ASSERT_EQ(times.count(4), 1u);
+  const CycleTimes c = times.at(4);
+  EXPECT_DOUBLE_EQ(c.handling_ms, charged[0] + charged[1]);
+  EXPECT_GE(c.handling_ms, 60.0);
+  EXPECT_GE(c.busy_ms, 30.0);
+  EXPECT_LE(c.busy_ms, c.handling_ms - 29.0);  // they overlapped by at least the 30 ms both slept
+  // On one thread the wall time is the handling time.
+  b.begin(5);
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  b.end();
+  EXPECT_DOUBLE_EQ(b.times().at(5).busy_ms, b.times().at(5).handling_ms);
 }
 
 }  // namespace

@@ -270,6 +270,24 @@ TEST_F(FireTeamE2E, ThePlanMemoChangesNoDecision) {
   EXPECT_EQ(with.summary["final_score"].get<double>(), without.summary["final_score"].get<double>());
 }
 
+TEST_F(FireTeamE2E, SeveralThreadsPlayTheSameGameAsOne) {
+#ifdef RCRS_SANITIZED
+  GTEST_SKIP() << "the cycle budget binds in a sanitizer build: which plans finish in time depends on timing";
+#endif
+  // Decentralised (every brigade plans the team, sharing the process's memos): the agents handling on three
+  // threads decide as on one, in every cycle, and the team's think time per cycle is reported for both.
+  const RunResult one = run_team("one-thread", {"--mode", "decentralised", "--threads", "1", "--log-level", "info"});
+  const RunResult three =
+      run_team("three-threads", {"--mode", "decentralised", "--threads", "3", "--log-level", "info"});
+  ASSERT_EQ(one.agent_rc, 0) << one.agent_err;
+  ASSERT_EQ(three.agent_rc, 0) << three.agent_err;
+  EXPECT_NE(one.agent_err.find("on 1 thread, the handlings summed"), std::string::npos) << one.agent_err.substr(0, 2000);
+  EXPECT_NE(three.agent_err.find("on 3 threads, the handlings summed"), std::string::npos) << three.agent_err.substr(0, 2000);
+  EXPECT_EQ(decisions_by_agent(one).size(), static_cast<std::size_t>(9 * (kSteps - kIgnoreUntil + 1)));
+  EXPECT_EQ(differing_decisions(one, three, "one thread", "three"), 0);
+  EXPECT_EQ(one.summary["final_score"].get<double>(), three.summary["final_score"].get<double>());
+}
+
 TEST_F(FireTeamE2E, DecentralisedModeBeatsDoingNothing) {
   expect_good_run(run_team("dec", {"--mode", "decentralised"}), "decentralised");
 }

@@ -71,8 +71,8 @@ void measure(const std::string& mode) {
   const std::string err = team.err();
   std::smatch m;
   const std::regex line(
-      "team think time per cycle: median ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) cycles; peak memory "
-      "([0-9.]+) MB");
+      "team think time per cycle: median ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) cycles[^;]*; peak "
+      "memory ([0-9.]+) MB");
   ASSERT_TRUE(std::regex_search(err, m, line)) << err.substr(err.size() > 3000 ? err.size() - 3000 : 0);
   const double median = std::stod(m[1]), max = std::stod(m[2]), mb = std::stod(m[4]);
   const auto summary = nlohmann::json::parse(slurp(dir.dir() / "summary.json"));

@@ -1,13 +1,16 @@
 // The memo of single-agent models: a hit gives exactly what a build gives, different inputs never share an
-// entry, the bound holds, and SPATAP-Ext plans the same with a shared memo as without one.
+// entry, the bound holds, and SPATAP-Ext plans the same with a shared memo as without one, also when
+// planners on several threads share it.
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <set>
+#include <thread>
 #include <vector>
 
 #include "planner/grid_world.h"
 #include "planner/model_cache.h"
+#include "planner/plan_memo.h"
 #include "planner/registry.h"
 #include "planner/static_task_model.h"
 #include "plan_compare.h"
@@ -201,6 +204,52 @@ TEST(ModelCache, SpatapExtPlansTheSameWithASharedMemo) {
     // The second planner found every model the first had built.
     EXPECT_GE(shared->stats().hits, shared->stats().misses);
   }
+}
+
+TEST(ModelCache, PlannersOnSeveralThreadsPlanAsOneAloneWithTheSharedMemos) {
+  // The agents of a process may plan on several threads (launcher.threads) with one model memo and one plan
+  // memo: four threads of planners, each planning the same rounds (equal states at once, so lookups, builds,
+  // kept shapes and stores of one entry race), a small bound forcing evictions meanwhile; every plan equals
+  // that of a planner alone without memos.
+  const auto w = grid(9, 100);
+  std::vector<State> states;
+  std::vector<Plan> expect;
+  for (int round = 0; round < 6; ++round) {
+    states.push_back(make_random_state(*w, 8, 6 + round * 2, 90 + static_cast<std::uint64_t>(round)));
+    expect.push_back(make_planner("spatap_ext", w, {})->plan(states.back()));
+  }
+  auto models = std::make_shared<ModelCache>(256 << 10);
+  auto plans = std::make_shared<PlanMemo>(64 << 10);
+  constexpr int kThreads = 4;
+  std::vector<std::vector<Plan>> got(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      auto p = make_planner("spatap_ext", w, {});
+      p->set_model_cache(models);
+      p->set_plan_memo(plans);
+      for (int pass = 0; pass < 3; ++pass) {
+        for (std::size_t i = 0; i < states.size(); ++i) {
+          const std::size_t k = (i + static_cast<std::size_t>(t)) % states.size();  // threads start apart
+          if (pass == 2) got[static_cast<std::size_t>(t)].push_back(p->plan(states[k]));
+          else (void)p->plan(states[k]);
+        }
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t) {
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      SCOPED_TRACE("thread " + std::to_string(t) + " state " + std::to_string(i));
+      const std::size_t k = (i + static_cast<std::size_t>(t)) % states.size();
+      testing::expect_same_plan(got[static_cast<std::size_t>(t)][i], expect[k]);
+    }
+  }
+  const ModelCacheStats m = models->stats();
+  EXPECT_GT(m.hits, 0u);
+  EXPECT_GT(m.evictions, 0u);
+  EXPECT_LE(m.bytes, std::size_t{256} << 10);
+  EXPECT_GT(plans->stats().hits, 0u);
 }
 
 }  // namespace
