@@ -88,7 +88,7 @@ void RadioHearing::hear(const KASense& sense, WorldModel& world) {
     if (!msg) continue;  // empty, garbled, foreign: ignored
     if (h.agent_id == world.self()) {
       // Its own report back: only what the team heard of its position is news.
-      if (const auto* r = std::get_if<ReportMessage>(&*msg)) world.apply_own_report(r->position, r->time, sense.time);
+      if (const auto* r = std::get_if<ReportMessage>(&*msg)) world.apply_own_report(to_teammate_report(*r), sense.time);
       continue;
     }
     if (const auto* r = std::get_if<ReportMessage>(&*msg)) {

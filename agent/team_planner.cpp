@@ -192,21 +192,29 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
                                                             int* presumed_out) const {
   const planner::World& pw = *graph_->world();
   std::vector<Candidate> fires;
-  for (const KnownFire& f : world.fires(settings_.confidence_min)) {
+  const bool common = settings_.common_knowledge;
+  for (const KnownFire& f : common ? world.common_fires(settings_.confidence_min) : world.fires(settings_.confidence_min)) {
     const int v = graph_->index_of(f.building);
     if (v < 0 || !pw.is_building(v) || !pw.vertex(v).flammable) continue;
     double value = pw.vertex(v).area_m2;
     for (const auto& nb : pw.near_buildings(v)) {
       if (nb.distance_m > settings_.spread_risk_m) break;
-      const BuildingKnowledge* k = world.building(graph_->id_of(nb.vertex));
+      const EntityId id = graph_->id_of(nb.vertex);
+      if (common) {  // unburnt as the team knows it
+        if (world.building(id) != nullptr && world.common_fieryness(id) == 0) value += 0.5 * pw.vertex(nb.vertex).area_m2;
+        continue;
+      }
+      const BuildingKnowledge* k = world.building(id);
       if (k != nullptr && !k->burning() && k->fieryness < 4) value += 0.5 * pw.vertex(nb.vertex).area_m2;
     }
     double need = water_need(world, f);
     // Water sent since the sighting that still shows it burning (the sprays this agent knows of, or where it
-    // knows less, those its own plans sent): covered fires are presumed out.
+    // knows less, those its own plans sent; from common knowledge only the sprays heard of): covered fires
+    // are presumed out.
     double sent = 0;
     for (int c = world.now() - f.age; settings_.presume_out && c < world.now(); ++c) {
-      sent += std::max(world.sprays().water(f.building, c, c + 1), water_sent(f.building, c, c + 1));
+      const double heard = world.sprays().water(f.building, c, c + 1);
+      sent += common ? heard : std::max(heard, water_sent(f.building, c, c + 1));
     }
     if (sent > 0) {
       if (sent >= need) {

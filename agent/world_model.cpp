@@ -254,17 +254,36 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
   if (known_.count(report.sprayed.building) != 0) sprays_.note(sender, report.time, report.sprayed);
   for (const BuildingSighting& f : report.sightings) {
     const auto it = known_.find(f.building);
-    if (it == known_.end() || f.seen_at <= it->second.observed_at) continue;
+    if (it == known_.end()) continue;
+    note_heard(f.building, f.fieryness, f.seen_at, f.temperature);
+    if (f.seen_at <= it->second.observed_at) continue;
     observe(f.building, f.fieryness, f.seen_at, false, f.temperature);
   }
 }
 
-void WorldModel::apply_own_report(EntityId position, int time, int now) {
-  if (time > now || time < 0) return;
+void WorldModel::note_heard(EntityId b, int fieryness, int time, int temperature) {
+  const auto it = known_.find(b);
+  if (it == known_.end() || time < 0 || time <= it->second.heard_at) return;
+  BuildingKnowledge& k = it->second;
+  const bool was_burning = k.heard_at >= 0 && k.heard_burning();
+  k.heard_fieryness = fieryness;
+  k.heard_at = time;
+  k.heard_temperature = temperature;
+  if (!k.heard_burning()) {
+    k.heard_since = -1;
+  } else if (!was_burning || k.heard_since < 0) {
+    k.heard_since = time;
+  }
+}
+
+void WorldModel::apply_own_report(const TeammateReport& report, int now) {
+  if (report.time > now || report.time < 0) return;
   const auto it = brigade_known_.find(self_);
-  if (it == brigade_known_.end() || time < it->second.heard_at) return;
-  it->second.heard_position = position;
-  it->second.heard_at = time;
+  if (it != brigade_known_.end() && report.time >= it->second.heard_at) {
+    it->second.heard_position = report.position;
+    it->second.heard_at = report.time;
+  }
+  for (const BuildingSighting& f : report.sightings) note_heard(f.building, f.fieryness, f.seen_at, f.temperature);
 }
 
 double WorldModel::confidence(EntityId building) const {
@@ -287,6 +306,35 @@ std::vector<KnownFire> WorldModel::fires(double min_confidence) const {
                    k.temperature_at >= 0 ? now_ - k.temperature_at : 0});
   }
   return out;
+}
+
+std::vector<KnownFire> WorldModel::common_fires(double min_confidence) const {
+  std::vector<KnownFire> out;
+  for (const EntityId b : buildings_) {
+    const BuildingKnowledge& k = known_.at(b);
+    if (k.heard_at < 0) {  // never heard of: as this agent knows it
+      if (!k.burning() || k.observed_at < 0) continue;
+      const int age = now_ - k.observed_at;
+      const double c = confidence(b);
+      if (age > settings_.report_max_age || c < min_confidence) continue;
+      out.push_back({b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c, k.temperature,
+                     k.temperature_at >= 0 ? now_ - k.temperature_at : 0});
+      continue;
+    }
+    if (!k.heard_burning()) continue;
+    const int age = std::max(0, now_ - k.heard_at);
+    const double c = std::pow(0.5, age / settings_.confidence_half_life);
+    if (age > settings_.report_max_age || c < min_confidence) continue;
+    out.push_back({b, k.heard_fieryness, age, k.heard_since >= 0 ? now_ - k.heard_since : 0, c,
+                   k.heard_temperature, k.heard_temperature >= 0 ? age : 0});
+  }
+  return out;
+}
+
+int WorldModel::common_fieryness(EntityId building) const {
+  const BuildingKnowledge* k = this->building(building);
+  if (k == nullptr) return 0;
+  return k->heard_at >= 0 ? k->heard_fieryness : k->fieryness;
 }
 
 }  // namespace rcrs::agent

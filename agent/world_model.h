@@ -24,8 +24,17 @@ struct BuildingKnowledge {
   int changed_at = -1;     ///< Cycle of the last own observation that changed the fieryness.
   int temperature = -1;    ///< Last known TEMPERATURE (−1 never known).
   int temperature_at = -1; ///< Cycle of that temperature.
+  /// The newest observation of it heard on the radio, this agent's own reports included (what the team as a
+  /// whole knows; heard_at −1: none heard): fieryness, cycle, temperature (−1 unknown) and the first
+  /// observation cycle of its current burning spell as heard (−1 when not burning).
+  int heard_fieryness = 0;
+  int heard_at = -1;
+  int heard_temperature = -1;
+  int heard_since = -1;
   /// True when the last known fieryness is 1..3.
   bool burning() const { return fieryness >= 1 && fieryness <= 3; }
+  /// True when the newest heard fieryness is 1..3.
+  bool heard_burning() const { return heard_fieryness >= 1 && heard_fieryness <= 3; }
 };
 
 /// What the agent knows about one fire brigade.
@@ -92,9 +101,10 @@ class WorldModel {
   /// Merges what fire brigade `sender` told at cycle `now`; a report from the future, from a non-brigade or
   /// from this agent itself is ignored, and so is information older than the model's.
   void apply_teammate(EntityId sender, const TeammateReport& report, int now);
-  /// This agent's own report of cycle `time` came back on the radio (the kernel delivers a subscriber its own
-  /// message): what the others heard of its position, `position`.
-  void apply_own_report(EntityId position, int time, int now);
+  /// This agent's own report came back on the radio (the kernel delivers a subscriber its own message): what
+  /// the others heard of its position and of the buildings it reported, for the common view
+  /// (common_fires()); its own knowledge stays as it is.
+  void apply_own_report(const TeammateReport& report, int now);
 
   /// The agent's own id.
   EntityId self() const { return self_; }
@@ -133,6 +143,12 @@ class WorldModel {
   double confidence(EntityId building) const;
   /// The burning buildings with confidence ≥ `min_confidence`, by id.
   std::vector<KnownFire> fires(double min_confidence) const;
+  /// The fires as the team knows them alike: a building some report heard on the radio (this agent's own
+  /// included) told of as that newest heard observation says; one never heard of as this agent knows it (a
+  /// fresh sight not reported yet). Brigades that heard the same reports get the same list.
+  std::vector<KnownFire> common_fires(double min_confidence) const;
+  /// The newest heard fieryness of a building, or the own when none was heard (0: nothing known).
+  int common_fieryness(EntityId building) const;
   /// The team's recent sprays as this agent knows them (its own, noted by the agent, and reported ones).
   const SprayLog& sprays() const { return sprays_; }
   /// Notes this agent's own spray of the current cycle.
@@ -147,6 +163,8 @@ class WorldModel {
   /// The buildings within view range of (x, y).
   std::vector<EntityId> in_view(std::int64_t x, std::int64_t y) const;
   void observe(EntityId b, int fieryness, int time, bool own, int temperature = -1);
+  /// Folds a heard observation into the building's common view (newer than the heard one only).
+  void note_heard(EntityId b, int fieryness, int time, int temperature);
   void observe_brigade(EntityId fb, const Entity& e, int time);
   void update_cover(EntityId road);
 

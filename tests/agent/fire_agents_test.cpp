@@ -300,6 +300,69 @@ TEST(TeamPlanner, FiniteWaterGoesWhereItSavesTheMostArea) {
   EXPECT_NE(p.target_of(301), 0);
 }
 
+TEST(TeamPlanner, CommonKnowledgeGivesBrigadesThatDifferOnlyInTheirOwnFreshSightsOneState) {
+  // Cycle 3: brigade 301 (road 1) sees 103 burning at 300 degrees and reports it with its position; 302
+  // (road 2) reports its position. Cycle 4: both reports are heard (each its own back too); 301 has moved to
+  // road 3 and sees 103 again (age 0), 302 knows 103 from the report (age 1, so a lower confidence).
+  auto entities = chain_world(2, /*refuge=*/true, true, 15000);
+  WorldModel w1(301, entities);
+  WorldModel w2(302, entities);
+  EntityChange hot = see_building(103, 1);
+  hot.properties[1] = Property{urn::prop::kTemperature, 300};
+  ChangeSet at3;
+  at3.changes = {hot};
+  w1.apply_sense(3, at3);
+  w2.apply_sense(3, {});
+  const TeammateReport from301{3, 1, 15000, false, {{103, 1, 3, 300}}, {}};
+  const TeammateReport from302{3, 2, 15000, false, {}, {}};
+  ChangeSet at4;
+  at4.changes = {hot, see_self(301, 3, 40000, 0, 15000)};
+  w1.apply_sense(4, at4);
+  w2.apply_sense(4, {});
+  w1.apply_teammate(302, from302, 4);
+  w1.apply_own_report(from301, 4);
+  w2.apply_teammate(301, from301, 4);
+  w2.apply_own_report(from302, 4);
+  ASSERT_EQ(w1.brigade(301)->heard_position, 1);
+  ASSERT_EQ(w1.brigade(301)->heard_at, 3);
+  EXPECT_EQ(w1.brigade(302)->heard_position, 2);
+  EXPECT_LT(w2.confidence(103), w1.confidence(103));
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w1.table()));
+  auto state_of = [&](const WorldModel& w, bool common) {
+    TeamPlannerSettings s;
+    s.planner = "greedy";
+    s.common_knowledge = common;
+    TeamPlanner tp(graph, s, FireRules{});
+    std::vector<EntityId> order;
+    int left = 0;
+    return tp.build_state(w, {301, 302}, order, left);
+  };
+  // Each from its own knowledge: 301 where it is now, 103 at a higher confidence for 301.
+  const planner::State own1 = state_of(w1, false), own2 = state_of(w2, false);
+  EXPECT_NE(own1.agent_vertex, own2.agent_vertex);
+  EXPECT_EQ(own1.agent_vertex[0], graph->index_of(3));
+  const int v103 = graph->index_of(103);
+  EXPECT_NE(own1.fire_weight[static_cast<std::size_t>(v103)], own2.fire_weight[static_cast<std::size_t>(v103)]);
+  // From what the team knows alike: the same state, 301 where its report put it.
+  const planner::State c1 = state_of(w1, true), c2 = state_of(w2, true);
+  EXPECT_EQ(c1.agent_vertex, c2.agent_vertex);
+  EXPECT_EQ(c1.agent_vertex[0], graph->index_of(1));
+  EXPECT_EQ(c1.burning, c2.burning);
+  EXPECT_TRUE(c1.is_burning(v103));
+  EXPECT_EQ(c1.fire_weight, c2.fire_weight);
+  EXPECT_EQ(c1.water_need, c2.water_need);
+  // 103 as reported at cycle 3 (what 302 knows), its need in steps of 2^(1/8): within 4.5 % of that estimate.
+  EXPECT_NEAR(c1.need(v103), own2.need(v103), 0.045 * own2.need(v103));
+  EXPECT_NE(own1.need(v103), own2.need(v103));
+  // A fire only 301 has seen (not reported yet) is planned by 301 as it knows it.
+  ChangeSet at5;
+  at5.changes = {see_building(105, 1)};
+  w1.apply_sense(5, at5);
+  EXPECT_TRUE(state_of(w1, true).is_burning(graph->index_of(105)));
+  EXPECT_EQ(w1.common_fieryness(105), 1);
+  EXPECT_EQ(w1.common_fieryness(103), 1);
+}
+
 TEST(TeamPlanner, WaterNeedGrowsWithAreaAndTemperatureAndHopelessFiresAreLeftAlone) {
   auto entities = chain_world(2, /*refuge=*/false, true, 15000);
   WorldModel w(301, entities);

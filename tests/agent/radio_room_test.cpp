@@ -122,7 +122,7 @@ TEST(RadioHearing, FoldsReportsAndKeepsTheNewestStationAssignment) {
                r.from(302, AssignmentMessage{6, {{301, 106}}}),     // a brigade cannot assign
                r.from(400, AssignmentMessage{9, {{301, 106}}}),     // from the future
                r.from(400, AssignmentMessage{6, {{301, 103}}}, 2),  // another channel
-               r.from(301, ReportMessage{6, 1, 0, {{106, 1, 0}}}),  // itself
+               r.from(301, ReportMessage{6, 3, 0, {{106, 1, 0}}}),  // itself
                AKSpeak{400, 0, 1, {0x11, 0x22}}};                   // garbled
   hearing.hear(s, w);
   EXPECT_EQ(hearing.reports_heard(), 1);
@@ -132,6 +132,15 @@ TEST(RadioHearing, FoldsReportsAndKeepsTheNewestStationAssignment) {
   EXPECT_EQ(w.building(105)->observed_at, 4);
   EXPECT_EQ(w.brigade(302)->water, 9000);
   EXPECT_EQ(w.building(106)->observed_at, -1);
+  // Its own report back enters only the common view: what the team heard of it and of 106.
+  EXPECT_EQ(w.brigade(301)->heard_position, 3);
+  EXPECT_EQ(w.brigade(301)->heard_at, 6);
+  EXPECT_EQ(w.brigade(301)->position, 1);
+  EXPECT_EQ(w.brigade(301)->water, 15000);
+  EXPECT_EQ(w.building(106)->heard_at, 6);
+  EXPECT_EQ(w.building(106)->heard_fieryness, 1);
+  EXPECT_EQ(w.common_fieryness(106), 1);
+  EXPECT_EQ(w.building(105)->heard_at, 4);  // a team mate's report is heard too
   // An older assignment does not replace a newer one; a newer one does.
   s.time = 8;
   s.hearing = {r.from(400, AssignmentMessage{4, {{301, 102}}})};
