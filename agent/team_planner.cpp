@@ -297,19 +297,26 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
   return s;
 }
 
-std::vector<EntityId> TeamPlanner::brigade_targets(EntityId brigade, const planner::AgentPlan& a,
-                                                   const planner::State& state,
+std::vector<EntityId> TeamPlanner::brigade_targets(const WorldModel& world, EntityId brigade,
+                                                   const planner::AgentPlan& a, const planner::State& state,
                                                    std::unordered_map<int, int>& load) {
   std::vector<EntityId> ids;
   // Commitment: with the radio's two-cycle delay, a brigade sent back and forth between fires sprays
   // nothing; it keeps its last target while that is still planned for (burning, funded, not hopeless) and
-  // the fire's need still calls for it.
-  const auto last = last_target_.find(brigade);
-  if (settings_.keep_targets && last != last_target_.end() && last->second != 0) {
-    const int v = graph_->index_of(last->second);
+  // the fire's need still calls for it. Its last target is the first of this planner's last plan for it, or
+  // from common knowledge, what it sprayed last cycle as the team heard it (this planner's own history is its
+  // own: two brigades that once planned apart would stay apart).
+  EntityId last = 0;
+  if (settings_.common_knowledge) {
+    if (const auto s = world.sprays().of(brigade, world.now() - 1)) last = s->building;
+  } else if (const auto it = last_target_.find(brigade); it != last_target_.end()) {
+    last = it->second;
+  }
+  if (settings_.keep_targets && last != 0) {
+    const int v = graph_->index_of(last);
     const double per = std::max(1, rules_.max_sum);
     if (v >= 0 && state.is_burning(v) && load[v] < std::max(1.0, std::ceil(state.need(v) / per))) {
-      ids.push_back(last->second);
+      ids.push_back(last);
       ++load[v];
     }
   }
@@ -379,7 +386,7 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const TeamState& input, cons
   std::unordered_map<int, int> load;  // fire vertex -> brigades kept on it
   for (std::size_t i = 0; i < order.size() && i < p.agents.size(); ++i) {
     const planner::AgentPlan& a = p.agents[i];
-    out.targets[order[i]] = brigade_targets(order[i], a, state, load);
+    out.targets[order[i]] = brigade_targets(world, order[i], a, state, load);
     const EntityId next = graph_->world()->valid(a.next_vertex) ? graph_->id_of(a.next_vertex) : 0;
     out.steps[order[i]] = PlanStep{next, a.cluster, a.fallback};
   }

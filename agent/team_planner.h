@@ -156,7 +156,7 @@ class TeamPlanner {
   void book_sprays(int now, const Crews& crews, const TeamPlan& plan);
   std::vector<Candidate> fundable(std::vector<Candidate> fires, const TeamWater& water,
                                   int& left_for_water) const;
-  std::vector<EntityId> brigade_targets(EntityId brigade, const planner::AgentPlan& a,
+  std::vector<EntityId> brigade_targets(const WorldModel& world, EntityId brigade, const planner::AgentPlan& a,
                                         const planner::State& state, std::unordered_map<int, int>& load);
 
   std::shared_ptr<const map::PlanningGraph> graph_;

@@ -363,6 +363,46 @@ TEST(TeamPlanner, CommonKnowledgeGivesBrigadesThatDifferOnlyInTheirOwnFreshSight
   EXPECT_EQ(w1.common_fieryness(103), 1);
 }
 
+TEST(TeamPlanner, FromCommonKnowledgeABrigadeStaysOnWhatTheTeamHeardItSpray) {
+  // 101 (100 m²) and 106 (600 m²) burn; brigades 301 and 302 stand on roads 1 and 2. At cycle 4 brigade 302
+  // sprayed 101 and said so: from common knowledge every planner keeps 302 on 101 at cycle 5 (the commitment
+  // is what the team heard, not a planner's own history), and two fresh planners of two brigades agree.
+  auto entities = chain_world(2, /*refuge=*/true, true, 15000);
+  ChangeSet fires;
+  fires.changes = {see_building(101, 1), see_building(106, 1)};
+  auto make_world = [&](EntityId self) {
+    auto w = std::make_unique<WorldModel>(self, entities);
+    w->apply_sense(4, fires);
+    TeammateReport r{4, 2, 14000, false, {{101, 1, 4, 100}, {106, 1, 4, 100}}, Spray{101, 1000}};
+    if (self == 302) {
+      w->note_own_spray(Spray{101, 1000});  // its own spray of cycle 4, known at once
+      w->apply_sense(5, fires);
+      w->apply_own_report(r, 5);
+    } else {
+      w->apply_sense(5, fires);
+      w->apply_teammate(302, r, 5);
+    }
+    return w;
+  };
+  const auto w301 = make_world(301);
+  const auto w302 = make_world(302);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w301->table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  s.common_knowledge = true;
+  TeamPlanner a(graph, s, FireRules{}), b(graph, s, FireRules{});
+  const TeamPlan pa = a.plan(*w301, {301, 302}, planner::Deadline::never());
+  const TeamPlan pb = b.plan(*w302, {301, 302}, planner::Deadline::never());
+  EXPECT_EQ(pa.target_of(302), 101);
+  EXPECT_EQ(pa.targets, pb.targets);
+  // Without a heard spray the plan alone decides: 302 goes to the big fire.
+  s.common_knowledge = false;
+  TeamPlanner c(graph, s, FireRules{});
+  WorldModel quiet(301, entities);
+  quiet.apply_sense(5, fires);
+  EXPECT_EQ(c.plan(quiet, {301, 302}, planner::Deadline::never()).target_of(302), 106);
+}
+
 TEST(TeamPlanner, WaterNeedGrowsWithAreaAndTemperatureAndHopelessFiresAreLeftAlone) {
   auto entities = chain_world(2, /*refuge=*/false, true, 15000);
   WorldModel w(301, entities);
