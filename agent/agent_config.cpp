@@ -81,10 +81,11 @@ const std::vector<ConfigKey>& config_keys() {
            "log level of the team's stderr log", "--log-level"),
       text("launcher.decision-log", "", {}, "write the per-cycle decision log (JSON lines) to this file; empty: none",
            "--decision-log"),
-      number("launcher.threads", T::kInt, "0", 0, 64,
+      number("launcher.threads", T::kInt, "1", 0, 64,
              "threads the process's agents handle their senses on (each agent on one at a time; the team's "
              "memos are shared and exact, so the decisions do not depend on it); 0: the machine's cores, at "
-             "most 4",
+             "most 4. Default 1: the real kernel sends the senses one after another, so a second thread "
+             "shortens only the busiest cycles and costs about 5 % more CPU (Sakae)",
              "--threads"),
       text("team.mode", "centre", {"centre", "decentralised"},
            "centre: the fire station plans for all; decentralised: every brigade plans", "--mode"),

@@ -39,7 +39,7 @@ struct AgentSettings {
   int fire_stations = -1;                ///< launcher.fire-stations: stations to connect; -1 = until refused.
   std::string log_level = "info";        ///< launcher.log-level.
   std::string decision_log;              ///< launcher.decision-log: JSON-lines file; empty = none.
-  int threads = 0;                       ///< launcher.threads: threads for the agents (0: by the machine).
+  int threads = 1;                       ///< launcher.threads: threads for the agents (0: by the machine).
   std::string mode = "centre";           ///< team.mode: centre | decentralised.
   std::string planner = "spatap_ext";    ///< team.planner: a registered planner name.
   std::string planner_params;            ///< team.planner-params: "name=value,name=value".
