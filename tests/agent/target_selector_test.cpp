@@ -130,5 +130,69 @@ TEST(DecisionLog, PlanFieldsAreWrittenOnlyWhenKnown) {
   EXPECT_EQ(j["route_next"], 4);
 }
 
+TEST(DecisionLog, TheLineIsByteForByteWhatAJsonObjectOfTheRecordDumps) {
+  // The line is written by hand for speed; a json object built field by field is the reference, for an empty
+  // record, a full one (every optional field, quotes, a backslash, a control character and UTF-8 in the
+  // strings, integral, tiny and negative doubles, brigade ids whose string order is not their numeric order).
+  auto reference = [](const DecisionRecord& r) {
+    nlohmann::json j;
+    j["cycle"] = r.cycle;
+    j["agent"] = r.agent;
+    j["role"] = r.role;
+    j["mode"] = r.mode;
+    j["status"] = r.status;
+    j["plan_ms"] = r.plan_ms;
+    j["think_ms"] = r.think_ms;
+    j["fires"] = r.fires;
+    nlohmann::json t = nlohmann::json::object();
+    for (const auto& [fb, list] : r.targets) t[std::to_string(fb)] = list;
+    j["targets"] = t;
+    j["action"] = r.action;
+    j["target"] = r.target;
+    j["why"] = r.why;
+    j["radio_bytes"] = r.radio_bytes;
+    j["believed_fires"] = r.believed_fires;
+    if (r.water >= 0) j["water"] = r.water;
+    if (r.position != 0) j["position"] = r.position;
+    if (r.plan_cluster) j["plan_cluster"] = *r.plan_cluster;
+    if (r.plan_fallback) j["plan_fallback"] = *r.plan_fallback;
+    if (r.plan_next != 0) j["plan_next"] = r.plan_next;
+    if (r.route_next != 0) j["route_next"] = r.route_next;
+    if (!r.replan.empty()) j["replan"] = r.replan;
+    return j.dump();
+  };
+  DecisionRecord empty;
+  EXPECT_EQ(DecisionLog::to_json(empty), reference(empty));
+  DecisionRecord r;
+  r.cycle = 57;
+  r.agent = 1102153632;
+  r.role = "brigade";
+  r.mode = "own plan (centre)";
+  r.status = "approximate";
+  r.plan_ms = 2.0;
+  r.think_ms = 1.2345678901234567e-7;
+  r.fires = 12;
+  r.targets = {{210552869, {249, 298}}, {1102153632, {}}, {99, {7}}, {-5, {1, 2, 3}}};
+  r.action = "extinguish";
+  r.target = 249;
+  r.why = "say \"hi\" \\ tab\there \x01 \xc3\xa9";
+  r.radio_bytes = 77;
+  r.believed_fires = {249, 298, 939};
+  r.water = 0;
+  r.position = 255;
+  r.plan_cluster = -1;
+  r.plan_fallback = false;
+  r.plan_next = 298;
+  r.route_next = 256;
+  r.replan = "fire 195694 needs other brigades";
+  EXPECT_EQ(DecisionLog::to_json(r), reference(r));
+  r.plan_ms = -0.5;
+  r.think_ms = 1e300;
+  r.plan_cluster.reset();
+  r.water = -1;
+  r.replan.clear();
+  EXPECT_EQ(DecisionLog::to_json(r), reference(r));
+}
+
 }  // namespace
 }  // namespace rcrs::agent
