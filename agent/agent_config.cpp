@@ -109,6 +109,9 @@ const std::vector<ConfigKey>& config_keys() {
               "plan from what the team knows alike: every brigade where its last radio report puts it (its "
               "own too), fire confidences and water needs in coarse steps, so brigades plan the same team plan "
               "when they differ only in their own fresher sights (ours)"),
+      boolean("team.heard-commitment", "false",
+              "a brigade stays on the fire the team heard it spray last cycle (while planned and needed), "
+              "instead of the last target in this agent's own plans; the rest from the agent's own knowledge"),
       number("team.keep-plan-max-age", T::kInt, "10", 0, 100000,
              "with team.keep-plan: plan again at least every this many cycles; 0: only on a change"),
       number("team.keep-plan-interval", T::kInt, "0", 0, 1000,
@@ -240,6 +243,7 @@ AgentSettings ConfigTable::settings() const {
   s.keep_plan = get_bool("team.keep-plan");
   s.plan_memo = get_bool("team.plan-memo");
   s.common_knowledge = get_bool("team.common-knowledge");
+  s.heard_commitment = get_bool("team.heard-commitment");
   s.keep_plan_max_age = get_int("team.keep-plan-max-age");
   s.keep_plan_slack_mm = get_double("team.keep-plan-slack");
   s.keep_plan_interval = get_int("team.keep-plan-interval");

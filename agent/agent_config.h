@@ -59,6 +59,7 @@ struct AgentSettings {
   bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
   bool plan_memo = true;                 ///< team.plan-memo: equal team states of a process are planned once.
   bool common_knowledge = false;         ///< team.common-knowledge: plan from what the team knows alike.
+  bool heard_commitment = false;         ///< team.heard-commitment: commitment from the heard sprays.
   int keep_plan_max_age = 10;            ///< team.keep-plan-max-age: plan again at least this often (0: never).
   int keep_plan_interval = 0;            ///< team.keep-plan-interval: other brigades' changes wait for this clock
                                          ///< (0: by team size, plan_interval()).

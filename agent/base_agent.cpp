@@ -135,6 +135,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.confidence_min = s.confidence_min;
   ps.timesteps = s.timesteps;
   ps.common_knowledge = s.common_knowledge;
+  ps.heard_commitment = s.heard_commitment;
   setup.planner = std::make_unique<TeamPlanner>(setup.map->graph, ps, setup.rules);
   setup.planner->share_models(setup.map->models);
   if (s.plan_memo) setup.planner->share_plans(setup.map->plans);

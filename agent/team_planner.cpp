@@ -307,7 +307,7 @@ std::vector<EntityId> TeamPlanner::brigade_targets(const WorldModel& world, Enti
   // from common knowledge, what it sprayed last cycle as the team heard it (this planner's own history is its
   // own: two brigades that once planned apart would stay apart).
   EntityId last = 0;
-  if (settings_.common_knowledge) {
+  if (settings_.common_knowledge || settings_.heard_commitment) {
     if (const auto s = world.sprays().of(brigade, world.now() - 1)) last = s->building;
   } else if (const auto it = last_target_.find(brigade); it != last_target_.end()) {
     last = it->second;

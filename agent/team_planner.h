@@ -51,6 +51,9 @@ struct TeamPlannerSettings {
   /// the radio puts it, fire confidences and water needs in coarse steps, so brigades whose knowledge differs
   /// only in their own fresher sights plan the same team plan.
   bool common_knowledge = false;
+  /// A brigade's commitment to its last target is what the team heard it spray last cycle (as with
+  /// common_knowledge), the rest of the state from this agent's own knowledge.
+  bool heard_commitment = false;
 };
 
 /// The planner's own word on one brigade, beyond its targets (planner::AgentPlan as kernel ids).

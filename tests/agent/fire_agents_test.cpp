@@ -395,6 +395,12 @@ TEST(TeamPlanner, FromCommonKnowledgeABrigadeStaysOnWhatTheTeamHeardItSpray) {
   const TeamPlan pb = b.plan(*w302, {301, 302}, planner::Deadline::never());
   EXPECT_EQ(pa.target_of(302), 101);
   EXPECT_EQ(pa.targets, pb.targets);
+  // The heard commitment alone (own knowledge otherwise) keeps 302 on 101 too.
+  TeamPlannerSettings heard = s;
+  heard.common_knowledge = false;
+  heard.heard_commitment = true;
+  TeamPlanner h(graph, heard, FireRules{});
+  EXPECT_EQ(h.plan(*w301, {301, 302}, planner::Deadline::never()).target_of(302), 101);
   // Without a heard spray the plan alone decides: 302 goes to the big fire.
   s.common_knowledge = false;
   TeamPlanner c(graph, s, FireRules{});
