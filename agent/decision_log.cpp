@@ -34,31 +34,65 @@ namespace {
 /// alphabetical order, a target map's keys as strings in string order).
 class Line {
  public:
-  void key(std::string_view k) {
-    out_ += first_ ? "{\"" : ",\"";
-    first_ = false;
-    out_ += k;
-    out_ += "\":";
+  explicit Line(std::size_t reserve) { out_.reserve(reserve); }
+  void integer(std::string_view k, long long v) {
+    key(k);
+    fmt::format_to(std::back_inserter(out_), "{}", v);
   }
-  void number(long long v) { fmt::format_to(std::back_inserter(out_), "{}", v); }
-  void real(double v) { out_ += nlohmann::json(v).dump(); }
-  void text(const std::string& v) { out_ += nlohmann::json(v).dump(); }
-  void boolean(bool v) { out_ += v ? "true" : "false"; }
-  void ids(const std::vector<EntityId>& v) {
-    out_ += '[';
-    for (std::size_t i = 0; i < v.size(); ++i) {
+  void real(std::string_view k, double v) {
+    key(k);
+    out_ += nlohmann::json(v).dump();
+  }
+  void text(std::string_view k, const std::string& v) {
+    key(k);
+    out_ += nlohmann::json(v).dump();
+  }
+  void boolean(std::string_view k, bool v) {
+    key(k);
+    out_ += v ? "true" : "false";
+  }
+  void ids(std::string_view k, const std::vector<EntityId>& v) {
+    key(k);
+    ids(v);
+  }
+  /// A map of brigade → ids, its keys as strings in string order.
+  void id_lists(std::string_view k, const std::map<EntityId, std::vector<EntityId>>& m) {
+    key(k);
+    std::vector<std::pair<std::string, const std::vector<EntityId>*>> sorted;
+    sorted.reserve(m.size());
+    for (const auto& [id, list] : m) sorted.emplace_back(std::to_string(id), &list);
+    std::sort(sorted.begin(), sorted.end());
+    out_ += '{';
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
       if (i > 0) out_ += ',';
-      number(v[i]);
+      out_ += '"';
+      out_ += sorted[i].first;
+      out_ += "\":";
+      ids(*sorted[i].second);
     }
-    out_ += ']';
+    out_ += '}';
   }
-  std::string& raw() { return out_; }
   std::string done() {
     out_ += first_ ? "{}" : "}";
     return std::move(out_);
   }
 
  private:
+  void key(std::string_view k) {
+    out_ += first_ ? "{\"" : ",\"";
+    first_ = false;
+    out_ += k;
+    out_ += "\":";
+  }
+  void ids(const std::vector<EntityId>& v) {
+    out_ += '[';
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (i > 0) out_ += ',';
+      fmt::format_to(std::back_inserter(out_), "{}", v[i]);
+    }
+    out_ += ']';
+  }
+
   std::string out_;
   bool first_ = true;
 };
@@ -66,76 +100,28 @@ class Line {
 }  // namespace
 
 std::string DecisionLog::to_json(const DecisionRecord& r) {
-  Line j;
-  j.raw().reserve(256 + 24 * r.targets.size() + 12 * r.believed_fires.size());
-  j.key("action");
-  j.text(r.action);
-  j.key("agent");
-  j.number(r.agent);
-  j.key("believed_fires");
-  j.ids(r.believed_fires);
-  j.key("cycle");
-  j.number(r.cycle);
-  j.key("fires");
-  j.number(r.fires);
-  j.key("mode");
-  j.text(r.mode);
-  if (r.plan_cluster) {
-    j.key("plan_cluster");
-    j.number(*r.plan_cluster);
-  }
-  if (r.plan_fallback) {
-    j.key("plan_fallback");
-    j.boolean(*r.plan_fallback);
-  }
-  j.key("plan_ms");
-  j.real(r.plan_ms);
-  if (r.plan_next != 0) {
-    j.key("plan_next");
-    j.number(r.plan_next);
-  }
-  if (r.position != 0) {
-    j.key("position");
-    j.number(r.position);
-  }
-  j.key("radio_bytes");
-  j.number(r.radio_bytes);
-  if (!r.replan.empty()) {
-    j.key("replan");
-    j.text(r.replan);
-  }
-  j.key("role");
-  j.text(r.role);
-  if (r.route_next != 0) {
-    j.key("route_next");
-    j.number(r.route_next);
-  }
-  j.key("status");
-  j.text(r.status);
-  j.key("target");
-  j.number(r.target);
-  j.key("targets");
-  std::vector<std::pair<std::string, const std::vector<EntityId>*>> targets;
-  targets.reserve(r.targets.size());
-  for (const auto& [fb, list] : r.targets) targets.emplace_back(std::to_string(fb), &list);
-  std::sort(targets.begin(), targets.end());
-  j.raw() += '{';
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    if (i > 0) j.raw() += ',';
-    j.raw() += '"';
-    j.raw() += targets[i].first;
-    j.raw() += "\":";
-    j.ids(*targets[i].second);
-  }
-  j.raw() += '}';
-  j.key("think_ms");
-  j.real(r.think_ms);
-  if (r.water >= 0) {
-    j.key("water");
-    j.number(r.water);
-  }
-  j.key("why");
-  j.text(r.why);
+  Line j(256 + 24 * r.targets.size() + 12 * r.believed_fires.size());
+  j.text("action", r.action);
+  j.integer("agent", r.agent);
+  j.ids("believed_fires", r.believed_fires);
+  j.integer("cycle", r.cycle);
+  j.integer("fires", r.fires);
+  j.text("mode", r.mode);
+  if (r.plan_cluster) j.integer("plan_cluster", *r.plan_cluster);
+  if (r.plan_fallback) j.boolean("plan_fallback", *r.plan_fallback);
+  j.real("plan_ms", r.plan_ms);
+  if (r.plan_next != 0) j.integer("plan_next", r.plan_next);
+  if (r.position != 0) j.integer("position", r.position);
+  j.integer("radio_bytes", r.radio_bytes);
+  if (!r.replan.empty()) j.text("replan", r.replan);
+  j.text("role", r.role);
+  if (r.route_next != 0) j.integer("route_next", r.route_next);
+  j.text("status", r.status);
+  j.integer("target", r.target);
+  j.id_lists("targets", r.targets);
+  j.real("think_ms", r.think_ms);
+  if (r.water >= 0) j.integer("water", r.water);
+  j.text("why", r.why);
   return j.done();
 }
 

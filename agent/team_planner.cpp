@@ -228,7 +228,7 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
       continue;
     }
     double weight = f.confidence;
-    if (settings_.common_knowledge) {
+    if (common) {
       // Steps of 1/8 in confidence (rounded up: a fire seen now and one heard of a cycle later weigh alike)
       // and of 2^(1/8) (9 %) in water need.
       weight = std::ceil(weight * 8.0) / 8.0;

@@ -236,10 +236,7 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
   const Entity* s = table_.find(sender);
   if (s == nullptr || s->urn() != urn::entity::kFireBrigade || sender == self_) return;
   auto& bk = brigade_known_[sender];
-  if (report.time >= bk.heard_at) {
-    bk.heard_position = report.position;
-    bk.heard_at = report.time;
-  }
+  hear_position(bk, report);
   if (report.time >= bk.observed_at) {
     bk.position = report.position;
     bk.water = report.water;
@@ -276,13 +273,15 @@ void WorldModel::note_heard(EntityId b, int fieryness, int time, int temperature
   }
 }
 
+void WorldModel::hear_position(BrigadeKnowledge& k, const TeammateReport& report) {
+  if (report.time < k.heard_at) return;
+  k.heard_position = report.position;
+  k.heard_at = report.time;
+}
+
 void WorldModel::apply_own_report(const TeammateReport& report, int now) {
   if (report.time > now || report.time < 0) return;
-  const auto it = brigade_known_.find(self_);
-  if (it != brigade_known_.end() && report.time >= it->second.heard_at) {
-    it->second.heard_position = report.position;
-    it->second.heard_at = report.time;
-  }
+  if (const auto it = brigade_known_.find(self_); it != brigade_known_.end()) hear_position(it->second, report);
   for (const BuildingSighting& f : report.sightings) note_heard(f.building, f.fieryness, f.seen_at, f.temperature);
 }
 
@@ -293,17 +292,20 @@ double WorldModel::confidence(EntityId building) const {
   return std::pow(0.5, age / settings_.confidence_half_life);
 }
 
+std::optional<KnownFire> WorldModel::own_fire(EntityId b, const BuildingKnowledge& k, double min_confidence) const {
+  if (!k.burning() || k.observed_at < 0) return std::nullopt;
+  const int age = now_ - k.observed_at;
+  if (age > settings_.report_max_age) return std::nullopt;
+  const double c = confidence(b);
+  if (c < min_confidence) return std::nullopt;
+  return KnownFire{b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c, k.temperature,
+                   k.temperature_at >= 0 ? now_ - k.temperature_at : 0};
+}
+
 std::vector<KnownFire> WorldModel::fires(double min_confidence) const {
   std::vector<KnownFire> out;
   for (const EntityId b : buildings_) {
-    const BuildingKnowledge& k = known_.at(b);
-    if (!k.burning() || k.observed_at < 0) continue;
-    const int age = now_ - k.observed_at;
-    if (age > settings_.report_max_age) continue;
-    const double c = confidence(b);
-    if (c < min_confidence) continue;
-    out.push_back({b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c, k.temperature,
-                   k.temperature_at >= 0 ? now_ - k.temperature_at : 0});
+    if (auto f = own_fire(b, known_.at(b), min_confidence)) out.push_back(*f);
   }
   return out;
 }
@@ -313,12 +315,7 @@ std::vector<KnownFire> WorldModel::common_fires(double min_confidence) const {
   for (const EntityId b : buildings_) {
     const BuildingKnowledge& k = known_.at(b);
     if (k.heard_at < 0) {  // never heard of: as this agent knows it
-      if (!k.burning() || k.observed_at < 0) continue;
-      const int age = now_ - k.observed_at;
-      const double c = confidence(b);
-      if (age > settings_.report_max_age || c < min_confidence) continue;
-      out.push_back({b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c, k.temperature,
-                     k.temperature_at >= 0 ? now_ - k.temperature_at : 0});
+      if (auto f = own_fire(b, k, min_confidence)) out.push_back(*f);
       continue;
     }
     if (!k.heard_burning()) continue;

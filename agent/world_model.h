@@ -165,6 +165,10 @@ class WorldModel {
   void observe(EntityId b, int fieryness, int time, bool own, int temperature = -1);
   /// Folds a heard observation into the building's common view (newer than the heard one only).
   void note_heard(EntityId b, int fieryness, int time, int temperature);
+  /// Folds a heard report's position into a brigade's common view (newer or as new only).
+  static void hear_position(BrigadeKnowledge& k, const TeammateReport& report);
+  /// Building `b` as a fire from this agent's own knowledge `k`, if it is one (burning, recent, confident).
+  std::optional<KnownFire> own_fire(EntityId b, const BuildingKnowledge& k, double min_confidence) const;
   void observe_brigade(EntityId fb, const Entity& e, int time);
   void update_cover(EntityId road);
 
