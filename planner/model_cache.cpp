@@ -28,8 +28,9 @@ std::size_t bytes_of(const CachedAgentModel& m) {
 }  // namespace
 
 ModelContext::ModelContext(const NodeGraph& graph, std::span<const double> reward,
-                           const LocalModelOptions& options, double gamma, double tau, bool occupancy)
-    : occupancy_(occupancy) {
+                           const LocalModelOptions& options, double gamma, double tau, bool occupancy,
+                           bool values)
+    : occupancy_(occupancy && values), values_(values) {
   // The shape's key: the graph's contraction, the options and the task nodes. The model's key: the same
   // words but the task nodes, then gamma, tau, the occupancy and every non-zero reward with its bit pattern.
   auto shape = std::make_shared<std::vector<std::uint64_t>>(std::initializer_list<std::uint64_t>{
@@ -40,9 +41,9 @@ ModelContext::ModelContext(const NodeGraph& graph, std::span<const double> rewar
     shape->push_back(word(v));
   }
   key_ = *shape;
-  key_.push_back(bits(gamma));
-  key_.push_back(bits(occupancy ? tau : 0.0));
-  key_.push_back(word(occupancy ? 1 : 0));
+  key_.push_back(bits(values ? gamma : 0.0));
+  key_.push_back(bits(occupancy_ ? tau : 0.0));
+  key_.push_back(word((occupancy_ ? 1 : 0) | (values ? 2 : 0)));
   for (std::size_t i = 0; i < reward.size(); ++i) {
     if (reward[i] != 0.0) {
       key_.push_back(i);
@@ -92,7 +93,7 @@ std::shared_ptr<const CachedAgentModel> ModelCache::get(const std::shared_ptr<co
   } else {
     built->model = build_local_model(graph, start_node, reward, options, scratch);
   }
-  built->values = solve_static_tasks(built->model, gamma, nullptr);
+  if (context->values()) built->values = solve_static_tasks(built->model, gamma, nullptr);
   if (context->occupancy()) {
     built->occupancy = boltzmann_occupancy(built->model, built->values, gamma, tau);
   }

@@ -39,7 +39,7 @@ namespace rcrs::planner {
 /// What the cache holds for one agent: its model, values without presence mass and occupancy.
 struct CachedAgentModel {
   LocalModel model;           ///< build_local_model's result.
-  StaticTaskValues values;    ///< solve_static_tasks without presence factor.
+  StaticTaskValues values;    ///< solve_static_tasks without presence factor (empty when not asked for).
   Eigen::MatrixXd occupancy;  ///< boltzmann_occupancy (empty when not asked for).
 };
 
@@ -47,15 +47,18 @@ struct CachedAgentModel {
 class ModelContext {
  public:
   /// The graph's contraction, the non-zero rewards (node and bit pattern), the options, gamma and tau and
-  /// whether the occupancy is wanted.
+  /// whether the occupancy is wanted; `values` false: the entry is the model alone (no value iteration, no
+  /// occupancy: a planner that ranks tasks by their distance only).
   ModelContext(const NodeGraph& graph, std::span<const double> reward, const LocalModelOptions& options,
-               double gamma, double tau, bool occupancy);
+               double gamma, double tau, bool occupancy, bool values = true);
   /// True when both describe the same inputs.
   bool operator==(const ModelContext& other) const { return hash_ == other.hash_ && key_ == other.key_; }
   /// The key's hash.
   std::uint64_t hash() const { return hash_; }
   /// True when the occupancy is part of the entry.
   bool occupancy() const { return occupancy_; }
+  /// True when the values are part of the entry.
+  bool values() const { return values_; }
   /// The key of the shape: the inputs but the reward values, gamma, tau and the occupancy (the task nodes
   /// instead of the rewards), shared by the contexts made from it.
   const std::shared_ptr<const std::vector<std::uint64_t>>& shape_key() const { return shape_key_; }
@@ -66,6 +69,7 @@ class ModelContext {
   std::vector<std::uint64_t> key_;
   std::uint64_t hash_ = 0;
   bool occupancy_ = false;
+  bool values_ = true;
   std::shared_ptr<const std::vector<std::uint64_t>> shape_key_;
   std::uint64_t shape_hash_ = 0;
 };
@@ -98,7 +102,7 @@ class ModelCache {
   explicit ModelCache(std::size_t max_bytes = 8u << 20, bool shapes = true);
   /// The entry for an agent at `start_node` in `context`: on a miss the model is the kept shape with these
   /// rewards, or else built by build_local_model (and its shape kept); then solve_static_tasks (and
-  /// boltzmann_occupancy when the context asks for it).
+  /// boltzmann_occupancy) when the context asks for them.
   std::shared_ptr<const CachedAgentModel> get(const std::shared_ptr<const ModelContext>& context,
                                               const NodeGraph& graph, int start_node,
                                               std::span<const double> reward, const LocalModelOptions& options,

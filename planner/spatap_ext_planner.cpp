@@ -30,6 +30,8 @@ struct SpatapExtPlanner::Config {
   int cluster_k = 0;
   double spray_range_mm = 0;
   double score_discount = 0.5;
+  bool cluster_values = false;
+  bool by_score = false;  // this level ranks by score, no presence mass (the cluster level, cluster_values off)
 };
 
 struct SpatapExtPlanner::TargetSlots {
@@ -170,7 +172,7 @@ constexpr double kScoreUnits = 4294967296.0;
 }  // namespace
 
 std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, double>>>& lists,
-                                const std::vector<int>& capacity, std::vector<int>& load) {
+                                const std::vector<int>& capacity, std::vector<int>& load, bool spares_open) {
   const int n = static_cast<int>(lists.size());
   std::vector<int> task_ids;  // local task index -> task id
   std::vector<int> local(capacity.size(), -1);
@@ -220,7 +222,7 @@ std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, dou
   }
   for (int i = 0; i < n; ++i) {
     auto& x = assigned[static_cast<std::size_t>(i)];
-    if (x == -1 && !lists[static_cast<std::size_t>(i)].empty()) {
+    if (x == -1 && !spares_open && !lists[static_cast<std::size_t>(i)].empty()) {
       x = lists[static_cast<std::size_t>(i)].front().first;  // spare: join the first choice
     }
     if (x != -1) {
@@ -263,6 +265,12 @@ SpatapExtPlanner::SpatapExtPlanner(std::shared_ptr<const World> world)
                    "fire.extinguish.max-distance is 50 m)");
   p.declare_double("score_discount", 0.5, 0.0, 1.0,
                    "coordination score of a task = reward x score_discount^moves to it");
+  p.declare_bool("cluster_values", false,
+                 "step 2: every agent's clusters are ranked on its values with presence mass, in priority order "
+                 "(the paper's order; on); off (with optimal_assignment): the matching takes them by "
+                 "coordination score, which is all it uses of them but for the order of equal scores, and only "
+                 "the agents it leaves spare rank on their values with presence mass to choose the cluster they "
+                 "join: the same plans for less work (ours: off)");
 }
 
 SpatapExtPlanner::Config SpatapExtPlanner::read_config() const {
@@ -286,6 +294,7 @@ SpatapExtPlanner::Config SpatapExtPlanner::read_config() const {
   c.cluster_share = p.get_bool("cluster_share");
   c.target_share = p.get_bool("target_share");
   c.cluster_k = static_cast<int>(p.get_int("cluster_k"));
+  c.cluster_values = p.get_bool("cluster_values");
   c.spray_range_mm = p.get_double("spray_range") * 1000.0;
   return c;
 }
@@ -352,7 +361,8 @@ bool SpatapExtPlanner::build_models(const State& state, const std::vector<int>& 
 }
 
 bool SpatapExtPlanner::apply_presence_mass(const Config& c, const Deadline& deadline,
-                                           std::vector<AgentModel>& models, ModelSize& size) {
+                                           std::vector<AgentModel>& models, ModelSize& size,
+                                           const std::vector<char>* only) {
   int max_h = 0;
   for (const AgentModel& a : models) {
     max_h = std::max(max_h, a.model().horizon);
@@ -364,7 +374,9 @@ bool SpatapExtPlanner::apply_presence_mass(const Config& c, const Deadline& dead
     }
     field_.add(a.model(), a.base->occupancy);  // the cache built the occupancy with the model
   }
-  for (AgentModel& a : models) {
+  for (std::size_t j = 0; j < models.size(); ++j) {
+    if (only != nullptr && (*only)[j] == 0) continue;
+    AgentModel& a = models[j];
     if (deadline.is_expired()) {
       return false;
     }
@@ -384,6 +396,21 @@ void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) const {
     return c.spray_range_mm > 0 && at < world().size() && node < world().size() && world().is_building(node) &&
            world().centroid_distance_mm(at, node) <= c.spray_range_mm;
   };
+  if (c.by_score) {
+    // By coordination score alone (highest first, ties to the lower node): the value function is not walked.
+    const std::vector<int> hops = hop_distances(m);
+    a.ranked.clear();
+    for (int t : m.tasks) {
+      int h = hops[static_cast<std::size_t>(t)];
+      if (h < 0) continue;
+      if (in_range(m.node[static_cast<std::size_t>(t)])) h = 0;
+      a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.score_discount, h));
+    }
+    std::sort(a.ranked.begin(), a.ranked.end(), [](const auto& x, const auto& y) {
+      return x.second > y.second || (x.second == y.second && x.first < y.first);
+    });
+    return;
+  }
   a.w = m.horizon > 0 ? move_values(m, a.values(), m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
                       : m.reward;
   const std::vector<int> hops = hop_distances(m);
@@ -419,7 +446,7 @@ bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& a
   if (!build_models(state, agents, reward, c, deadline, out, size)) {
     return false;
   }
-  if (c.presence_mass && agents.size() > 1 && !apply_presence_mass(c, deadline, out, size)) {
+  if (!c.by_score && c.presence_mass && agents.size() > 1 && !apply_presence_mass(c, deadline, out, size)) {
     return false;
   }
   for (AgentModel& a : out) {
@@ -434,38 +461,67 @@ bool SpatapExtPlanner::assign_clusters(const State& state, const std::vector<std
   const int n = state.agent_count();
   const int base = world().size();
   std::vector<AgentModel> level1;
-  std::vector<int> capacity;
-  {
-    const ContractedGraph contracted(graph_, clusters);
-    std::vector<double> reward(static_cast<std::size_t>(graph_.node_count()), 0.0);
-    capacity.assign(static_cast<std::size_t>(graph_.node_count()), 0);
-    for (std::size_t ci = 0; ci < clusters.size(); ++ci) {
-      const auto node = static_cast<std::size_t>(base) + ci;
-      for (int b : clusters[ci]) {
-        reward[node] += task_reward(world(), state, b);
-        capacity[node] += target_capacity(state, b, c.multi, c.water);
-      }
-    }
-    std::vector<int> all(static_cast<std::size_t>(n));
-    std::iota(all.begin(), all.end(), 0);
-    Config c1 = c;
-    c1.local.total_tasks = static_cast<int>(clusters.size());
-    if (!solve_level(state, all, reward, c1, deadline, level1, plan.model_size)) {
-      return false;
+  const ContractedGraph contracted(graph_, clusters);
+  std::vector<double> reward(static_cast<std::size_t>(graph_.node_count()), 0.0);
+  std::vector<int> capacity(static_cast<std::size_t>(graph_.node_count()), 0);
+  for (std::size_t ci = 0; ci < clusters.size(); ++ci) {
+    const auto node = static_cast<std::size_t>(base) + ci;
+    for (int b : clusters[ci]) {
+      reward[node] += task_reward(world(), state, b);
+      capacity[node] += target_capacity(state, b, c.multi, c.water);
     }
   }
-  RankedLists lists;
-  for (const AgentModel& a : level1) {
-    lists.push_back(a.ranked);
+  std::vector<int> all(static_cast<std::size_t>(n));
+  std::iota(all.begin(), all.end(), 0);
+  Config c1 = c;
+  c1.local.total_tasks = static_cast<int>(clusters.size());
+  c1.by_score = !c.cluster_values && c.optimal_assignment;
+  if (!solve_level(state, all, reward, c1, deadline, level1, plan.model_size)) {
+    return false;
+  }
+  // One agent earns one slot's share of a cluster's reward, not all of it.
+  const auto shared = [&](std::vector<std::pair<int, double>> list) {
     if (c.cluster_share) {
-      // One agent earns one slot's share of a cluster's reward, not all of it.
-      for (auto& [node, score] : lists.back()) {
+      for (auto& [node, score] : list) {
         score /= std::max(1, capacity[static_cast<std::size_t>(node)]);
       }
     }
+    return list;
+  };
+  RankedLists lists;
+  for (const AgentModel& a : level1) {
+    lists.push_back(shared(a.ranked));
+    if (c1.by_score) {
+      std::sort(lists.back().begin(), lists.back().end(), [](const auto& x, const auto& y) {
+        return x.second > y.second || (x.second == y.second && x.first < y.first);
+      });
+    }
   }
   std::vector<int> load(capacity.size(), 0);
-  const std::vector<int> assigned = match(lists, capacity, load, c.optimal_assignment);
+  std::vector<int> assigned = c1.by_score ? assign_targets(lists, capacity, load, /*spares_open=*/true)
+                                          : match(lists, capacity, load, c.optimal_assignment);
+  if (c1.by_score) {
+    // The agents the matching left spare join a cluster by their values with the others' presence mass,
+    // ranked in priority order, as every agent does with cluster_values.
+    std::vector<char> spare(assigned.size(), 0);
+    bool any = false;
+    for (std::size_t i = 0; i < assigned.size(); ++i) {
+      spare[i] = assigned[i] == -1 && !level1[i].ranked.empty() ? 1 : 0;
+      any = any || spare[i] != 0;
+    }
+    if (any) {
+      Config cv = c1;
+      cv.by_score = false;
+      if (c.presence_mass && n > 1 && !apply_presence_mass(cv, deadline, level1, plan.model_size, &spare)) {
+        return false;
+      }
+      for (std::size_t i = 0; i < assigned.size(); ++i) {
+        if (spare[i] == 0) continue;
+        rank_tasks(cv, level1[i]);
+        if (!level1[i].ranked.empty()) assigned[i] = level1[i].ranked.front().first;
+      }
+    }
+  }
   for (std::size_t i = 0; i < assigned.size(); ++i) {
     cluster_of_agent[i] = assigned[i] >= base ? assigned[i] - base : -1;
     plan.agents[i].cluster = cluster_of_agent[i];

@@ -61,10 +61,12 @@ class SpatapExtPlanner final : public Planner {
   bool build_models(const State& state, const std::vector<int>& agents, const std::vector<double>& reward,
                     const Config& config, const Deadline& deadline, std::vector<AgentModel>& out,
                     ModelSize& size);
-  /// Step 4: the others' presence mass discounts every agent's values.
+  /// Step 4: the others' presence mass discounts every agent's values (with `only`, the values of the
+  /// agents it marks; the field is every agent's).
   bool apply_presence_mass(const Config& config, const Deadline& deadline, std::vector<AgentModel>& models,
-                           ModelSize& size);
-  /// Step 5: the agent's tasks in priority order (or by value) with their coordination scores.
+                           ModelSize& size, const std::vector<char>* only = nullptr);
+  /// Step 5: the agent's tasks in priority order (or by value) with their coordination scores; at a level
+  /// ranked by score (cluster_values off, the cluster level), by score.
   void rank_tasks(const Config& config, AgentModel& model) const;
   /// The target list and first move of an agent matched to `target`.
   static void act_on_target(const AgentModel& model, int target, const Config& config, AgentPlan& out);
@@ -85,8 +87,10 @@ std::vector<int> coordinate_targets(const std::vector<std::vector<std::pair<int,
 
 /// Matches agents to tasks with the largest total score among the matchings that place the most agents
 /// (min-cost flow over agent -> listed task arcs, task capacity minus `load`); agents left over join their
-/// first choice. Same inputs and outputs as coordinate_targets.
+/// first choice (with `spares_open`, they are left -1 and `load` counts only the placed ones). Same inputs and
+/// outputs as coordinate_targets.
 std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, double>>>& lists,
-                                const std::vector<int>& capacity, std::vector<int>& load);
+                                const std::vector<int>& capacity, std::vector<int>& load,
+                                bool spares_open = false);
 
 }  // namespace rcrs::planner

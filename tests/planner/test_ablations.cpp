@@ -58,6 +58,37 @@ TEST_P(Ablation, EachSwitchChangesTheModel) {
   EXPECT_EQ(values.size.sweeps, no_clustering.size.sweeps);
 }
 
+// cluster_values off: the cluster level's matching takes the agents' clusters by score, and only the agents it
+// leaves spare are ranked on their values with presence mass. The matching uses nothing of the values but the
+// order of equal scores, and the spares rank as before, so the plan is the same while fewer models are
+// discounted by presence mass and walked. 8 agents on 10 fires in a 37-building grid, and 20 agents on
+// 6 fires (more agents than the fires' slots: spares at the cluster level).
+TEST_P(Ablation, ClusterValuesOffPlansTheSameWithLessWork) {
+  const std::uint64_t seed = GetParam();
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  GridWorldSpec spec;
+  spec.buildings = 37;
+  spec.seed = seed;
+  auto w = std::make_shared<const World>(make_grid_world(spec));
+  for (const auto& [agents, fires] : {std::pair{8, 10}, std::pair{20, 6}}) {
+    SCOPED_TRACE(std::to_string(agents) + " agents, " + std::to_string(fires) + " fires");
+    const State s = make_random_state(*w, agents, fires, seed);
+    const Sizes with = solve(w, s, {{"cluster_values", "true"}});
+    const Sizes without = solve(w, s, {{"cluster_values", "false"}});
+    ASSERT_EQ(with.plan.agents.size(), without.plan.agents.size());
+    for (std::size_t i = 0; i < with.plan.agents.size(); ++i) {
+      SCOPED_TRACE("agent " + std::to_string(i));
+      EXPECT_EQ(with.plan.agents[i].cluster, without.plan.agents[i].cluster);
+      EXPECT_EQ(with.plan.agents[i].targets, without.plan.agents[i].targets);
+      EXPECT_EQ(with.plan.agents[i].next_vertex, without.plan.agents[i].next_vertex);
+    }
+    // The same models, fewer of them swept again with presence mass (every agent but the spares).
+    EXPECT_EQ(with.size.models, without.size.models);
+    EXPECT_EQ(with.size.states, without.size.states);
+    EXPECT_LT(without.size.sweeps, with.size.sweeps);
+  }
+}
+
 // The state-space experiment's claim, on a 600-building grid with 2 agents and 3 fires: SPATAP-Ext (clusters,
 // pruning, dynamic horizon) solves far smaller models than SPATAP (whole graph within its fixed horizon).
 TEST_P(Ablation, SpatapExtModelsAreMuchSmallerThanSpatap) {

@@ -187,6 +187,13 @@ TEST(Coordination, OptimalAssignmentMaximisesTheTotalScore) {
   EXPECT_EQ(load, (std::vector<int>{3, 1}));
   load = {0, 0};
   EXPECT_EQ(assign_targets({{}, {{1, 0.5}}}, capacity, load), (std::vector<int>{-1, 1}));
+  // With the spares left open, the agent left over stays -1 and the load counts only the placed one.
+  load = {1, 1};
+  EXPECT_EQ(assign_targets(lists, capacity, load, /*spares_open=*/true), (std::vector<int>{-1, -1}));
+  EXPECT_EQ(load, (std::vector<int>{1, 1}));
+  load = {0, 1};
+  EXPECT_EQ(assign_targets(lists, capacity, load, /*spares_open=*/true), (std::vector<int>{0, -1}));
+  EXPECT_EQ(load, (std::vector<int>{1, 1}));
 }
 
 // The instance that hung the team on Sakae (48 brigades, no station, cycle 11): two clusters of capacity 30
