@@ -31,7 +31,6 @@ struct SpatapExtPlanner::Config {
   double spray_range_mm = 0;
   double score_discount = 0.5;
   bool cluster_values = false;
-  bool by_score = false;  // this level ranks by score, no presence mass (the cluster level, cluster_values off)
 };
 
 struct SpatapExtPlanner::TargetSlots {
@@ -396,21 +395,6 @@ void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) const {
     return c.spray_range_mm > 0 && at < world().size() && node < world().size() && world().is_building(node) &&
            world().centroid_distance_mm(at, node) <= c.spray_range_mm;
   };
-  if (c.by_score) {
-    // By coordination score alone (highest first, ties to the lower node): the value function is not walked.
-    const std::vector<int> hops = hop_distances(m);
-    a.ranked.clear();
-    for (int t : m.tasks) {
-      int h = hops[static_cast<std::size_t>(t)];
-      if (h < 0) continue;
-      if (in_range(m.node[static_cast<std::size_t>(t)])) h = 0;
-      a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.score_discount, h));
-    }
-    std::sort(a.ranked.begin(), a.ranked.end(), [](const auto& x, const auto& y) {
-      return x.second > y.second || (x.second == y.second && x.first < y.first);
-    });
-    return;
-  }
   a.w = m.horizon > 0 ? move_values(m, a.values(), m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
                       : m.reward;
   const std::vector<int> hops = hop_distances(m);
@@ -440,13 +424,32 @@ void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) const {
   }
 }
 
+std::vector<std::pair<int, double>> SpatapExtPlanner::ranked_by_score(const LocalModel& m,
+                                                                      std::span<const double> reward,
+                                                                      const Config& c) const {
+  const int at = m.node[static_cast<std::size_t>(m.start)];
+  const std::vector<int> hops = hop_distances(m);
+  std::vector<std::pair<int, double>> ranked;
+  for (int t : m.tasks) {
+    int h = hops[static_cast<std::size_t>(t)];
+    if (h < 0) continue;
+    const int node = m.node[static_cast<std::size_t>(t)];
+    if (c.spray_range_mm > 0 && at < world().size() && node < world().size() && world().is_building(node) &&
+        world().centroid_distance_mm(at, node) <= c.spray_range_mm) {
+      h = 0;  // sprayed from where it stands
+    }
+    ranked.emplace_back(node, reward[static_cast<std::size_t>(node)] * std::pow(c.score_discount, h));
+  }
+  return ranked;
+}
+
 bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& agents,
                                    const std::vector<double>& reward, const Config& c,
                                    const Deadline& deadline, std::vector<AgentModel>& out, ModelSize& size) {
   if (!build_models(state, agents, reward, c, deadline, out, size)) {
     return false;
   }
-  if (!c.by_score && c.presence_mass && agents.size() > 1 && !apply_presence_mass(c, deadline, out, size)) {
+  if (c.presence_mass && agents.size() > 1 && !apply_presence_mass(c, deadline, out, size)) {
     return false;
   }
   for (AgentModel& a : out) {
@@ -475,10 +478,6 @@ bool SpatapExtPlanner::assign_clusters(const State& state, const std::vector<std
   std::iota(all.begin(), all.end(), 0);
   Config c1 = c;
   c1.local.total_tasks = static_cast<int>(clusters.size());
-  c1.by_score = !c.cluster_values && c.optimal_assignment;
-  if (!solve_level(state, all, reward, c1, deadline, level1, plan.model_size)) {
-    return false;
-  }
   // One agent earns one slot's share of a cluster's reward, not all of it.
   const auto shared = [&](std::vector<std::pair<int, double>> list) {
     if (c.cluster_share) {
@@ -488,36 +487,59 @@ bool SpatapExtPlanner::assign_clusters(const State& state, const std::vector<std
     }
     return list;
   };
-  RankedLists lists;
-  for (const AgentModel& a : level1) {
-    lists.push_back(shared(a.ranked));
-    if (c1.by_score) {
+  std::vector<int> load(capacity.size(), 0);
+  std::vector<int> assigned;
+  if (c.cluster_values || !c.optimal_assignment) {
+    if (!solve_level(state, all, reward, c1, deadline, level1, plan.model_size)) {
+      return false;
+    }
+    RankedLists lists;
+    for (const AgentModel& a : level1) {
+      lists.push_back(shared(a.ranked));
+    }
+    assigned = match(lists, capacity, load, c.optimal_assignment);
+  } else {
+    // By coordination score: the model's shape and the level's rewards are all the matching needs.
+    // (The models are kept unsolved: no values, no occupancy.)
+    const auto context =
+        std::make_shared<const ModelContext>(graph_, reward, c1.local, c1.gamma, c1.tau, false, /*values=*/false);
+    ModelCache& cache = model_cache();
+    RankedLists lists;
+    for (int i = 0; i < n; ++i) {
+      if (deadline.is_expired()) {
+        return false;
+      }
+      const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(i)]);
+      const auto shape = cache.get(context, graph_, start, reward, c1.local, c1.gamma, c1.tau, scratch_);
+      lists.push_back(shared(ranked_by_score(shape->model, reward, c1)));
       std::sort(lists.back().begin(), lists.back().end(), [](const auto& x, const auto& y) {
         return x.second > y.second || (x.second == y.second && x.first < y.first);
       });
+      plan.model_size.states += shape->model.size();
+      ++plan.model_size.models;
     }
-  }
-  std::vector<int> load(capacity.size(), 0);
-  std::vector<int> assigned = c1.by_score ? assign_targets(lists, capacity, load, /*spares_open=*/true)
-                                          : match(lists, capacity, load, c.optimal_assignment);
-  if (c1.by_score) {
+    assigned = assign_targets(lists, capacity, load, /*spares_open=*/true);
     // The agents the matching left spare join a cluster by their values with the others' presence mass,
-    // ranked in priority order, as every agent does with cluster_values.
+    // ranked in priority order, as every agent does with cluster_values: every agent's model is solved for
+    // the presence field.
     std::vector<char> spare(assigned.size(), 0);
     bool any = false;
     for (std::size_t i = 0; i < assigned.size(); ++i) {
-      spare[i] = assigned[i] == -1 && !level1[i].ranked.empty() ? 1 : 0;
+      spare[i] = assigned[i] == -1 && !lists[i].empty() ? 1 : 0;
       any = any || spare[i] != 0;
     }
     if (any) {
-      Config cv = c1;
-      cv.by_score = false;
-      if (c.presence_mass && n > 1 && !apply_presence_mass(cv, deadline, level1, plan.model_size, &spare)) {
+      ModelSize again;
+      if (!build_models(state, all, reward, c1, deadline, level1, again)) {
+        return false;
+      }
+      plan.model_size.sweeps += again.sweeps;
+      if (c.presence_mass && n > 1 && !apply_presence_mass(c1, deadline, level1, plan.model_size, &spare)) {
         return false;
       }
       for (std::size_t i = 0; i < assigned.size(); ++i) {
         if (spare[i] == 0) continue;
-        rank_tasks(cv, level1[i]);
+        rank_tasks(c1, level1[i]);
         if (!level1[i].ranked.empty()) assigned[i] = level1[i].ranked.front().first;
       }
     }

@@ -23,6 +23,7 @@
 /// Model size = all local models' states and sweeps (both levels).
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "planner/planner.h"
@@ -65,9 +66,12 @@ class SpatapExtPlanner final : public Planner {
   /// agents it marks; the field is every agent's).
   bool apply_presence_mass(const Config& config, const Deadline& deadline, std::vector<AgentModel>& models,
                            ModelSize& size, const std::vector<char>* only = nullptr);
-  /// Step 5: the agent's tasks in priority order (or by value) with their coordination scores; at a level
-  /// ranked by score (cluster_values off, the cluster level), by score.
+  /// Step 5: the agent's tasks in priority order (or by value) with their coordination scores.
   void rank_tasks(const Config& config, AgentModel& model) const;
+  /// The tasks of a model's shape with their coordination scores from `reward` (per node), unordered: what
+  /// the optimal assignment needs of them (the cluster level with cluster_values off).
+  std::vector<std::pair<int, double>> ranked_by_score(const LocalModel& shape, std::span<const double> reward,
+                                                      const Config& config) const;
   /// The target list and first move of an agent matched to `target`.
   static void act_on_target(const AgentModel& model, int target, const Config& config, AgentPlan& out);
   /// An agent whose cluster lies beyond its horizon heads for the cluster's nearest member.

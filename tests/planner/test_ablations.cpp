@@ -49,8 +49,9 @@ TEST_P(Ablation, EachSwitchChangesTheModel) {
   const Sizes no_pm = solve(w, s, {{"presence_mass", "false"}, {"clustering", "false"}});
   EXPECT_EQ(no_pm.size.sweeps * 2, no_clustering.size.sweeps);
   // Dynamic horizon off: every model gets the fixed horizon (pruning may only lengthen it).
-  const Sizes fixed =
-      solve(w, s, {{"dynamic_horizon", "false"}, {"presence_mass", "false"}, {"horizon", "12"}});
+  // (cluster_values on: the cluster level's models are solved too, not only ranked by score.)
+  const Sizes fixed = solve(
+      w, s, {{"dynamic_horizon", "false"}, {"presence_mass", "false"}, {"horizon", "12"}, {"cluster_values", "true"}});
   EXPECT_GE(fixed.size.sweeps, fixed.size.models * 12);
   // Priority order off: over one level the same models are solved; only the acting differs.
   const Sizes values = solve(w, s, {{"priority_order", "false"}, {"clustering", "false"}});
