@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
-#include <unordered_set>
 
 #include "rcrs_protocol/urn.h"
 
@@ -64,27 +62,36 @@ std::vector<EntityId> AreaRouter::neighbours(EntityId id) const {
   return out;
 }
 
-std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<bool(EntityId)>& goal,
-                                            const AreaPenalty& penalty) const {
+template <typename Goal>
+std::optional<AreaPath> AreaRouter::search(EntityId from, Goal&& goal, const AreaPenalty& penalty) const {
   const int from_node = node_of(from);
   if (from_node < 0) return std::nullopt;
   const auto start = static_cast<std::uint32_t>(from_node);
   const std::size_t n = areas_->size();
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> prev(n, std::numeric_limits<std::uint32_t>::max());
+  constexpr auto kNone = std::numeric_limits<std::uint32_t>::max();
+  // The search's arrays are the thread's, kept between calls (a brigade routes every cycle).
   using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  thread_local std::vector<double> dist;
+  thread_local std::vector<std::uint32_t> prev;
+  thread_local std::vector<Item> open;  // a binary heap, smallest first
+  dist.assign(n, std::numeric_limits<double>::infinity());
+  prev.assign(n, kNone);
+  open.clear();
+  const auto push = [&](double d, std::uint32_t v) {
+    open.emplace_back(d, v);
+    std::push_heap(open.begin(), open.end(), std::greater<>{});
+  };
   dist[start] = 0;
-  open.push({0, start});
+  push(0, start);
   while (!open.empty()) {
-    const auto [d, u] = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<>{});
+    const auto [d, u] = open.back();
+    open.pop_back();
     if (d > dist[u]) continue;
-    if (goal(areas_->id_of(u))) {
+    if (goal(u)) {
       AreaPath p;
       p.cost = d;
-      for (std::uint32_t v = u; v != std::numeric_limits<std::uint32_t>::max(); v = prev[v])
-        p.areas.push_back(areas_->id_of(v));
+      for (std::uint32_t v = u; v != kNone; v = prev[v]) p.areas.push_back(areas_->id_of(v));
       std::reverse(p.areas.begin(), p.areas.end());
       return p;
     }
@@ -95,31 +102,41 @@ std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<b
       if (nd < dist[a.to]) {
         dist[a.to] = nd;
         prev[a.to] = u;
-        open.push({nd, a.to});
+        push(nd, a.to);
       }
     }
   }
   return std::nullopt;
 }
 
+std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<bool(EntityId)>& goal,
+                                            const AreaPenalty& penalty) const {
+  return search(from, [&](std::uint32_t u) { return goal(areas_->id_of(u)); }, penalty);
+}
+
 std::optional<AreaPath> AreaRouter::path_to_range(EntityId from, std::int64_t x, std::int64_t y,
                                                   double range_mm, const AreaPenalty& penalty) const {
+  // Every area a search reaches is routable (placed), so the goals read its centroid directly.
   const double r2 = range_mm * range_mm;
-  auto in_range = [&](EntityId id, bool roads_only) {
-    const int i = node_of(id);
-    if (i < 0 || (roads_only && !road_[static_cast<std::size_t>(i)])) return false;
-    const double dx = static_cast<double>(x_[static_cast<std::size_t>(i)] - x);
-    const double dy = static_cast<double>(y_[static_cast<std::size_t>(i)] - y);
+  auto in_range = [&](std::uint32_t i, bool roads_only) {
+    if (roads_only && !road_[i]) return false;
+    const double dx = static_cast<double>(x_[i] - x);
+    const double dy = static_cast<double>(y_[i] - y);
     return dx * dx + dy * dy <= r2;
   };
-  if (auto p = path_to(from, [&](EntityId id) { return in_range(id, true); }, penalty)) return p;
-  return path_to(from, [&](EntityId id) { return in_range(id, false); }, penalty);
+  if (auto p = search(from, [&](std::uint32_t i) { return in_range(i, true); }, penalty)) return p;
+  return search(from, [&](std::uint32_t i) { return in_range(i, false); }, penalty);
 }
 
 std::optional<AreaPath> AreaRouter::path_to_any(EntityId from, const std::vector<EntityId>& targets,
                                                 const AreaPenalty& penalty) const {
-  const std::unordered_set<EntityId> set(targets.begin(), targets.end());
-  return path_to(from, [&](EntityId id) { return set.count(id) != 0; }, penalty);
+  std::vector<std::uint32_t> nodes;
+  for (const EntityId t : targets) {
+    if (const int j = node_of(t); j >= 0) nodes.push_back(static_cast<std::uint32_t>(j));
+  }
+  std::sort(nodes.begin(), nodes.end());
+  return search(from, [&](std::uint32_t u) { return std::binary_search(nodes.begin(), nodes.end(), u); },
+                penalty);
 }
 
 }  // namespace rcrs::agent

@@ -62,6 +62,9 @@ class AreaRouter {
     double cost;
   };
   int node_of(EntityId id) const;  // dense index of a routable area, or -1
+  /// Dijkstra from `from` to the first area whose dense index satisfies `goal`.
+  template <typename Goal>
+  std::optional<AreaPath> search(EntityId from, Goal&& goal, const AreaPenalty& penalty) const;
 
   std::shared_ptr<const map::IdIndex> areas_;
   std::vector<std::int64_t> x_, y_;

@@ -100,7 +100,9 @@ std::shared_ptr<const CachedAgentModel> ModelCache::get(const std::shared_ptr<co
   const std::lock_guard lock(mutex_);
   if (const Entry* e = entries_.find(key, same)) return e->value;  // another thread stored it meanwhile
   if (!shape && shapes_on_ && find_shape(*context, start_node) == nullptr) keep_shape(*context, start_node, built->model);
-  entries_.put(key, Entry{context, start_node, built}, bytes_of(*built));
+  // An entry keeps its context alive: its key counts in full for every entry (the entries of one level share
+  // it, so the estimate errs on the large side, as for shapes).
+  entries_.put(key, Entry{context, start_node, built}, bytes_of(*built) + context->bytes());
   if (entries_.bytes() + shapes_.bytes() > max_bytes_) {
     evict();
   }

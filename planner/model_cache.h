@@ -64,6 +64,10 @@ class ModelContext {
   const std::shared_ptr<const std::vector<std::uint64_t>>& shape_key() const { return shape_key_; }
   /// The shape key's hash.
   std::uint64_t shape_hash() const { return shape_hash_; }
+  /// Estimated bytes of the key material (both keys).
+  std::size_t bytes() const {
+    return sizeof(ModelContext) + (key_.size() + shape_key_->size()) * sizeof(std::uint64_t);
+  }
 
  private:
   std::vector<std::uint64_t> key_;

@@ -147,13 +147,23 @@ void mark_shortest_paths(const LocalModel& m, const std::vector<double>& dist, i
 LocalModel compact(const LocalModel& m, const std::vector<std::uint8_t>& keep) {
   std::vector<int> new_index(static_cast<std::size_t>(m.size()), -1);
   LocalModel out;
+  out.node.reserve(static_cast<std::size_t>(std::count(keep.begin(), keep.end(), std::uint8_t{1})));
   for (int i = 0; i < m.size(); ++i) {
     if (keep[static_cast<std::size_t>(i)]) {
       new_index[static_cast<std::size_t>(i)] = static_cast<int>(out.node.size());
       out.node.push_back(m.node[static_cast<std::size_t>(i)]);
     }
   }
-  out.adj.reserve(out.node.size(), m.adj.edge_count());
+  // Exactly the kept edges: a model is kept in the memo, and the ball's edge count would reserve many times
+  // what the pruned model holds (the memo's byte estimate counts edges held, not reserved).
+  std::size_t kept_edges = 0;
+  for (int i = 0; i < m.size(); ++i) {
+    if (new_index[static_cast<std::size_t>(i)] < 0) continue;
+    for (const auto& [w, len] : m.adj[static_cast<std::size_t>(i)]) {
+      if (new_index[static_cast<std::size_t>(w)] >= 0) ++kept_edges;
+    }
+  }
+  out.adj.reserve(out.node.size(), kept_edges);
   out.reward.resize(static_cast<Eigen::Index>(out.node.size()));
   for (int i = 0; i < m.size(); ++i) {  // kept states in order, so the rows open in order
     const int ni = new_index[static_cast<std::size_t>(i)];
