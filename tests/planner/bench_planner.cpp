@@ -12,6 +12,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <string>
 
 #include "planner/grid_world.h"
 #include "planner/model_cache.h"
@@ -45,9 +46,11 @@ const Case& city(int buildings, int agents, int burning) {
 // budget_ms < 0: no deadline; 0: zero budget; > 0: a deadline that far from the start of each plan().
 // Every plan starts with an empty model memo (a plan from scratch) unless `warm`: then the memo is kept, as
 // when a process's brigades plan the same states one after the other.
+using Params = std::map<std::string, std::string>;
+
 void run(benchmark::State& bs, const Case& c, const std::string& name, double budget_ms = -1,
-         bool warm = false) {
-  auto planner = make_planner(name, c.world);
+         bool warm = false, const Params& params = {}) {
+  auto planner = make_planner(name, c.world, params);
   std::size_t i = 0;
   std::int64_t states = 0;
   int timeouts = 0;
@@ -81,17 +84,17 @@ void run(benchmark::State& bs, const Case& c, const std::string& name, double bu
 void Town37(benchmark::State& bs, const std::string& name) {
   run(bs, city(37, 8, 10), name);
 }
-void City600(benchmark::State& bs, const std::string& name) {
-  run(bs, city(600, 48, 100), name);
+void City600(benchmark::State& bs, const std::string& name, const Params& params = {}) {
+  run(bs, city(600, 48, 100), name, -1, false, params);
 }
-void City600Warm(benchmark::State& bs, const std::string& name) {
-  run(bs, city(600, 48, 100), name, -1, true);
+void City600Warm(benchmark::State& bs, const std::string& name, const Params& params = {}) {
+  run(bs, city(600, 48, 100), name, -1, true, params);
 }
 // The next cycle: the same burning buildings with other confidences (every fire's weight decays a little
 // each plan), the memo kept: models are solved again, on kept shapes.
-void City600Reweighted(benchmark::State& bs, const std::string& name, bool shapes) {
+void City600Reweighted(benchmark::State& bs, const std::string& name, bool shapes, const Params& params = {}) {
   const Case& c = city(600, 48, 100);
-  auto planner = make_planner(name, c.world);
+  auto planner = make_planner(name, c.world, params);
   planner->set_model_cache(std::make_shared<ModelCache>(8u << 20, shapes));
   State s = c.states[0];
   if (s.fire_weight.empty()) s.fire_weight.assign(static_cast<std::size_t>(c.world->size()), 1.0);
@@ -154,8 +157,16 @@ BENCHMARK_CAPTURE(Town37, spatap, std::string("spatap"))->Unit(benchmark::kMicro
 BENCHMARK_CAPTURE(Town37, sa, std::string("sa"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(City600, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600, spatap_ext_cluster_values, std::string("spatap_ext"), Params{{"cluster_values", "true"}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600Warm, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600Warm, spatap_ext_cluster_values, std::string("spatap_ext"),
+                  Params{{"cluster_values", "true"}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600Reweighted, spatap_ext, std::string("spatap_ext"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600Reweighted, spatap_ext_cluster_values, std::string("spatap_ext"), true,
+                  Params{{"cluster_values", "true"}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600Reweighted, spatap_ext_no_shapes, std::string("spatap_ext"), false)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
