@@ -510,12 +510,12 @@ bool SpatapExtPlanner::assign_clusters(const State& state, const std::vector<std
         return false;
       }
       const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(i)]);
-      const auto shape = cache.get(context, graph_, start, reward, c1.local, c1.gamma, c1.tau, scratch_);
-      lists.push_back(shared(ranked_by_score(shape->model, reward, c1)));
+      const auto unsolved = cache.get(context, graph_, start, reward, c1.local, c1.gamma, c1.tau, scratch_);
+      lists.push_back(shared(ranked_by_score(unsolved->model, reward, c1)));
       std::sort(lists.back().begin(), lists.back().end(), [](const auto& x, const auto& y) {
         return x.second > y.second || (x.second == y.second && x.first < y.first);
       });
-      plan.model_size.states += shape->model.size();
+      plan.model_size.states += unsolved->model.size();
       ++plan.model_size.models;
     }
     assigned = assign_targets(lists, capacity, load, /*spares_open=*/true);
