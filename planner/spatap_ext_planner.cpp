@@ -338,12 +338,13 @@ class ContractedGraph {
 
 bool SpatapExtPlanner::build_models(const State& state, const std::vector<int>& agents,
                                     const std::vector<double>& reward, const Config& c,
-                                    const Deadline& deadline, std::vector<AgentModel>& out, ModelSize& size) {
+                                    const Deadline& deadline, std::vector<AgentModel>& out, ModelSize& size,
+                                    bool solved) {
   out.clear();
   out.resize(agents.size());
   // Every input but the agent's node is the same for the whole level: one key for all of them.
   const auto context = std::make_shared<const ModelContext>(graph_, reward, c.local, c.gamma, c.tau,
-                                                            c.presence_mass && agents.size() > 1);
+                                                            c.presence_mass && agents.size() > 1, solved);
   ModelCache& cache = model_cache();
   for (std::size_t j = 0; j < agents.size(); ++j) {
     if (deadline.is_expired()) {
@@ -353,7 +354,7 @@ bool SpatapExtPlanner::build_models(const State& state, const std::vector<int>& 
     const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(agents[j])]);
     a.base = cache.get(context, graph_, start, reward, c.local, c.gamma, c.tau, scratch_);
     size.states += a.model().size();
-    size.sweeps += a.model().horizon;
+    if (solved) size.sweeps += a.model().horizon;
     ++size.models;
   }
   return true;
@@ -388,13 +389,31 @@ bool SpatapExtPlanner::apply_presence_mass(const Config& c, const Deadline& dead
   return true;
 }
 
-void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) const {
-  const LocalModel& m = a.model();
+std::vector<std::pair<int, double>> SpatapExtPlanner::scored(const Config& c, const LocalModel& m,
+                                                             const std::vector<int>& hops,
+                                                             const std::vector<int>& order) const {
   const int at = m.node[static_cast<std::size_t>(m.start)];
   const auto in_range = [&](int node) {
     return c.spray_range_mm > 0 && at < world().size() && node < world().size() && world().is_building(node) &&
            world().centroid_distance_mm(at, node) <= c.spray_range_mm;
   };
+  std::vector<std::pair<int, double>> out;
+  for (int t : order) {
+    int h = hops[static_cast<std::size_t>(t)];
+    if (h < 0) {
+      continue;
+    }
+    if (in_range(m.node[static_cast<std::size_t>(t)])) {
+      h = 0;  // sprayed from where it stands
+    }
+    // The coordination score: reward discounted per move by score_discount.
+    out.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.score_discount, h));
+  }
+  return out;
+}
+
+void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) const {
+  const LocalModel& m = a.model();
   a.w = m.horizon > 0 ? move_values(m, a.values(), m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
                       : m.reward;
   const std::vector<int> hops = hop_distances(m);
@@ -410,37 +429,7 @@ void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) const {
       return m.reward[x] * std::pow(c.gamma, hx) > m.reward[y] * std::pow(c.gamma, hy);
     });
   }
-  a.ranked.clear();
-  for (int t : order) {
-    int h = hops[static_cast<std::size_t>(t)];
-    if (h < 0) {
-      continue;
-    }
-    if (in_range(m.node[static_cast<std::size_t>(t)])) {
-      h = 0;  // sprayed from where it stands
-    }
-    // The coordination score: reward discounted per move by score_discount.
-    a.ranked.emplace_back(m.node[static_cast<std::size_t>(t)], m.reward[t] * std::pow(c.score_discount, h));
-  }
-}
-
-std::vector<std::pair<int, double>> SpatapExtPlanner::ranked_by_score(const LocalModel& m,
-                                                                      std::span<const double> reward,
-                                                                      const Config& c) const {
-  const int at = m.node[static_cast<std::size_t>(m.start)];
-  const std::vector<int> hops = hop_distances(m);
-  std::vector<std::pair<int, double>> ranked;
-  for (int t : m.tasks) {
-    int h = hops[static_cast<std::size_t>(t)];
-    if (h < 0) continue;
-    const int node = m.node[static_cast<std::size_t>(t)];
-    if (c.spray_range_mm > 0 && at < world().size() && node < world().size() && world().is_building(node) &&
-        world().centroid_distance_mm(at, node) <= c.spray_range_mm) {
-      h = 0;  // sprayed from where it stands
-    }
-    ranked.emplace_back(node, reward[static_cast<std::size_t>(node)] * std::pow(c.score_discount, h));
-  }
-  return ranked;
+  a.ranked = scored(c, m, hops, order);
 }
 
 bool SpatapExtPlanner::solve_level(const State& state, const std::vector<int>& agents,
@@ -499,24 +488,17 @@ bool SpatapExtPlanner::assign_clusters(const State& state, const std::vector<std
     }
     assigned = match(lists, capacity, load, c.optimal_assignment);
   } else {
-    // By coordination score: the model's shape and the level's rewards are all the matching needs.
-    // (The models are kept unsolved: no values, no occupancy.)
-    const auto context =
-        std::make_shared<const ModelContext>(graph_, reward, c1.local, c1.gamma, c1.tau, false, /*values=*/false);
-    ModelCache& cache = model_cache();
+    // By coordination score: the models' shapes and rewards are all the matching needs, so they are kept
+    // unsolved (no values, no occupancy).
+    if (!build_models(state, all, reward, c1, deadline, level1, plan.model_size, /*solved=*/false)) {
+      return false;
+    }
     RankedLists lists;
-    for (int i = 0; i < n; ++i) {
-      if (deadline.is_expired()) {
-        return false;
-      }
-      const int start = graph_.node_of(state.agent_vertex[static_cast<std::size_t>(i)]);
-      const auto unsolved = cache.get(context, graph_, start, reward, c1.local, c1.gamma, c1.tau, scratch_);
-      lists.push_back(shared(ranked_by_score(unsolved->model, reward, c1)));
+    for (const AgentModel& a : level1) {
+      lists.push_back(shared(scored(c1, a.model(), hop_distances(a.model()), a.model().tasks)));
       std::sort(lists.back().begin(), lists.back().end(), [](const auto& x, const auto& y) {
         return x.second > y.second || (x.second == y.second && x.first < y.first);
       });
-      plan.model_size.states += unsolved->model.size();
-      ++plan.model_size.models;
     }
     assigned = assign_targets(lists, capacity, load, /*spares_open=*/true);
     // The agents the matching left spare join a cluster by their values with the others' presence mass,

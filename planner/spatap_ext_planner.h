@@ -23,7 +23,6 @@
 /// Model size = all local models' states and sweeps (both levels).
 
 #include <memory>
-#include <span>
 #include <vector>
 
 #include "planner/planner.h"
@@ -58,20 +57,21 @@ class SpatapExtPlanner final : public Planner {
   bool solve_level(const State& state, const std::vector<int>& agents, const std::vector<double>& reward,
                    const Config& config, const Deadline& deadline, std::vector<AgentModel>& out,
                    ModelSize& size);
-  /// Step 3: every agent's local model and its values without presence mass.
+  /// Step 3: every agent's local model and its values without presence mass (`solved` false: the model alone,
+  /// no values, no occupancy).
   bool build_models(const State& state, const std::vector<int>& agents, const std::vector<double>& reward,
                     const Config& config, const Deadline& deadline, std::vector<AgentModel>& out,
-                    ModelSize& size);
+                    ModelSize& size, bool solved = true);
   /// Step 4: the others' presence mass discounts every agent's values (with `only`, the values of the
   /// agents it marks; the field is every agent's).
   bool apply_presence_mass(const Config& config, const Deadline& deadline, std::vector<AgentModel>& models,
                            ModelSize& size, const std::vector<char>* only = nullptr);
   /// Step 5: the agent's tasks in priority order (or by value) with their coordination scores.
   void rank_tasks(const Config& config, AgentModel& model) const;
-  /// The tasks of a model's shape with their coordination scores from `reward` (per node), unordered: what
-  /// the optimal assignment needs of them (the cluster level with cluster_values off).
-  std::vector<std::pair<int, double>> ranked_by_score(const LocalModel& shape, std::span<const double> reward,
-                                                      const Config& config) const;
+  /// The tasks of `order` (local indices) the agent can reach (`hops`: hop_distances of the model), with their
+  /// coordination scores: reward x score_discount^moves, no moves for a fire within spray_range.
+  std::vector<std::pair<int, double>> scored(const Config& config, const LocalModel& model,
+                                             const std::vector<int>& hops, const std::vector<int>& order) const;
   /// The target list and first move of an agent matched to `target`.
   static void act_on_target(const AgentModel& model, int target, const Config& config, AgentPlan& out);
   /// An agent whose cluster lies beyond its horizon heads for the cluster's nearest member.

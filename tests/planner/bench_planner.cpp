@@ -43,11 +43,12 @@ const Case& city(int buildings, int agents, int burning) {
   return cache.emplace(buildings, std::move(c)).first->second;
 }
 
+// Planner parameters by name.
+using Params = std::map<std::string, std::string>;
+
 // budget_ms < 0: no deadline; 0: zero budget; > 0: a deadline that far from the start of each plan().
 // Every plan starts with an empty model memo (a plan from scratch) unless `warm`: then the memo is kept, as
 // when a process's brigades plan the same states one after the other.
-using Params = std::map<std::string, std::string>;
-
 void run(benchmark::State& bs, const Case& c, const std::string& name, double budget_ms = -1,
          bool warm = false, const Params& params = {}) {
   auto planner = make_planner(name, c.world, params);

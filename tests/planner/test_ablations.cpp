@@ -23,15 +23,20 @@ Sizes solve(const std::shared_ptr<const World>& w, const State& s,
   return {plan.model_size, plan};
 }
 
+// A 37-building grid of the seed.
+std::shared_ptr<const World> grid37(std::uint64_t seed) {
+  GridWorldSpec spec;
+  spec.buildings = 37;
+  spec.seed = seed;
+  return std::make_shared<const World>(make_grid_world(spec));
+}
+
 class Ablation : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(Ablation, EachSwitchChangesTheModel) {
   const std::uint64_t seed = GetParam();
   SCOPED_TRACE("seed " + std::to_string(seed));
-  GridWorldSpec spec;
-  spec.buildings = 37;
-  spec.seed = seed;
-  auto w = std::make_shared<const World>(make_grid_world(spec));
+  const auto w = grid37(seed);
   const State s = make_random_state(*w, 8, 10, seed);
   const Sizes all = solve(w, s, {});
   EXPECT_GT(all.size.states, 0);
@@ -62,15 +67,12 @@ TEST_P(Ablation, EachSwitchChangesTheModel) {
 // cluster_values off: the cluster level's matching takes the agents' clusters by score, and only the agents it
 // leaves spare are ranked on their values with presence mass. The matching uses nothing of the values but the
 // order of equal scores, and the spares rank as before, so the plan is the same while fewer models are
-// discounted by presence mass and walked. 8 agents on 10 fires in a 37-building grid, and 20 agents on
+// solved, discounted by presence mass and walked. 8 agents on 10 fires in a 37-building grid, and 20 agents on
 // 6 fires (more agents than the fires' slots: spares at the cluster level).
 TEST_P(Ablation, ClusterValuesOffPlansTheSameWithLessWork) {
   const std::uint64_t seed = GetParam();
   SCOPED_TRACE("seed " + std::to_string(seed));
-  GridWorldSpec spec;
-  spec.buildings = 37;
-  spec.seed = seed;
-  auto w = std::make_shared<const World>(make_grid_world(spec));
+  const auto w = grid37(seed);
   for (const auto& [agents, fires] : {std::pair{8, 10}, std::pair{20, 6}}) {
     SCOPED_TRACE(std::to_string(agents) + " agents, " + std::to_string(fires) + " fires");
     const State s = make_random_state(*w, agents, fires, seed);
