@@ -12,9 +12,12 @@
 
 namespace rcrs::agent {
 
-DecisionLog::DecisionLog(const std::string& path) : out_(path, std::ios::trunc) {
+DecisionLog::DecisionLog(const std::string& path, std::chrono::milliseconds flush_every)
+    : out_(path, std::ios::trunc), flush_every_(flush_every), flushed_at_(std::chrono::steady_clock::now()) {
   if (!out_) throw std::runtime_error(path + ": cannot open the decision log for writing");
 }
+
+DecisionLog::~DecisionLog() { flush(); }
 
 void note_beliefs(DecisionRecord& r, const WorldModel& world) {
   r.believed_fires.clear();
@@ -129,9 +132,26 @@ void DecisionLog::write(const DecisionRecord& record) {
   std::string line = to_json(record);  // outside the lock
   line += '\n';
   const std::lock_guard lock(mutex_);
-  out_ << line;
-  out_.flush();
+  pending_ += line;
   ++lines_;
+  constexpr std::size_t kBatchBytes = 64u << 10;
+  if (pending_.size() >= kBatchBytes || std::chrono::steady_clock::now() - flushed_at_ >= flush_every_) {
+    write_pending();
+  }
+}
+
+void DecisionLog::flush() {
+  const std::lock_guard lock(mutex_);
+  write_pending();
+}
+
+void DecisionLog::write_pending() {
+  if (!pending_.empty()) {
+    out_ << pending_;
+    pending_.clear();
+  }
+  out_.flush();
+  flushed_at_ = std::chrono::steady_clock::now();
 }
 
 std::size_t DecisionLog::lines() const {

@@ -3,6 +3,7 @@
 /// time, targets, the action taken and why, the fires it believes in, its own water and position) for
 /// rcrs-replay and plots.
 
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -50,20 +51,36 @@ class WorldModel;
 void note_beliefs(DecisionRecord& record, const WorldModel& world);
 
 /// A JSON-lines sink shared by the agents of a process (thread-safe: whole lines, in the order written).
+///
+/// Lines are written to the file in batches: when `flush_every` has passed since the last batch, when 64 kB
+/// are pending, on flush() and when the log is destroyed (a normal exit, also after the kernel is lost or a
+/// stop signal). A write per line cost a system call per agent and cycle inside the cycle's think time.
 class DecisionLog {
  public:
   /// Opens (truncates) `path`; throws std::runtime_error naming the file when it cannot.
-  explicit DecisionLog(const std::string& path);
-  /// Writes one record as one line (flushed).
+  explicit DecisionLog(const std::string& path,
+                       std::chrono::milliseconds flush_every = std::chrono::milliseconds(250));
+  /// Writes what is pending.
+  ~DecisionLog();
+  DecisionLog(const DecisionLog&) = delete;
+  DecisionLog& operator=(const DecisionLog&) = delete;
+  /// Queues one record as one line; writes the batch when it is due.
   void write(const DecisionRecord& record);
+  /// Writes every pending line to the file now.
+  void flush();
   /// Lines written.
   std::size_t lines() const;
   /// The JSON text of one record (no newline).
   static std::string to_json(const DecisionRecord& record);
 
  private:
-  mutable std::mutex mutex_;  // guards out_ and lines_
+  void write_pending();  // with the lock held
+
+  mutable std::mutex mutex_;  // guards everything below
   std::ofstream out_;
+  std::string pending_;
+  std::chrono::milliseconds flush_every_;
+  std::chrono::steady_clock::time_point flushed_at_;
   std::size_t lines_ = 0;
 };
 

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -239,33 +240,38 @@ std::shared_ptr<TeamContext> make_context(const AgentSettings& settings, spdlog:
 class StopSignals {
  public:
   StopSignals(boost::asio::io_context& io, std::vector<std::unique_ptr<BaseAgent>>& agents,
-              std::mutex& agents_mutex, std::shared_ptr<spdlog::logger> log)
-      : log_(std::move(log)) {
+              std::mutex& agents_mutex, std::shared_ptr<spdlog::logger> log, std::function<void()> before_exit)
+      : log_(std::move(log)), before_exit_(std::move(before_exit)) {
     sigemptyset(&signals_);
     sigaddset(&signals_, SIGINT);
     sigaddset(&signals_, SIGTERM);
+    sigaddset(&signals_, kWake);
     pthread_sigmask(SIG_BLOCK, &signals_, &old_mask_);  // inherited by the agents' threads started later
     thread_ = std::thread([this, &io, &agents, &agents_mutex] { watch(io, agents, agents_mutex); });
   }
   ~StopSignals() {
-    done_ = true;
+    run_done();
     thread_.join();
     pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
   }
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
   /// Marks the agents' run as over (the watcher stops waiting for it).
-  void run_done() { done_ = true; }
+  void run_done() {
+    if (!done_.exchange(true)) pthread_kill(thread_.native_handle(), kWake);
+  }
   /// The first stop signal received, 0 for none.
   int signalled() const { return signalled_.load(); }
 
  private:
   void watch(boost::asio::io_context& io, std::vector<std::unique_ptr<BaseAgent>>& agents,
              std::mutex& agents_mutex) {
-    const timespec poll{0, 50'000'000};
+    // Waits for a stop signal or the wake-up of run_done() (the timeout is only a safety net: a poll every
+    // 50 ms cost 2 % of the team's CPU on Sakae).
+    const timespec poll{1, 0};
     while (!done_.load()) {
       const int sig = sigtimedwait(&signals_, nullptr, &poll);
-      if (sig <= 0) continue;
+      if (sig <= 0 || sig == kWake) continue;
       if (signalled_.exchange(sig) != 0) exit_now("second signal " + std::to_string(sig));
       log_->warn("launcher: signal {}: stopping every agent", sig);
       boost::asio::post(io, [&agents, &agents_mutex, sig] {
@@ -284,10 +290,14 @@ class StopSignals {
   [[noreturn]] void exit_now(const std::string& why) {
     log_->error("launcher: {}; exiting now", why);
     log_->flush();
+    if (before_exit_) before_exit_();
     std::_Exit(kExitAgentFailed);
   }
 
+  static constexpr int kWake = SIGUSR2;  // run_done()'s wake-up of the watcher, blocked like the stop signals
+
   std::shared_ptr<spdlog::logger> log_;
+  std::function<void()> before_exit_;
   sigset_t signals_{};
   sigset_t old_mask_{};
   std::atomic<bool> done_{false};
@@ -422,7 +432,10 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
   report.threads = threads;
   int signalled = 0;
   {
-    StopSignals stop(io, agents, agents_mutex, log);
+    const auto flush_decisions = [ctx] {
+      if (ctx->decisions) ctx->decisions->flush();
+    };
+    StopSignals stop(io, agents, agents_mutex, log, flush_decisions);
     if (ctx->settings.fire_stations != 0) fs.start();
     if (ctx->settings.fire_brigades != 0) fb.start();
     std::vector<std::thread> pool;
@@ -431,6 +444,7 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
     for (auto& t : pool) t.join();
     stop.run_done();
     signalled = stop.signalled();
+    flush_decisions();
   }
   summarise(report, agents, *ctx, fs.counting_up(), fb.counting_up(), signalled == 0, *log);
   return report;

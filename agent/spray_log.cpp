@@ -2,17 +2,30 @@
 
 namespace rcrs::agent {
 
+void SprayLog::add(EntityId building, int cycle, int water) {
+  const auto [it, fresh] = water_.try_emplace({building, cycle}, 0);
+  it->second += water;
+  if (it->second == 0) water_.erase(it);
+}
+
 void SprayLog::note(EntityId brigade, int cycle, Spray spray) {
   if (spray.building == 0 || spray.water <= 0) return;
-  sprays_[{cycle, brigade}] = spray;
+  auto& held = sprays_[{cycle, brigade}];
+  if (held.building != 0) add(held.building, cycle, -held.water);
+  held = spray;
+  add(spray.building, cycle, spray.water);
 }
 
 double SprayLog::water(EntityId building, int from, int to) const {
-  double sum = 0;
-  for (auto it = sprays_.lower_bound({from, 0}); it != sprays_.end() && it->first.first < to; ++it) {
-    if (it->second.building == building) sum += it->second.water;
+  // Integer litres, so the sum is exact whatever the order (the per-building index gives the same value as a
+  // walk over every spray of those cycles).
+  long sum = 0;
+  for (auto it = water_.lower_bound({building, from}); it != water_.end() && it->first.first == building &&
+                                                       it->first.second < to;
+       ++it) {
+    sum += it->second;
   }
-  return sum;
+  return static_cast<double>(sum);
 }
 
 std::optional<Spray> SprayLog::of(EntityId brigade, int cycle) const {
@@ -21,6 +34,10 @@ std::optional<Spray> SprayLog::of(EntityId brigade, int cycle) const {
   return it->second;
 }
 
-void SprayLog::forget_before(int cycle) { sprays_.erase(sprays_.begin(), sprays_.lower_bound({cycle, 0})); }
+void SprayLog::forget_before(int cycle) {
+  const auto end = sprays_.lower_bound({cycle, 0});
+  for (auto it = sprays_.begin(); it != end; ++it) add(it->second.building, it->first.first, -it->second.water);
+  sprays_.erase(sprays_.begin(), end);
+}
 
 }  // namespace rcrs::agent

@@ -35,7 +35,10 @@ class SprayLog {
   std::size_t size() const { return sprays_.size(); }
 
  private:
+  void add(EntityId building, int cycle, int water);  // into water_ (removes a sum that reaches 0)
+
   std::map<std::pair<int, EntityId>, Spray> sprays_;  // (cycle, brigade) -> spray
+  std::map<std::pair<EntityId, int>, long> water_;     // (building, cycle) -> water, the sum of sprays_
 };
 
 }  // namespace rcrs::agent

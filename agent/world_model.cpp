@@ -302,18 +302,27 @@ std::optional<KnownFire> WorldModel::own_fire(EntityId b, const BuildingKnowledg
                    k.temperature_at >= 0 ? now_ - k.temperature_at : 0};
 }
 
+namespace {
+
+// In building order (the map's walk is in no order, and a look-up per building cost 2 % of the team's CPU).
+void by_building(std::vector<KnownFire>& fires) {
+  std::sort(fires.begin(), fires.end(), [](const KnownFire& a, const KnownFire& b) { return a.building < b.building; });
+}
+
+}  // namespace
+
 std::vector<KnownFire> WorldModel::fires(double min_confidence) const {
   std::vector<KnownFire> out;
-  for (const EntityId b : buildings_) {
-    if (auto f = own_fire(b, known_.at(b), min_confidence)) out.push_back(*f);
+  for (const auto& [b, k] : known_) {
+    if (auto f = own_fire(b, k, min_confidence)) out.push_back(*f);
   }
+  by_building(out);
   return out;
 }
 
 std::vector<KnownFire> WorldModel::common_fires(double min_confidence) const {
   std::vector<KnownFire> out;
-  for (const EntityId b : buildings_) {
-    const BuildingKnowledge& k = known_.at(b);
+  for (const auto& [b, k] : known_) {
     if (k.heard_at < 0) {  // never heard of: as this agent knows it
       if (auto f = own_fire(b, k, min_confidence)) out.push_back(*f);
       continue;
@@ -325,6 +334,7 @@ std::vector<KnownFire> WorldModel::common_fires(double min_confidence) const {
     out.push_back({b, k.heard_fieryness, age, k.heard_since >= 0 ? now_ - k.heard_since : 0, c,
                    k.heard_temperature, k.heard_temperature >= 0 ? age : 0});
   }
+  by_building(out);
   return out;
 }
 

@@ -416,7 +416,8 @@ void SpatapExtPlanner::rank_tasks(const Config& c, AgentModel& a) const {
   const LocalModel& m = a.model();
   a.w = m.horizon > 0 ? move_values(m, a.values(), m.horizon, c.gamma, a.has_factor ? &a.factor : nullptr)
                       : m.reward;
-  const std::vector<int> hops = hop_distances(m);
+  std::vector<int> computed;
+  const std::vector<int>& hops = hops_of(m, computed);
   std::vector<int> order;
   if (c.priority_order) {
     order = priority_order(m, a.w);
@@ -495,7 +496,8 @@ bool SpatapExtPlanner::assign_clusters(const State& state, const std::vector<std
     }
     RankedLists lists;
     for (const AgentModel& a : level1) {
-      lists.push_back(shared(scored(c1, a.model(), hop_distances(a.model()), a.model().tasks)));
+      std::vector<int> computed;
+      lists.push_back(shared(scored(c1, a.model(), hops_of(a.model(), computed), a.model().tasks)));
       std::sort(lists.back().begin(), lists.back().end(), [](const auto& x, const auto& y) {
         return x.second > y.second || (x.second == y.second && x.first < y.first);
       });

@@ -297,10 +297,10 @@ LocalModel prune_to_shortest_paths(const LocalModel& m, int cap) {
   }
   LocalModel out = compact(m, keep);
   // The pruned graph may need more hops than the BFS depth to reach a kept task.
-  const std::vector<int> hops = hop_distances(out);
+  out.hops = hop_distances(out);
   int needed = 0;
   for (int t : out.tasks) {
-    needed = std::max(needed, hops[static_cast<std::size_t>(t)]);
+    needed = std::max(needed, out.hops[static_cast<std::size_t>(t)]);
   }
   out.horizon = std::min(cap, std::max(out.horizon, needed));
   return out;
@@ -326,6 +326,7 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
   if (options.pruning && !m.tasks.empty()) {
     return prune_to_shortest_paths(m, cap);
   }
+  m.hops = hop_distances(m);
   return m;
 }
 
@@ -538,6 +539,14 @@ std::vector<int> hop_distances(const LocalModel& model) {
     }
   }
   return hops;
+}
+
+const std::vector<int>& hops_of(const LocalModel& model, std::vector<int>& scratch) {
+  if (model.hops.size() == static_cast<std::size_t>(model.size())) {
+    return model.hops;
+  }
+  scratch = hop_distances(model);
+  return scratch;
 }
 
 int first_step_towards(const LocalModel& model, int target, const Eigen::VectorXd& key) {

@@ -124,6 +124,9 @@ struct LocalModel {
   std::vector<int> tasks;                                ///< Local indices of task nodes.
   int start = 0;                                         ///< Local index of the agent.
   int horizon = 0;                                       ///< Sweeps to run.
+  /// hop_distances of the model, kept by build_local_model (empty when not known, e.g. a model made by hand);
+  /// read them through hops_of().
+  std::vector<int> hops;
   /// Number of states.
   int size() const { return static_cast<int>(node.size()); }
 };
@@ -194,6 +197,8 @@ std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& 
 
 /// Hop distances from the start inside the model (-1 when unreachable).
 std::vector<int> hop_distances(const LocalModel& model);
+/// The model's kept hops when it has them (build_local_model's models), else hop_distances into `scratch`.
+const std::vector<int>& hops_of(const LocalModel& model, std::vector<int>& scratch);
 
 /// The first step (local index) from the start towards local `target` along a shortest (edge-length) path
 /// inside the model; the start itself when start == target; -1 when unreachable. Ties: higher `key`, then

@@ -4,6 +4,12 @@
 #include "agent/target_selector.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -110,6 +116,40 @@ TEST(TargetSelector, ASpentBudgetKeepsTheLastTargetWhileItBurns) {
   EXPECT_EQ(after.status, "skipped");
   EXPECT_EQ(after.target, 0);
   EXPECT_EQ(s.selector.fallback_cycles(), 0);
+}
+
+TEST(DecisionLog, LinesAreWrittenInBatchesAndAllOfThemByFlushAndOnDestruction) {
+  const auto path = std::filesystem::temp_directory_path() / ("decisions-batch-" + std::to_string(::getpid()) + ".jsonl");
+  const auto lines_in_file = [&] {
+    std::ifstream in(path);
+    std::size_t n = 0;
+    for (std::string line; std::getline(in, line);) {
+      EXPECT_TRUE(nlohmann::json::parse(line).is_object()) << line;  // whole lines only
+      ++n;
+    }
+    return n;
+  };
+  {
+    DecisionLog log(path.string(), std::chrono::hours(1));
+    DecisionRecord r;
+    for (int i = 0; i < 10; ++i) {
+      r.cycle = i;
+      log.write(r);
+    }
+    EXPECT_EQ(log.lines(), 10u);
+    EXPECT_EQ(lines_in_file(), 0u);  // not due yet: no write per line
+    log.flush();
+    EXPECT_EQ(lines_in_file(), 10u);
+    // 64 kB pending are written at once, also before the time is due.
+    r.why = std::string(1000, 'x');
+    for (int i = 0; i < 100; ++i) log.write(r);
+    const std::size_t early = lines_in_file();
+    EXPECT_GT(early, 10u);
+    EXPECT_LT(early, 110u);
+    log.write(r);
+  }
+  EXPECT_EQ(lines_in_file(), 111u);  // the rest on destruction
+  std::filesystem::remove(path);
 }
 
 TEST(DecisionLog, PlanFieldsAreWrittenOnlyWhenKnown) {

@@ -1,6 +1,8 @@
 #include "agent/world_model.h"
 
 #include <gtest/gtest.h>
+#include <map>
+#include <random>
 
 #include "agent/area_router.h"
 #include "agent/search_planner.h"
@@ -86,6 +88,38 @@ TEST(SprayLog, OneSprayPerBrigadeAndCycleCountedInItsWindow) {
   log.forget_before(6);
   EXPECT_EQ(log.size(), 1u);
   EXPECT_DOUBLE_EQ(log.water(105, 0, 100), 3000.0);
+}
+
+TEST(SprayLog, ThePerBuildingSumsMatchEverySprayOfTheWindowAfterReplacementsAndForgetting) {
+  // A brute-force log beside the real one: (cycle, brigade) -> spray, summed by a walk over all of it.
+  std::mt19937 rng(11);
+  SprayLog log;
+  std::map<std::pair<int, EntityId>, Spray> all;
+  auto brute = [&](EntityId b, int from, int to) {
+    double sum = 0;
+    for (const auto& [key, s] : all) {
+      if (key.first >= from && key.first < to && s.building == b) sum += s.water;
+    }
+    return sum;
+  };
+  int forgotten = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const int cycle = forgotten + static_cast<int>(rng() % 12);
+    const EntityId brigade = 300 + static_cast<EntityId>(rng() % 6);
+    const Spray s{100 + static_cast<EntityId>(rng() % 5), 500 * static_cast<int>(rng() % 4)};
+    log.note(brigade, cycle, s);
+    if (s.water > 0) all[{cycle, brigade}] = s;
+    if (i % 97 == 96) {
+      forgotten += 3;
+      log.forget_before(forgotten);
+      all.erase(all.begin(), all.lower_bound({forgotten, 0}));
+    }
+    const EntityId b = 100 + static_cast<EntityId>(rng() % 5);
+    const int from = forgotten + static_cast<int>(rng() % 12) - 2;
+    const int to = from + static_cast<int>(rng() % 6);
+    ASSERT_DOUBLE_EQ(log.water(b, from, to), brute(b, from, to)) << "step " << i;
+    ASSERT_EQ(log.size(), all.size());
+  }
 }
 
 TEST(AreaRouter, PathsFollowPassableEdgesAndPreferRoads) {
