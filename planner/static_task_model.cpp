@@ -58,10 +58,57 @@ namespace {
 // Dijkstra inside a local model into `dist` (resized); with `targets`, it stops once all of them are settled
 // (farther states keep +inf). The target marks and the heap are per-thread scratch, so a call allocates
 // nothing once the buffers have grown.
+// A 4-ary min-heap of (distance, state) with lazy deletion: half the depth of a binary heap, and a pop
+// compares four children in one cache line. Ties come out in another order than std::push_heap's, which no
+// result depends on: a Dijkstra's settled distances are the least float path sums whatever the order, and
+// mark_shortest_paths reads only those.
+class QuadHeap {
+ public:
+  using Item = std::pair<double, int>;
+  bool empty() const { return items_.empty(); }
+  void clear() { items_.clear(); }
+  void push(double d, int v) {
+    std::size_t i = items_.size();
+    items_.emplace_back(d, v);
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if (items_[parent].first <= d) break;
+      items_[i] = items_[parent];
+      i = parent;
+    }
+    items_[i] = {d, v};
+  }
+  Item pop() {
+    const Item top = items_.front();
+    const Item last = items_.back();
+    items_.pop_back();
+    const std::size_t n = items_.size();
+    if (n == 0) return top;
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = 4 * i + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for (std::size_t c = first + 1; c < end; ++c) {
+        if (items_[c].first < items_[best].first) best = c;
+      }
+      if (items_[best].first >= last.first) break;
+      items_[i] = items_[best];
+      i = best;
+    }
+    items_[i] = last;
+    return top;
+  }
+
+ private:
+  std::vector<Item> items_;
+};
+
 void local_dijkstra(const LocalModel& m, int source, std::span<const int> targets, std::vector<double>& dist) {
   dist.assign(static_cast<std::size_t>(m.size()), std::numeric_limits<double>::infinity());
   thread_local std::vector<std::uint8_t> wanted;
-  thread_local std::vector<std::pair<double, int>> heap;
+  thread_local QuadHeap heap;
   wanted.clear();
   heap.clear();
   std::size_t remaining = 0;
@@ -74,14 +121,10 @@ void local_dijkstra(const LocalModel& m, int source, std::span<const int> target
       wanted[static_cast<std::size_t>(t)] = 1;
     }
   }
-  using Item = std::pair<double, int>;
-  const auto later = [](const Item& a, const Item& b) { return a.first > b.first; };
   dist[static_cast<std::size_t>(source)] = 0;
-  heap.emplace_back(0.0, source);
+  heap.push(0.0, source);
   while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    const auto [d, u] = heap.back();
-    heap.pop_back();
+    const auto [d, u] = heap.pop();
     if (d > dist[static_cast<std::size_t>(u)]) {
       continue;
     }
@@ -95,8 +138,7 @@ void local_dijkstra(const LocalModel& m, int source, std::span<const int> target
       const double nd = d + len;
       if (nd < dist[static_cast<std::size_t>(w)]) {
         dist[static_cast<std::size_t>(w)] = nd;
-        heap.emplace_back(nd, w);
-        std::push_heap(heap.begin(), heap.end(), later);
+        heap.push(nd, w);
       }
     }
   }

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
 
 #include "planner/spatap_planner.h"
 #include "planner/state.h"
@@ -125,6 +128,80 @@ TEST(Pruning, KeepsOnlyShortestPathsFromTheAgentAndBetweenTasks) {
   EXPECT_EQ(m.horizon, 4);  // T2 is 4 hops away
   o.pruning = false;
   EXPECT_EQ(build_local_model(graph, 0, rewards_for(*w, s), o, scratch).size(), 8);
+}
+
+// The pruning against a brute-force reference on random lattices with lengths of 1-3 m, so equally short
+// paths abound: every state on some shortest path from the agent to a task or between two tasks (all-pairs
+// distances over the breadth-first ball, exact in integers) and nothing else is kept, and the model's kept
+// hop distances are its breadth-first hops.
+TEST(Pruning, KeepsExactlyTheStatesOnShortestPathsOnRandomLatticesWithTies) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 40; ++trial) {
+    constexpr int kSide = 9;
+    std::vector<testing::DrawnVertex> vs;
+    for (int y = 0; y < kSide; ++y) {
+      for (int x = 0; x < kSide; ++x) {
+        vs.push_back(rng() % 4 == 0 ? building(x * 10.0, y * 10.0, 100) : road(x * 10.0, y * 10.0));
+      }
+    }
+    std::vector<std::pair<int, int>> edges;
+    std::vector<double> lengths;
+    for (int y = 0; y < kSide; ++y) {
+      for (int x = 0; x < kSide; ++x) {
+        const int v = y * kSide + x;
+        if (x + 1 < kSide && rng() % 5 != 0) edges.emplace_back(v, v + 1);
+        if (y + 1 < kSide && rng() % 5 != 0) edges.emplace_back(v, v + kSide);
+      }
+    }
+    for (std::size_t e = 0; e < edges.size(); ++e) lengths.push_back(1.0 + static_cast<double>(rng() % 3));
+    auto w = testing::drawn_world(vs, edges, 50, lengths);
+    std::vector<int> fires;
+    for (int v = 0; v < w->size(); ++v) {
+      if (w->is_building(v) && rng() % 3 == 0) fires.push_back(v);
+    }
+    if (fires.empty()) continue;
+    const int start = static_cast<int>(rng() % static_cast<unsigned>(w->size()));
+    const State s = State::make(*w, {start}, fires);
+    NodeGraph graph(*w);
+    LocalModelScratch scratch;
+    LocalModelOptions o;
+    o.k = 1 + trial % 4;
+    o.pruning = false;
+    const LocalModel ball = build_local_model(graph, start, rewards_for(*w, s), o, scratch);
+    o.pruning = true;
+    const LocalModel m = build_local_model(graph, start, rewards_for(*w, s), o, scratch);
+    // All-pairs shortest distances inside the ball (Floyd-Warshall; integer mm, so exact).
+    const auto n = static_cast<std::size_t>(ball.size());
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> d(n * n, inf);
+    for (std::size_t i = 0; i < n; ++i) {
+      d[i * n + i] = 0;
+      for (const auto& [j, len] : ball.adj[i]) d[i * n + static_cast<std::size_t>(j)] = std::min(d[i * n + static_cast<std::size_t>(j)], len);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = 0; j < n; ++j) d[i * n + j] = std::min(d[i * n + j], d[i * n + k] + d[k * n + j]);
+      }
+    }
+    std::vector<std::pair<int, int>> pairs;
+    for (std::size_t a = 0; a < ball.tasks.size(); ++a) {
+      pairs.emplace_back(ball.start, ball.tasks[a]);
+      for (std::size_t b = a + 1; b < ball.tasks.size(); ++b) pairs.emplace_back(ball.tasks[a], ball.tasks[b]);
+    }
+    std::vector<int> expected;
+    for (std::size_t x = 0; x < n; ++x) {
+      bool keep = static_cast<int>(x) == ball.start ||
+                  std::find(ball.tasks.begin(), ball.tasks.end(), static_cast<int>(x)) != ball.tasks.end();
+      for (const auto& [p, q] : pairs) {
+        const auto pu = static_cast<std::size_t>(p), qu = static_cast<std::size_t>(q);
+        keep = keep || (std::isfinite(d[pu * n + qu]) && d[pu * n + x] + d[x * n + qu] == d[pu * n + qu]);
+      }
+      if (keep) expected.push_back(ball.node[x]);
+    }
+    std::sort(expected.begin(), expected.end());
+    ASSERT_EQ(nodes_of(m), expected) << "trial " << trial;
+    EXPECT_EQ(m.hops, hop_distances(m)) << "trial " << trial;
+  }
 }
 
 // Dynamic horizon on a path 0-1-...-9 with fires at 2, 4, 5 and 7: the BFS from 0 stops at the k-th fire.
