@@ -39,13 +39,14 @@ WorldModel::WorldModel(EntityId self, const std::vector<Entity>& entities, World
     const int t = e.urn();
     if (urn::is_building_type(t)) {
       buildings_.push_back(id);
-      known_.emplace(id, BuildingKnowledge{});
     }
     if (t == urn::entity::kRefuge || t == urn::entity::kHydrant) water_sources_.push_back(id);
     if (t == urn::entity::kFireBrigade) brigades_.push_back(id);
     if (t == urn::entity::kFireStation) stations_.push_back(id);
   }
   std::sort(buildings_.begin(), buildings_.end());
+  known_.assign(buildings_.size(), BuildingKnowledge{});
+  for (std::size_t i = 0; i < buildings_.size(); ++i) known_at_.emplace(buildings_[i], i);
   std::sort(water_sources_.begin(), water_sources_.end());
   std::sort(brigades_.begin(), brigades_.end());
   std::sort(stations_.begin(), stations_.end());
@@ -76,10 +77,17 @@ std::optional<std::pair<std::int64_t, std::int64_t>> WorldModel::xy(EntityId id)
   return std::nullopt;
 }
 
-const BuildingKnowledge* WorldModel::building(EntityId id) const {
-  const auto it = known_.find(id);
-  return it == known_.end() ? nullptr : &it->second;
+BuildingKnowledge* WorldModel::known(EntityId b) {
+  const auto it = known_at_.find(b);
+  return it == known_at_.end() ? nullptr : &known_[it->second];
 }
+
+const BuildingKnowledge* WorldModel::known(EntityId b) const {
+  const auto it = known_at_.find(b);
+  return it == known_at_.end() ? nullptr : &known_[it->second];
+}
+
+const BuildingKnowledge* WorldModel::building(EntityId id) const { return known(id); }
 
 const BrigadeKnowledge* WorldModel::brigade(EntityId id) const {
   const auto it = brigade_known_.find(id);
@@ -87,9 +95,9 @@ const BrigadeKnowledge* WorldModel::brigade(EntityId id) const {
 }
 
 void WorldModel::observe(EntityId b, int fieryness, int time, bool own, int temperature) {
-  auto it = known_.find(b);
-  if (it == known_.end()) return;
-  BuildingKnowledge& k = it->second;
+  BuildingKnowledge* found = known(b);
+  if (found == nullptr) return;
+  BuildingKnowledge& k = *found;
   const bool was_burning = k.burning() && k.observed_at >= 0;
   const bool changed = k.fieryness != fieryness || k.observed_at < 0;
   k.fieryness = fieryness;
@@ -129,8 +137,7 @@ std::vector<EntityId> WorldModel::in_view(std::int64_t x, std::int64_t y) const 
 
 void WorldModel::mark_covered(const std::vector<EntityId>& buildings, int time) {
   for (const EntityId b : buildings) {
-    auto& k = known_[b];
-    k.covered_at = std::max(k.covered_at, time);
+    if (BuildingKnowledge* k = known(b)) k->covered_at = std::max(k->covered_at, time);
   }
 }
 
@@ -233,8 +240,9 @@ bool WorldModel::self_immobile() const {
 
 void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, int now) {
   if (report.time > now || report.time < 0) return;  // from the future: not trusted
-  const Entity* s = table_.find(sender);
-  if (s == nullptr || s->urn() != urn::entity::kFireBrigade || sender == self_) return;
+  // A fire brigade of the team (brigades_ holds every FireBrigade entity known: a look-up in the entity table
+  // per report cost 2 % of the team's CPU on Sakae).
+  if (sender == self_ || !std::binary_search(brigades_.begin(), brigades_.end(), sender)) return;
   auto& bk = brigade_known_[sender];
   hear_position(bk, report);
   if (report.time >= bk.observed_at) {
@@ -248,20 +256,20 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
     }
     mark_covered_at(report.position, report.time);
   }
-  if (known_.count(report.sprayed.building) != 0) sprays_.note(sender, report.time, report.sprayed);
+  if (known(report.sprayed.building) != nullptr) sprays_.note(sender, report.time, report.sprayed);
   for (const BuildingSighting& f : report.sightings) {
-    const auto it = known_.find(f.building);
-    if (it == known_.end()) continue;
+    const BuildingKnowledge* k = known(f.building);
+    if (k == nullptr) continue;
     note_heard(f.building, f.fieryness, f.seen_at, f.temperature);
-    if (f.seen_at <= it->second.observed_at) continue;
+    if (f.seen_at <= k->observed_at) continue;
     observe(f.building, f.fieryness, f.seen_at, false, f.temperature);
   }
 }
 
 void WorldModel::note_heard(EntityId b, int fieryness, int time, int temperature) {
-  const auto it = known_.find(b);
-  if (it == known_.end() || time < 0 || time <= it->second.heard_at) return;
-  BuildingKnowledge& k = it->second;
+  BuildingKnowledge* found = known(b);
+  if (found == nullptr || time < 0 || time <= found->heard_at) return;
+  BuildingKnowledge& k = *found;
   const bool was_burning = k.heard_at >= 0 && k.heard_burning();
   k.heard_fieryness = fieryness;
   k.heard_at = time;
@@ -302,27 +310,19 @@ std::optional<KnownFire> WorldModel::own_fire(EntityId b, const BuildingKnowledg
                    k.temperature_at >= 0 ? now_ - k.temperature_at : 0};
 }
 
-namespace {
-
-// In building order (the map's walk is in no order, and a look-up per building cost 2 % of the team's CPU).
-void by_building(std::vector<KnownFire>& fires) {
-  std::sort(fires.begin(), fires.end(), [](const KnownFire& a, const KnownFire& b) { return a.building < b.building; });
-}
-
-}  // namespace
-
 std::vector<KnownFire> WorldModel::fires(double min_confidence) const {
   std::vector<KnownFire> out;
-  for (const auto& [b, k] : known_) {
-    if (auto f = own_fire(b, k, min_confidence)) out.push_back(*f);
+  for (std::size_t i = 0; i < buildings_.size(); ++i) {
+    if (auto f = own_fire(buildings_[i], known_[i], min_confidence)) out.push_back(*f);
   }
-  by_building(out);
   return out;
 }
 
 std::vector<KnownFire> WorldModel::common_fires(double min_confidence) const {
   std::vector<KnownFire> out;
-  for (const auto& [b, k] : known_) {
+  for (std::size_t i = 0; i < buildings_.size(); ++i) {
+    const EntityId b = buildings_[i];
+    const BuildingKnowledge& k = known_[i];
     if (k.heard_at < 0) {  // never heard of: as this agent knows it
       if (auto f = own_fire(b, k, min_confidence)) out.push_back(*f);
       continue;
@@ -334,7 +334,6 @@ std::vector<KnownFire> WorldModel::common_fires(double min_confidence) const {
     out.push_back({b, k.heard_fieryness, age, k.heard_since >= 0 ? now_ - k.heard_since : 0, c,
                    k.heard_temperature, k.heard_temperature >= 0 ? age : 0});
   }
-  by_building(out);
   return out;
 }
 

@@ -180,7 +180,11 @@ class WorldModel {
   std::vector<EntityId> water_sources_;
   std::vector<EntityId> brigades_;
   std::vector<EntityId> stations_;
-  std::unordered_map<EntityId, BuildingKnowledge> known_;
+  BuildingKnowledge* known(EntityId b);  // nullptr: not a building of the map
+  const BuildingKnowledge* known(EntityId b) const;
+
+  std::vector<BuildingKnowledge> known_;                // per building, in the order of buildings_
+  std::unordered_map<EntityId, std::size_t> known_at_;  // building -> index into buildings_ and known_
   std::unordered_map<EntityId, BrigadeKnowledge> brigade_known_;
   SprayLog sprays_;
   static constexpr int kSprayMemory = 20;  // cycles of sprays kept
