@@ -144,10 +144,15 @@ void WorldModel::mark_covered(const std::vector<EntityId>& buildings, int time) 
 void WorldModel::mark_covered_at(EntityId area, int time) {
   auto it = in_view_of_area_.find(area);
   if (it == in_view_of_area_.end()) {
-    const auto p = xy(area);
-    it = in_view_of_area_.emplace(area, p ? in_view(p->first, p->second) : std::vector<EntityId>{}).first;
+    std::vector<std::size_t> at;  // as indices into known_: no look-up per building and report
+    if (const auto p = xy(area)) {
+      for (const EntityId b : in_view(p->first, p->second)) {
+        if (const auto k = known_at_.find(b); k != known_at_.end()) at.push_back(k->second);
+      }
+    }
+    it = in_view_of_area_.emplace(area, std::move(at)).first;
   }
-  mark_covered(it->second, time);
+  for (const std::size_t i : it->second) known_[i].covered_at = std::max(known_[i].covered_at, time);
 }
 
 void WorldModel::apply_sense(int time, const ChangeSet& changes) {

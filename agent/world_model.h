@@ -192,7 +192,7 @@ class WorldModel {
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;
   std::int64_t cell_ = 30000;
-  std::unordered_map<EntityId, std::vector<EntityId>> in_view_of_area_;  // mark_covered_at's lists
+  std::unordered_map<EntityId, std::vector<std::size_t>> in_view_of_area_;  // mark_covered_at's, into known_
 };
 
 /// Straight-line distance between two points, mm.
