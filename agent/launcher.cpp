@@ -12,6 +12,7 @@
 #include <boost/asio/strand.hpp>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -105,6 +106,14 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// The 99th percentile, nearest rank (of 100 cycles: the second largest).
+double p99(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(v.size())));
+  return v[std::max<std::size_t>(rank, 1) - 1];
 }
 
 /// The threads to run the agents on: launcher.threads, or (0) the machine's hardware threads, at most 4.
@@ -346,6 +355,7 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
   }
   report.cycles = static_cast<int>(think.size());
   report.think_median_ms = median(think);
+  report.think_p99_ms = p99(think);
   report.think_max_ms = think.empty() ? 0 : *std::max_element(think.begin(), think.end());
   report.handling_median_ms = median(handling);
   report.handling_max_ms = handling.empty() ? 0 : *std::max_element(handling.begin(), handling.end());
@@ -354,9 +364,10 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
   for (const auto& e : report.exits) shutdowns += e.end == AgentEnd::kShutdown;
   log.info(
       "launcher: {} agents, {} ended with Shutdown; team think time per cycle: median {:.1f} ms, max {:.1f} "
-      "ms over {} cycles (wall time with an agent handling, on {} thread{}, the handlings summed: median "
-      "{:.1f} ms, max {:.1f} ms); peak memory {:.1f} MB",
-      agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles, report.threads,
+      "ms over {} cycles (p99 {:.1f} ms, wall time with an agent handling, on {} thread{}, the handlings summed: "
+      "median {:.1f} ms, max {:.1f} ms); peak memory {:.1f} MB",
+      agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles, report.think_p99_ms,
+      report.threads,
       report.threads == 1 ? "" : "s", report.handling_median_ms, report.handling_max_ms,
       static_cast<double>(report.peak_rss_kb) / 1024.0);
   const planner::ModelCacheStats m = ctx.maps.model_stats();

@@ -27,6 +27,7 @@ struct LauncherReport {
   /// Median over cycles of the team's think time per cycle: the wall time during which some agent of the
   /// process was handling its sense (CycleTimes::busy_ms).
   double think_median_ms = 0;
+  double think_p99_ms = 0;         ///< 99th percentile over cycles (nearest rank).
   double think_max_ms = 0;         ///< Max over cycles.
   double handling_median_ms = 0;   ///< Median over cycles of the agents' handling times summed.
   double handling_max_ms = 0;      ///< Max over cycles.

@@ -283,6 +283,13 @@ TEST_F(FireTeamE2E, SeveralThreadsPlayTheSameGameAsOne) {
   ASSERT_EQ(three.agent_rc, 0) << three.agent_err;
   EXPECT_NE(one.agent_err.find("on 1 thread, the handlings summed"), std::string::npos) << one.agent_err.substr(0, 2000);
   EXPECT_NE(three.agent_err.find("on 3 threads, the handlings summed"), std::string::npos) << three.agent_err.substr(0, 2000);
+  // The think times per cycle: median <= p99 <= max, over every cycle of the game.
+  const std::regex times("think time per cycle: median ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) cycles \\(p99 ([0-9.]+) ms");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(one.agent_err, m, times)) << one.agent_err.substr(0, 2000);
+  EXPECT_LE(std::stod(m[1]), std::stod(m[4]));
+  EXPECT_LE(std::stod(m[4]), std::stod(m[2]));
+  EXPECT_GE(std::stoi(m[3]), kSteps - kIgnoreUntil);
   EXPECT_EQ(decisions_by_agent(one).size(), static_cast<std::size_t>(9 * (kSteps - kIgnoreUntil + 1)));
   EXPECT_EQ(differing_decisions(one, three, "one thread", "three"), 0);
   EXPECT_EQ(one.summary["final_score"].get<double>(), three.summary["final_score"].get<double>());

@@ -124,7 +124,11 @@ def cmd_game(arena, a) -> int:
     ours_100 = dict(ours.curve).get(100, ours.score)
     print(f"scenario {scn.name} ({a.setting}, {a.mode}, {a.steps} steps): ours {ours_100} at step 100 "
           f"(final {ours.score}), do-nothing {dummy.score}; rejected {arena.reasons_text(ours.rejected)}; "
-          f"team CPU {ours.team_cpu_s} s, peak {ours.team_rss_mb} MB", flush=True)
+          f"team CPU {ours.team_cpu_s} s, peak {ours.team_rss_mb} MB, think per cycle median "
+          f"{ours.think_median_ms} ms, p99 {ours.think_p99_ms} ms, max {ours.think_max_ms} ms", flush=True)
+    if ours.think_median_ms is None or not ours.think_median_ms <= ours.think_p99_ms <= ours.think_max_ms:
+        failures.append(f"the arena read no think times from the team's log, or they are out of order: median "
+                        f"{ours.think_median_ms}, p99 {ours.think_p99_ms}, max {ours.think_max_ms}")
     if ours_100 is None or dummy.score is None or not ours_100 > dummy.score:
         failures.append(f"ours ({ours_100}) is not above the do-nothing team ({dummy.score})")
     not_buried = {r: n for r, n in ours.rejected.items() if "buried" not in r}
