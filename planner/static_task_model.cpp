@@ -254,7 +254,12 @@ class ScratchReset {
 };
 
 // Breadth-first search by hops from the start (the static-task model moves one edge per step), to depth
-// `limit` or until the wanted number of task nodes is found; fills node, tasks and horizon.
+// `limit` or until the wanted number of task nodes is found; fills node, tasks and horizon, and the local
+// adjacency among the visited nodes (shortest parallel edge kept, no self edges) with the rewards. A node's
+// row is written as the search expands it: every neighbour of it in the final ball has its local index by
+// then (it was found before, or is found now; once the search stops nothing is found any more). The nodes
+// it found but did not expand are linked afterwards. The rows are those of linking the ball after the
+// search, entry for entry.
 void breadth_first_ball(const NodeGraph& graph, int start_node, std::span<const double> task_reward,
                         const LocalModelOptions& options, int limit, LocalModelScratch& scratch, LocalModel& m) {
   std::vector<int> depth_of_local;
@@ -274,35 +279,37 @@ void breadth_first_ball(const NodeGraph& graph, int start_node, std::span<const 
           ? (options.dynamic_horizon ? std::min(options.k, options.total_tasks) : options.total_tasks)
           : (options.dynamic_horizon ? options.k : std::numeric_limits<int>::max());
   bool stop = static_cast<int>(m.tasks.size()) >= wanted;
+  std::size_t expanded = 0;  // rows written
   for (std::size_t head = 0; head < m.node.size() && !stop; ++head) {
     const int u = m.node[head];
     const int du = depth_of_local[head];
     if (du >= limit) {
       break;
     }
-    graph.for_each_neighbour(u, [&](int w, double) {
-      if (stop || scratch.local_of[static_cast<std::size_t>(w)] != -1) {
-        return;
-      }
-      discover(w, du + 1);
-      if (task_reward[static_cast<std::size_t>(w)] > 0) {
-        deepest_task = du + 1;
-        if (static_cast<int>(m.tasks.size()) >= wanted) {
-          stop = true;
+    m.adj.open_row();
+    ++expanded;
+    graph.for_each_neighbour(u, [&](int w, double len) {
+      int lw = scratch.local_of[static_cast<std::size_t>(w)];
+      if (lw == -1) {
+        if (stop) {
+          return;  // beyond the ball
         }
+        discover(w, du + 1);
+        lw = static_cast<int>(m.node.size()) - 1;
+        if (task_reward[static_cast<std::size_t>(w)] > 0) {
+          deepest_task = du + 1;
+          if (static_cast<int>(m.tasks.size()) >= wanted) {
+            stop = true;
+          }
+        }
+      }
+      if (lw != static_cast<int>(head)) {
+        m.adj.add_or_shorten(lw, len);
       }
     });
   }
   m.horizon = options.dynamic_horizon ? std::max(0, deepest_task) : limit;
-}
-
-// Local adjacency among the visited nodes (shortest parallel edge kept) and the rewards.
-void link_ball(const NodeGraph& graph, std::span<const double> task_reward, const LocalModelScratch& scratch,
-               LocalModel& m) {
-  m.adj.reserve(m.node.size(), 4 * m.node.size());
-  m.reward.resize(static_cast<Eigen::Index>(m.node.size()));
-  for (std::size_t i = 0; i < m.node.size(); ++i) {
-    m.reward[static_cast<Eigen::Index>(i)] = task_reward[static_cast<std::size_t>(m.node[i])];
+  for (std::size_t i = expanded; i < m.node.size(); ++i) {
     m.adj.open_row();
     graph.for_each_neighbour(m.node[i], [&](int w, double len) {
       const int lw = scratch.local_of[static_cast<std::size_t>(w)];
@@ -311,6 +318,10 @@ void link_ball(const NodeGraph& graph, std::span<const double> task_reward, cons
       }
       m.adj.add_or_shorten(lw, len);
     });
+  }
+  m.reward.resize(static_cast<Eigen::Index>(m.node.size()));
+  for (std::size_t i = 0; i < m.node.size(); ++i) {
+    m.reward[static_cast<Eigen::Index>(i)] = task_reward[static_cast<std::size_t>(m.node[i])];
   }
 }
 
@@ -362,7 +373,6 @@ LocalModel build_local_model(const NodeGraph& graph, int start_node, std::span<c
   {
     const ScratchReset reset(scratch, m);
     breadth_first_ball(graph, start_node, task_reward, options, limit, scratch, m);
-    link_ball(graph, task_reward, scratch, m);
   }
   m.start = 0;
   if (options.pruning && !m.tasks.empty()) {
