@@ -77,17 +77,12 @@ std::optional<std::pair<std::int64_t, std::int64_t>> WorldModel::xy(EntityId id)
   return std::nullopt;
 }
 
-BuildingKnowledge* WorldModel::known(EntityId b) {
-  const auto it = known_at_.find(b);
+const BuildingKnowledge* WorldModel::building(EntityId id) const {
+  const auto it = known_at_.find(id);
   return it == known_at_.end() ? nullptr : &known_[it->second];
 }
 
-const BuildingKnowledge* WorldModel::known(EntityId b) const {
-  const auto it = known_at_.find(b);
-  return it == known_at_.end() ? nullptr : &known_[it->second];
-}
-
-const BuildingKnowledge* WorldModel::building(EntityId id) const { return known(id); }
+BuildingKnowledge* WorldModel::known(EntityId b) { return const_cast<BuildingKnowledge*>(building(b)); }
 
 const BrigadeKnowledge* WorldModel::brigade(EntityId id) const {
   const auto it = brigade_known_.find(id);

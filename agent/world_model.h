@@ -180,8 +180,7 @@ class WorldModel {
   std::vector<EntityId> water_sources_;
   std::vector<EntityId> brigades_;
   std::vector<EntityId> stations_;
-  BuildingKnowledge* known(EntityId b);  // nullptr: not a building of the map
-  const BuildingKnowledge* known(EntityId b) const;
+  BuildingKnowledge* known(EntityId b);  // building() for changing it
 
   std::vector<BuildingKnowledge> known_;                // per building, in the order of buildings_
   std::unordered_map<EntityId, std::size_t> known_at_;  // building -> index into buildings_ and known_

@@ -55,9 +55,6 @@ void NodeGraph::set_clusters(const std::vector<std::vector<int>>& clusters) {
 
 namespace {
 
-// Dijkstra inside a local model into `dist` (resized); with `targets`, it stops once all of them are settled
-// (farther states keep +inf). The target marks and the heap are per-thread scratch, so a call allocates
-// nothing once the buffers have grown.
 // A 4-ary min-heap of (distance, state) with lazy deletion: half the depth of a binary heap, and a pop
 // compares four children in one cache line. Ties come out in another order than std::push_heap's, which no
 // result depends on: a Dijkstra's settled distances are the least float path sums whatever the order, and
@@ -105,6 +102,9 @@ class QuadHeap {
   std::vector<Item> items_;
 };
 
+// Dijkstra inside a local model into `dist` (resized); with `targets`, it stops once all of them are settled
+// (farther states keep +inf). The target marks and the heap are per-thread scratch, so a call allocates
+// nothing once the buffers have grown.
 void local_dijkstra(const LocalModel& m, int source, std::span<const int> targets, std::vector<double>& dist) {
   dist.assign(static_cast<std::size_t>(m.size()), std::numeric_limits<double>::infinity());
   thread_local std::vector<std::uint8_t> wanted;
