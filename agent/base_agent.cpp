@@ -404,6 +404,7 @@ void BaseAgent::send_cycle(CycleOutput out, int t) {
   if (!speak_first) {
     for (auto& m : extras) stamp_and_send(std::move(m), t);
   }
+  link_->flush();  // the cycle's messages in one write, inside the timed handling
 }
 
 void BaseAgent::stamp_and_send(Message m, int t) {

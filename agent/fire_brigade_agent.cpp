@@ -27,13 +27,13 @@ const char* action_name(FireAction::Kind k) {
   return i < std::size(kNames) ? kNames[i] : "?";
 }
 
-/// The selector's choice as the decision log shows it.
-void note_choice(DecisionRecord& rec, const TargetChoice& c) {
+/// The selector's choice as the decision log shows it (its targets move into the record).
+void note_choice(DecisionRecord& rec, TargetChoice& c) {
   rec.mode = c.mode;
   rec.status = c.status;
   rec.plan_ms = c.plan_ms;
   rec.fires = c.fires;
-  rec.targets = c.targets;
+  rec.targets = std::move(c.targets);
   rec.replan = c.replan;
   if (c.own_step) {
     rec.plan_cluster = c.own_step->cluster;
@@ -69,8 +69,9 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   selector_.emplace(&planner(), sel, map().graph, logger());
 }
 
-FireAction FireBrigadeAgent::pursue(const TargetChoice& c) {
+FireAction FireBrigadeAgent::pursue(TargetChoice c) {
   if (!c.warning.empty()) log().warn("{}: planner: invalid input: {}", prefix(), c.warning);
+  const std::vector<EntityId> planned = c.planned_fires();
   note_choice(record(), c);
   EntityId goal = 0;
   if (c.target == 0) {
@@ -79,7 +80,7 @@ FireAction FireBrigadeAgent::pursue(const TargetChoice& c) {
     std::sort(searchers.begin(), searchers.end());
     goal = search_.goal_for_self(world(), searchers);
   }
-  return executor_->act(world(), c.target, goal, c.planned_fires(), c.held);
+  return executor_->act(world(), c.target, goal, planned, c.held);
 }
 
 Message FireBrigadeAgent::decide() {

@@ -33,7 +33,7 @@ class FireBrigadeAgent : public RoleAgent<kBrigadeRole> {
   std::vector<Message> communicate() override;
 
  private:
-  FireAction pursue(const TargetChoice& choice);
+  FireAction pursue(TargetChoice choice);  // its targets move into the decision record
 
   std::unique_ptr<FireExecutor> executor_;
   std::optional<TargetSelector> selector_;

@@ -29,8 +29,11 @@ std::vector<FireReportEntry> report_entries(const WorldModel& world) {
   };
   const int now = world.now();
   std::vector<Item> items;
-  for (const EntityId b : world.buildings()) {
-    const BuildingKnowledge& k = *world.building(b);
+  const std::vector<EntityId>& buildings = world.buildings();
+  const std::vector<BuildingKnowledge>& known = world.known_buildings();
+  for (std::size_t i = 0; i < buildings.size(); ++i) {
+    const EntityId b = buildings[i];
+    const BuildingKnowledge& k = known[i];
     if (k.self_seen_at < 0 || k.self_seen_at != k.observed_at) continue;  // someone knows newer
     const int age = now - k.self_seen_at;
     if (age > RadioCodec::kMaxAge) continue;

@@ -6,18 +6,25 @@
 namespace rcrs::agent {
 
 bool SearchPlanner::uncovered(const WorldModel& world, EntityId building) const {
-  const BuildingKnowledge* k = world.building(building);
-  if (k == nullptr) return false;
-  if (k->covered_at < 0) return true;
-  return world.now() - k->covered_at > settings_.stale_after;
+  const auto& ids = world.buildings();
+  const auto it = std::lower_bound(ids.begin(), ids.end(), building);
+  if (it == ids.end() || *it != building) return false;
+  return stale(world, world.coverage()[static_cast<std::size_t>(it - ids.begin())]);
+}
+
+bool SearchPlanner::stale(const WorldModel& world, int covered_at) const {
+  if (covered_at < 0) return true;
+  return world.now() - covered_at > settings_.stale_after;
 }
 
 std::unordered_map<EntityId, EntityId> SearchPlanner::goals(const WorldModel& world,
                                                             std::vector<EntityId> searchers) const {
   std::sort(searchers.begin(), searchers.end());
   std::vector<std::pair<EntityId, std::pair<std::int64_t, std::int64_t>>> candidates;
-  for (const EntityId b : world.buildings()) {
-    if (!uncovered(world, b)) continue;
+  const std::vector<int>& coverage = world.coverage();
+  for (std::size_t i = 0; i < coverage.size(); ++i) {
+    if (!stale(world, coverage[i])) continue;
+    const EntityId b = world.buildings()[i];
     if (const auto p = world.xy(b)) candidates.emplace_back(b, *p);
   }
   std::unordered_map<EntityId, EntityId> out;

@@ -34,6 +34,9 @@ class SearchPlanner {
   bool uncovered(const WorldModel& world, EntityId building) const;
 
  private:
+  /// uncovered() of a building last covered at `covered_at` (WorldModel::coverage()).
+  bool stale(const WorldModel& world, int covered_at) const;
+
   SearchSettings settings_;
   EntityId current_ = 0;
 };

@@ -88,8 +88,8 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
     if (reuse(world, key, c)) return;
   }
   // The state the key was taken from is the planner's input (the world has not changed since).
-  const TeamPlan p = keeping ? planner_->plan(world, input, budget.next(world.now()))
-                             : planner_->plan(world, world.active_brigades(), budget.next(world.now()));
+  TeamPlan p = keeping ? planner_->plan(world, input, budget.next(world.now()))
+                       : planner_->plan(world, world.active_brigades(), budget.next(world.now()));
   ++planner_calls_;
   take(world, p, c);
   if (!keeping) return;
@@ -97,7 +97,7 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
   log_->debug("fb {} c{}: planning again: {}", world.self(), world.now(), replan_reason_);
   kept_first_.clear();
   for (const auto& [fb, list] : p.targets) kept_first_[fb] = list.empty() ? 0 : list.front();
-  kept_ = p;
+  kept_ = std::move(p);
   kept_key_ = std::move(key);
   kept_at_ = world.now();
 }

@@ -115,10 +115,10 @@ void TeamPlanner::choose_scouts(const WorldModel& world, const std::vector<Entit
                                 TeamPlan& plan) const {
   if (settings_.scouts <= 0 || world.now() > settings_.scout_until || order.size() < 2) return;
   std::vector<std::pair<std::int64_t, std::int64_t>> unseen;
-  for (const EntityId b : world.buildings()) {
-    const BuildingKnowledge* k = world.building(b);
-    if (k == nullptr || k->covered_at >= 0 || k->observed_at >= 0) continue;
-    if (const auto p = world.xy(b)) unseen.push_back(*p);
+  const std::vector<BuildingKnowledge>& known = world.known_buildings();
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    if (world.coverage()[i] >= 0 || known[i].observed_at >= 0) continue;
+    if (const auto p = world.xy(world.buildings()[i])) unseen.push_back(*p);
   }
   if (world.buildings().empty() ||
       static_cast<double>(unseen.size()) < settings_.scout_unseen_share * static_cast<double>(world.buildings().size())) {

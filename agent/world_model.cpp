@@ -46,6 +46,7 @@ WorldModel::WorldModel(EntityId self, const std::vector<Entity>& entities, World
   }
   std::sort(buildings_.begin(), buildings_.end());
   known_.assign(buildings_.size(), BuildingKnowledge{});
+  covered_.assign(buildings_.size(), -1);
   for (std::size_t i = 0; i < buildings_.size(); ++i) known_at_.emplace(buildings_[i], i);
   std::sort(water_sources_.begin(), water_sources_.end());
   std::sort(brigades_.begin(), brigades_.end());
@@ -108,7 +109,8 @@ void WorldModel::observe(EntityId b, int fieryness, int time, bool own, int temp
   }
   if (own) {
     k.self_seen_at = time;
-    k.covered_at = std::max(k.covered_at, time);
+    int& covered = covered_[static_cast<std::size_t>(&k - known_.data())];
+    covered = std::max(covered, time);
     if (changed) k.changed_at = time;
   }
 }
@@ -132,14 +134,16 @@ std::vector<EntityId> WorldModel::in_view(std::int64_t x, std::int64_t y) const 
 
 void WorldModel::mark_covered(const std::vector<EntityId>& buildings, int time) {
   for (const EntityId b : buildings) {
-    if (BuildingKnowledge* k = known(b)) k->covered_at = std::max(k->covered_at, time);
+    if (const auto it = known_at_.find(b); it != known_at_.end()) {
+      covered_[it->second] = std::max(covered_[it->second], time);
+    }
   }
 }
 
 void WorldModel::mark_covered_at(EntityId area, int time) {
   auto it = in_view_of_area_.find(area);
   if (it == in_view_of_area_.end()) {
-    std::vector<std::size_t> at;  // as indices into known_: no look-up per building and report
+    std::vector<std::size_t> at;  // as indices into covered_: no look-up per building and report
     if (const auto p = xy(area)) {
       for (const EntityId b : in_view(p->first, p->second)) {
         if (const auto k = known_at_.find(b); k != known_at_.end()) at.push_back(k->second);
@@ -147,7 +151,7 @@ void WorldModel::mark_covered_at(EntityId area, int time) {
     }
     it = in_view_of_area_.emplace(area, std::move(at)).first;
   }
-  for (const std::size_t i : it->second) known_[i].covered_at = std::max(known_[i].covered_at, time);
+  for (const std::size_t i : it->second) covered_[i] = std::max(covered_[i], time);
 }
 
 void WorldModel::apply_sense(int time, const ChangeSet& changes) {

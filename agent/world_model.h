@@ -19,7 +19,6 @@ struct BuildingKnowledge {
   int fieryness = 0;       ///< Last known fieryness (0 when never observed).
   int observed_at = -1;    ///< Cycle of the observation this knowledge comes from; −1 never.
   int self_seen_at = -1;   ///< Last cycle this agent saw it itself; −1 never.
-  int covered_at = -1;     ///< Last cycle some team mate was close enough to see it (search coverage).
   int burning_since = -1;  ///< First cycle of the current burning spell, −1 when not burning.
   int changed_at = -1;     ///< Cycle of the last own observation that changed the fieryness.
   int temperature = -1;    ///< Last known TEMPERATURE (−1 never known).
@@ -127,6 +126,13 @@ class WorldModel {
   const std::vector<EntityId>& stations() const { return stations_; }
   /// Knowledge of one building, or nullptr for non-buildings.
   const BuildingKnowledge* building(EntityId id) const;
+  /// Knowledge of every building, in the order of buildings(): `known_buildings()[i]` is
+  /// `*building(buildings()[i])`, for a walk over all buildings without a look-up per building.
+  const std::vector<BuildingKnowledge>& known_buildings() const { return known_; }
+  /// Per building, in the order of buildings(): the last cycle this agent or a team mate was close enough to
+  /// see it (search coverage), −1 never. Kept apart from the knowledge, as every team mate's report of every
+  /// cycle updates it.
+  const std::vector<int>& coverage() const { return covered_; }
   /// Knowledge of one brigade, or nullptr.
   const BrigadeKnowledge* brigade(EntityId id) const;
 
@@ -183,6 +189,7 @@ class WorldModel {
   BuildingKnowledge* known(EntityId b);  // building() for changing it
 
   std::vector<BuildingKnowledge> known_;                // per building, in the order of buildings_
+  std::vector<int> covered_;                            // coverage(), in the order of buildings_
   std::unordered_map<EntityId, std::size_t> known_at_;  // building -> index into buildings_ and known_
   std::unordered_map<EntityId, BrigadeKnowledge> brigade_known_;
   SprayLog sprays_;
@@ -191,7 +198,7 @@ class WorldModel {
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;
   std::int64_t cell_ = 30000;
-  std::unordered_map<EntityId, std::vector<std::size_t>> in_view_of_area_;  // mark_covered_at's, into known_
+  std::unordered_map<EntityId, std::vector<std::size_t>> in_view_of_area_;  // mark_covered_at's, into covered_
 };
 
 /// Straight-line distance between two points, mm.

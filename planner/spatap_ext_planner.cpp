@@ -98,24 +98,46 @@ struct FlowGraph {
     std::int64_t cost;
   };
   std::vector<Arc> arcs;
-  std::vector<std::vector<int>> out;
+  std::vector<int> from;  // per arc, its tail (the arcs out of a node, in the order added, come from it)
+  // The arcs out of each node as compressed rows (out_arcs[out_start[u] .. out_start[u + 1]]), in the order
+  // they were added: built once, by the first augment, instead of one vector per node.
+  std::vector<int> out_start;
+  std::vector<int> out_arcs;
+  int nodes = 0;
   // augment's work space, kept between its calls.
   std::vector<std::int64_t> dist;
   std::vector<int> via;
   std::vector<std::uint8_t> queued;
   std::vector<int> ring;
-  explicit FlowGraph(int nodes) : out(static_cast<std::size_t>(nodes)) {}
+  explicit FlowGraph(int n) : nodes(n) {}
   void add(int a, int b, int cap, std::int64_t cost) {
-    out[static_cast<std::size_t>(a)].push_back(static_cast<int>(arcs.size()));
+    from.push_back(a);
     arcs.push_back({b, cap, cost});
-    out[static_cast<std::size_t>(b)].push_back(static_cast<int>(arcs.size()));
+    from.push_back(b);
     arcs.push_back({a, 0, -cost});
+  }
+  // The arcs out of node u (after rows()).
+  std::span<const int> out(std::size_t u) const {
+    return {out_arcs.data() + out_start[u], out_arcs.data() + out_start[u + 1]};
+  }
+  // Builds the rows (a counting sort of the arcs by tail, stable): once, after the last add().
+  void rows() {
+    if (!out_start.empty()) return;
+    out_start.assign(static_cast<std::size_t>(nodes) + 1, 0);
+    for (const int a : from) ++out_start[static_cast<std::size_t>(a) + 1];
+    for (std::size_t u = 0; u < static_cast<std::size_t>(nodes); ++u) out_start[u + 1] += out_start[u];
+    out_arcs.resize(arcs.size());
+    std::vector<int> fill(out_start.begin(), out_start.end() - 1);
+    for (std::size_t e = 0; e < from.size(); ++e) {
+      out_arcs[static_cast<std::size_t>(fill[static_cast<std::size_t>(from[e])]++)] = static_cast<int>(e);
+    }
   }
   // One least-cost augmenting path from s to t (ties: the first found in arc order); false when none. The
   // queue holds each node at most once (memory O(nodes)); the relaxation count is capped at nodes x arcs
   // (Bellman-Ford's bound), so even a broken invariant cannot make it run forever.
   bool augment(int s, int t) {
-    const std::size_t n = out.size();
+    rows();
+    const auto n = static_cast<std::size_t>(nodes);
     constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max();
     dist.assign(n, kInf);
     via.assign(n, -1);
@@ -137,7 +159,7 @@ struct FlowGraph {
       head = (head + 1) % n;
       --size;
       queued[u] = 0;
-      for (int e : out[u]) {
+      for (int e : out(u)) {
         const Arc& a = arcs[static_cast<std::size_t>(e)];
         const auto v = static_cast<std::size_t>(a.to);
         if (a.cap > 0 && dist[u] + a.cost < dist[v]) {
@@ -174,7 +196,15 @@ std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, dou
                                 const std::vector<int>& capacity, std::vector<int>& load, bool spares_open) {
   const int n = static_cast<int>(lists.size());
   std::vector<int> task_ids;  // local task index -> task id
-  std::vector<int> local(capacity.size(), -1);
+  // Task id -> local task index: per-thread scratch, all -1 between calls (the guard clears what was set).
+  thread_local std::vector<int> local;
+  if (local.size() < capacity.size()) local.resize(capacity.size(), -1);
+  struct Clear {
+    const std::vector<int>& ids;
+    ~Clear() {
+      for (const int t : ids) local[static_cast<std::size_t>(t)] = -1;
+    }
+  } clear{task_ids};
   double top = 0.0;
   for (const auto& l : lists) {
     for (const auto& [task, score] : l) {
@@ -210,9 +240,10 @@ std::vector<int> assign_targets(const std::vector<std::vector<std::pair<int, dou
   }
   while (g.augment(source, sink)) {
   }
+  g.rows();
   std::vector<int> assigned(static_cast<std::size_t>(n), -1);
   for (int i = 0; i < n; ++i) {
-    for (int e : g.out[static_cast<std::size_t>(i)]) {
+    for (int e : g.out(static_cast<std::size_t>(i))) {
       const auto& a = g.arcs[static_cast<std::size_t>(e)];
       if ((e & 1) == 0 && a.to >= n && a.to < source && a.cap == 0) {
         assigned[static_cast<std::size_t>(i)] = task_ids[static_cast<std::size_t>(a.to - n)];

@@ -404,7 +404,8 @@ StaticTaskValues solve_static_tasks(const LocalModel& model, double gamma,
   StaticTaskValues out;
   out.horizon = model.horizon;
   const auto n = static_cast<Eigen::Index>(model.size());
-  out.v = Eigen::MatrixXd::Zero(n, model.horizon + 1);
+  out.v.resize(n, model.horizon + 1);  // every column but the first is written below
+  out.v.col(0).setZero();
   Eigen::VectorXd w(n);
   for (int k = 1; k <= model.horizon; ++k) {
     move_values_into(model, out, k, gamma, presence_factor, w);
@@ -461,7 +462,6 @@ void PresenceField::reset(int node_count, int max_time) {
     slot_of_[static_cast<std::size_t>(node)] = -1;
   }
   touched_.clear();
-  data_.clear();
   if (slot_of_.size() < static_cast<std::size_t>(node_count)) {
     slot_of_.resize(static_cast<std::size_t>(node_count), -1);
   }
@@ -478,9 +478,17 @@ void PresenceField::add(const LocalModel& model, const Eigen::MatrixXd& occupanc
     const int node = model.node[static_cast<std::size_t>(s)];
     int& slot = slot_of_[static_cast<std::size_t>(node)];
     if (slot < 0) {
-      slot = static_cast<int>(data_.size() / width);
+      // A new row holds this agent's occupancy as it is (0 + x is x: occupancies are never -0), so rows are
+      // never cleared; the buffer keeps its size from one reset to the next.
+      slot = static_cast<int>(touched_.size());
       touched_.push_back(node);
-      data_.resize(data_.size() + width, 0.0);
+      const std::size_t end = touched_.size() * width;
+      if (data_.size() < end) data_.resize(end);
+      double* row = data_.data() + static_cast<std::size_t>(slot) * width;
+      for (int t = 0; t <= max_time_; ++t) {
+        row[t] = occupancy(s, std::min(t, last));
+      }
+      continue;
     }
     double* row = data_.data() + static_cast<std::size_t>(slot) * width;
     for (int t = 0; t <= max_time_; ++t) {
@@ -508,13 +516,21 @@ double PresenceField::get(int node, int t) const {
 Eigen::MatrixXd presence_factor(const LocalModel& model, const Eigen::MatrixXd& own_occupancy,
                                 const PresenceField& field, double f) {
   const int h = model.horizon;
-  Eigen::MatrixXd c = Eigen::MatrixXd::Ones(model.size(), h + 1);
+  const int n = model.size();
+  Eigen::MatrixXd c(n, h + 1);  // column 0 is 1; every other column is written below
+  c.col(0).setOnes();
   const auto last = static_cast<int>(own_occupancy.cols()) - 1;
-  for (int s = 0; s < model.size(); ++s) {
-    const double* row = field.row(model.node[static_cast<std::size_t>(s)]);
-    for (int t = 1; t <= h; ++t) {
-      const double all = row != nullptr ? row[std::min(t, field.max_time())] : 0.0;
-      const double others = all - own_occupancy(s, std::min(t, last));
+  thread_local std::vector<const double*> rows;
+  rows.resize(static_cast<std::size_t>(n));
+  for (int s = 0; s < n; ++s) rows[static_cast<std::size_t>(s)] = field.row(model.node[static_cast<std::size_t>(s)]);
+  // Column by column, as the matrices are stored (the same value per entry as row by row).
+  for (int t = 1; t <= h; ++t) {
+    const int ft = std::min(t, field.max_time());
+    const int ot = std::min(t, last);
+    for (int s = 0; s < n; ++s) {
+      const double* row = rows[static_cast<std::size_t>(s)];
+      const double all = row != nullptr ? row[ft] : 0.0;
+      const double others = all - own_occupancy(s, ot);
       c(s, t) = std::clamp(1.0 - f * std::max(0.0, others), 0.0, 1.0);
     }
   }
@@ -529,19 +545,24 @@ double presence_scale(const LocalModel& model, const StaticTaskValues& values) {
 
 std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& key) {
   std::vector<int> order;
-  std::vector<std::uint8_t> state(static_cast<std::size_t>(model.size()), 0);  // bit 0 visited, bit 1 task
+  order.reserve(model.tasks.size());  // every task at most once
+  // The work space is per thread and keeps its capacity: a team plan calls this once per agent and level.
+  thread_local std::vector<std::uint8_t> state;
+  state.assign(static_cast<std::size_t>(model.size()), 0);  // bit 0 visited, bit 1 task
   for (int t : model.tasks) {
     state[static_cast<std::size_t>(t)] |= 2;
   }
   // The DFS's frames are LIFO, so every open frame's children sit in one buffer, the newest frame's last:
   // popping a frame truncates the buffer to where its children began.
-  std::vector<int> children;
+  thread_local std::vector<int> children;
+  children.clear();
   struct Frame {
     std::size_t begin = 0;  ///< Its children: children[begin, end).
     std::size_t end = 0;
     std::size_t next = 0;
   };
-  std::vector<Frame> stack;
+  thread_local std::vector<Frame> stack;
+  stack.clear();
   const auto open = [&](int s) {
     const std::size_t begin = children.size();
     for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {

@@ -115,6 +115,10 @@ void Connection::send(const Message& message) {
   send_frame(encode_frame(message));
 }
 
+void Connection::flush() {
+  if (!closed_ && socket_) socket_->flush();
+}
+
 void Connection::send_frame(Bytes frame) {
   if (closed_) {
     log_->debug("{}: send after close ignored", options_.label);

@@ -48,6 +48,7 @@ class Connection : public KernelLink, public std::enable_shared_from_this<Connec
   /// Resolves and connects asynchronously; on_open on success, on_error + on_close on failure.
   void start() override;
   void send(const Message& message) override;
+  void flush() override;
   /// Queues a pre-encoded frame as is (fault-injection tests).
   void send_frame(Bytes frame);
   void close() override;

@@ -1,5 +1,7 @@
 #include "rcrs_protocol/framed_socket.h"
 
+#include <algorithm>
+
 #include <boost/asio/error.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
@@ -12,6 +14,8 @@ namespace {
 /// Buffers above this size are released after use rather than kept as spare capacity.
 constexpr std::size_t kKeepCapacity = std::size_t{64} << 10;
 constexpr std::size_t kReadChunk = std::size_t{64} << 10;
+/// Most frames gathered into one write (well under the system's IOV_MAX of 1024).
+constexpr std::size_t kMaxGather = 64;
 
 boost::system::error_code frame_error(const FrameDecoder& d) {
   return d.oversized() ? boost::system::errc::make_error_code(boost::system::errc::message_size)
@@ -126,7 +130,19 @@ void FramedSocket::send_frame(std::vector<std::uint8_t> frame) {
   }
   queued_bytes_ += frame.size();
   queue_.push_back(std::move(frame));
-  if (!writing_) write_next();
+  if (writing_ || write_posted_) return;
+  // The first frame of a burst waits for flush() or the end of the caller's handler, so the frames that
+  // handler queues (an agent's Speak and its action) go out in one write: one system call, not one per frame.
+  write_posted_ = true;
+  boost::asio::post(socket_.get_executor(), [self = shared_from_this(), keep = owner_.lock()] {
+    self->write_posted_ = false;
+    if (!self->closed_ && !self->writing_) self->write_next();
+  });
+}
+
+void FramedSocket::flush() {
+  if (closed_ || writing_ || queue_.empty()) return;
+  write_next();  // the posted start then finds the write under way
 }
 
 void FramedSocket::write_next() {
@@ -140,19 +156,27 @@ void FramedSocket::write_next() {
     return;
   }
   writing_ = true;
-  // One buffer per frame: header and body go out in one write (§1: the kernel drops a frame that stalls).
+  // Every queued frame in one gathered write, each frame (header and body) whole and in order (§1: the
+  // kernel drops a frame that stalls).
+  const std::size_t count = std::min(queue_.size(), kMaxGather);
+  std::vector<boost::asio::const_buffer> buffers;
+  buffers.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) buffers.emplace_back(boost::asio::buffer(queue_[i]));
+  ++writes_;
   boost::asio::async_write(
-      socket_, boost::asio::buffer(queue_.front()),
-      [self = shared_from_this(), keep = owner_.lock()](boost::system::error_code ec, std::size_t) {
+      socket_, buffers,
+      [self = shared_from_this(), keep = owner_.lock(), count](boost::system::error_code ec, std::size_t) {
         if (self->closed_) return;
         if (ec) {
           if (ec == boost::asio::error::operation_aborted) return;
           self->fail(ec, "write failed: " + ec.message());
           return;
         }
-        self->queued_bytes_ -= self->queue_.front().size();
-        self->queue_.pop_front();
-        ++self->frames_sent_;
+        for (std::size_t i = 0; i < count; ++i) {
+          self->queued_bytes_ -= self->queue_.front().size();
+          self->queue_.pop_front();
+        }
+        self->frames_sent_ += count;
         self->write_next();
       });
 }

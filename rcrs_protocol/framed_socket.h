@@ -1,7 +1,8 @@
 #pragma once
 /// @file A TCP socket carrying RCRS frames (rcrs-protocol.md §1): an async read loop through a FrameDecoder
-/// and one write queue with one async_write in flight, each frame (header and body) written as a single
-/// buffer. The building block of rcrs::Connection (agent side) and rcrs::KernelSession (kernel side).
+/// and one write queue with one async_write in flight, each frame (header and body) a single buffer; the
+/// frames queued in one handler go out in one gathered write. The building block of rcrs::Connection (agent
+/// side) and rcrs::KernelSession (kernel side).
 ///
 /// Threading: use from the io_context's thread only. Handlers run on it; on_close is posted, never called
 /// from inside a method (nor is on_error for an overflowing write queue).
@@ -66,8 +67,11 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
   void set_limits(Limits limits) { limits_ = limits; }
   /// The limits.
   const Limits& limits() const { return limits_; }
-  /// Queues one whole frame (header + body); ignored once closing.
+  /// Queues one whole frame (header + body); ignored once closing. The write starts at flush() or once the
+  /// calling handler has returned, with every frame queued by then.
   void send_frame(std::vector<std::uint8_t> frame);
+  /// Starts writing the queued frames now (one gathered write), unless a write is under way.
+  void flush();
   /// Stops reading and closes once every queued frame is written (graceful end, e.g. after Shutdown).
   void close_after_writes();
   /// Closes now, dropping queued frames.
@@ -84,6 +88,8 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
   std::uint64_t frames_received() const { return decoder_.frames(); }
   /// Frames fully written so far.
   std::uint64_t frames_sent() const { return frames_sent_; }
+  /// Writes started so far: the frames queued in one handler go out in one gathered write.
+  std::uint64_t writes() const { return writes_; }
 
  private:
   FramedSocket(boost::asio::ip::tcp::socket socket, std::size_t max_frame,
@@ -109,9 +115,11 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
   std::uint64_t frame_timer_generation_ = 0;
   std::size_t queued_bytes_ = 0;
   bool writing_ = false;
+  bool write_posted_ = false;  // a start of the write is posted (send_frame)
   bool closing_ = false;
   bool closed_ = false;
   std::uint64_t frames_sent_ = 0;
+  std::uint64_t writes_ = 0;
 };
 
 }  // namespace rcrs

@@ -48,6 +48,9 @@ class KernelLink {
   virtual void start() = 0;
   /// Queues one message; frames are written whole and in order. Ignored once closed.
   virtual void send(const Message& message) = 0;
+  /// Writes what send() queued now, as one write where it can (TCP); else it goes once the current callback
+  /// has returned. No-op by default.
+  virtual void flush() {}
   /// Closes the link; queued frames not yet written are dropped. on_close follows (once).
   virtual void close() = 0;
   /// True between open and close.
