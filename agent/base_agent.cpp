@@ -284,6 +284,7 @@ void BaseAgent::set_up(KAConnectOK& ok) {
     throw std::runtime_error("agent " + std::to_string(id_) + " is not a fire " + role_ + " of the world");
   }
   setup_ = make_planning_setup();
+  world_.share_area_views(setup_.map->views);  // the map's, built from the same entities
   const RadioSetup radio = read_radio_setup(kernel_config_, st.radio_channel);
   hearing_ = RadioHearing(&setup_.map->codec, radio.channel);
   reporter_ = RadioReporter(&setup_.map->codec, radio);

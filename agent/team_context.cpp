@@ -50,6 +50,7 @@ std::shared_ptr<const MapData> MapCache::get(const EntityTable& world, double bu
   data->codec = RadioCodec(world, data->graph->areas());
   data->models = std::make_shared<planner::ModelCache>();
   data->plans = std::make_shared<planner::PlanMemo>();
+  data->views = std::make_shared<AreaViews>();
   ++builds_;
   cache_[h] = data;
   return data;

@@ -17,6 +17,7 @@
 #include "agent/decision_log.h"
 #include "rcrs_map/planning_graph.h"
 #include "agent/radio_codec.h"
+#include "agent/world_model.h"
 #include "planner/model_cache.h"
 #include "planner/plan_memo.h"
 #include "planner/planner.h"
@@ -35,6 +36,9 @@ struct MapData {
   /// The planners' memo of whole plans (plan_memo.h), one for every agent of the process on this map: a plan
   /// comes back only for a state exactly equal to the caller's own, so it shares no agent's perception.
   std::shared_ptr<planner::PlanMemo> plans;
+  /// The buildings in view of each area, found once for every agent of the process on this map (a pure
+  /// function of the map and the view range).
+  std::shared_ptr<AreaViews> views;
 };
 
 /// Builds MapData once per map (keyed by the sorted area and brigade ids) for all agents of a process.

@@ -141,17 +141,24 @@ void WorldModel::mark_covered(const std::vector<EntityId>& buildings, int time) 
 }
 
 void WorldModel::mark_covered_at(EntityId area, int time) {
-  auto it = in_view_of_area_.find(area);
-  if (it == in_view_of_area_.end()) {
+  const auto view = [&] {
     std::vector<std::size_t> at;  // as indices into covered_: no look-up per building and report
     if (const auto p = xy(area)) {
       for (const EntityId b : in_view(p->first, p->second)) {
         if (const auto k = known_at_.find(b); k != known_at_.end()) at.push_back(k->second);
       }
     }
-    it = in_view_of_area_.emplace(area, std::move(at)).first;
+    return at;
+  };
+  const std::vector<std::size_t>* at = nullptr;
+  if (area_views_) {
+    at = &area_views_->get(settings_.view_range_mm, area, view);
+  } else {
+    auto it = in_view_of_area_.find(area);
+    if (it == in_view_of_area_.end()) it = in_view_of_area_.emplace(area, view()).first;
+    at = &it->second;
   }
-  for (const std::size_t i : it->second) covered_[i] = std::max(covered_[i], time);
+  for (const std::size_t i : *at) covered_[i] = std::max(covered_[i], time);
 }
 
 void WorldModel::apply_sense(int time, const ChangeSet& changes) {

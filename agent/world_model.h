@@ -5,6 +5,9 @@
 /// fire that decays with the age of the information.
 
 #include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -81,6 +84,36 @@ struct TeammateReport {
 };
 
 /// Settings of the knowledge bookkeeping.
+/// The buildings in view of each area's centre, as indices into the world model's building order: a pure
+/// function of the map and the view range, so the agents of one process on one map share it (every agent
+/// would otherwise find the same lists for every area its team mates report from). Thread-safe.
+class AreaViews {
+ public:
+  /// The list of `area` at `range_mm`, made by `compute` on the first call for them (under the lock, so it
+  /// is made once); the reference stays valid while this object lives.
+  template <typename F>
+  const std::vector<std::size_t>& get(double range_mm, EntityId area, F&& compute) {
+    const std::lock_guard lock(mutex_);
+    auto& of_range = views_[range_mm];
+    auto it = of_range.find(area);
+    if (it == of_range.end()) {
+      it = of_range.emplace(area, compute()).first;
+      ++computed_;
+    }
+    return it->second;
+  }
+  /// Lists made so far.
+  std::size_t computed() const {
+    const std::lock_guard lock(mutex_);
+    return computed_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<double, std::unordered_map<EntityId, std::vector<std::size_t>>> views_;
+  std::size_t computed_ = 0;
+};
+
 struct WorldModelSettings {
   int report_max_age = 40;             ///< Fire knowledge older than this is dropped.
   double confidence_half_life = 12.0;  ///< Cycles for the confidence to halve.
@@ -133,6 +166,10 @@ class WorldModel {
   /// see it (search coverage), −1 never. Kept apart from the knowledge, as every team mate's report of every
   /// cycle updates it.
   const std::vector<int>& coverage() const { return covered_; }
+  /// Takes the areas' view lists from `views`, shared with the process's other agents on this map (they must
+  /// have been built from the same entities: the lists are indices into the building order); null: this
+  /// model keeps its own.
+  void share_area_views(std::shared_ptr<AreaViews> views) { area_views_ = std::move(views); }
   /// Knowledge of one brigade, or nullptr.
   const BrigadeKnowledge* brigade(EntityId id) const;
 
@@ -199,6 +236,7 @@ class WorldModel {
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;
   std::int64_t cell_ = 30000;
   std::unordered_map<EntityId, std::vector<std::size_t>> in_view_of_area_;  // mark_covered_at's, into covered_
+  std::shared_ptr<AreaViews> area_views_;  // shared instead of in_view_of_area_ (share_area_views)
 };
 
 /// Straight-line distance between two points, mm.

@@ -1,7 +1,10 @@
 #include "agent/world_model.h"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <map>
+#include <memory>
+#include <tuple>
 #include <random>
 
 #include "agent/area_router.h"
@@ -66,6 +69,32 @@ TEST(WorldModel, ReportsMergeOnlyNewerInformation) {
   w.apply_teammate(303, TeammateReport{50, 2, 0, false, {{106, 3, 50, -1}}, {}}, 11);
   w.apply_teammate(301, TeammateReport{11, 2, 0, false, {{106, 3, 11, -1}}, {}}, 11);  // itself
   EXPECT_EQ(w.building(106)->observed_at, -1);
+}
+
+TEST(WorldModel, SharedAreaViewsGiveTheCoverageOfOwnOnesAndAreFoundOncePerAreaAndRange) {
+  const auto entities = chain_world(3);
+  WorldModel own(301, entities), a(301, entities), b(302, entities);
+  WorldModelSettings narrow;
+  narrow.view_range_mm = 1000;  // sees less than the default range
+  WorldModel c(303, entities, narrow), c_own(303, entities, narrow);
+  auto views = std::make_shared<AreaViews>();
+  a.share_area_views(views);
+  b.share_area_views(views);
+  c.share_area_views(views);
+  // Team mates report from areas 2 and 5 (roads of the chain) at cycles 7 and 9, and from 2 again at 12.
+  for (WorldModel* w : {&own, &a, &b, &c, &c_own}) {
+    const EntityId self = w->self();
+    for (const auto& [sender, area, time] : {std::tuple{302, 2, 7}, {303, 5, 9}, {301, 2, 12}}) {
+      if (sender == self) continue;
+      w->apply_teammate(sender, TeammateReport{time, area, 15000, false, {}, {}}, 12);
+    }
+  }
+  // 301 heard 302 and 303 (areas 2 and 5), 302 heard 303 and 301 (5 and 2): the same areas, the same lists.
+  EXPECT_EQ(a.coverage(), own.coverage());
+  ASSERT_EQ(views->computed(), 3u) << "areas 2 and 5 at the default range, and 2 at the narrow one";
+  EXPECT_EQ(c.coverage(), c_own.coverage()) << "another range gets its own lists";
+  EXPECT_NE(c.coverage(), own.coverage()) << "the narrow range covers less (else the test shows nothing)";
+  EXPECT_GT(std::count_if(own.coverage().begin(), own.coverage().end(), [](int t) { return t >= 0; }), 0);
 }
 
 TEST(SprayLog, OneSprayPerBrigadeAndCycleCountedInItsWindow) {
