@@ -6,10 +6,8 @@
 namespace rcrs::agent {
 
 bool SearchPlanner::uncovered(const WorldModel& world, EntityId building) const {
-  const auto& ids = world.buildings();
-  const auto it = std::lower_bound(ids.begin(), ids.end(), building);
-  if (it == ids.end() || *it != building) return false;
-  return stale(world, world.coverage()[static_cast<std::size_t>(it - ids.begin())]);
+  const auto i = world.index_of(building);
+  return i && stale(world, world.coverage()[*i]);
 }
 
 bool SearchPlanner::stale(const WorldModel& world, int covered_at) const {

@@ -48,6 +48,7 @@ WorldModel::WorldModel(EntityId self, const std::vector<Entity>& entities, World
   known_.assign(buildings_.size(), BuildingKnowledge{});
   covered_.assign(buildings_.size(), -1);
   for (std::size_t i = 0; i < buildings_.size(); ++i) known_at_.emplace(buildings_[i], i);
+  area_views_ = std::make_shared<AreaViews>();
   std::sort(water_sources_.begin(), water_sources_.end());
   std::sort(brigades_.begin(), brigades_.end());
   std::sort(stations_.begin(), stations_.end());
@@ -79,8 +80,14 @@ std::optional<std::pair<std::int64_t, std::int64_t>> WorldModel::xy(EntityId id)
 }
 
 const BuildingKnowledge* WorldModel::building(EntityId id) const {
-  const auto it = known_at_.find(id);
-  return it == known_at_.end() ? nullptr : &known_[it->second];
+  const auto i = index_of(id);
+  return i ? &known_[*i] : nullptr;
+}
+
+std::optional<std::size_t> WorldModel::index_of(EntityId building) const {
+  const auto it = known_at_.find(building);
+  if (it == known_at_.end()) return std::nullopt;
+  return it->second;
 }
 
 BuildingKnowledge* WorldModel::known(EntityId b) { return const_cast<BuildingKnowledge*>(building(b)); }
@@ -91,9 +98,9 @@ const BrigadeKnowledge* WorldModel::brigade(EntityId id) const {
 }
 
 void WorldModel::observe(EntityId b, int fieryness, int time, bool own, int temperature) {
-  BuildingKnowledge* found = known(b);
-  if (found == nullptr) return;
-  BuildingKnowledge& k = *found;
+  const auto at = index_of(b);
+  if (!at) return;
+  BuildingKnowledge& k = known_[*at];
   const bool was_burning = k.burning() && k.observed_at >= 0;
   const bool changed = k.fieryness != fieryness || k.observed_at < 0;
   k.fieryness = fieryness;
@@ -109,8 +116,7 @@ void WorldModel::observe(EntityId b, int fieryness, int time, bool own, int temp
   }
   if (own) {
     k.self_seen_at = time;
-    int& covered = covered_[static_cast<std::size_t>(&k - known_.data())];
-    covered = std::max(covered, time);
+    covered_[*at] = std::max(covered_[*at], time);
     if (changed) k.changed_at = time;
   }
 }
@@ -134,31 +140,24 @@ std::vector<EntityId> WorldModel::in_view(std::int64_t x, std::int64_t y) const 
 
 void WorldModel::mark_covered(const std::vector<EntityId>& buildings, int time) {
   for (const EntityId b : buildings) {
-    if (const auto it = known_at_.find(b); it != known_at_.end()) {
-      covered_[it->second] = std::max(covered_[it->second], time);
-    }
+    if (const auto i = index_of(b)) covered_[*i] = std::max(covered_[*i], time);
   }
 }
 
 void WorldModel::mark_covered_at(EntityId area, int time) {
+  if (!area_views_) return;  // a default-constructed model: no buildings
   const auto view = [&] {
     std::vector<std::size_t> at;  // as indices into covered_: no look-up per building and report
     if (const auto p = xy(area)) {
       for (const EntityId b : in_view(p->first, p->second)) {
-        if (const auto k = known_at_.find(b); k != known_at_.end()) at.push_back(k->second);
+        if (const auto i = index_of(b)) at.push_back(*i);
       }
     }
     return at;
   };
-  const std::vector<std::size_t>* at = nullptr;
-  if (area_views_) {
-    at = &area_views_->get(settings_.view_range_mm, area, view);
-  } else {
-    auto it = in_view_of_area_.find(area);
-    if (it == in_view_of_area_.end()) it = in_view_of_area_.emplace(area, view()).first;
-    at = &it->second;
+  for (const std::size_t i : area_views_->get(settings_.view_range_mm, area, view)) {
+    covered_[i] = std::max(covered_[i], time);
   }
-  for (const std::size_t i : *at) covered_[i] = std::max(covered_[i], time);
 }
 
 void WorldModel::apply_sense(int time, const ChangeSet& changes) {

@@ -159,6 +159,8 @@ class WorldModel {
   const std::vector<EntityId>& stations() const { return stations_; }
   /// Knowledge of one building, or nullptr for non-buildings.
   const BuildingKnowledge* building(EntityId id) const;
+  /// A building's index in buildings() (and known_buildings(), coverage()), or none for non-buildings.
+  std::optional<std::size_t> index_of(EntityId building) const;
   /// Knowledge of every building, in the order of buildings(): `known_buildings()[i]` is
   /// `*building(buildings()[i])`, for a walk over all buildings without a look-up per building.
   const std::vector<BuildingKnowledge>& known_buildings() const { return known_; }
@@ -167,8 +169,8 @@ class WorldModel {
   /// cycle updates it.
   const std::vector<int>& coverage() const { return covered_; }
   /// Takes the areas' view lists from `views`, shared with the process's other agents on this map (they must
-  /// have been built from the same entities: the lists are indices into the building order); null: this
-  /// model keeps its own.
+  /// have been built from the same entities: the lists are indices into the building order); a model built
+  /// from entities starts with lists of its own.
   void share_area_views(std::shared_ptr<AreaViews> views) { area_views_ = std::move(views); }
   /// Knowledge of one brigade, or nullptr.
   const BrigadeKnowledge* brigade(EntityId id) const;
@@ -235,8 +237,7 @@ class WorldModel {
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;
   std::int64_t cell_ = 30000;
-  std::unordered_map<EntityId, std::vector<std::size_t>> in_view_of_area_;  // mark_covered_at's, into covered_
-  std::shared_ptr<AreaViews> area_views_;  // shared instead of in_view_of_area_ (share_area_views)
+  std::shared_ptr<AreaViews> area_views_;  // mark_covered_at's lists, into covered_ (share_area_views)
 };
 
 /// Straight-line distance between two points, mm.
