@@ -131,7 +131,8 @@ const std::vector<ConfigKey>& config_keys() {
               "write Speak/Subscribe before the cycle's one action: a fast command collector may close the step "
               "at the last action and drop what follows (false: action first)"),
       number("radio.station-share", T::kDouble, "0.4", 0.05, 0.95,
-             "share of the channel bandwidth left to the station's assignments in centre mode"),
+             "centre mode: the most of the channel bandwidth the stations keep for their assignments (each keeps "
+             "only what its assignments to every brigade can take; the brigades' reports get the rest)"),
       number("world.report-max-age", T::kInt, "40", 1, 10000, "fire information older than this (cycles) is dropped"),
       number("world.confidence-half-life", T::kDouble, "12", 0.5, 10000,
              "cycles after which the confidence in an unconfirmed fire halves (ours)"),

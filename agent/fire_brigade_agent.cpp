@@ -89,6 +89,11 @@ Message FireBrigadeAgent::decide() {
   if (world().now() < context().settings.start_time) {
     act.why = "before start-time";
     rec.mode = "idle";
+  } else if (world().self_immobile()) {
+    // Buried or dead: the kernel drops every command, so no plan is worth its time (the team plans without
+    // it); the executor still notes where it stands and rests.
+    rec.mode = "immobile";
+    act = executor_->act(world(), 0, 0, {}, {});
   } else {
     act = pursue(selector_->select(world(), hearing().assignment(), context().budget));
   }
@@ -104,9 +109,12 @@ Message FireBrigadeAgent::decide() {
 
 std::vector<Message> FireBrigadeAgent::communicate() {
   if (radio().channel == 0) return {};
-  // In centre mode the station keeps its share of the channel; the brigades split the rest.
-  const double share = centre_ ? 1.0 - context().settings.station_bandwidth_share : 1.0;
-  return say(reporter().speak(report_of(world()), reporter().budget(share, world().brigades().size())));
+  // In centre mode the stations keep what their assignments need (at most their share); the brigades split
+  // the rest.
+  const std::size_t budget = reporter().brigade_budget(context().settings.station_bandwidth_share,
+                                                       centre_ ? world().stations().size() : 0,
+                                                       world().brigades().size());
+  return say(reporter().speak(report_of(world()), budget));
 }
 
 }  // namespace rcrs::agent

@@ -28,7 +28,9 @@ std::vector<Message> FireStationAgent::communicate() {
   for (const Assignment& x : a.assignments) {
     record().targets[x.brigade] = x.target != 0 ? std::vector<EntityId>{x.target} : std::vector<EntityId>{};
   }
-  auto out = say(reporter().speak(a, reporter().budget(context().settings.station_bandwidth_share, 1)));
+  const std::size_t budget = reporter().station_budget(context().settings.station_bandwidth_share,
+                                                       world().stations().size(), world().brigades().size());
+  auto out = say(reporter().speak(a, budget));
   assignments_sent_ += out.empty() ? 0 : 1;
   return out;
 }

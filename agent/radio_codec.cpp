@@ -171,6 +171,15 @@ Bytes RadioCodec::encode(const AssignmentMessage& msg, std::size_t max_bytes) co
   return out;
 }
 
+std::size_t RadioCodec::assignment_bound(std::size_t brigades) const {
+  if (brigades == 0) return 0;
+  const auto n = static_cast<std::uint32_t>(brigades);
+  const std::size_t brigade = varint_size(static_cast<std::uint32_t>(std::max<std::size_t>(1, brigades_.size()) - 1));
+  const std::size_t target = varint_size(static_cast<std::uint32_t>(buildings_.size()));  // index + 1
+  constexpr std::size_t kTime = 3;  // a decoded time is at most 1,000,000 < 2^21
+  return 2 /*type, fingerprint*/ + kTime + varint_size(n) + brigades * (brigade + target) + 1 /*crc*/;
+}
+
 std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> bytes) const {
   if (bytes.size() < kOverhead + 1) return std::nullopt;
   const std::span<const std::uint8_t> body = bytes.first(bytes.size() - 1);

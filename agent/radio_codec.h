@@ -80,6 +80,9 @@ class RadioCodec {
   Bytes encode(const ReportMessage& msg, std::size_t max_bytes) const;
   /// Encodes assignments in at most `max_bytes`, dropping trailing entries to fit (empty if nothing fits).
   Bytes encode(const AssignmentMessage& msg, std::size_t max_bytes) const;
+  /// The most bytes an assignment message to `brigades` brigades can take on this map (every brigade with a
+  /// target, any time the decoder accepts): what a station needs of the channel to reach them all.
+  std::size_t assignment_bound(std::size_t brigades) const;
   /// Decodes a message; nullopt for empty, garbled, unknown-version, wrong-map or out-of-range content.
   std::optional<RadioMessage> decode(std::span<const std::uint8_t> bytes) const;
 

@@ -111,6 +111,17 @@ std::size_t RadioReporter::budget(double share, std::size_t speakers) const {
   return static_cast<std::size_t>(share * radio_.bandwidth / static_cast<double>(n));
 }
 
+std::size_t RadioReporter::station_budget(double share, std::size_t stations, std::size_t brigades) const {
+  const std::size_t most = budget(share, stations);
+  return codec_ == nullptr ? most : std::min(most, codec_->assignment_bound(brigades));
+}
+
+std::size_t RadioReporter::brigade_budget(double share, std::size_t stations, std::size_t brigades) const {
+  const std::size_t total = static_cast<std::size_t>(std::max(0, radio_.bandwidth));
+  const std::size_t kept = std::min(total, stations * station_budget(share, stations, brigades));
+  return (total - kept) / std::max<std::size_t>(1, brigades);
+}
+
 std::optional<AKSpeak> RadioReporter::wrap(Bytes bytes) const {
   if (bytes.empty()) return std::nullopt;
   return AKSpeak{.agent_id = 0, .time = 0, .channel = radio_.channel, .message = std::move(bytes)};

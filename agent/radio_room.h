@@ -76,6 +76,13 @@ class RadioReporter {
 
   /// The bytes one of `speakers` agents may speak when they share `share` (0..1) of the channel.
   std::size_t budget(double share, std::size_t speakers) const;
+  /// The bytes one of `stations` stations speaks in centre mode: `share` (radio.station-share) of the channel
+  /// split among them, but no more than its assignments to all `brigades` can take, so that what a station
+  /// cannot use goes to the brigades' reports. Every agent computes the same from the map and the team.
+  std::size_t station_budget(double share, std::size_t stations, std::size_t brigades) const;
+  /// The bytes one of `brigades` brigades speaks when `stations` stations speak beside them (0: the whole
+  /// channel is the brigades').
+  std::size_t brigade_budget(double share, std::size_t stations, std::size_t brigades) const;
   /// The Speak carrying `message` in at most `max_bytes` (trailing entries dropped to fit); nullopt when
   /// there is no radio or nothing fits.
   std::optional<AKSpeak> speak(const ReportMessage& message, std::size_t max_bytes) const;

@@ -193,6 +193,30 @@ TEST(FireBrigadeAgent, DecentralisedBrigadesShareReportsAndPlanForTheTeam) {
   EXPECT_TRUE(spoke);
 }
 
+TEST(FireBrigadeAgent, ABuriedBrigadeRestsWithoutPlanningAndPlansAgainOnceFree) {
+  Harness<FireBrigadeAgent> h(301);  // centre mode, no assignment heard: a free brigade would plan itself
+  h.connect();
+  auto at = [](int t, int buriedness) {
+    ChangeSet c;
+    EntityChange self = see_self(301, 1, (t % 2) * 3000, 0, 15000);
+    self.properties.push_back(Property{urn::prop::kBuriedness, buriedness});
+    c.changes = {self, see_building(102, 1)};
+    return c;
+  };
+  for (int t = 3; t <= 5; ++t) {
+    const auto out = h.sense(t, at(t, 30));
+    ASSERT_EQ(actions_in(out), 1) << "cycle " << t;
+    EXPECT_TRUE(std::holds_alternative<AKRest>(out.back())) << "cycle " << t;
+  }
+  EXPECT_EQ(h.agent->fallback_cycles(), 0) << "no plan while buried";
+  // Dug out: its own plan covers it again and sends it onto the fire it sees.
+  const auto out = h.sense(6, at(6, 0));
+  ASSERT_EQ(actions_in(out), 1);
+  const auto* x = std::get_if<AKExtinguish>(&out.back());
+  ASSERT_NE(x, nullptr);
+  EXPECT_EQ(x->target, 102);
+}
+
 TEST(FireBrigadeAgent, SessionEnds) {
   {
     Harness<FireBrigadeAgent> h(301);

@@ -155,6 +155,34 @@ TEST(RadioHearing, FoldsReportsAndKeepsTheNewestStationAssignment) {
   EXPECT_FALSE(deaf.assignment().has_value());
 }
 
+TEST(RadioReporter, StationsKeepWhatTheirAssignmentsNeedAndTheBrigadesGetTheRest) {
+  const Radio r;  // three brigades (301..303), buildings 101..106
+  const std::size_t bound = r.codec.assignment_bound(3);
+  // The bound holds the largest assignment message to all three: the latest time decoded, the last building.
+  const AssignmentMessage widest{1000000, {{301, 106}, {302, 106}, {303, 106}}};
+  const Bytes all = r.codec.encode(widest, bound);
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(all.size(), bound);
+  EXPECT_EQ(std::get<AssignmentMessage>(*r.codec.decode(all)).assignments.size(), 3u);
+  EXPECT_LT(r.codec.encode(widest, bound - 1).size(), bound);  // one byte less drops an entry
+  EXPECT_EQ(r.codec.assignment_bound(0), 0u);
+
+  const RadioReporter reporter(&r.codec, RadioSetup{1, 1000, 1, 2});
+  ASSERT_LT(bound, 400u);
+  // A station keeps no more than its assignments need; the brigades split what it leaves.
+  EXPECT_EQ(reporter.station_budget(0.4, 1, 3), bound);
+  EXPECT_EQ(reporter.brigade_budget(0.4, 1, 3), (1000 - bound) / 3);
+  // A share too small for all of them caps it.
+  EXPECT_EQ(reporter.station_budget(0.01, 1, 3), 10u);
+  EXPECT_EQ(reporter.brigade_budget(0.01, 1, 3), 330u);
+  // Two stations each keep theirs; without stations the brigades have the whole channel.
+  EXPECT_EQ(reporter.station_budget(0.4, 2, 3), bound);
+  EXPECT_EQ(reporter.brigade_budget(0.4, 2, 3), (1000 - 2 * bound) / 3);
+  EXPECT_EQ(reporter.brigade_budget(0.4, 0, 3), 333u);
+  // What every agent says fits the channel together.
+  EXPECT_LE(2 * reporter.station_budget(0.4, 2, 3) + 3 * reporter.brigade_budget(0.4, 2, 3), 1000u);
+}
+
 TEST(RadioReporter, SpeaksOnTheChannelWithinItsShare) {
   const Radio r;
   const RadioReporter reporter(&r.codec, RadioSetup{1, 100, 1, 2});
