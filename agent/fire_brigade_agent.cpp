@@ -110,11 +110,14 @@ Message FireBrigadeAgent::decide() {
 std::vector<Message> FireBrigadeAgent::communicate() {
   if (radio().channel == 0) return {};
   // In centre mode the stations keep what their assignments need (at most their share); the brigades split
-  // the rest.
-  const std::size_t budget = reporter().brigade_budget(context().settings.station_bandwidth_share,
-                                                       centre_ ? world().stations().size() : 0,
-                                                       world().brigades().size());
-  return say(reporter().speak(report_of(world()), budget));
+  // the rest, in turns when it is too narrow for all of them every cycle.
+  const std::vector<EntityId>& team = world().brigades();
+  const std::size_t bytes = reporter().brigades_bytes(context().settings.station_bandwidth_share,
+                                                      centre_ ? world().stations().size() : 0, team.size());
+  const auto turns = RadioReporter::turns(bytes, team.size(), map().codec.report_floor(world().now()));
+  const auto me = std::lower_bound(team.begin(), team.end(), id());
+  if (!turns.speaks(static_cast<std::size_t>(me - team.begin()), world().now())) return {};
+  return say(reporter().speak(report_of(world()), turns.bytes));
 }
 
 }  // namespace rcrs::agent

@@ -116,10 +116,24 @@ std::size_t RadioReporter::station_budget(double share, std::size_t stations, st
   return codec_ == nullptr ? most : std::min(most, codec_->assignment_bound(brigades));
 }
 
-std::size_t RadioReporter::brigade_budget(double share, std::size_t stations, std::size_t brigades) const {
+std::size_t RadioReporter::brigades_bytes(double share, std::size_t stations, std::size_t brigades) const {
   const std::size_t total = static_cast<std::size_t>(std::max(0, radio_.bandwidth));
   const std::size_t kept = std::min(total, stations * station_budget(share, stations, brigades));
-  return (total - kept) / std::max<std::size_t>(1, brigades);
+  return total - kept;
+}
+
+std::size_t RadioReporter::brigade_budget(double share, std::size_t stations, std::size_t brigades) const {
+  return brigades_bytes(share, stations, brigades) / std::max<std::size_t>(1, brigades);
+}
+
+RadioReporter::Turns RadioReporter::turns(std::size_t bytes, std::size_t speakers, std::size_t least) {
+  const std::size_t n = std::max<std::size_t>(1, speakers);
+  if (least == 0 || bytes / n >= least) return {1, bytes / n};
+  // As many speakers per cycle as each get `least` (at least one), every speaker once per round.
+  const std::size_t per_cycle = std::clamp<std::size_t>(bytes / least, 1, n);
+  const std::size_t every = (n + per_cycle - 1) / per_cycle;
+  const std::size_t speaking = (n + every - 1) / every;  // the most that share one cycle
+  return {every, bytes / speaking};
 }
 
 std::optional<AKSpeak> RadioReporter::wrap(Bytes bytes) const {

@@ -80,9 +80,26 @@ class RadioReporter {
   /// split among them, but no more than its assignments to all `brigades` can take, so that what a station
   /// cannot use goes to the brigades' reports. Every agent computes the same from the map and the team.
   std::size_t station_budget(double share, std::size_t stations, std::size_t brigades) const;
-  /// The bytes one of `brigades` brigades speaks when `stations` stations speak beside them (0: the whole
-  /// channel is the brigades').
+  /// The bytes the `brigades` brigades share per cycle when `stations` stations speak beside them (0: the
+  /// whole channel is the brigades').
+  std::size_t brigades_bytes(double share, std::size_t stations, std::size_t brigades) const;
+  /// One brigade's even part of brigades_bytes().
   std::size_t brigade_budget(double share, std::size_t stations, std::size_t brigades) const;
+
+  /// Speakers taking turns on a channel too narrow for all of them every cycle.
+  struct Turns {
+    std::size_t every = 1;  ///< Each speaker speaks once every `every` cycles (1: every cycle).
+    std::size_t bytes = 0;  ///< The bytes of one turn.
+    /// Whether speaker `index` (its place in an order every agent knows) speaks in cycle `time`.
+    bool speaks(std::size_t index, int time) const {
+      return every <= 1 || index % every == static_cast<std::size_t>(std::max(0, time)) % every;
+    }
+  };
+  /// How `speakers` share `bytes` per cycle when a message worth speaking takes `least` bytes: all of them
+  /// every cycle while bytes / speakers ≥ least (today's channels), otherwise in turns, as few speakers per
+  /// cycle as give each at least `least` (the kernel drops whatever exceeds the bandwidth, the highest ids
+  /// first, so speaking all at once would silence some of them and leave the rest too short to say a fire).
+  static Turns turns(std::size_t bytes, std::size_t speakers, std::size_t least);
   /// The Speak carrying `message` in at most `max_bytes` (trailing entries dropped to fit); nullopt when
   /// there is no radio or nothing fits.
   std::optional<AKSpeak> speak(const ReportMessage& message, std::size_t max_bytes) const;

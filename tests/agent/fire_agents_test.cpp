@@ -57,11 +57,11 @@ struct Harness {
     io.restart();
     io.poll();
   }
-  void connect() {
+  void connect(const Config& config = kernel_config()) {
     agent->start();
     run();
     link->take_sent();
-    link->deliver(KAConnectOK{1, id, world, kernel_config()});
+    link->deliver(KAConnectOK{1, id, world, config});
     run();
   }
   std::vector<Message> sense(int t, ChangeSet cs = {}, std::vector<AKSpeak> hearing = {}) {
@@ -215,6 +215,34 @@ TEST(FireBrigadeAgent, ABuriedBrigadeRestsWithoutPlanningAndPlansAgainOnceFree) 
   const auto* x = std::get_if<AKExtinguish>(&out.back());
   ASSERT_NE(x, nullptr);
   EXPECT_EQ(x->target, 102);
+}
+
+TEST(FireBrigadeAgent, OnAChannelTooNarrowForEveryoneEachCycleTheBrigadesTakeTurns) {
+  Config narrow = kernel_config();
+  narrow.set("comms.channels.1.bandwidth", "20");  // two brigades: 10 bytes each, less than one fire's report
+  for (const EntityId self : {301, 302}) {
+    Harness<FireBrigadeAgent> h(self, "decentralised");
+    h.connect(narrow);
+    std::vector<int> spoke_at;
+    for (int t = 3; t <= 8; ++t) {
+      ChangeSet cs;
+      cs.changes = {see_self(self, self == 301 ? 1 : 2, (t % 2) * 3000, 0, 15000), see_building(104, 1)};
+      const auto out = h.sense(t, cs);
+      ASSERT_EQ(actions_in(out), 1) << "cycle " << t;
+      for (const auto& m : out) {
+        const auto* s = std::get_if<AKSpeak>(&m);
+        if (s == nullptr) continue;
+        spoke_at.push_back(t);
+        EXPECT_LE(s->message.size(), 20u);
+        const auto back = h.codec.decode(s->message);
+        ASSERT_TRUE(back.has_value());
+        ASSERT_EQ(std::get<ReportMessage>(*back).fires.size(), 1u) << "a turn is wide enough for the fire";
+        EXPECT_EQ(std::get<ReportMessage>(*back).fires[0].building, 104);
+      }
+    }
+    // The first brigade (ascending ids) speaks in even cycles, the second in odd ones.
+    EXPECT_EQ(spoke_at, self == 301 ? std::vector<int>({4, 6, 8}) : std::vector<int>({3, 5, 7}));
+  }
 }
 
 TEST(FireBrigadeAgent, SessionEnds) {

@@ -183,6 +183,56 @@ TEST(RadioReporter, StationsKeepWhatTheirAssignmentsNeedAndTheBrigadesGetTheRest
   EXPECT_LE(2 * reporter.station_budget(0.4, 2, 3) + 3 * reporter.brigade_budget(0.4, 2, 3), 1000u);
 }
 
+TEST(RadioReporter, SpeakersTakeTurnsOnlyWhenTheChannelIsTooNarrowForAllOfThemEachCycle) {
+  using Turns = RadioReporter::Turns;
+  const Turns wide = RadioReporter::turns(1000, 8, 12);  // 125 bytes each: everyone, every cycle
+  EXPECT_EQ(wide.every, 1u);
+  EXPECT_EQ(wide.bytes, 125u);
+  for (int t = 0; t < 4; ++t) EXPECT_TRUE(wide.speaks(7, t));
+  const Turns narrow = RadioReporter::turns(64, 8, 12);  // 8 bytes each would say nothing
+  EXPECT_EQ(narrow.every, 2u);
+  EXPECT_EQ(narrow.bytes, 16u);
+  EXPECT_TRUE(narrow.speaks(0, 10));
+  EXPECT_FALSE(narrow.speaks(0, 11));
+  EXPECT_TRUE(narrow.speaks(1, 11));
+  const Turns tiny = RadioReporter::turns(10, 8, 12);  // not even one fits: one at a time, all it has
+  EXPECT_EQ(tiny.every, 8u);
+  EXPECT_EQ(tiny.bytes, 10u);
+  // Whatever the channel: the speakers of one cycle fit it together, every speaker speaks once per round,
+  // and a turn holds `least` whenever the channel does.
+  for (std::size_t bytes : {0u, 5u, 12u, 13u, 64u, 100u, 255u, 256u, 1024u}) {
+    for (std::size_t n : {1u, 2u, 3u, 7u, 8u, 48u, 100u}) {
+      for (std::size_t least : {0u, 1u, 12u, 15u, 30u}) {
+        const Turns x = RadioReporter::turns(bytes, n, least);
+        ASSERT_GE(x.every, 1u);
+        if (bytes >= least && least > 0) EXPECT_GE(x.bytes, least) << bytes << " " << n << " " << least;
+        for (int t = 0; t < static_cast<int>(x.every); ++t) {
+          std::size_t speaking = 0;
+          for (std::size_t i = 0; i < n; ++i) speaking += x.speaks(i, t) ? 1 : 0;
+          EXPECT_LE(speaking * x.bytes, bytes) << bytes << " " << n << " " << least << " t" << t;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+          int turns_taken = 0;
+          for (int t = 0; t < static_cast<int>(x.every); ++t) turns_taken += x.speaks(i, t) ? 1 : 0;
+          EXPECT_EQ(turns_taken, 1) << bytes << " " << n << " " << least << " speaker " << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(RadioCodec, TheReportFloorHoldsOneFireAndNoLess) {
+  const Radio r;
+  for (const int t : {5, 127, 128, 20000}) {
+    const std::size_t floor = r.codec.report_floor(t);
+    const ReportMessage m{t, 3, 15000, {{106, 1, 0, 500}, {105, 1, 0, 500}}};  // a full tank: two bytes
+    const Bytes one = r.codec.encode(m, floor);
+    ASSERT_FALSE(one.empty()) << t;
+    EXPECT_EQ(std::get<ReportMessage>(*r.codec.decode(one)).fires.size(), 1u) << t;
+    EXPECT_EQ(std::get<ReportMessage>(*r.codec.decode(r.codec.encode(m, floor - 1))).fires.size(), 0u) << t;
+  }
+}
+
 TEST(RadioReporter, SpeaksOnTheChannelWithinItsShare) {
   const Radio r;
   const RadioReporter reporter(&r.codec, RadioSetup{1, 100, 1, 2});

@@ -3,6 +3,7 @@
 //   Town37:   37 buildings, 8 agents, 10 burning           (target <= 1 ms)
 //   City600:  600 buildings, 48 agents, 100 burning        (target <= 10 ms)
 //   City10k:  10,000 buildings, 100 agents, 300 burning    (target <= 100 ms, peak memory <= 500 MB)
+//   City2kFewFires: 2,000 buildings, 100 agents, 2 burning (the city game once its first fires are out)
 //   DCOP allocators (dcop_greedy, dsa, max_sum, binary_max_sum): City600 (target dsa <= 5 ms, binary_max_sum
 //   <= 10 ms) and City10k under a 100 ms deadline (target <= 100 ms with a valid plan; `fallback_agents`
 //   counts agents the greedy fallback had to plan, `timeouts` plans that did not finish)
@@ -13,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "planner/grid_world.h"
 #include "planner/model_cache.h"
@@ -27,8 +29,9 @@ struct Case {
 };
 
 const Case& city(int buildings, int agents, int burning) {
-  static std::map<int, Case> cache;
-  auto it = cache.find(buildings);
+  static std::map<std::tuple<int, int, int>, Case> cache;
+  const auto key = std::make_tuple(buildings, agents, burning);
+  auto it = cache.find(key);
   if (it != cache.end()) {
     return it->second;
   }
@@ -40,7 +43,7 @@ const Case& city(int buildings, int agents, int burning) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     c.states.push_back(make_random_state(*c.world, agents, burning, seed, true));
   }
-  return cache.emplace(buildings, std::move(c)).first->second;
+  return cache.emplace(key, std::move(c)).first->second;
 }
 
 // Planner parameters by name.
@@ -112,6 +115,11 @@ void City600Reweighted(benchmark::State& bs, const std::string& name, bool shape
 void City10k(benchmark::State& bs, const std::string& name) {
   run(bs, city(10000, 100, 300), name);
 }
+// A big city with few fires (the real kernel's 2,000-building game after its first fires are out): every
+// agent's breadth-first search runs until it has found them all, across most of the map.
+void City2kFewFires(benchmark::State& bs, const std::string& name, const Params& params = {}) {
+  run(bs, city(2000, 100, 2), name, -1, false, params);
+}
 // Zero budget: the greedy fallback for every agent.
 void City10kZeroBudget(benchmark::State& bs, const std::string& name) {
   run(bs, city(10000, 100, 300), name, 0);
@@ -172,6 +180,8 @@ BENCHMARK_CAPTURE(City600Reweighted, spatap_ext_no_shapes, std::string("spatap_e
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10k, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City2kFewFires, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City2kFewFires, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kZeroBudget, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, dcop_greedy, std::string("dcop_greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, dsa, std::string("dsa"))->Unit(benchmark::kMillisecond);
