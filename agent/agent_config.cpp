@@ -91,6 +91,10 @@ const std::vector<ConfigKey>& config_keys() {
            "centre: the fire station plans for all; decentralised: every brigade plans", "--mode"),
       text("team.planner", "spatap_ext", {}, "registered planner name (see --list-planners)", "--planner"),
       text("team.planner-params", "", {}, "planner parameters as name=value,name=value"),
+      number("team.horizon-cap", T::kInt, "50", 0, 10000,
+             "moves a planner's local models look ahead at most (its horizon_cap, unless team.planner-params "
+             "sets it); 0: the planner's own. A fire 50 moves away scores 0.5^50 of a near one, so a brigade "
+             "beyond it takes the nearest fire (ours)"),
       number("team.start-time", T::kInt, "0", 0, 100000, "brigades stay idle (Rest) before this step",
              "--start-time"),
       number("team.think-share", T::kDouble, "0.5", 0.01, 0.9,
@@ -226,6 +230,7 @@ AgentSettings ConfigTable::settings() const {
   s.mode = get("team.mode");
   s.planner = get("team.planner");
   s.planner_params = get("team.planner-params");
+  s.horizon_cap = get_int("team.horizon-cap");
   s.threads = get_int("launcher.threads");
   s.start_time = get_int("team.start-time");
   s.think_share = get_double("team.think-share");

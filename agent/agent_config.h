@@ -43,6 +43,7 @@ struct AgentSettings {
   std::string mode = "centre";           ///< team.mode: centre | decentralised.
   std::string planner = "spatap_ext";    ///< team.planner: a registered planner name.
   std::string planner_params;            ///< team.planner-params: "name=value,name=value".
+  int horizon_cap = 50;                   ///< team.horizon-cap: the planner's horizon_cap (0: its own).
   int start_time = 0;                    ///< team.start-time: brigades stay idle before this step.
   double think_share = 0.5;              ///< team.think-share: share of think-time given to the planner.
   int think_time_ms = 1000;              ///< team.think-time: used when the kernel sends no think-time.

@@ -122,6 +122,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   TeamPlannerSettings ps;
   ps.planner = s.planner;
   ps.params = parse_param_list(s.planner_params, "team.planner-params");
+  ps.horizon_cap = s.horizon_cap;
   ps.water_per_m2_degree = s.water_per_m2_degree;
   ps.water_heat_rate = s.water_heat_rate;
   ps.water_reserve = s.water_reserve;

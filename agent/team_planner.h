@@ -30,6 +30,7 @@ namespace rcrs::agent {
 struct TeamPlannerSettings {
   std::string planner = "spatap_ext";         ///< Registered planner name.
   std::map<std::string, std::string> params;  ///< Planner parameter overrides.
+  int horizon_cap = 0;                        ///< The planner's horizon_cap unless `params` sets it (0: its own).
   double water_per_m2_degree = 0.18;          ///< Need per m² of total area and degree of temperature.
   double water_heat_rate = 25;                ///< Degrees gained per cycle (temperature estimates).
   double water_reserve = 0.1;                 ///< Finite water: share kept for fires that start later.
@@ -101,6 +102,8 @@ class TeamPlanner {
               std::shared_ptr<spdlog::logger> logger = nullptr);
   /// Shares the planner's memo of single-agent models with the other agents of the process.
   void share_models(std::shared_ptr<planner::ModelCache> cache) { planner_->set_model_cache(std::move(cache)); }
+  /// The planner's parameters as the team set them.
+  const planner::ParameterSet& planner_params() const { return planner_->params(); }
   /// Shares a memo of whole plans with the other agents of the process (planner::PlanMemo).
   void share_plans(std::shared_ptr<planner::PlanMemo> memo) { planner_->set_plan_memo(std::move(memo)); }
 

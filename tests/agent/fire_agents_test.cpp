@@ -319,6 +319,24 @@ TEST(FireStationAgent, DecentralisedStationOnlyRestsAndDoesNotListen) {
   EXPECT_EQ(h.agent->assignments_sent(), 0);
 }
 
+TEST(TeamPlanner, TheTeamsHorizonCapAppliesUnlessThePlannersOwnIsSet) {
+  WorldModel w(301, chain_world(2));
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;  // spatap_ext
+  s.horizon_cap = 7;
+  EXPECT_EQ(TeamPlanner(graph, s, FireRules{}).planner_params().get_int("horizon_cap"), 7);
+  s.params = {{"horizon_cap", "9"}};  // team.planner-params wins
+  EXPECT_EQ(TeamPlanner(graph, s, FireRules{}).planner_params().get_int("horizon_cap"), 9);
+  s.params.clear();
+  s.horizon_cap = 0;  // the planner's own
+  EXPECT_EQ(TeamPlanner(graph, s, FireRules{}).planner_params().get_int("horizon_cap"), 100);
+  s.planner = "greedy";  // a planner without the parameter is left as it is
+  s.horizon_cap = 7;
+  EXPECT_FALSE(TeamPlanner(graph, s, FireRules{}).planner_params().has("horizon_cap"));
+  // The team's default is 50.
+  EXPECT_EQ(AgentSettings{}.horizon_cap, 50);
+}
+
 TEST(TeamPlanner, FiniteWaterGoesWhereItSavesTheMostArea) {
   // No refuge: the 2 brigades' 12000 water cannot cover every fire; the big ones (more area per water) win.
   auto entities = chain_world(2, /*refuge=*/false, true, 6000);
