@@ -134,6 +134,9 @@ const std::vector<ConfigKey>& config_keys() {
       boolean("radio.speak-first", "true",
               "write Speak/Subscribe before the cycle's one action: a fast command collector may close the step "
               "at the last action and drop what follows (false: action first)"),
+      number("radio.turn-fires", T::kInt, "1", 1, 50,
+             "fires a brigade's report must have room for; on a channel too narrow for every brigade to have it "
+             "each cycle, the brigades take turns (ours)"),
       number("radio.station-share", T::kDouble, "0.4", 0.05, 0.95,
              "centre mode: the most of the channel bandwidth the stations keep for their assignments (each keeps "
              "only what its assignments to every brigade can take; the brigades' reports get the rest)"),
@@ -239,6 +242,7 @@ AgentSettings ConfigTable::settings() const {
   s.assignment_timeout = get_int("centre.assignment-timeout");
   s.radio_channel = get_int("radio.channel");
   s.station_bandwidth_share = get_double("radio.station-share");
+  s.turn_fires = get_int("radio.turn-fires");
   s.speak_first = get_bool("radio.speak-first");
   s.report_max_age = get_int("world.report-max-age");
   s.confidence_half_life = get_double("world.confidence-half-life");

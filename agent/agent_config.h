@@ -50,6 +50,7 @@ struct AgentSettings {
   int assignment_timeout = 5;            ///< centre.assignment-timeout: cycles before a brigade falls back.
   int radio_channel = 0;                 ///< radio.channel: 0 = first radio channel in the kernel config.
   double station_bandwidth_share = 0.4;  ///< radio.station-share: bandwidth reserved for the station.
+  int turn_fires = 1;                    ///< radio.turn-fires: fires a report must have room for.
   bool speak_first = true;               ///< radio.speak-first: Speak/Subscribe written before the action.
   int report_max_age = 40;               ///< world.report-max-age: older fire information is dropped.
   double confidence_half_life = 12.0;    ///< world.confidence-half-life: cycles for confidence to halve.

@@ -180,13 +180,14 @@ std::size_t RadioCodec::assignment_bound(std::size_t brigades) const {
   return 2 /*type, fingerprint*/ + kTime + varint_size(n) + brigades * (brigade + target) + 1 /*crc*/;
 }
 
-std::size_t RadioCodec::report_floor(int time) const {
+std::size_t RadioCodec::report_floor(int time, int fires) const {
   const auto last = [](std::size_t n) { return static_cast<std::uint32_t>(std::max<std::size_t>(1, n) - 1); };
   const std::size_t area = varint_size(last(areas_ ? areas_->size() : 0));
   const std::size_t building = varint_size(last(buildings_.size()));
   constexpr std::size_t kWater = 2;  // up to 1,638,300 litres (hundreds, as a varint)
   return 2 /*type, fingerprint*/ + varint_size(static_cast<std::uint32_t>(std::max(0, time))) + area + kWater +
-         1 /*flags*/ + 1 /*count*/ + building + 2 /*state, temperature*/ + 1 /*crc*/;
+         1 /*flags*/ + 1 /*count*/ + static_cast<std::size_t>(std::max(1, fires)) * (building + 2 /*state, temperature*/) +
+         1 /*crc*/;
 }
 
 std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> bytes) const {

@@ -83,10 +83,10 @@ class RadioCodec {
   /// The most bytes an assignment message to `brigades` brigades can take on this map (every brigade with a
   /// target, any time the decoder accepts): what a station needs of the channel to reach them all.
   std::size_t assignment_bound(std::size_t brigades) const;
-  /// The bytes of the least report worth speaking at cycle `time`: one fire, no spray, a tank of two bytes
-  /// (up to 1,638,300 litres), from the map's last area about its last building. Brigades that cannot each have this much
-  /// every cycle take turns (RadioReporter::turns).
-  std::size_t report_floor(int time) const;
+  /// The bytes of the least report worth speaking at cycle `time`: `fires` fires (at least one), no spray, a
+  /// tank of two bytes (up to 1,638,300 litres), from the map's last area about its last buildings. Brigades
+  /// that cannot each have this much every cycle take turns (RadioReporter::turns).
+  std::size_t report_floor(int time, int fires = 1) const;
   /// Decodes a message; nullopt for empty, garbled, unknown-version, wrong-map or out-of-range content.
   std::optional<RadioMessage> decode(std::span<const std::uint8_t> bytes) const;
 

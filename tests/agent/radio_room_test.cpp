@@ -230,7 +230,12 @@ TEST(RadioCodec, TheReportFloorHoldsOneFireAndNoLess) {
     ASSERT_FALSE(one.empty()) << t;
     EXPECT_EQ(std::get<ReportMessage>(*r.codec.decode(one)).fires.size(), 1u) << t;
     EXPECT_EQ(std::get<ReportMessage>(*r.codec.decode(r.codec.encode(m, floor - 1))).fires.size(), 0u) << t;
+    // Room for two fires (radio.turn-fires): both fit, one byte less keeps one.
+    const std::size_t two = r.codec.report_floor(t, 2);
+    EXPECT_EQ(std::get<ReportMessage>(*r.codec.decode(r.codec.encode(m, two))).fires.size(), 2u) << t;
+    EXPECT_EQ(std::get<ReportMessage>(*r.codec.decode(r.codec.encode(m, two - 1))).fires.size(), 1u) << t;
   }
+  EXPECT_EQ(r.codec.report_floor(5, 0), r.codec.report_floor(5, 1));  // at least one
 }
 
 TEST(RadioReporter, SpeaksOnTheChannelWithinItsShare) {
