@@ -114,7 +114,8 @@ std::vector<Message> FireBrigadeAgent::communicate() {
   const std::vector<EntityId>& team = world().brigades();
   const std::size_t bytes = reporter().brigades_bytes(context().settings.station_bandwidth_share,
                                                       centre_ ? world().stations().size() : 0, team.size());
-  const auto turns = RadioReporter::turns(bytes, team.size(), map().codec.report_floor(world().now(), context().settings.turn_fires));
+  const auto turns = RadioReporter::turns(
+      bytes, team.size(), map().codec.report_floor(world().now(), context().settings.turn_fires));
   const auto me = std::lower_bound(team.begin(), team.end(), id());
   if (!turns.speaks(static_cast<std::size_t>(me - team.begin()), world().now())) return {};
   return say(reporter().speak(report_of(world()), turns.bytes));

@@ -174,7 +174,8 @@ Bytes RadioCodec::encode(const AssignmentMessage& msg, std::size_t max_bytes) co
 std::size_t RadioCodec::assignment_bound(std::size_t brigades) const {
   if (brigades == 0) return 0;
   const auto n = static_cast<std::uint32_t>(brigades);
-  const std::size_t brigade = varint_size(static_cast<std::uint32_t>(std::max<std::size_t>(1, brigades_.size()) - 1));
+  const std::size_t brigade =
+      varint_size(static_cast<std::uint32_t>(std::max<std::size_t>(1, brigades_.size()) - 1));
   const std::size_t target = varint_size(static_cast<std::uint32_t>(buildings_.size()));  // index + 1
   constexpr std::size_t kTime = 3;  // a decoded time is at most 1,000,000 < 2^21
   return 2 /*type, fingerprint*/ + kTime + varint_size(n) + brigades * (brigade + target) + 1 /*crc*/;
@@ -185,9 +186,9 @@ std::size_t RadioCodec::report_floor(int time, int fires) const {
   const std::size_t area = varint_size(last(areas_ ? areas_->size() : 0));
   const std::size_t building = varint_size(last(buildings_.size()));
   constexpr std::size_t kWater = 2;  // up to 1,638,300 litres (hundreds, as a varint)
-  return 2 /*type, fingerprint*/ + varint_size(static_cast<std::uint32_t>(std::max(0, time))) + area + kWater +
-         1 /*flags*/ + 1 /*count*/ + static_cast<std::size_t>(std::max(1, fires)) * (building + 2 /*state, temperature*/) +
-         1 /*crc*/;
+  return 2 /*type, fingerprint*/ + varint_size(static_cast<std::uint32_t>(std::max(0, time))) + area +
+         kWater + 1 /*flags*/ + 1 /*count*/ +
+         static_cast<std::size_t>(std::max(1, fires)) * (building + 2 /*state, temperature*/) + 1 /*crc*/;
 }
 
 std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> bytes) const {

@@ -27,7 +27,8 @@ TeamPlanner::TeamPlanner(std::shared_ptr<const map::PlanningGraph> graph, TeamPl
     planner_->params().set_double("water_per_agent_step", rules_.max_sum);
   }
   // The team's horizon cap unless the user set the planner's own.
-  if (settings_.horizon_cap > 0 && planner_->params().has("horizon_cap") && settings_.params.count("horizon_cap") == 0) {
+  if (settings_.horizon_cap > 0 && planner_->params().has("horizon_cap") &&
+      settings_.params.count("horizon_cap") == 0) {
     planner_->params().set_int("horizon_cap", settings_.horizon_cap);
   }
   planner_->set_log_sink([log = log_](planner::LogLevel level, const std::string& line) {

@@ -183,7 +183,8 @@ BENCHMARK_CAPTURE(City10k, spatap_ext, std::string("spatap_ext"))->Unit(benchmar
 BENCHMARK_CAPTURE(City2kFewFires, greedy, std::string("greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City2kFewFires, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 // As the team runs it: team.horizon-cap 50 (the planner's own cap is 100).
-BENCHMARK_CAPTURE(City2kFewFires, spatap_ext_team_cap, std::string("spatap_ext"), Params{{"horizon_cap", "50"}})
+BENCHMARK_CAPTURE(City2kFewFires, spatap_ext_team_cap, std::string("spatap_ext"),
+                  Params{{"horizon_cap", "50"}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kZeroBudget, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, dcop_greedy, std::string("dcop_greedy"))->Unit(benchmark::kMillisecond);
