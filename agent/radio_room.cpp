@@ -122,10 +122,6 @@ std::size_t RadioReporter::brigades_bytes(double share, std::size_t stations, st
   return total - kept;
 }
 
-std::size_t RadioReporter::brigade_budget(double share, std::size_t stations, std::size_t brigades) const {
-  return brigades_bytes(share, stations, brigades) / std::max<std::size_t>(1, brigades);
-}
-
 RadioReporter::Turns RadioReporter::turns(std::size_t bytes, std::size_t speakers, std::size_t least) {
   const std::size_t n = std::max<std::size_t>(1, speakers);
   if (least == 0 || bytes / n >= least) return {1, bytes / n};

@@ -83,8 +83,6 @@ class RadioReporter {
   /// The bytes the `brigades` brigades share per cycle when `stations` stations speak beside them (0: the
   /// whole channel is the brigades').
   std::size_t brigades_bytes(double share, std::size_t stations, std::size_t brigades) const;
-  /// One brigade's even part of brigades_bytes().
-  std::size_t brigade_budget(double share, std::size_t stations, std::size_t brigades) const;
 
   /// Speakers taking turns on a channel too narrow for all of them every cycle.
   struct Turns {

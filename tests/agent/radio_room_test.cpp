@@ -171,16 +171,16 @@ TEST(RadioReporter, StationsKeepWhatTheirAssignmentsNeedAndTheBrigadesGetTheRest
   ASSERT_LT(bound, 400u);
   // A station keeps no more than its assignments need; the brigades split what it leaves.
   EXPECT_EQ(reporter.station_budget(0.4, 1, 3), bound);
-  EXPECT_EQ(reporter.brigade_budget(0.4, 1, 3), (1000 - bound) / 3);
+  EXPECT_EQ(reporter.brigades_bytes(0.4, 1, 3), 1000 - bound);
   // A share too small for all of them caps it.
   EXPECT_EQ(reporter.station_budget(0.01, 1, 3), 10u);
-  EXPECT_EQ(reporter.brigade_budget(0.01, 1, 3), 330u);
+  EXPECT_EQ(reporter.brigades_bytes(0.01, 1, 3), 990u);
   // Two stations each keep theirs; without stations the brigades have the whole channel.
   EXPECT_EQ(reporter.station_budget(0.4, 2, 3), bound);
-  EXPECT_EQ(reporter.brigade_budget(0.4, 2, 3), (1000 - 2 * bound) / 3);
-  EXPECT_EQ(reporter.brigade_budget(0.4, 0, 3), 333u);
+  EXPECT_EQ(reporter.brigades_bytes(0.4, 2, 3), 1000 - 2 * bound);
+  EXPECT_EQ(reporter.brigades_bytes(0.4, 0, 3), 1000u);
   // What every agent says fits the channel together.
-  EXPECT_LE(2 * reporter.station_budget(0.4, 2, 3) + 3 * reporter.brigade_budget(0.4, 2, 3), 1000u);
+  EXPECT_LE(2 * reporter.station_budget(0.4, 2, 3) + reporter.brigades_bytes(0.4, 2, 3), 1000u);
 }
 
 TEST(RadioReporter, SpeakersTakeTurnsOnlyWhenTheChannelIsTooNarrowForAllOfThemEachCycle) {
