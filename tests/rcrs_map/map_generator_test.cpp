@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -96,7 +97,7 @@ TEST(MapGeneratorTest, BadOptionsNameTheOption) {
 }
 
 TEST(MapGeneratorTest, WriteCityMakesALoadableMapFolder) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rcrs_mapgen_test_city";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rcrs_mapgen_test_city-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   write_city(generate_city({.buildings = 30, .seed = 9}), dir);
   const LoadedMap loaded = load_map_directory(dir);

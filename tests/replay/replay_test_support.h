@@ -4,6 +4,7 @@
 #include <archive.h>
 #include <archive_entry.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -18,11 +19,12 @@ namespace rcrs::replay::test {
 inline std::filesystem::path fixture_dir() { return std::filesystem::path(RCRS_REPLAY_DATA) / "test-map-fires"; }
 inline std::filesystem::path fixture_log() { return fixture_dir() / "rescue.log.7z"; }
 
-/// A fresh scratch folder for one test.
+/// A fresh scratch folder for one test, of this process (parallel tests and runs never share one).
 inline std::filesystem::path scratch(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   auto dir = std::filesystem::temp_directory_path() /
-             ("rcrs-replay-test-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" + name);
+             ("rcrs-replay-test-" + std::to_string(::getpid()) + "-" + std::string(info->test_suite_name()) + "-" +
+              info->name() + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
