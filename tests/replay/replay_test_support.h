@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -19,14 +20,25 @@ namespace rcrs::replay::test {
 inline std::filesystem::path fixture_dir() { return std::filesystem::path(RCRS_REPLAY_DATA) / "test-map-fires"; }
 inline std::filesystem::path fixture_log() { return fixture_dir() / "rescue.log.7z"; }
 
-/// A fresh scratch folder for one test, of this process (parallel tests and runs never share one).
+/// A fresh scratch folder for one test, of this process (parallel tests and runs never share one); removed
+/// when the test program ends (set RCRS_KEEP_SCRATCH to keep them).
 inline std::filesystem::path scratch(const std::string& name) {
+  struct Folders {
+    std::vector<std::filesystem::path> made;
+    ~Folders() {
+      if (std::getenv("RCRS_KEEP_SCRATCH") != nullptr) return;
+      std::error_code ec;
+      for (const auto& d : made) std::filesystem::remove_all(d, ec);
+    }
+  };
+  static Folders folders;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   auto dir = std::filesystem::temp_directory_path() /
              ("rcrs-replay-test-" + std::to_string(::getpid()) + "-" + std::string(info->test_suite_name()) + "-" +
               info->name() + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  folders.made.push_back(dir);
   return dir;
 }
 
