@@ -128,6 +128,11 @@ const std::vector<ConfigKey>& config_keys() {
       boolean("centre.own-plan-first", "true",
               "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's "
               "assignment serves brigades the own plan leaves idle"),
+      number("centre.own-plan-interval", T::kInt, "0", 0, 1000,
+             "centre mode with centre.own-plan-first: a change that does not concern the brigade itself waits for "
+             "its turn on a clock of this many cycles, the brigades staggered by id, so that a cycle holds a share "
+             "of the team's own plans (the station's assignment covers the rest); 0: 4 above 16 brigades, "
+             "else team.keep-plan-interval's (ours)"),
       number("centre.assignment-timeout", T::kInt, "5", 1, 1000,
              "cycles without an assignment after which a brigade plans for itself"),
       number("radio.channel", T::kInt, "0", 0, 64, "radio channel to use; 0 = the first radio channel offered"),
@@ -250,6 +255,7 @@ AgentSettings ConfigTable::settings() const {
   s.refill_low = get_double("water.refill-low");
   s.refill_full = get_double("water.refill-full");
   s.own_plan_first = get_bool("centre.own-plan-first");
+  s.centre_plan_interval = get_int("centre.own-plan-interval");
   s.keep_plan = get_bool("team.keep-plan");
   s.plan_memo = get_bool("team.plan-memo");
   s.common_knowledge = get_bool("team.common-knowledge");

@@ -64,6 +64,13 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   sel.keep.max_age = s.keep_plan_max_age;
   sel.keep.slack_mm = s.keep_plan_slack_mm;
   sel.keep.interval = plan_interval(s.keep_plan_interval, world().brigades().size());
+  if (centre_ && s.own_plan_first) {
+    // The station's assignment covers a brigade between its own plans: they take turns (staggered by id).
+    const std::vector<EntityId>& team = world().brigades();
+    sel.keep.interval = centre_plan_interval(s.centre_plan_interval, sel.keep.interval, team.size());
+    sel.keep.phase = static_cast<int>(std::lower_bound(team.begin(), team.end(), id()) - team.begin()) %
+                     sel.keep.interval;
+  }
   sel.keep.max_sum = rules().max_sum;
   sel.keep.refill_below = s.refill_low * rules().tank_max;
   selector_.emplace(&planner(), sel, map().graph, logger());

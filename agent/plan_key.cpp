@@ -106,4 +106,9 @@ int plan_interval(int configured, std::size_t brigades) {
   return brigades > 16 ? 2 : 1;
 }
 
+int centre_plan_interval(int configured, int team_interval, std::size_t brigades) {
+  if (configured >= 1) return configured;
+  return brigades > 16 ? 4 : std::max(1, team_interval);
+}
+
 }  // namespace rcrs::agent

@@ -34,6 +34,10 @@ struct PlanKeySettings {
   /// for the next cycle that is a multiple of this (1: plan again on every change). A clock, not the plan's
   /// age, so brigades that know the same plan again in the same cycles.
   int interval = 1;
+  /// This brigade's offset on that clock: it plans on the cycles t with (t + phase) a multiple of `interval`.
+  /// 0 for every brigade in decentralised mode (brigades that know the same plan again in the same cycles);
+  /// in centre mode the brigades' own plans are staggered (`centre.own-plan-interval`).
+  int phase = 0;
   double slack_mm = 20000;  ///< team.keep-plan-slack: a brigade may move this much away from its target.
   double max_sum = 1000;    ///< Water one brigade puts on a fire per cycle (fire.extinguish.max-sum).
   double refill_below = 0;  ///< Water below which a brigade goes refilling (refill-low × tank).
@@ -65,6 +69,11 @@ struct PlanKey {
 /// brigades, interval 2 cuts the planner calls from 4,324 to 2,735 in 100 steps). Every agent of the team
 /// knows the same number of brigades, so all choose the same interval and plan in the same cycles.
 int plan_interval(int configured, std::size_t brigades);
+
+/// The clock of a brigade's own plans in centre mode (centre.own-plan-interval): `configured` when set (≥ 1);
+/// else 4 above 16 brigades (measured on Sakae's 48: as good a score as planning on the team's clock, a
+/// quarter less think time), and the team's interval (`plan_interval`) for smaller teams.
+int centre_plan_interval(int configured, int team_interval, std::size_t brigades);
 
 /// Why a plan made for `kept` no longer fits the world of `now`, or an empty string when it does.
 /// `first_target`: every brigade's first target in the kept plan (0 or absent: none).

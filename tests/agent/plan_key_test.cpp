@@ -164,6 +164,22 @@ TEST(PlanKeeping, OthersChangesWaitForTheIntervalOwnOnesDoNot) {
   EXPECT_EQ(own.target, 105);
 }
 
+TEST(PlanKeeping, APhaseShiftsTheBrigadesTurnOnTheClock) {
+  // The same changes as above on a clock of 4 shifted by 1: the brigade's turns are 7, 11, ...
+  PlanKeySettings keep;
+  keep.interval = 4;
+  keep.phase = 1;
+  Keeper k(301, keep);
+  ASSERT_EQ(k.at(5, {see_building(101, 1)}).target, 101);
+  EXPECT_EQ(k.at(6, {see_building(101, 1), see_building(105, 1)}).status, "reused");
+  const TargetChoice due = k.at(7, {see_building(101, 1), see_building(105, 1)});
+  EXPECT_NE(due.status, "reused") << "(7 + 1) is a multiple of 4";
+  EXPECT_EQ(due.fires, 2);
+  EXPECT_EQ(k.at(8, {see_building(101, 1), see_building(105, 1), see_building(106, 1)}).status, "reused")
+      << "cycle 8 is no longer this brigade's turn";
+  EXPECT_EQ(k.selector.planner_calls(), 2);
+}
+
 TEST(PlanKey, ChangesConcerningTheBrigadeItself) {
   PlanKey kept;
   kept.brigades = {301, 302};
@@ -279,6 +295,16 @@ TEST(PlanInterval, AutoByTeamSizeAndASetValueAsGiven) {
   EXPECT_EQ(plan_interval(0, 48), 2);  // Sakae
   EXPECT_EQ(plan_interval(1, 48), 1);
   EXPECT_EQ(plan_interval(3, 8), 3);
+}
+
+TEST(PlanInterval, TheCentreModesOwnPlanClock) {
+  EXPECT_EQ(centre_plan_interval(0, 1, 8), 1) << "the test map's team: the team's clock, as before";
+  EXPECT_EQ(centre_plan_interval(0, 3, 16), 3);
+  EXPECT_EQ(centre_plan_interval(0, 2, 17), 4);
+  EXPECT_EQ(centre_plan_interval(0, 2, 48), 4);  // Sakae
+  EXPECT_EQ(centre_plan_interval(0, 0, 8), 1) << "never a clock of 0";
+  EXPECT_EQ(centre_plan_interval(2, 2, 48), 2);
+  EXPECT_EQ(centre_plan_interval(1, 2, 48), 1);
 }
 
 }  // namespace
