@@ -62,32 +62,37 @@ std::vector<EntityId> AreaRouter::neighbours(EntityId id) const {
   return out;
 }
 
-template <typename Goal>
-std::optional<AreaPath> AreaRouter::search(EntityId from, Goal&& goal, const AreaPenalty& penalty) const {
+template <typename Goal, typename Bound>
+std::optional<AreaPath> AreaRouter::search(EntityId from, Goal&& goal, const AreaPenalty& penalty,
+                                           Bound&& bound) const {
   const int from_node = node_of(from);
   if (from_node < 0) return std::nullopt;
   const auto start = static_cast<std::uint32_t>(from_node);
   const std::size_t n = areas_->size();
   constexpr auto kNone = std::numeric_limits<std::uint32_t>::max();
   // The search's arrays are the thread's, kept between calls (a brigade routes every cycle).
-  using Item = std::pair<double, std::uint32_t>;
+  using Item = std::pair<double, std::uint32_t>;  // (cost so far + bound, area)
   thread_local std::vector<double> dist;
   thread_local std::vector<std::uint32_t> prev;
+  thread_local std::vector<std::uint8_t> done;
   thread_local std::vector<Item> open;  // a binary heap, smallest first
   dist.assign(n, std::numeric_limits<double>::infinity());
   prev.assign(n, kNone);
+  done.assign(n, 0);
   open.clear();
   const auto push = [&](double d, std::uint32_t v) {
-    open.emplace_back(d, v);
+    open.emplace_back(d + bound(v), v);
     std::push_heap(open.begin(), open.end(), std::greater<>{});
   };
   dist[start] = 0;
   push(0, start);
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), std::greater<>{});
-    const auto [d, u] = open.back();
+    const std::uint32_t u = open.back().second;
     open.pop_back();
-    if (d > dist[u]) continue;
+    if (done[u]) continue;  // a stale entry: u was settled through a cheaper one
+    done[u] = 1;
+    const double d = dist[u];
     if (goal(u)) {
       AreaPath p;
       p.cost = d;
@@ -96,6 +101,7 @@ std::optional<AreaPath> AreaRouter::search(EntityId from, Goal&& goal, const Are
       return p;
     }
     for (const auto& a : arcs_[u]) {
+      if (done[a.to]) continue;
       const double factor = penalty ? penalty(areas_->id_of(a.to)) : 1.0;
       if (!(factor < std::numeric_limits<double>::infinity())) continue;
       const double nd = d + a.cost * std::max(1.0, factor);
@@ -111,21 +117,26 @@ std::optional<AreaPath> AreaRouter::search(EntityId from, Goal&& goal, const Are
 
 std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<bool(EntityId)>& goal,
                                             const AreaPenalty& penalty) const {
-  return search(from, [&](std::uint32_t u) { return goal(areas_->id_of(u)); }, penalty);
+  return search(from, [&](std::uint32_t u) { return goal(areas_->id_of(u)); }, penalty, [](std::uint32_t) { return 0.0; });
 }
 
 std::optional<AreaPath> AreaRouter::path_to_range(EntityId from, std::int64_t x, std::int64_t y,
                                                   double range_mm, const AreaPenalty& penalty) const {
   // Every area a search reaches is routable (placed), so the goals read its centroid directly.
   const double r2 = range_mm * range_mm;
-  auto in_range = [&](std::uint32_t i, bool roads_only) {
-    if (roads_only && !road_[i]) return false;
+  const auto gap2 = [&](std::uint32_t i) {
     const double dx = static_cast<double>(x_[i] - x);
     const double dy = static_cast<double>(y_[i] - y);
-    return dx * dx + dy * dy <= r2;
+    return dx * dx + dy * dy;
   };
-  if (auto p = search(from, [&](std::uint32_t i) { return in_range(i, true); }, penalty)) return p;
-  return search(from, [&](std::uint32_t i) { return in_range(i, false); }, penalty);
+  // An arc costs at least the straight line between its centroids (buildings and penalties only add), so the
+  // straight line to the range is a consistent bound; it is 0 inside the range, where every goal lies.
+  const auto to_range = [&](std::uint32_t i) { return std::max(0.0, std::sqrt(gap2(i)) - range_mm); };
+  const auto in_range = [&](std::uint32_t i, bool roads_only) {
+    return (!roads_only || road_[i]) && gap2(i) <= r2;
+  };
+  if (auto p = search(from, [&](std::uint32_t i) { return in_range(i, true); }, penalty, to_range)) return p;
+  return search(from, [&](std::uint32_t i) { return in_range(i, false); }, penalty, to_range);
 }
 
 std::optional<AreaPath> AreaRouter::path_to_any(EntityId from, const std::vector<EntityId>& targets,
@@ -136,7 +147,7 @@ std::optional<AreaPath> AreaRouter::path_to_any(EntityId from, const std::vector
   }
   std::sort(nodes.begin(), nodes.end());
   return search(from, [&](std::uint32_t u) { return std::binary_search(nodes.begin(), nodes.end(), u); },
-                penalty);
+                penalty, [](std::uint32_t) { return 0.0; });
 }
 
 }  // namespace rcrs::agent

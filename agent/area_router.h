@@ -1,7 +1,7 @@
 #pragma once
 /// @file Paths over the map's passable areas for AKMove (§5.7): a graph of areas joined by passable edges,
-/// weighted by centroid distance (buildings cost more, so brigades keep to roads), and Dijkstra searches that
-/// stop at the first area satisfying a goal (in range of a target, a water source, ...).
+/// weighted by centroid distance (buildings cost more, so brigades keep to roads), and searches that stop at the
+/// first area satisfying a goal (in range of a target, a water source, ...): A* towards a point, else Dijkstra.
 
 #include <cstdint>
 #include <functional>
@@ -62,9 +62,11 @@ class AreaRouter {
     double cost;
   };
   int node_of(EntityId id) const;  // dense index of a routable area, or -1
-  /// Dijkstra from `from` to the first area whose dense index satisfies `goal`.
-  template <typename Goal>
-  std::optional<AreaPath> search(EntityId from, Goal&& goal, const AreaPenalty& penalty) const;
+  /// A* from `from` to the first area whose dense index satisfies `goal`, guided by `bound(i)`: a lower bound
+  /// of the cost from area i to a goal area, 0 at every goal area, and never falling faster along an arc than
+  /// the arc costs (a consistent heuristic; 0 everywhere is Dijkstra). The path found is a cheapest one.
+  template <typename Goal, typename Bound>
+  std::optional<AreaPath> search(EntityId from, Goal&& goal, const AreaPenalty& penalty, Bound&& bound) const;
 
   std::shared_ptr<const map::IdIndex> areas_;
   std::vector<std::int64_t> x_, y_;

@@ -205,7 +205,9 @@ TEST(RadioReporter, SpeakersTakeTurnsOnlyWhenTheChannelIsTooNarrowForAllOfThemEa
       for (std::size_t least : {0u, 1u, 12u, 15u, 30u}) {
         const Turns x = RadioReporter::turns(bytes, n, least);
         ASSERT_GE(x.every, 1u);
-        if (bytes >= least && least > 0) EXPECT_GE(x.bytes, least) << bytes << " " << n << " " << least;
+        if (bytes >= least && least > 0) {
+          EXPECT_GE(x.bytes, least) << bytes << " " << n << " " << least;
+        }
         for (int t = 0; t < static_cast<int>(x.every); ++t) {
           std::size_t speaking = 0;
           for (std::size_t i = 0; i < n; ++i) speaking += x.speaks(i, t) ? 1 : 0;

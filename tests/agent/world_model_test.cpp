@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -9,6 +11,7 @@
 
 #include "agent/area_router.h"
 #include "agent/search_planner.h"
+#include "rcrs_map/scenario.h"
 #include "tests/agent/fire_test_world.h"
 
 namespace rcrs::agent {
@@ -164,6 +167,56 @@ TEST(AreaRouter, PathsFollowPassableEdgesAndPreferRoads) {
   EXPECT_EQ(q->areas.back(), 4);
   EXPECT_TRUE(r.is_road(4));
   EXPECT_FALSE(r.path_to_any(1, {400}).has_value());  // the station has no edges
+}
+
+TEST(AreaRouter, TheGuidedSearchToARangeFindsAsCheapAPathAsDijkstraOnARealMap) {
+  // The guided search (A*, towards the target's range) against the unguided one (path_to's Dijkstra with the
+  // same goal): equal costs, valid paths, on the committed medium map with random blocked and penalised areas.
+  const map::LoadedMap loaded = map::load_map_directory(std::filesystem::path(RCRS_SOURCE_DIR) / "maps" / "medium");
+  const EntityTable& t = loaded.map.entities;
+  const AreaRouter r(t);
+  std::vector<EntityId> areas;
+  for (const auto& [id, e] : t.entities()) {
+    if (r.contains(id)) areas.push_back(id);
+  }
+  std::sort(areas.begin(), areas.end());
+  ASSERT_GT(areas.size(), 100u);
+  std::mt19937 rng(11);
+  int found = 0;
+  for (int i = 0; i < 300; ++i) {
+    const EntityId from = areas[rng() % areas.size()];
+    const Entity* target = t.find(areas[rng() % areas.size()]);
+    const std::int64_t x = *target->x(), y = *target->y();
+    const double range = 5000.0 + static_cast<double>(rng() % 40000);
+    std::map<EntityId, double> factor;
+    for (int k = 0; k < 15; ++k) factor[areas[rng() % areas.size()]] = k % 3 == 0 ? std::numeric_limits<double>::infinity() : 4.0;
+    factor.erase(from);
+    const AreaPenalty penalty = [&](EntityId a) {
+      const auto it = factor.find(a);
+      return it == factor.end() ? 1.0 : it->second;
+    };
+    const auto in_range = [&](EntityId a, bool roads) {
+      const Entity* e = t.find(a);
+      const double dx = static_cast<double>(*e->x() - x), dy = static_cast<double>(*e->y() - y);
+      return (!roads || r.is_road(a)) && dx * dx + dy * dy <= range * range;
+    };
+    auto want = r.path_to(from, [&](EntityId a) { return in_range(a, true); }, penalty);
+    if (!want) want = r.path_to(from, [&](EntityId a) { return in_range(a, false); }, penalty);
+    const auto got = r.path_to_range(from, x, y, range, penalty);
+    ASSERT_EQ(got.has_value(), want.has_value()) << "case " << i;
+    if (!got) continue;
+    ++found;
+    EXPECT_NEAR(got->cost, want->cost, 1e-6 * std::max(1.0, want->cost)) << "case " << i;
+    ASSERT_EQ(got->areas.front(), from);
+    EXPECT_EQ(in_range(got->areas.back(), true), in_range(want->areas.back(), true)) << "case " << i;
+    EXPECT_TRUE(in_range(got->areas.back(), false)) << "case " << i;
+    for (std::size_t k = 1; k < got->areas.size(); ++k) {
+      const auto nb = r.neighbours(got->areas[k - 1]);
+      ASSERT_NE(std::find(nb.begin(), nb.end(), got->areas[k]), nb.end()) << "case " << i << " step " << k;
+      EXPECT_LT(penalty(got->areas[k]), std::numeric_limits<double>::infinity()) << "a blocked area entered, case " << i;
+    }
+  }
+  EXPECT_GT(found, 250) << "most cases have a path";
 }
 
 TEST(SearchPlanner, BrigadesSpreadOverUncoveredBuildings) {
