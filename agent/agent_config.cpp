@@ -130,9 +130,13 @@ const std::vector<ConfigKey>& config_keys() {
               "assignment serves brigades the own plan leaves idle"),
       number("centre.own-plan-interval", T::kInt, "0", 0, 1000,
              "centre mode with centre.own-plan-first: a change that does not concern the brigade itself waits for "
-             "its turn on a clock of this many cycles, the brigades staggered by id, so that a cycle holds a share "
-             "of the team's own plans (the station's assignment covers the rest); 0: 4 above 16 brigades, "
-             "else team.keep-plan-interval's (ours)"),
+             "the next cycle that is a multiple of this (its turn, with centre.own-plan-stagger), the station's "
+             "assignment and the kept plan covering it in between; 0: 4 above 16 brigades, else "
+             "team.keep-plan-interval's (ours)"),
+      boolean("centre.own-plan-stagger", "false",
+              "with centre.own-plan-interval's clock: each brigade's turn shifted by its place in the team, so "
+              "that every cycle holds a share of the own plans (false: all brigades on the same cycles, where "
+              "the model memo serves them together: on the 2,000-building city 18.1 s of CPU against 29.7 s)"),
       number("centre.assignment-timeout", T::kInt, "5", 1, 1000,
              "cycles without an assignment after which a brigade plans for itself"),
       number("radio.channel", T::kInt, "0", 0, 64, "radio channel to use; 0 = the first radio channel offered"),
@@ -256,6 +260,7 @@ AgentSettings ConfigTable::settings() const {
   s.refill_full = get_double("water.refill-full");
   s.own_plan_first = get_bool("centre.own-plan-first");
   s.centre_plan_interval = get_int("centre.own-plan-interval");
+  s.centre_plan_stagger = get_bool("centre.own-plan-stagger");
   s.keep_plan = get_bool("team.keep-plan");
   s.plan_memo = get_bool("team.plan-memo");
   s.common_knowledge = get_bool("team.common-knowledge");

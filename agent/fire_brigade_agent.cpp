@@ -65,11 +65,14 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   sel.keep.slack_mm = s.keep_plan_slack_mm;
   sel.keep.interval = plan_interval(s.keep_plan_interval, world().brigades().size());
   if (centre_ && s.own_plan_first) {
-    // The station's assignment covers a brigade between its own plans: they take turns (staggered by id).
+    // The station's assignment and the kept plan cover a brigade between its own plans (on a clock of their
+    // own; with centre.own-plan-stagger each brigade's turn shifted by its place in the team).
     const std::vector<EntityId>& team = world().brigades();
     sel.keep.interval = centre_plan_interval(s.centre_plan_interval, sel.keep.interval, team.size());
-    sel.keep.phase = static_cast<int>(std::lower_bound(team.begin(), team.end(), id()) - team.begin()) %
-                     sel.keep.interval;
+    if (s.centre_plan_stagger) {
+      sel.keep.phase = static_cast<int>(std::lower_bound(team.begin(), team.end(), id()) - team.begin()) %
+                       sel.keep.interval;
+    }
   }
   sel.keep.max_sum = rules().max_sum;
   sel.keep.refill_below = s.refill_low * rules().tank_max;

@@ -35,8 +35,8 @@ struct PlanKeySettings {
   /// age, so brigades that know the same plan again in the same cycles.
   int interval = 1;
   /// This brigade's offset on that clock: it plans on the cycles t with (t + phase) a multiple of `interval`.
-  /// 0 for every brigade in decentralised mode (brigades that know the same plan again in the same cycles);
-  /// in centre mode the brigades' own plans are staggered (`centre.own-plan-interval`).
+  /// 0 for every brigade in decentralised mode (brigades that know the same plan again in the same cycles),
+  /// and by default in centre mode; `centre.own-plan-stagger` shifts each brigade by its place in the team.
   int phase = 0;
   double slack_mm = 20000;  ///< team.keep-plan-slack: a brigade may move this much away from its target.
   double max_sum = 1000;    ///< Water one brigade puts on a fire per cycle (fire.extinguish.max-sum).
@@ -71,8 +71,8 @@ struct PlanKey {
 int plan_interval(int configured, std::size_t brigades);
 
 /// The clock of a brigade's own plans in centre mode (centre.own-plan-interval): `configured` when set (≥ 1);
-/// else 4 above 16 brigades (measured on Sakae's 48: as good a score as planning on the team's clock, a
-/// quarter less think time), and the team's interval (`plan_interval`) for smaller teams.
+/// else 4 above 16 brigades (measured on Sakae's 48 with the station: 13-15 own plans a cycle instead of 21,
+/// the scores no worse), and the team's interval (`plan_interval`) for smaller teams.
 int centre_plan_interval(int configured, int team_interval, std::size_t brigades);
 
 /// Why a plan made for `kept` no longer fits the world of `now`, or an empty string when it does.
