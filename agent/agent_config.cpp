@@ -129,14 +129,15 @@ const std::vector<ConfigKey>& config_keys() {
               "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's "
               "assignment serves brigades the own plan leaves idle"),
       number("centre.own-plan-interval", T::kInt, "0", 0, 1000,
-             "centre mode with centre.own-plan-first: a change that does not concern the brigade itself waits for "
-             "the next cycle that is a multiple of this (its turn, with centre.own-plan-stagger), the station's "
-             "assignment and the kept plan covering it in between; 0: 4 above 16 brigades, else "
-             "team.keep-plan-interval's (ours)"),
+             "centre mode with centre.own-plan-first: a change that does not concern the brigade itself "
+             "waits for the next cycle that is a multiple of this (its turn, with centre.own-plan-stagger), "
+             "the station's assignment and the kept plan covering it in between; 0: 4 above 16 brigades, "
+             "else team.keep-plan-interval's (ours)"),
       boolean("centre.own-plan-stagger", "false",
-              "with centre.own-plan-interval's clock: each brigade's turn shifted by its place in the team, so "
-              "that every cycle holds a share of the own plans (false: all brigades on the same cycles, where "
-              "the model memo serves them together: on the 2,000-building city 18.1 s of CPU against 29.7 s)"),
+              "with centre.own-plan-interval's clock: each brigade's turn shifted by its place in the team, "
+              "so that every cycle holds a share of the own plans (false: all brigades on the same cycles, "
+              "where the model memo serves them together: on the 2,000-building city 18.1 s of CPU against "
+              "29.7 s)"),
       number("centre.assignment-timeout", T::kInt, "5", 1, 1000,
              "cycles without an assignment after which a brigade plans for itself"),
       number("radio.channel", T::kInt, "0", 0, 64, "radio channel to use; 0 = the first radio channel offered"),

@@ -58,7 +58,7 @@ struct AgentSettings {
   double refill_low = 0.25;              ///< water.refill-low: go refill below this share of the tank.
   double refill_full = 0.95;             ///< water.refill-full: rest in the refuge until this share.
   bool own_plan_first = true;            ///< centre.own-plan-first: own plan before the station's assignment.
-  int centre_plan_interval = 0;          ///< centre.own-plan-interval: the own plans' clock (0: by team size).
+  int centre_plan_interval = 0;          ///< centre.own-plan-interval: own plans' clock (0: by team size).
   bool centre_plan_stagger = false;      ///< centre.own-plan-stagger: the brigades' turns shifted by id.
   bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
   bool plan_memo = true;                 ///< team.plan-memo: equal team states of a process are planned once.

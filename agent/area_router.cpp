@@ -117,7 +117,8 @@ std::optional<AreaPath> AreaRouter::search(EntityId from, Goal&& goal, const Are
 
 std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<bool(EntityId)>& goal,
                                             const AreaPenalty& penalty) const {
-  return search(from, [&](std::uint32_t u) { return goal(areas_->id_of(u)); }, penalty, [](std::uint32_t) { return 0.0; });
+  const auto id_goal = [&](std::uint32_t u) { return goal(areas_->id_of(u)); };
+  return search(from, id_goal, penalty, [](std::uint32_t) { return 0.0; });
 }
 
 std::optional<AreaPath> AreaRouter::path_to_range(EntityId from, std::int64_t x, std::int64_t y,
@@ -135,7 +136,8 @@ std::optional<AreaPath> AreaRouter::path_to_range(EntityId from, std::int64_t x,
   const auto in_range = [&](std::uint32_t i, bool roads_only) {
     return (!roads_only || road_[i]) && gap2(i) <= r2;
   };
-  if (auto p = search(from, [&](std::uint32_t i) { return in_range(i, true); }, penalty, to_range)) return p;
+  const auto road_in_range = [&](std::uint32_t i) { return in_range(i, true); };
+  if (auto p = search(from, road_in_range, penalty, to_range)) return p;
   return search(from, [&](std::uint32_t i) { return in_range(i, false); }, penalty, to_range);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// @file Paths over the map's passable areas for AKMove (§5.7): a graph of areas joined by passable edges,
-/// weighted by centroid distance (buildings cost more, so brigades keep to roads), and searches that stop at the
-/// first area satisfying a goal (in range of a target, a water source, ...): A* towards a point, else Dijkstra.
+/// weighted by centroid distance (buildings cost more, so brigades keep to roads), and searches that stop at
+/// the first area satisfying a goal (in range of a target, a water source, ...): A* towards a point, else
+/// Dijkstra.
 
 #include <cstdint>
 #include <functional>

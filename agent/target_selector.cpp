@@ -61,7 +61,8 @@ bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, TargetCh
   replan_reason_ = plan_change(kept_key_, key, kept_first_, *graph_, settings_.keep);
   if (!replan_reason_.empty()) {
     const int every = std::max(1, settings_.keep.interval);
-    if (every == 1 || (world.now() + settings_.keep.phase) % every == 0 || concerns_self(kept_key_, key, world.self(), kept_first_)) {
+    const bool turn = (world.now() + settings_.keep.phase) % every == 0;
+    if (every == 1 || turn || concerns_self(kept_key_, key, world.self(), kept_first_)) {
       return false;
     }
     log_->debug("fb {} c{}: {}: waiting for the planning interval ({} cycles)", world.self(), world.now(),

@@ -1,13 +1,14 @@
 #include "agent/world_model.h"
 
 #include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <memory>
-#include <tuple>
 #include <random>
+#include <tuple>
 
 #include "agent/area_router.h"
 #include "agent/search_planner.h"
@@ -171,8 +172,10 @@ TEST(AreaRouter, PathsFollowPassableEdgesAndPreferRoads) {
 
 TEST(AreaRouter, TheGuidedSearchToARangeFindsAsCheapAPathAsDijkstraOnARealMap) {
   // The guided search (A*, towards the target's range) against the unguided one (path_to's Dijkstra with the
-  // same goal): equal costs, valid paths, on the committed medium map with random blocked and penalised areas.
-  const map::LoadedMap loaded = map::load_map_directory(std::filesystem::path(RCRS_SOURCE_DIR) / "maps" / "medium");
+  // same goal): equal costs, valid paths, on the committed medium map with random blocked and penalised
+  // areas.
+  const map::LoadedMap loaded =
+      map::load_map_directory(std::filesystem::path(RCRS_SOURCE_DIR) / "maps" / "medium");
   const EntityTable& t = loaded.map.entities;
   const AreaRouter r(t);
   std::vector<EntityId> areas;
@@ -189,7 +192,8 @@ TEST(AreaRouter, TheGuidedSearchToARangeFindsAsCheapAPathAsDijkstraOnARealMap) {
     const std::int64_t x = *target->x(), y = *target->y();
     const double range = 5000.0 + static_cast<double>(rng() % 40000);
     std::map<EntityId, double> factor;
-    for (int k = 0; k < 15; ++k) factor[areas[rng() % areas.size()]] = k % 3 == 0 ? std::numeric_limits<double>::infinity() : 4.0;
+    for (int k = 0; k < 15; ++k)
+      factor[areas[rng() % areas.size()]] = k % 3 == 0 ? std::numeric_limits<double>::infinity() : 4.0;
     factor.erase(from);
     const AreaPenalty penalty = [&](EntityId a) {
       const auto it = factor.find(a);
@@ -200,8 +204,11 @@ TEST(AreaRouter, TheGuidedSearchToARangeFindsAsCheapAPathAsDijkstraOnARealMap) {
       const double dx = static_cast<double>(*e->x() - x), dy = static_cast<double>(*e->y() - y);
       return (!roads || r.is_road(a)) && dx * dx + dy * dy <= range * range;
     };
-    auto want = r.path_to(from, [&](EntityId a) { return in_range(a, true); }, penalty);
-    if (!want) want = r.path_to(from, [&](EntityId a) { return in_range(a, false); }, penalty);
+    auto want = r.path_to(
+        from, [&](EntityId a) { return in_range(a, true); }, penalty);
+    if (!want)
+      want = r.path_to(
+          from, [&](EntityId a) { return in_range(a, false); }, penalty);
     const auto got = r.path_to_range(from, x, y, range, penalty);
     ASSERT_EQ(got.has_value(), want.has_value()) << "case " << i;
     if (!got) continue;
@@ -213,7 +220,8 @@ TEST(AreaRouter, TheGuidedSearchToARangeFindsAsCheapAPathAsDijkstraOnARealMap) {
     for (std::size_t k = 1; k < got->areas.size(); ++k) {
       const auto nb = r.neighbours(got->areas[k - 1]);
       ASSERT_NE(std::find(nb.begin(), nb.end(), got->areas[k]), nb.end()) << "case " << i << " step " << k;
-      EXPECT_LT(penalty(got->areas[k]), std::numeric_limits<double>::infinity()) << "a blocked area entered, case " << i;
+      EXPECT_LT(penalty(got->areas[k]), std::numeric_limits<double>::infinity())
+          << "a blocked area entered, case " << i;
     }
   }
   EXPECT_GT(found, 250) << "most cases have a path";

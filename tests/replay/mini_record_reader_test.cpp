@@ -17,12 +17,17 @@ const std::filesystem::path kSmallMap = std::filesystem::path(RCRS_SOURCE_DIR) /
 // A first building and road id of maps/small, read from the map itself.
 std::pair<EntityId, EntityId> first_building_and_road() {
   // The probe lives in the calling test's own scratch folder: tests of this file run in parallel.
-  Game g = read_mini_record([] {
-    const auto file = test::scratch("probe") / "probe.jsonl";
-    std::ofstream(file) << R"({"format":"rcrs-mini-kernel-record","version":1,"map":"","steps":0,"types":[],"buildings":[],"humans":[]})"
-                        << "\n" << R"({"end":true,"steps":0})" << "\n";
-    return file;
-  }(), kSmallMap);
+  Game g = read_mini_record(
+      [] {
+        const auto file = test::scratch("probe") / "probe.jsonl";
+        std::ofstream(file)
+            << R"({"format":"rcrs-mini-kernel-record","version":1,"map":"","steps":0,"types":[],"buildings":[],"humans":[]})"
+            << "\n"
+            << R"({"end":true,"steps":0})"
+            << "\n";
+        return file;
+      }(),
+      kSmallMap);
   EntityId b = 0, r = 0;
   for (const Area& a : g.areas) {
     if (b == 0 && a.urn == 4356) b = a.id;

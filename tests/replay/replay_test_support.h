@@ -34,8 +34,8 @@ inline std::filesystem::path scratch(const std::string& name) {
   static Folders folders;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   auto dir = std::filesystem::temp_directory_path() /
-             ("rcrs-replay-test-" + std::to_string(::getpid()) + "-" + std::string(info->test_suite_name()) + "-" +
-              info->name() + "-" + name);
+             ("rcrs-replay-test-" + std::to_string(::getpid()) + "-" + std::string(info->test_suite_name()) +
+              "-" + info->name() + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   folders.made.push_back(dir);
