@@ -8,6 +8,11 @@
 
 namespace rcrs::agent {
 
+namespace {
+// The bound of an unguided search (Dijkstra): nothing known of where the goals lie.
+constexpr auto kUnguided = [](std::uint32_t) { return 0.0; };
+}  // namespace
+
 AreaRouter::AreaRouter(const EntityTable& world, double building_penalty,
                        std::shared_ptr<const map::IdIndex> areas)
     : areas_(areas ? std::move(areas) : map::IdIndex::areas(world)) {
@@ -118,7 +123,7 @@ std::optional<AreaPath> AreaRouter::search(EntityId from, Goal&& goal, const Are
 std::optional<AreaPath> AreaRouter::path_to(EntityId from, const std::function<bool(EntityId)>& goal,
                                             const AreaPenalty& penalty) const {
   const auto id_goal = [&](std::uint32_t u) { return goal(areas_->id_of(u)); };
-  return search(from, id_goal, penalty, [](std::uint32_t) { return 0.0; });
+  return search(from, id_goal, penalty, kUnguided);
 }
 
 std::optional<AreaPath> AreaRouter::path_to_range(EntityId from, std::int64_t x, std::int64_t y,
@@ -149,7 +154,7 @@ std::optional<AreaPath> AreaRouter::path_to_any(EntityId from, const std::vector
   }
   std::sort(nodes.begin(), nodes.end());
   return search(from, [&](std::uint32_t u) { return std::binary_search(nodes.begin(), nodes.end(), u); },
-                penalty, [](std::uint32_t) { return 0.0; });
+                penalty, kUnguided);
 }
 
 }  // namespace rcrs::agent

@@ -67,16 +67,18 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   if (centre_ && s.own_plan_first) {
     // The station's assignment and the kept plan cover a brigade between its own plans (on a clock of their
     // own; with centre.own-plan-stagger each brigade's turn shifted by its place in the team).
-    const std::vector<EntityId>& team = world().brigades();
-    sel.keep.interval = centre_plan_interval(s.centre_plan_interval, sel.keep.interval, team.size());
-    if (s.centre_plan_stagger) {
-      sel.keep.phase = static_cast<int>(std::lower_bound(team.begin(), team.end(), id()) - team.begin()) %
-                       sel.keep.interval;
-    }
+    const std::size_t team = world().brigades().size();
+    sel.keep.interval = centre_plan_interval(s.centre_plan_interval, sel.keep.interval, team);
+    if (s.centre_plan_stagger) sel.keep.phase = static_cast<int>(place_in_team()) % sel.keep.interval;
   }
   sel.keep.max_sum = rules().max_sum;
   sel.keep.refill_below = s.refill_low * rules().tank_max;
   selector_.emplace(&planner(), sel, map().graph, logger());
+}
+
+std::size_t FireBrigadeAgent::place_in_team() const {
+  const std::vector<EntityId>& team = world().brigades();
+  return static_cast<std::size_t>(std::lower_bound(team.begin(), team.end(), id()) - team.begin());
 }
 
 FireAction FireBrigadeAgent::pursue(TargetChoice c) {
@@ -126,8 +128,7 @@ std::vector<Message> FireBrigadeAgent::communicate() {
                                                       centre_ ? world().stations().size() : 0, team.size());
   const auto turns = RadioReporter::turns(
       bytes, team.size(), map().codec.report_floor(world().now(), context().settings.turn_fires));
-  const auto me = std::lower_bound(team.begin(), team.end(), id());
-  if (!turns.speaks(static_cast<std::size_t>(me - team.begin()), world().now())) return {};
+  if (!turns.speaks(place_in_team(), world().now())) return {};
   return say(reporter().speak(report_of(world()), turns.bytes));
 }
 

@@ -34,6 +34,9 @@ class FireBrigadeAgent : public RoleAgent<kBrigadeRole> {
 
  private:
   FireAction pursue(TargetChoice choice);  // its targets move into the decision record
+  /// This brigade's place among the team's brigades as every agent knows them (ascending ids; the team grows
+  /// when a brigade is first seen in a sense, so it is read when needed).
+  std::size_t place_in_team() const;
 
   std::unique_ptr<FireExecutor> executor_;
   std::optional<TargetSelector> selector_;
