@@ -367,10 +367,10 @@ CycleOutput BaseAgent::run_cycle(int t, std::chrono::steady_clock::time_point st
   note_beliefs(record_, world_);
   record_.think_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (context_->decisions) context_->decisions->write(record_);
   log_->debug("{}: {} target {} ({}), mode {}, plan {} {:.1f} ms, {} fires, {} radio bytes", prefix(),
               record_.action, record_.target, record_.why, record_.mode, record_.status, record_.plan_ms,
               record_.fires, record_.radio_bytes);
+  if (context_->decisions) context_->decisions->write(std::move(record_));  // the log's thread writes it
   return out;
 }
 

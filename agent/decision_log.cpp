@@ -13,11 +13,20 @@
 namespace rcrs::agent {
 
 DecisionLog::DecisionLog(const std::string& path, std::chrono::milliseconds flush_every)
-    : out_(path, std::ios::trunc), flush_every_(flush_every), flushed_at_(std::chrono::steady_clock::now()) {
+    : flush_every_(flush_every), out_(path, std::ios::trunc) {
   if (!out_) throw std::runtime_error(path + ": cannot open the decision log for writing");
+  writer_ = std::thread([this] { run_writer(); });
 }
 
-DecisionLog::~DecisionLog() { flush(); }
+DecisionLog::~DecisionLog() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_one();
+  writer_.join();
+  flush();
+}
 
 void note_beliefs(DecisionRecord& r, const WorldModel& world) {
   r.believed_fires.clear();
@@ -128,30 +137,52 @@ std::string DecisionLog::to_json(const DecisionRecord& r) {
   return j.done();
 }
 
-void DecisionLog::write(const DecisionRecord& record) {
-  std::string line = to_json(record);  // outside the lock
-  line += '\n';
-  const std::lock_guard lock(mutex_);
-  pending_ += line;
-  ++lines_;
-  constexpr std::size_t kBatchBytes = 64u << 10;
-  if (pending_.size() >= kBatchBytes || std::chrono::steady_clock::now() - flushed_at_ >= flush_every_) {
-    write_pending();
+void DecisionLog::write(DecisionRecord record) {
+  bool wake = false;
+  {
+    const std::lock_guard lock(mutex_);
+    queue_.push_back(std::move(record));
+    ++lines_;
+    wake = queue_.size() >= kBatchRecords && !wake_;
+    wake_ = wake_ || wake;
   }
+  if (wake) cv_.notify_one();
 }
 
 void DecisionLog::flush() {
-  const std::lock_guard lock(mutex_);
-  write_pending();
+  const std::lock_guard io(io_mutex_);
+  write_batch();
 }
 
-void DecisionLog::write_pending() {
-  if (!pending_.empty()) {
-    out_ << pending_;
-    pending_.clear();
+void DecisionLog::run_writer() {
+  std::unique_lock lock(mutex_);
+  while (!stop_) {
+    cv_.wait_for(lock, flush_every_, [this] { return stop_ || wake_; });
+    if (stop_) break;
+    wake_ = false;
+    lock.unlock();
+    {
+      const std::lock_guard io(io_mutex_);
+      write_batch();
+    }
+    lock.lock();
   }
+}
+
+void DecisionLog::write_batch() {
+  std::vector<DecisionRecord> batch;
+  {
+    const std::lock_guard lock(mutex_);
+    batch.swap(queue_);
+  }
+  if (batch.empty()) return;
+  text_.clear();
+  for (const DecisionRecord& r : batch) {
+    text_ += to_json(r);
+    text_ += '\n';
+  }
+  out_ << text_;
   out_.flush();
-  flushed_at_ = std::chrono::steady_clock::now();
 }
 
 std::size_t DecisionLog::lines() const {

@@ -4,12 +4,14 @@
 /// rcrs-replay and plots.
 
 #include <chrono>
+#include <condition_variable>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "rcrs_protocol/entity.h"
@@ -52,36 +54,50 @@ void note_beliefs(DecisionRecord& record, const WorldModel& world);
 
 /// A JSON-lines sink shared by the agents of a process (thread-safe: whole lines, in the order written).
 ///
-/// Lines are written to the file in batches: when `flush_every` has passed since the last batch, when 64 kB
-/// are pending, on flush() and when the log is destroyed (a normal exit, also after the kernel is lost or a
-/// stop signal). A write per line cost a system call per agent and cycle inside the cycle's think time.
+/// An agent hands its record over and goes on: a writer thread of the log turns the records into lines and
+/// writes them to the file in batches, when `flush_every` has passed since the last batch or
+/// `kBatchRecords` records wait, so neither the JSON text nor the file's system calls fall in an agent's
+/// handling (the process's other core does them while the kernel waits for the other agents). flush() writes
+/// everything handed over so far before it returns, on the calling thread; the destructor stops the writer
+/// and flushes (a normal exit, also after the kernel is lost or a stop signal).
 class DecisionLog {
  public:
-  /// Opens (truncates) `path`; throws std::runtime_error naming the file when it cannot.
+  /// Records that wake the writer before `flush_every` has passed.
+  static constexpr std::size_t kBatchRecords = 256;
+
+  /// Opens (truncates) `path` and starts the writer; throws std::runtime_error naming the file when it cannot
+  /// be opened.
   explicit DecisionLog(const std::string& path,
                        std::chrono::milliseconds flush_every = std::chrono::milliseconds(250));
-  /// Writes what is pending.
+  /// Stops the writer and writes what is pending.
   ~DecisionLog();
   DecisionLog(const DecisionLog&) = delete;
   DecisionLog& operator=(const DecisionLog&) = delete;
-  /// Queues one record as one line; writes the batch when it is due.
-  void write(const DecisionRecord& record);
-  /// Writes every pending line to the file now.
+  /// Hands one record over (to become one line); the writer writes it with its batch.
+  void write(DecisionRecord record);
+  /// Writes every record handed over so far to the file now (and flushes the file).
   void flush();
-  /// Lines written.
+  /// Records handed over so far.
   std::size_t lines() const;
   /// The JSON text of one record (no newline).
   static std::string to_json(const DecisionRecord& record);
 
  private:
-  void write_pending();  // with the lock held
+  void run_writer();
+  /// Takes every waiting record and writes it (callers hold io_mutex_, so batches reach the file in order).
+  void write_batch();
 
-  mutable std::mutex mutex_;  // guards everything below
-  std::ofstream out_;
-  std::string pending_;
-  std::chrono::milliseconds flush_every_;
-  std::chrono::steady_clock::time_point flushed_at_;
+  mutable std::mutex mutex_;  // guards queue_, lines_, stop_, wake_
+  std::condition_variable cv_;
+  std::vector<DecisionRecord> queue_;
   std::size_t lines_ = 0;
+  bool stop_ = false;
+  bool wake_ = false;
+  std::chrono::milliseconds flush_every_;
+  std::mutex io_mutex_;  // guards out_ and the text buffer; taken before mutex_, never after
+  std::ofstream out_;
+  std::string text_;
+  std::thread writer_;
 };
 
 }  // namespace rcrs::agent

@@ -46,10 +46,12 @@ PlanKey TargetSelector::key_now(const WorldModel& world, TeamState& input) const
 
 bool TargetSelector::reuse_now(const WorldModel& world, TargetChoice& c) {
   TeamState input;
-  return reuse(world, key_now(world, input), c);
+  const PlanKey key = key_now(world, input);
+  return reuse(world, key, input, c);
 }
 
-bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, TargetChoice& c) {
+bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, const TeamState& input,
+                           TargetChoice& c) {
   if (!kept_) {
     replan_reason_ = "no plan yet";
     return false;
@@ -62,14 +64,15 @@ bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, TargetCh
   if (!replan_reason_.empty()) {
     const int every = std::max(1, settings_.keep.interval);
     const bool turn = (world.now() + settings_.keep.phase) % every == 0;
-    if (every == 1 || turn || concerns_self(kept_key_, key, world.self(), kept_first_)) {
+    if (every == 1 || turn ||
+        (settings_.in_team && concerns_self(kept_key_, key, world.self(), kept_first_))) {
       return false;
     }
     log_->debug("fb {} c{}: {}: waiting for the planning interval ({} cycles)", world.self(), world.now(),
                 replan_reason_, every);
     replan_reason_.clear();
   }
-  planner_->refresh(world, world.active_brigades(), *kept_);
+  planner_->refresh(world, world.active_brigades(), input.state, *kept_);
   take(world, *kept_, c);
   c.status = "reused";
   c.plan_ms = 0;
@@ -86,7 +89,7 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
   TeamState input;
   if (keeping) {
     key = key_now(world, input);
-    if (reuse(world, key, c)) return;
+    if (reuse(world, key, input, c)) return;
   }
   // The state the key was taken from is the planner's input (the world has not changed since).
   TeamPlan p = keeping ? planner_->plan(world, input, budget.next(world.now()))
@@ -101,6 +104,12 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
   kept_ = std::move(p);
   kept_key_ = std::move(key);
   kept_at_ = world.now();
+}
+
+const TeamPlan* TargetSelector::team_plan(const WorldModel& world, CycleBudget& budget, TargetChoice& c) {
+  if (!settings_.keep.enabled || graph_ == nullptr) return nullptr;
+  plan_own(world, budget, c);
+  return kept_ ? &*kept_ : nullptr;
 }
 
 bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c) {

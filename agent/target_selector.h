@@ -29,6 +29,9 @@ struct SelectorSettings {
   bool own_plan_first = true;  ///< centre.own-plan-first.
   int assignment_timeout = 5;  ///< centre.assignment-timeout: cycles an assignment stays fresh.
   PlanKeySettings keep;        ///< When the last own plan is kept instead of planning again (plan_key.h).
+  /// The selecting agent is one of the brigades planned for; false for the station, which plans for the
+  /// team from outside it: no change concerns it itself, so every change waits for the clock's turn.
+  bool in_team = true;
 };
 
 /// One cycle's choice, with what the decision log shows of it.
@@ -64,6 +67,12 @@ class TargetSelector {
   TargetChoice select(const WorldModel& world, const std::optional<AssignmentMessage>& heard,
                       CycleBudget& budget);
 
+  /// The team's plan of cycle `world.now()` for a planner outside the team (the station in centre mode, with
+  /// settings.in_team false): the last plan while nothing that matters changed or the clock's turn has not
+  /// come, else a new one; `c` shows it as an own plan (status "reused" when kept). Valid until the next
+  /// call; null only without the planning graph (settings.keep needs it).
+  const TeamPlan* team_plan(const WorldModel& world, CycleBudget& budget, TargetChoice& c);
+
   /// Cycles in which the brigade planned for itself although in centre mode.
   int fallback_cycles() const { return fallback_cycles_; }
   /// Cycles in which it followed an assignment.
@@ -77,8 +86,9 @@ class TargetSelector {
 
  private:
   void plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c);
-  /// Keeps the last own plan when nothing that matters changed since (fills `c`); `key`: the key of now.
-  bool reuse(const WorldModel& world, const PlanKey& key, TargetChoice& c);
+  /// Keeps the last own plan when nothing that matters changed since (fills `c`); `key`: the key of now,
+  /// taken from `input` (the state of now, which brings a kept plan up to this cycle).
+  bool reuse(const WorldModel& world, const PlanKey& key, const TeamState& input, TargetChoice& c);
   /// The key of the state the planner would get now (`input`: that state).
   PlanKey key_now(const WorldModel& world, TeamState& input) const;
   /// reuse() on the key of now, when no plan follows (the state is not needed after).

@@ -43,7 +43,7 @@ TeamPlanner::TeamPlanner(std::shared_ptr<const map::PlanningGraph> graph, TeamPl
 namespace {
 
 /// A building's total area (its ground area, 100 m² when neither is known), at least 10 m².
-double fire_area(const WorldModel& world, EntityId building) {
+double entity_fire_area(const WorldModel& world, EntityId building) {
   const Entity* e = world.entity(building);
   const double area = e != nullptr ? e->total_area().value_or(e->ground_area().value_or(100)) : 100;
   return std::max(area, 10.0);
@@ -74,6 +74,14 @@ std::optional<std::pair<std::int64_t, std::int64_t>> brigade_xy(const WorldModel
 }
 
 }  // namespace
+
+double TeamPlanner::fire_area(const WorldModel& world, EntityId building) const {
+  // The planning graph holds the map's total area (else ground area) of every building: the same number
+  // without a property look-up, whenever it is known and positive.
+  const int v = graph_->index_of(building);
+  const double mapped = v >= 0 ? graph_->world()->vertex(v).area_m2 : 0.0;
+  return mapped > 0 ? std::max(mapped, 10.0) : entity_fire_area(world, building);
+}
 
 double TeamPlanner::water_need(const WorldModel& world, const KnownFire& fire) const {
   const double area = fire_area(world, fire.building);
@@ -336,14 +344,19 @@ std::vector<EntityId> TeamPlanner::brigade_targets(const WorldModel& world, Enti
 }
 
 void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& brigades, TeamPlan& plan) {
-  // Only the brigades the plan covers have targets, so `brigades` serves as the plan's order here.
-  const Crews crews = crews_in_range(world, brigades, plan);
   planner::State state;
   if (settings_.hold_thin) {  // the state only decides which fires a crew may hold
     std::vector<EntityId> order;
     int left = 0;
     state = build_state(world, brigades, order, left);
   }
+  refresh(world, brigades, state, plan);
+}
+
+void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& brigades,
+                          const planner::State& state, TeamPlan& plan) {
+  // Only the brigades the plan covers have targets, so `brigades` serves as the plan's order here.
+  const Crews crews = crews_in_range(world, brigades, plan);
   hold_thin_attacks(world, crews, state, plan);
   book_sprays(world.now(), crews, plan);
 }

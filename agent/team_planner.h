@@ -118,6 +118,10 @@ class TeamPlanner {
   /// A plan kept from an earlier cycle brought up to this one without the planner: which fires are held and
   /// which sprays are booked follow from where the brigades are now.
   void refresh(const WorldModel& world, const std::vector<EntityId>& brigades, TeamPlan& plan);
+  /// The same with the state team_state() built from `world` this cycle for those brigades (so it is not
+  /// built twice).
+  void refresh(const WorldModel& world, const std::vector<EntityId>& brigades, const planner::State& state,
+               TeamPlan& plan);
 
   /// The state the planner would get, and the brigade ids in its agent order (exposed for tests).
   planner::State build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
@@ -125,6 +129,8 @@ class TeamPlanner {
                              int* presumed_out = nullptr) const;
   /// The water a known fire still needs (RCRS units), before the water sent since it was seen.
   double water_need(const WorldModel& world, const KnownFire& fire) const;
+  /// A building's total area (its ground area, 100 m² when neither is known), at least 10 m².
+  double fire_area(const WorldModel& world, EntityId building) const;
   /// The water the team's plans sent onto `building` in cycles `from` to `to` − 1: with `from` the cycle of its
   /// last sighting and `to` now, the water that sighting cannot show yet (a spray of cycle c shows in what is
   /// seen from cycle c + 1 on).

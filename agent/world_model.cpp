@@ -146,18 +146,38 @@ void WorldModel::mark_covered(const std::vector<EntityId>& buildings, int time) 
 
 void WorldModel::mark_covered_at(EntityId area, int time) {
   if (!area_views_) return;  // a default-constructed model: no buildings
-  const auto view = [&] {
-    std::vector<std::size_t> at;  // as indices into covered_: no look-up per building and report
-    if (const auto p = xy(area)) {
-      for (const EntityId b : in_view(p->first, p->second)) {
-        if (const auto i = index_of(b)) at.push_back(*i);
+  pending_cover_.emplace_back(area, time);
+  if (pending_cover_.size() >= kPendingCoverMax) flush_cover();
+}
+
+void WorldModel::flush_cover() const {
+  if (pending_cover_.empty()) return;
+  // Newest first within an area, so the first of each area carries its newest time.
+  std::sort(pending_cover_.begin(), pending_cover_.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : a.second > b.second;
+  });
+  for (std::size_t k = 0; k < pending_cover_.size(); ++k) {
+    const auto [area, time] = pending_cover_[k];
+    if (k > 0 && pending_cover_[k - 1].first == area) continue;
+    const auto view = [&, area = area] {
+      std::vector<std::size_t> at;  // as indices into covered_: no look-up per building and report
+      if (const auto p = xy(area)) {
+        for (const EntityId b : in_view(p->first, p->second)) {
+          if (const auto i = index_of(b)) at.push_back(*i);
+        }
       }
+      return at;
+    };
+    for (const std::size_t i : area_views_->get(settings_.view_range_mm, area, view)) {
+      covered_[i] = std::max(covered_[i], time);
     }
-    return at;
-  };
-  for (const std::size_t i : area_views_->get(settings_.view_range_mm, area, view)) {
-    covered_[i] = std::max(covered_[i], time);
   }
+  pending_cover_.clear();
+}
+
+const std::vector<int>& WorldModel::coverage() const {
+  flush_cover();
+  return covered_;
 }
 
 void WorldModel::apply_sense(int time, const ChangeSet& changes) {

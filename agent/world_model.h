@@ -166,8 +166,8 @@ class WorldModel {
   const std::vector<BuildingKnowledge>& known_buildings() const { return known_; }
   /// Per building, in the order of buildings(): the last cycle this agent or a team mate was close enough to
   /// see it (search coverage), −1 never. Kept apart from the knowledge, as every team mate's report of every
-  /// cycle updates it.
-  const std::vector<int>& coverage() const { return covered_; }
+  /// cycle updates it (so the reports' marks wait until coverage is asked for: most cycles nobody asks).
+  const std::vector<int>& coverage() const;
   /// Takes the areas' view lists from `views`, shared with the process's other agents on this map (they must
   /// have been built from the same entities: the lists are indices into the building order); a model built
   /// from entities starts with lists of its own.
@@ -203,8 +203,11 @@ class WorldModel {
   /// Notes `buildings` as seen (covered) at `time`.
   void mark_covered(const std::vector<EntityId>& buildings, int time);
   /// mark_covered at the centre of `area` (a teammate's reported position), from the area's buildings in
-  /// view, found once per area and kept (the map does not change).
+  /// view, found once per area and kept (the map does not change). Noted now, marked by flush_cover().
   void mark_covered_at(EntityId area, int time);
+  /// Marks the areas noted by mark_covered_at (each area once, at its newest time: marks are maxima, so
+  /// their order does not matter).
+  void flush_cover() const;
   /// The buildings within view range of (x, y).
   std::vector<EntityId> in_view(std::int64_t x, std::int64_t y) const;
   void observe(EntityId b, int fieryness, int time, bool own, int temperature = -1);
@@ -228,11 +231,13 @@ class WorldModel {
   BuildingKnowledge* known(EntityId b);  // building() for changing it
 
   std::vector<BuildingKnowledge> known_;                // per building, in the order of buildings_
-  std::vector<int> covered_;                            // coverage(), in the order of buildings_
+  mutable std::vector<int> covered_;                    // coverage(), in the order of buildings_
+  mutable std::vector<std::pair<EntityId, int>> pending_cover_;  // (area, time) noted, not yet marked
   std::unordered_map<EntityId, std::size_t> known_at_;  // building -> index into buildings_ and known_
   std::unordered_map<EntityId, BrigadeKnowledge> brigade_known_;
   SprayLog sprays_;
   static constexpr int kSprayMemory = 20;  // cycles of sprays kept
+  static constexpr std::size_t kPendingCoverMax = 4096;  // noted covers marked at the latest at this many
   std::unordered_map<EntityId, double> cover_;  // roads with known blockades -> covered share
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;

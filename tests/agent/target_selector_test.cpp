@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -118,16 +121,22 @@ TEST(TargetSelector, ASpentBudgetKeepsTheLastTargetWhileItBurns) {
   EXPECT_EQ(s.selector.fallback_cycles(), 0);
 }
 
-TEST(DecisionLog, LinesAreWrittenInBatchesAndAllOfThemByFlushAndOnDestruction) {
+TEST(DecisionLog, TheWriterThreadWritesInBatchesInOrderAndFlushAndDestructionWriteTheRest) {
   const auto path = std::filesystem::temp_directory_path() / ("decisions-batch-" + std::to_string(::getpid()) + ".jsonl");
-  const auto lines_in_file = [&] {
+  const auto cycles_in_file = [&] {
     std::ifstream in(path);
-    std::size_t n = 0;
+    std::vector<int> cycles;
     for (std::string line; std::getline(in, line);) {
-      EXPECT_TRUE(nlohmann::json::parse(line).is_object()) << line;  // whole lines only
-      ++n;
+      const auto j = nlohmann::json::parse(line);  // whole lines only
+      EXPECT_TRUE(j.is_object()) << line;
+      cycles.push_back(j.at("cycle").get<int>());
     }
-    return n;
+    return cycles;
+  };
+  const auto ascending = [](int from, int to) {
+    std::vector<int> v;
+    for (int i = from; i < to; ++i) v.push_back(i);
+    return v;
   };
   {
     DecisionLog log(path.string(), std::chrono::hours(1));
@@ -137,18 +146,63 @@ TEST(DecisionLog, LinesAreWrittenInBatchesAndAllOfThemByFlushAndOnDestruction) {
       log.write(r);
     }
     EXPECT_EQ(log.lines(), 10u);
-    EXPECT_EQ(lines_in_file(), 0u);  // not due yet: no write per line
+    EXPECT_TRUE(cycles_in_file().empty()) << "not due yet: no write per line";
     log.flush();
-    EXPECT_EQ(lines_in_file(), 10u);
-    // 64 kB pending are written at once, also before the time is due.
-    r.why = std::string(1000, 'x');
-    for (int i = 0; i < 100; ++i) log.write(r);
-    const std::size_t early = lines_in_file();
-    EXPECT_GT(early, 10u);
-    EXPECT_LT(early, 110u);
+    EXPECT_EQ(cycles_in_file(), ascending(0, 10)) << "flush writes all, in order";
+    // A full batch wakes the writer long before the hour is due.
+    r.why = std::string(100, 'x');
+    const int n = 10 + static_cast<int>(DecisionLog::kBatchRecords) + 5;
+    for (int i = 10; i < n; ++i) {
+      r.cycle = i;
+      log.write(r);
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (cycles_in_file().size() <= 10u && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    const std::vector<int> early = cycles_in_file();
+    ASSERT_GT(early.size(), 10u) << "the writer wrote the batch";
+    EXPECT_EQ(early, ascending(0, static_cast<int>(early.size()))) << "in the order handed over";
+    r.cycle = n;
     log.write(r);
   }
-  EXPECT_EQ(lines_in_file(), 111u);  // the rest on destruction
+  EXPECT_EQ(cycles_in_file(), ascending(0, 10 + static_cast<int>(DecisionLog::kBatchRecords) + 6))
+      << "the rest on destruction";
+  std::filesystem::remove(path);
+}
+
+TEST(DecisionLog, AgentsOnManyThreadsGetWholeLinesAndEveryRecord) {
+  const auto path =
+      std::filesystem::temp_directory_path() / ("decisions-threads-" + std::to_string(::getpid()) + ".jsonl");
+  constexpr int kThreads = 4, kEach = 500;
+  {
+    DecisionLog log(path.string(), std::chrono::milliseconds(1));
+    std::vector<std::thread> agents;
+    for (int a = 0; a < kThreads; ++a) {
+      agents.emplace_back([&log, a] {
+        DecisionRecord r;
+        r.agent = 300 + a;
+        r.targets[300 + a] = {100, 101, 102};
+        for (int i = 0; i < kEach; ++i) {
+          r.cycle = i;
+          log.write(r);
+        }
+      });
+    }
+    for (auto& t : agents) t.join();
+    EXPECT_EQ(log.lines(), static_cast<std::size_t>(kThreads * kEach));
+  }
+  std::map<int, std::vector<int>> per_agent;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    const auto j = nlohmann::json::parse(line);
+    per_agent[j.at("agent").get<int>()].push_back(j.at("cycle").get<int>());
+  }
+  ASSERT_EQ(per_agent.size(), static_cast<std::size_t>(kThreads));
+  for (const auto& [agent, cycles] : per_agent) {
+    ASSERT_EQ(cycles.size(), static_cast<std::size_t>(kEach)) << agent;
+    EXPECT_TRUE(std::is_sorted(cycles.begin(), cycles.end())) << "each agent's lines in its order";
+  }
   std::filesystem::remove(path);
 }
 

@@ -93,12 +93,40 @@ TEST(WorldModel, SharedAreaViewsGiveTheCoverageOfOwnOnesAndAreFoundOncePerAreaAn
       w->apply_teammate(sender, TeammateReport{time, area, 15000, false, {}, {}}, 12);
     }
   }
+  // The reports' marks wait until the coverage is asked for: no list is made before.
+  EXPECT_EQ(views->computed(), 0u);
   // 301 heard 302 and 303 (areas 2 and 5), 302 heard 303 and 301 (5 and 2): the same areas, the same lists.
   EXPECT_EQ(a.coverage(), own.coverage());
-  ASSERT_EQ(views->computed(), 3u) << "areas 2 and 5 at the default range, and 2 at the narrow one";
+  EXPECT_EQ(views->computed(), 2u);
+  (void)b.coverage();
+  EXPECT_EQ(views->computed(), 2u) << "302 found the lists 301 made";
   EXPECT_EQ(c.coverage(), c_own.coverage()) << "another range gets its own lists";
+  ASSERT_EQ(views->computed(), 3u) << "areas 2 and 5 at the default range, and 2 at the narrow one";
   EXPECT_NE(c.coverage(), own.coverage()) << "the narrow range covers less (else the test shows nothing)";
   EXPECT_GT(std::count_if(own.coverage().begin(), own.coverage().end(), [](int t) { return t >= 0; }), 0);
+}
+
+TEST(WorldModel, HeardCoverMarksKeepTheNewestTimeWhateverTheOrderAndHowManyWait) {
+  const auto entities = chain_world(3);
+  WorldModel in_order(301, entities), reversed(301, entities), last_only(301, entities), many(301, entities);
+  // Two team mates report from area 2 at cycles 7 and 12: heard in either order, the newest time marks.
+  in_order.apply_teammate(303, TeammateReport{7, 2, 15000, false, {}, {}}, 12);
+  in_order.apply_teammate(302, TeammateReport{12, 2, 15000, false, {}, {}}, 12);
+  reversed.apply_teammate(302, TeammateReport{12, 2, 15000, false, {}, {}}, 12);
+  reversed.apply_teammate(303, TeammateReport{7, 2, 15000, false, {}, {}}, 12);
+  last_only.apply_teammate(302, TeammateReport{12, 2, 15000, false, {}, {}}, 12);
+  EXPECT_EQ(in_order.coverage(), reversed.coverage());
+  EXPECT_EQ(in_order.coverage(), last_only.coverage());
+  EXPECT_EQ(*std::max_element(in_order.coverage().begin(), in_order.coverage().end()), 12);
+  // More reports than wait unmarked (they are marked on the way): the same as the newest of each area.
+  const int n = 10000;
+  for (int t = 1; t <= n; ++t)
+    many.apply_teammate(302, TeammateReport{t, t % 2 == 0 ? 2 : 5, 15000, false, {}, {}}, n);
+  WorldModel newest(301, entities);
+  newest.apply_teammate(303, TeammateReport{n - 1, 5, 15000, false, {}, {}}, n);
+  newest.apply_teammate(302, TeammateReport{n, 2, 15000, false, {}, {}}, n);
+  EXPECT_EQ(many.coverage(), newest.coverage());
+  EXPECT_NE(many.coverage(), in_order.coverage()) << "the later reports moved the marks";
 }
 
 TEST(SprayLog, OneSprayPerBrigadeAndCycleCountedInItsWindow) {
