@@ -19,6 +19,8 @@ void FireStationAgent::handle_start(const KAConnectOK& /*ok*/) {
   sel.keep.slack_mm = s.keep_plan_slack_mm;
   sel.keep.interval =
       centre_plan_interval(s.centre_plan_interval, plan_interval(s.keep_plan_interval, team), team);
+  // Small teams (a clock of one cycle) plan on every change anyway: the station plans every cycle, as before.
+  if (sel.keep.interval <= 1) return;
   sel.keep.max_sum = rules().max_sum;
   sel.keep.refill_below = s.refill_low * rules().tank_max;
   selector_.emplace(&planner(), sel, map().graph, logger());

@@ -328,10 +328,12 @@ bool someone_on(const std::optional<AssignmentMessage>& a, EntityId fire) {
 }  // namespace
 
 TEST(FireStationAgent, KeepsItsPlanOnTheCentreClockWhileTheBrigadesPlanFirstAndPlansEveryCycleForFollowers) {
-  for (const bool own_first : {true, false}) {
-    SCOPED_TRACE(own_first ? "own plans first" : "follow only");
+  for (const auto& [own_first, clock] : {std::pair{true, 4}, {false, 4}, {true, 0}}) {
+    SCOPED_TRACE(std::string(own_first ? "own plans first" : "follow only") + ", clock " +
+                 std::to_string(clock));
+    const bool keeps = own_first && clock > 1;  // clock 0: by team size, 1 for these two brigades
     Harness<FireStationAgent> h(400);
-    h.ctx->settings.centre_plan_interval = 4;
+    h.ctx->settings.centre_plan_interval = clock;
     h.ctx->settings.own_plan_first = own_first;
     h.connect();
     h.sense(3);
@@ -348,13 +350,13 @@ TEST(FireStationAgent, KeepsItsPlanOnTheCentreClockWhileTheBrigadesPlanFirstAndP
     const auto at8 = assignment_in(h.sense(8), h.codec);
     ASSERT_TRUE(at5 && at7 && at8) << "an assignment spoken every cycle, kept or not";
     EXPECT_TRUE(someone_on(at8, 105)) << "planned for at the next turn";
-    if (own_first) {
+    if (keeps) {
       EXPECT_FALSE(someone_on(at5, 105)) << "the kept plan of cycle 4";
       EXPECT_FALSE(someone_on(at7, 105));
       EXPECT_EQ(at7->assignments, at4->assignments);
       EXPECT_EQ(h.agent->plans_made(), 3) << "cycles 3 (no plan yet), 4 and 8";
     } else {
-      EXPECT_TRUE(someone_on(at5, 105)) << "followers get every change at once";
+      EXPECT_TRUE(someone_on(at5, 105)) << "followers, and small teams, get every change at once";
       EXPECT_EQ(h.agent->plans_made(), 6) << "every cycle from 3 to 8";
     }
   }
