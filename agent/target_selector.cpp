@@ -64,8 +64,7 @@ bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, const Te
   if (!replan_reason_.empty()) {
     const int every = std::max(1, settings_.keep.interval);
     const bool turn = (world.now() + settings_.keep.phase) % every == 0;
-    if (every == 1 || turn ||
-        (settings_.in_team && concerns_self(kept_key_, key, world.self(), kept_first_))) {
+    if (every == 1 || turn || concerns_self(kept_key_, key, world.self(), kept_first_)) {
       return false;
     }
     log_->debug("fb {} c{}: {}: waiting for the planning interval ({} cycles)", world.self(), world.now(),
@@ -104,12 +103,6 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
   kept_ = std::move(p);
   kept_key_ = std::move(key);
   kept_at_ = world.now();
-}
-
-const TeamPlan* TargetSelector::team_plan(const WorldModel& world, CycleBudget& budget, TargetChoice& c) {
-  if (!settings_.keep.enabled || graph_ == nullptr) return nullptr;
-  plan_own(world, budget, c);
-  return kept_ ? &*kept_ : nullptr;
 }
 
 bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c) {

@@ -29,9 +29,6 @@ struct SelectorSettings {
   bool own_plan_first = true;  ///< centre.own-plan-first.
   int assignment_timeout = 5;  ///< centre.assignment-timeout: cycles an assignment stays fresh.
   PlanKeySettings keep;        ///< When the last own plan is kept instead of planning again (plan_key.h).
-  /// The selecting agent is one of the brigades planned for; false for the station, which plans for the
-  /// team from outside it: no change concerns it itself, so every change waits for the clock's turn.
-  bool in_team = true;
 };
 
 /// One cycle's choice, with what the decision log shows of it.
@@ -66,12 +63,6 @@ class TargetSelector {
   /// any) and the process's planning budget.
   TargetChoice select(const WorldModel& world, const std::optional<AssignmentMessage>& heard,
                       CycleBudget& budget);
-
-  /// The team's plan of cycle `world.now()` for a planner outside the team (the station in centre mode, with
-  /// settings.in_team false): the last plan while nothing that matters changed or the clock's turn has not
-  /// come, else a new one; `c` shows it as an own plan (status "reused" when kept). Valid until the next
-  /// call; null only without the planning graph (settings.keep needs it).
-  const TeamPlan* team_plan(const WorldModel& world, CycleBudget& budget, TargetChoice& c);
 
   /// Cycles in which the brigade planned for itself although in centre mode.
   int fallback_cycles() const { return fallback_cycles_; }

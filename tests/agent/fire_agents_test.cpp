@@ -309,59 +309,6 @@ TEST(FireStationAgent, MergesReportsAndSpeaksAssignments) {
   EXPECT_TRUE(someone_on_103);
 }
 
-namespace {
-/// The assignment a station spoke in `out`, or none.
-std::optional<AssignmentMessage> assignment_in(const std::vector<Message>& out, const RadioCodec& codec) {
-  for (const auto& m : out) {
-    if (const auto* s = std::get_if<AKSpeak>(&m)) {
-      if (const auto msg = codec.decode(s->message)) {
-        if (const auto* a = std::get_if<AssignmentMessage>(&*msg)) return *a;
-      }
-    }
-  }
-  return std::nullopt;
-}
-bool someone_on(const std::optional<AssignmentMessage>& a, EntityId fire) {
-  return a && std::any_of(a->assignments.begin(), a->assignments.end(),
-                          [&](const Assignment& x) { return x.target == fire; });
-}
-}  // namespace
-
-TEST(FireStationAgent, KeepsItsPlanOnTheCentreClockWhileTheBrigadesPlanFirstAndPlansEveryCycleForFollowers) {
-  for (const auto& [own_first, clock] : {std::pair{true, 4}, {false, 4}, {true, 0}}) {
-    SCOPED_TRACE(std::string(own_first ? "own plans first" : "follow only") + ", clock " +
-                 std::to_string(clock));
-    const bool keeps = own_first && clock > 1;  // clock 0: by team size, 1 for these two brigades
-    Harness<FireStationAgent> h(400);
-    h.ctx->settings.centre_plan_interval = clock;
-    h.ctx->settings.own_plan_first = own_first;
-    h.connect();
-    h.sense(3);
-    // 301 reports fire 103 in cycle 3, heard in 4: a turn of the clock (4 = 0 mod 4), so it is planned for.
-    const auto at4 = assignment_in(
-        h.sense(4, {}, {AKSpeak{301, 3, 1, h.codec.encode(ReportMessage{3, 2, 15000, {{103, 1, 0}}}, 100)}}),
-        h.codec);
-    EXPECT_TRUE(someone_on(at4, 103));
-    // 302 reports fire 105 in cycle 4, heard in 5: no turn, and nothing concerns the station itself.
-    const auto at5 = assignment_in(
-        h.sense(5, {}, {AKSpeak{302, 4, 1, h.codec.encode(ReportMessage{4, 5, 15000, {{105, 1, 0}}}, 100)}}),
-        h.codec);
-    const auto at7 = (h.sense(6), assignment_in(h.sense(7), h.codec));
-    const auto at8 = assignment_in(h.sense(8), h.codec);
-    ASSERT_TRUE(at5 && at7 && at8) << "an assignment spoken every cycle, kept or not";
-    EXPECT_TRUE(someone_on(at8, 105)) << "planned for at the next turn";
-    if (keeps) {
-      EXPECT_FALSE(someone_on(at5, 105)) << "the kept plan of cycle 4";
-      EXPECT_FALSE(someone_on(at7, 105));
-      EXPECT_EQ(at7->assignments, at4->assignments);
-      EXPECT_EQ(h.agent->plans_made(), 3) << "cycles 3 (no plan yet), 4 and 8";
-    } else {
-      EXPECT_TRUE(someone_on(at5, 105)) << "followers, and small teams, get every change at once";
-      EXPECT_EQ(h.agent->plans_made(), 6) << "every cycle from 3 to 8";
-    }
-  }
-}
-
 TEST(FireStationAgent, DecentralisedStationOnlyRestsAndDoesNotListen) {
   Harness<FireStationAgent> h(400, "decentralised");
   h.connect();
