@@ -143,8 +143,7 @@ void DecisionLog::write(DecisionRecord record) {
     const std::lock_guard lock(mutex_);
     queue_.push_back(std::move(record));
     ++lines_;
-    wake = queue_.size() >= kBatchRecords && !wake_;
-    wake_ = wake_ || wake;
+    if (queue_.size() >= kBatchRecords && !wake_) wake = wake_ = true;  // a full batch: wake the writer once
   }
   if (wake) cv_.notify_one();
 }

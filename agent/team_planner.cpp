@@ -343,19 +343,10 @@ std::vector<EntityId> TeamPlanner::brigade_targets(const WorldModel& world, Enti
   return ids;
 }
 
-void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& brigades, TeamPlan& plan) {
-  planner::State state;
-  if (settings_.hold_thin) {  // the state only decides which fires a crew may hold
-    std::vector<EntityId> order;
-    int left = 0;
-    state = build_state(world, brigades, order, left);
-  }
-  refresh(world, brigades, state, plan);
-}
-
 void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& brigades,
                           const planner::State& state, TeamPlan& plan) {
-  // Only the brigades the plan covers have targets, so `brigades` serves as the plan's order here.
+  // Only the brigades the plan covers have targets, so `brigades` serves as the plan's order here; the state
+  // only decides which fires a crew may hold (hold_thin).
   const Crews crews = crews_in_range(world, brigades, plan);
   hold_thin_attacks(world, crews, state, plan);
   book_sprays(world.now(), crews, plan);

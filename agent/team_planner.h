@@ -116,10 +116,8 @@ class TeamPlanner {
   /// The planner's input for `brigades` on `world` (build_state with its counts).
   TeamState team_state(const WorldModel& world, const std::vector<EntityId>& brigades) const;
   /// A plan kept from an earlier cycle brought up to this one without the planner: which fires are held and
-  /// which sprays are booked follow from where the brigades are now.
-  void refresh(const WorldModel& world, const std::vector<EntityId>& brigades, TeamPlan& plan);
-  /// The same with the state team_state() built from `world` this cycle for those brigades (so it is not
-  /// built twice).
+  /// which sprays are booked follow from where the brigades are now. `state`: the one team_state() built
+  /// from `world` this cycle for those brigades (the caller keyed the plan on it, so it is not built twice).
   void refresh(const WorldModel& world, const std::vector<EntityId>& brigades, const planner::State& state,
                TeamPlan& plan);
 

@@ -638,7 +638,7 @@ TEST(TeamPlanner, AThinAttackOnABigFireWaitsForItsCrew) {
       ChangeSet moved;
       moved.changes = {see_self(301, 6, 100000, 0, 15000)};
       w.apply_sense(4, moved);
-      tp.refresh(w, {301, 302}, p);
+      tp.refresh(w, {301, 302}, tp.team_state(w, {301, 302}).state, p);
       EXPECT_TRUE(p.held.empty());
       EXPECT_DOUBLE_EQ(tp.water_sent(106, 4, 5), 6000.0);
     } else {  // 6000 ≥ 4050: the crew sprays
