@@ -112,7 +112,7 @@ class Line {
 }  // namespace
 
 std::string DecisionLog::to_json(const DecisionRecord& r) {
-  Line j(256 + 24 * r.targets.size() + 12 * r.believed_fires.size());
+  Line j(256 + 24 * (r.targets != nullptr ? r.targets->size() : 0) + 12 * r.believed_fires.size());
   j.text("action", r.action);
   j.integer("agent", r.agent);
   j.ids("believed_fires", r.believed_fires);
@@ -130,7 +130,7 @@ std::string DecisionLog::to_json(const DecisionRecord& r) {
   if (r.route_next != 0) j.integer("route_next", r.route_next);
   j.text("status", r.status);
   j.integer("target", r.target);
-  j.id_lists("targets", r.targets);
+  j.id_lists("targets", r.targets != nullptr ? *r.targets : TeamTargets{});
   j.real("think_ms", r.think_ms);
   if (r.water >= 0) j.integer("water", r.water);
   j.text("why", r.why);

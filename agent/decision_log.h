@@ -18,6 +18,12 @@
 
 namespace rcrs::agent {
 
+/// Brigade → ordered targets, as a team plan or a station's assignment gives them.
+using TeamTargets = std::map<EntityId, std::vector<EntityId>>;
+/// Such targets made once and shared read-only: every cycle that keeps a plan, and the decision records of
+/// those cycles, hold the same ones.
+using SharedTargets = std::shared_ptr<const TeamTargets>;
+
 /// One agent's decision in one cycle.
 struct DecisionRecord {
   int cycle = 0;        ///< Kernel step.
@@ -28,8 +34,8 @@ struct DecisionRecord {
   double plan_ms = 0;   ///< Planner wall time, ms.
   double think_ms = 0;  ///< Whole cycle handling, ms.
   int fires = 0;        ///< Fires planned for.
-  std::map<EntityId, std::vector<EntityId>> targets;  ///< Brigade → ordered targets (own plan or assignment).
-  std::string action;                                 ///< "rest", "move", "extinguish".
+  SharedTargets targets;  ///< Brigade → ordered targets (own plan or assignment); null: none.
+  std::string action;     ///< "rest", "move", "extinguish".
   EntityId target = 0;                                ///< Extinguish target or 0.
   std::string why;                                    ///< Executor's reason.
   int radio_bytes = 0;                                ///< Bytes spoken this cycle.

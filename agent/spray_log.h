@@ -27,6 +27,15 @@ class SprayLog {
   void note(EntityId brigade, int cycle, Spray spray);
   /// The water put on `building` in cycles `from` to `to` − 1.
   double water(EntityId building, int from, int to) const;
+  /// Calls `f(cycle, water)` for each cycle from `from` to `to` − 1 in which water was put on `building`,
+  /// ascending: one walk instead of a water() look-up per cycle.
+  template <typename F>
+  void for_each_cycle(EntityId building, int from, int to, F&& f) const {
+    for (auto it = water_.lower_bound({building, from});
+         it != water_.end() && it->first.first == building && it->first.second < to; ++it) {
+      f(it->first.second, static_cast<double>(it->second));
+    }
+  }
   /// What `brigade` sprayed at `cycle`, if anything is known.
   std::optional<Spray> of(EntityId brigade, int cycle) const;
   /// Forgets the sprays of cycles before `cycle`.

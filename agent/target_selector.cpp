@@ -8,7 +8,8 @@ namespace rcrs::agent {
 
 std::vector<EntityId> TargetChoice::planned_fires() const {
   std::vector<EntityId> out;
-  for (const auto& [fb, list] : targets) out.insert(out.end(), list.begin(), list.end());
+  if (targets == nullptr) return out;
+  for (const auto& [fb, list] : *targets) out.insert(out.end(), list.begin(), list.end());
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
@@ -22,17 +23,18 @@ TargetSelector::TargetSelector(TeamPlanner* planner, SelectorSettings settings,
       graph_(std::move(graph)),
       log_(or_null_logger(std::move(logger))) {}
 
-void TargetSelector::take(const WorldModel& world, const TeamPlan& p, TargetChoice& c) const {
+void TargetSelector::take(const WorldModel& world, const TeamPlan& p, SharedTargets targets,
+                          TargetChoice& c) const {
   c.target = p.target_of(world.self());
   c.status = std::string(planner::to_string(p.status));
   c.plan_ms = p.plan_ms;
   c.fires = p.fires;
-  c.targets.clear();
   c.searchers.clear();
   for (const auto& [fb, list] : p.targets) {
-    c.targets[fb] = list;
     if (list.empty()) c.searchers.push_back(fb);
   }
+  if (targets == nullptr) targets = std::make_shared<const TeamTargets>(p.targets.begin(), p.targets.end());
+  c.targets = std::move(targets);
   c.own_step.reset();
   if (const auto it = p.steps.find(world.self()); it != p.steps.end()) c.own_step = it->second;
   c.held = p.held;
@@ -72,7 +74,7 @@ bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, const Te
     replan_reason_.clear();
   }
   planner_->refresh(world, world.active_brigades(), input.state, *kept_);
-  take(world, *kept_, c);
+  take(world, *kept_, kept_targets_, c);  // refresh() changes no target: the same targets serve
   c.status = "reused";
   c.plan_ms = 0;
   c.warning.clear();
@@ -94,13 +96,14 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
   TeamPlan p = keeping ? planner_->plan(world, input, budget.next(world.now()))
                        : planner_->plan(world, world.active_brigades(), budget.next(world.now()));
   ++planner_calls_;
-  take(world, p, c);
+  take(world, p, nullptr, c);
   if (!keeping) return;
   c.replan = replan_reason_;
   log_->debug("fb {} c{}: planning again: {}", world.self(), world.now(), replan_reason_);
   kept_first_.clear();
   for (const auto& [fb, list] : p.targets) kept_first_[fb] = list.empty() ? 0 : list.front();
   kept_ = std::move(p);
+  kept_targets_ = c.targets;
   kept_key_ = std::move(key);
   kept_at_ = world.now();
 }
@@ -109,7 +112,6 @@ bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a,
   const auto mine = std::find_if(a.assignments.begin(), a.assignments.end(),
                                  [&](const Assignment& x) { return x.brigade == world.self(); });
   if (mine == a.assignments.end()) return false;
-  c.targets.clear();
   c.searchers.clear();
   c.own_step.reset();
   c.held.clear();
@@ -117,10 +119,12 @@ bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a,
   // The station's picture is older than ours: drop a target we have since seen out.
   const BuildingKnowledge* k = c.target != 0 ? world.building(c.target) : nullptr;
   if (k != nullptr && !k->burning() && k->observed_at > a.time) c.target = 0;
+  auto targets = std::make_shared<TeamTargets>();
   for (const auto& x : a.assignments) {
     if (x.target == 0) c.searchers.push_back(x.brigade);
-    c.targets[x.brigade] = x.target != 0 ? std::vector<EntityId>{x.target} : std::vector<EntityId>{};
+    (*targets)[x.brigade] = x.target != 0 ? std::vector<EntityId>{x.target} : std::vector<EntityId>{};
   }
+  c.targets = std::move(targets);
   c.mode = "assigned";
   ++assigned_cycles_;
   return true;

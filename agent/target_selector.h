@@ -15,6 +15,7 @@
 
 #include <spdlog/logger.h>
 
+#include "agent/decision_log.h"
 #include "agent/plan_key.h"
 #include "agent/radio_codec.h"
 #include "agent/team_context.h"
@@ -40,8 +41,7 @@ struct TargetChoice {
                              ///< own plan was kept (nothing that matters changed), "-" no plan.
   double plan_ms = 0;        ///< Planner wall time, ms.
   int fires = 0;             ///< Fires planned for.
-  std::map<EntityId, std::vector<EntityId>>
-      targets;                       ///< Brigade → ordered targets of the plan or assignment.
+  SharedTargets targets;     ///< Brigade → ordered targets of the plan or assignment (null: none).
   std::optional<PlanStep> own_step;  ///< This brigade's entry of the own plan, when it ran and covered it.
   std::string warning;               ///< The planner's message when its input was invalid.
   std::vector<EntityId> held;        ///< Fires the own plan holds this cycle (crew in range too thin), ascending.
@@ -84,7 +84,8 @@ class TargetSelector {
   PlanKey key_now(const WorldModel& world, TeamState& input) const;
   /// reuse() on the key of now, when no plan follows (the state is not needed after).
   bool reuse_now(const WorldModel& world, TargetChoice& c);
-  void take(const WorldModel& world, const TeamPlan& p, TargetChoice& c) const;
+  /// `p` into `c`; `targets`: p's targets, made from them (null) or the ones made when `p` was first taken.
+  void take(const WorldModel& world, const TeamPlan& p, SharedTargets targets, TargetChoice& c) const;
   bool follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c);
   bool keep_last(const WorldModel& world, TargetChoice& c) const;
 
@@ -94,6 +95,7 @@ class TargetSelector {
   std::shared_ptr<spdlog::logger> log_;
   EntityId last_target_ = 0;
   std::optional<TeamPlan> kept_;                    // the last own plan from the planner
+  SharedTargets kept_targets_;                      // its targets as take() made them
   PlanKey kept_key_;                                // its key
   int kept_at_ = -1;                                // its cycle
   std::unordered_map<EntityId, EntityId> kept_first_;  // brigade -> first target in it

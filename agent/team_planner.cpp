@@ -124,6 +124,31 @@ double TeamPlanner::water_sent(EntityId building, int from, int to) const {
   return sum;
 }
 
+double TeamPlanner::water_since(const WorldModel& world, EntityId building, int from, int to,
+                                bool heard_only) const {
+  // Both sources hold only cycles with water, ascending: merge them by cycle. A cycle without water adds 0,
+  // so summing only the cycles with water, in ascending order, gives the per-cycle sum to the last bit.
+  const std::map<int, double>* own = nullptr;
+  if (!heard_only) {
+    if (const auto it = sent_.find(building); it != sent_.end()) own = &it->second;
+  }
+  std::map<int, double>::const_iterator o;
+  if (own != nullptr) o = own->lower_bound(from);
+  const auto own_before = [&](int c) { return own != nullptr && o != own->end() && o->first < c; };
+  double sum = 0;
+  world.sprays().for_each_cycle(building, from, to, [&](int c, double heard) {
+    for (; own_before(c); ++o) sum += std::max(0.0, o->second);  // cycles only the own plans sent in
+    if (own != nullptr && o != own->end() && o->first == c) {
+      sum += std::max(heard, o->second);
+      ++o;
+    } else {
+      sum += heard;
+    }
+  });
+  for (; own_before(to); ++o) sum += std::max(0.0, o->second);
+  return sum;
+}
+
 void TeamPlanner::choose_scouts(const WorldModel& world, const std::vector<EntityId>& order,
                                 TeamPlan& plan) const {
   if (settings_.scouts <= 0 || world.now() > settings_.scout_until || order.size() < 2) return;
@@ -224,11 +249,9 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
     // Water sent since the sighting that still shows it burning (the sprays this agent knows of, or where it
     // knows less, those its own plans sent; from common knowledge only the sprays heard of): covered fires
     // are presumed out.
-    double sent = 0;
-    for (int c = world.now() - f.age; settings_.presume_out && c < world.now(); ++c) {
-      const double heard = world.sprays().water(f.building, c, c + 1);
-      sent += common ? heard : std::max(heard, water_sent(f.building, c, c + 1));
-    }
+    const double sent = settings_.presume_out
+                            ? water_since(world, f.building, world.now() - f.age, world.now(), common)
+                            : 0.0;
     if (sent > 0) {
       if (sent >= need) {
         if (presumed_out != nullptr) ++*presumed_out;

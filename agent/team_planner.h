@@ -133,6 +133,10 @@ class TeamPlanner {
   /// last sighting and `to` now, the water that sighting cannot show yet (a spray of cycle c shows in what is
   /// seen from cycle c + 1 on).
   double water_sent(EntityId building, int from, int to) const;
+  /// The water sent onto `building` in cycles `from` to `to` − 1 as a fire's need counts it: per cycle, the
+  /// sprays `world` heard of or, unless `heard_only`, what the team's own plans sent, whichever is more (the
+  /// sum of max(world.sprays().water(b, c, c + 1), water_sent(b, c, c + 1)) over the cycles, in one walk).
+  double water_since(const WorldModel& world, EntityId building, int from, int to, bool heard_only) const;
 
  private:
   /// A known fire the planner may get: its vertex, water need, confidence, area at stake, youth.

@@ -510,6 +510,46 @@ TEST(TeamPlanner, WaterNeedGrowsWithAreaAndTemperatureAndHopelessFiresAreLeftAlo
   EXPECT_TRUE(st.is_burning(graph->index_of(101)));
 }
 
+TEST(TeamPlanner, WaterSinceIsThePerCycleSumOfTheLargerOfHeardAndOwnWater) {
+  // 301 stands 15 m from 101 and sees it burning every cycle, so every plan books its spray onto 101 (cycles
+  // 3, 4, 6, 7); team mate 302 reports sprays onto 101 of its own in cycles 4, 5 and 7, of other sizes.
+  auto entities = chain_world(2, /*refuge=*/false, true, 15000);
+  WorldModel w(301, entities);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  TeamPlanner tp(graph, s, FireRules{});
+  const std::map<int, int> heard = {{4, 1000}, {5, 2500}, {7, 9000}};
+  for (int t = 3; t <= 8; ++t) {
+    ChangeSet cs;
+    cs.changes = {see_building(101, 1)};
+    w.apply_sense(t, cs);
+    if (const auto it = heard.find(t - 1); it != heard.end()) {
+      w.apply_teammate(302, TeammateReport{t - 1, 2, 14000, false, {}, Spray{101, it->second}}, t);
+    }
+    if (t != 5 && t != 8) (void)tp.plan(w, {301, 302}, planner::Deadline::never());
+  }
+  // Both sources hold water, in some cycles both (4: own 3000 or more against 1000 heard; 7: 9000 heard).
+  ASSERT_GT(tp.water_sent(101, 3, 4), 0.0);
+  ASSERT_GT(tp.water_sent(101, 4, 5), 1000.0);
+  ASSERT_EQ(tp.water_sent(101, 5, 6), 0.0);
+  ASSERT_EQ(w.sprays().water(101, 7, 8), 9000.0);
+  ASSERT_LT(tp.water_sent(101, 7, 8), 9000.0);
+  for (int from = 0; from <= 9; ++from) {
+    for (int to = from; to <= 9; ++to) {
+      double with_own = 0, heard_only = 0;
+      for (int c = from; c < to; ++c) {
+        const double h = w.sprays().water(101, c, c + 1);
+        with_own += std::max(h, tp.water_sent(101, c, c + 1));
+        heard_only += h;
+      }
+      EXPECT_EQ(tp.water_since(w, 101, from, to, false), with_own) << from << ".." << to;
+      EXPECT_EQ(tp.water_since(w, 101, from, to, true), heard_only) << from << ".." << to;
+    }
+  }
+  EXPECT_EQ(tp.water_since(w, 106, 0, 9, false), 0.0);  // a building nobody sprayed
+}
+
 TEST(TeamPlanner, AFireTheSentWaterCoversIsPresumedOutUntilSeenBurningAgain) {
   // Brigade 301 stands 15 m from building 101 (100 m² at 100 degrees: one spray of 3000 puts it out).
   auto entities = chain_world(2, /*refuge=*/false, true, 15000);

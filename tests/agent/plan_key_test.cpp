@@ -72,7 +72,10 @@ TEST(PlanKeeping, AnUnchangedWorldKeepsThePlanWithoutCallingThePlanner) {
   EXPECT_EQ(second.mode, "decentralised");
   EXPECT_EQ(second.plan_ms, 0);
   EXPECT_EQ(second.target, first.target);
-  EXPECT_EQ(second.targets, first.targets);
+  ASSERT_NE(first.targets, nullptr);
+  ASSERT_NE(second.targets, nullptr);
+  EXPECT_EQ(*second.targets, *first.targets);
+  EXPECT_EQ(second.targets, first.targets) << "a kept plan's cycles share its targets (no copy per cycle)";
   EXPECT_EQ(second.fires, first.fires);
 }
 
@@ -98,7 +101,8 @@ TEST(PlanKeeping, AFireGoneOrChangingFierynessCallsThePlanner) {
   const TargetChoice out = k.at(5, {see_building(101, 8)});  // put out
   EXPECT_EQ(k.selector.planner_calls(), 3);
   EXPECT_EQ(out.fires, 1);
-  EXPECT_EQ(out.targets.count(301) ? out.targets.at(301).size() : 0u, 1u);
+  ASSERT_NE(out.targets, nullptr);
+  EXPECT_EQ(out.targets->count(301) ? out.targets->at(301).size() : 0u, 1u);
 }
 
 TEST(PlanKeeping, ABrigadeOnItsWayKeepsThePlanOneLeavingItsRouteDoesNot) {
@@ -216,7 +220,9 @@ TEST(PlanKeeping, ASpentBudgetStillKeepsAFittingPlan) {
   const TargetChoice c = k.at(4, {see_building(101, 1), see_building(104, 1)});
   EXPECT_EQ(c.status, "reused");
   EXPECT_EQ(c.mode, "decentralised");
-  EXPECT_EQ(c.targets.at(302), std::vector<EntityId>{104}) << "the whole team plan, not just the last target";
+  ASSERT_NE(c.targets, nullptr);
+  EXPECT_EQ(c.targets->at(302), std::vector<EntityId>{104})
+      << "the whole team plan, not just the last target";
   // A change with the budget spent: the plan no longer fits; the last target is kept while it burns.
   const TargetChoice changed = k.at(5, {see_building(101, 2), see_building(104, 1)});
   EXPECT_EQ(changed.mode, "kept (budget spent)");
@@ -245,7 +251,8 @@ TEST(PlanKeeping, BrigadesThatKnowTheSameHoldTheSameTeamPlan) {
     const int t = 3 + static_cast<int>(i);
     const TargetChoice ca = a.at(t, seen[i], pos301[i], pos302[i]);
     const TargetChoice cb = b.at(t, seen[i], pos301[i], pos302[i]);
-    EXPECT_EQ(ca.targets, cb.targets) << "cycle " << t;
+    ASSERT_EQ(ca.targets == nullptr, cb.targets == nullptr) << "cycle " << t;
+    if (ca.targets != nullptr) EXPECT_EQ(*ca.targets, *cb.targets) << "cycle " << t;
     EXPECT_EQ(ca.status, cb.status) << "cycle " << t;
     reused += ca.status == "reused" ? 1 : 0;
   }

@@ -65,7 +65,8 @@ TEST(TargetSelector, DecentralisedBrigadesPlanForTheTeam) {
   EXPECT_EQ(c.target, 101);  // the nearer fire
   EXPECT_NE(c.status, "-");
   EXPECT_EQ(c.fires, 2);
-  EXPECT_EQ(c.targets.at(302), std::vector<EntityId>{104});
+  ASSERT_NE(c.targets, nullptr);
+  EXPECT_EQ(c.targets->at(302), std::vector<EntityId>{104});
   EXPECT_EQ(c.planned_fires(), (std::vector<EntityId>{101, 104}));
   ASSERT_TRUE(c.own_step.has_value());
   EXPECT_EQ(c.own_step->cluster, -1);  // greedy has no clusters
@@ -88,8 +89,9 @@ TEST(TargetSelector, AFreshAssignmentServesABrigadeItsOwnPlanLeavesIdle) {
   const TargetChoice c = s.at(4, {}, AssignmentMessage{3, {{301, 105}, {302, 0}}});
   EXPECT_EQ(c.mode, "assigned");
   EXPECT_EQ(c.target, 105);
-  EXPECT_EQ(c.targets.at(301), std::vector<EntityId>{105});
-  EXPECT_TRUE(c.targets.at(302).empty());
+  ASSERT_NE(c.targets, nullptr);
+  EXPECT_EQ(c.targets->at(301), std::vector<EntityId>{105});
+  EXPECT_TRUE(c.targets->at(302).empty());
   EXPECT_EQ(c.searchers, std::vector<EntityId>{302});
   EXPECT_FALSE(c.own_step.has_value()) << "the target is the station's, not the own plan's";
   EXPECT_EQ(s.selector.assigned_cycles(), 1);
@@ -182,7 +184,7 @@ TEST(DecisionLog, AgentsOnManyThreadsGetWholeLinesAndEveryRecord) {
       agents.emplace_back([&log, a] {
         DecisionRecord r;
         r.agent = 300 + a;
-        r.targets[300 + a] = {100, 101, 102};
+        r.targets = std::make_shared<const TeamTargets>(TeamTargets{{300 + a, {100, 101, 102}}});
         for (int i = 0; i < kEach; ++i) {
           r.cycle = i;
           log.write(r);
@@ -239,7 +241,9 @@ TEST(DecisionLog, TheLineIsByteForByteWhatAJsonObjectOfTheRecordDumps) {
     j["think_ms"] = r.think_ms;
     j["fires"] = r.fires;
     nlohmann::json t = nlohmann::json::object();
-    for (const auto& [fb, list] : r.targets) t[std::to_string(fb)] = list;
+    if (r.targets != nullptr) {
+      for (const auto& [fb, list] : *r.targets) t[std::to_string(fb)] = list;
+    }
     j["targets"] = t;
     j["action"] = r.action;
     j["target"] = r.target;
@@ -266,7 +270,8 @@ TEST(DecisionLog, TheLineIsByteForByteWhatAJsonObjectOfTheRecordDumps) {
   r.plan_ms = 2.0;
   r.think_ms = 1.2345678901234567e-7;
   r.fires = 12;
-  r.targets = {{210552869, {249, 298}}, {1102153632, {}}, {99, {7}}, {-5, {1, 2, 3}}};
+  r.targets = std::make_shared<const TeamTargets>(
+      TeamTargets{{210552869, {249, 298}}, {1102153632, {}}, {99, {7}}, {-5, {1, 2, 3}}});
   r.action = "extinguish";
   r.target = 249;
   r.why = "say \"hi\" \\ tab\there \x01 \xc3\xa9";
