@@ -349,9 +349,11 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
   }
   std::vector<double> think;
   std::vector<double> handling;
+  std::vector<double> cpu;
   for (const auto& [t, times] : ctx.budget.times()) {
     think.push_back(times.busy_ms);
     handling.push_back(times.handling_ms);
+    cpu.push_back(times.cpu_ms);
   }
   report.cycles = static_cast<int>(think.size());
   report.think_median_ms = median(think);
@@ -359,17 +361,17 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
   report.think_max_ms = think.empty() ? 0 : *std::max_element(think.begin(), think.end());
   report.handling_median_ms = median(handling);
   report.handling_max_ms = handling.empty() ? 0 : *std::max_element(handling.begin(), handling.end());
+  report.cpu_median_ms = median(cpu);
   report.peak_rss_kb = peak_rss_kb();
   int shutdowns = 0;
   for (const auto& e : report.exits) shutdowns += e.end == AgentEnd::kShutdown;
   log.info(
       "launcher: {} agents, {} ended with Shutdown; team think time per cycle: median {:.1f} ms, max {:.1f} "
-      "ms over {} cycles (p99 {:.1f} ms, wall time with an agent handling, on {} thread{}, the handlings summed: "
-      "median {:.1f} ms, max {:.1f} ms); peak memory {:.1f} MB",
-      agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles, report.think_p99_ms,
-      report.threads,
-      report.threads == 1 ? "" : "s", report.handling_median_ms, report.handling_max_ms,
-      static_cast<double>(report.peak_rss_kb) / 1024.0);
+      "ms over {} cycles (p99 {:.1f} ms, wall time with an agent handling, on {} thread{}, the handlings "
+      "summed: median {:.1f} ms, max {:.1f} ms; on CPU: median {:.1f} ms); peak memory {:.1f} MB",
+      agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles,
+      report.think_p99_ms, report.threads, report.threads == 1 ? "" : "s", report.handling_median_ms,
+      report.handling_max_ms, report.cpu_median_ms, static_cast<double>(report.peak_rss_kb) / 1024.0);
   const planner::ModelCacheStats m = ctx.maps.model_stats();
   if (m.hits + m.misses > 0) {
     log.info(

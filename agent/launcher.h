@@ -31,6 +31,9 @@ struct LauncherReport {
   double think_max_ms = 0;         ///< Max over cycles.
   double handling_median_ms = 0;   ///< Median over cycles of the agents' handling times summed.
   double handling_max_ms = 0;      ///< Max over cycles.
+  /// Median over cycles of the handlings' own CPU time summed (CycleTimes::cpu_ms): think time but the waits
+  /// for a core.
+  double cpu_median_ms = 0;
   int threads = 1;                 ///< Threads the agents ran on.
   int cycles = 0;                  ///< Cycles measured.
   long peak_rss_kb = 0;            ///< Peak resident set of the process (kB).

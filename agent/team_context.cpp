@@ -1,10 +1,23 @@
 #include "agent/team_context.h"
 
+#include <time.h>
+
 #include <algorithm>
 
 #include "rcrs_protocol/urn.h"
 
 namespace rcrs::agent {
+
+namespace {
+
+/// The calling thread's CPU time, ms (0 where the clock is not available).
+double thread_cpu_ms() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+}  // namespace
 
 std::size_t SharedEntities::share(std::vector<Entity>& entities) {
   const std::lock_guard lock(mutex_);
@@ -91,6 +104,7 @@ void CycleBudget::begin_locked(int t, Clock::time_point now) {
   for (Running& r : running_) {
     if (r.thread == me) {  // begun twice without end(): the first handling is over
       r.since = now;
+      r.cpu_since_ms = thread_cpu_ms();
       return;
     }
   }
@@ -98,7 +112,7 @@ void CycleBudget::begin_locked(int t, Clock::time_point now) {
     busy_since_ = now;
     busy_cycle_ = t;
   }
-  running_.push_back(Running{me, now});
+  running_.push_back(Running{me, now, thread_cpu_ms()});
 }
 
 void CycleBudget::begin(int t) {
@@ -115,6 +129,7 @@ double CycleBudget::end() {
   const double ms = std::chrono::duration<double, std::milli>(now - it->since).count();
   charged_ms_ += ms;
   times_[cycle_].handling_ms += ms;
+  times_[cycle_].cpu_ms += std::max(0.0, thread_cpu_ms() - it->cpu_since_ms);
   running_.erase(it);
   if (running_.empty()) {
     times_[busy_cycle_].busy_ms += std::chrono::duration<double, std::milli>(now - busy_since_).count();

@@ -84,6 +84,10 @@ struct CycleTimes {
   /// Wall time during which at least one agent was handling: the team's think time as the kernel waits for
   /// it. Equal to handling_ms on one thread; less when the agents handle on several (`team.threads`).
   double busy_ms = 0;
+  /// The CPU time of the agents' handlings summed (each handling's own thread's CPU time): handling_ms but
+  /// the time a handling's thread waited for a core (on a machine the kernel and its simulators share, most
+  /// of the difference is the kernel's threads running while ours waits).
+  double cpu_ms = 0;
 };
 
 /// Splits one cycle's planning budget over the agents of a process that plan in that cycle. The budget is
@@ -119,6 +123,7 @@ class CycleBudget {
   struct Running {
     std::thread::id thread;
     Clock::time_point since;
+    double cpu_since_ms = 0;  // the thread's CPU time then (thread_cpu_ms())
   };
   void begin_locked(int t, Clock::time_point now);
   double spent_locked(int t, Clock::time_point now) const;

@@ -3,6 +3,7 @@
 // from assignments, ignoring forged or garbled radio, and the ways a session ends.
 
 #include <gtest/gtest.h>
+#include <time.h>
 
 #include <chrono>
 #include <latch>
@@ -787,6 +788,32 @@ TEST(CycleBudget, ChargesOnlyTheProcesssOwnHandlingTime) {
   EXPECT_TRUE(b.exhausted(7));
   EXPECT_TRUE(b.next(7).is_expired());
   b.end();
+}
+
+TEST(CycleBudget, CountsAHandlingsOwnCpuTimeApartFromItsWallTime) {
+  // A handling that computes for at least 5 ms of its thread's CPU time and then waits 50 ms off the CPU (as
+  // a thread does that waits for a core): its CPU time counts the first, its wall time both.
+  const auto thread_cpu_ms = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+  };
+  CycleBudget b;
+  b.configure(1000, 1);
+  b.begin(9);
+  const double start = thread_cpu_ms();
+  volatile std::uint64_t spin = 0;
+  while (thread_cpu_ms() - start < 5.0) spin = spin + 1;
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  b.end();
+  const CycleTimes c = b.times().at(9);
+  EXPECT_GE(c.cpu_ms, 5.0);
+  EXPECT_LE(c.cpu_ms, c.handling_ms);
+  EXPECT_GE(c.handling_ms - c.cpu_ms, 40.0) << "the 50 ms asleep are no CPU time";
+  // Another cycle starts from zero.
+  b.begin(10);
+  b.end();
+  EXPECT_LT(b.times().at(10).cpu_ms, 5.0);
 }
 
 TEST(CycleBudget, ChargesTheHandlingsOfSeveralThreadsSummedAndTheirWallTimeOnce) {

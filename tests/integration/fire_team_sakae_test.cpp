@@ -71,15 +71,19 @@ void measure(const std::string& mode) {
   const std::string err = team.err();
   std::smatch m;
   const std::regex line(
-      "team think time per cycle: median ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) cycles[^;]*; peak "
-      "memory ([0-9.]+) MB");
+      "team think time per cycle: median ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) cycles[^;]*; on CPU: "
+      "median ([0-9.]+) ms\\); peak memory ([0-9.]+) MB");
   ASSERT_TRUE(std::regex_search(err, m, line)) << err.substr(err.size() > 3000 ? err.size() - 3000 : 0);
-  const double median = std::stod(m[1]), max = std::stod(m[2]), mb = std::stod(m[4]);
+  const double median = std::stod(m[1]), max = std::stod(m[2]), cpu = std::stod(m[4]), mb = std::stod(m[5]);
   const auto summary = nlohmann::json::parse(slurp(dir.dir() / "summary.json"));
   std::cout << "Sakae, 48 brigades + station, 100 fires, " << mode << ": team think time per cycle median "
-            << median << " ms, max " << max << " ms (think-time 1000 ms); peak memory " << mb
-            << " MB; final score " << summary["final_score"] << "\n";
+            << median << " ms (on CPU " << cpu << " ms), max " << max
+            << " ms (think-time 1000 ms); peak memory " << mb << " MB; final score " << summary["final_score"]
+            << "\n";
   EXPECT_EQ(std::stoi(m[3]), 100);
+  // On one thread a cycle's CPU time is at most its wall time, so the medians are in that order too.
+  EXPECT_GT(cpu, 0.0);
+  EXPECT_LE(cpu, median + 0.05);
   EXPECT_LE(mb, 300.0);
   // The think time is quoted, not asserted (a wall time on a shared machine): what must hold is that every
   // command arrived in its cycle, i.e. the kernel rejected none (a late one is rejected for its time).

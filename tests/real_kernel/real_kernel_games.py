@@ -126,6 +126,9 @@ def cmd_game(arena, a) -> int:
           f"(final {ours.score}), do-nothing {dummy.score}; rejected {arena.reasons_text(ours.rejected)}; "
           f"team CPU {ours.team_cpu_s} s, peak {ours.team_rss_mb} MB, think per cycle median "
           f"{ours.think_median_ms} ms, p99 {ours.think_p99_ms} ms, max {ours.think_max_ms} ms", flush=True)
+    if ours.think_cpu_median_ms is None or not 0 < ours.think_cpu_median_ms <= (ours.think_median_ms or 0) + 0.05:
+        failures.append(f"the arena read no CPU time per cycle from the team's log, or it is above the wall "
+                        f"time (one thread): on CPU {ours.think_cpu_median_ms}, wall {ours.think_median_ms}")
     if ours.think_median_ms is None or not ours.think_median_ms <= ours.think_p99_ms <= ours.think_max_ms:
         failures.append(f"the arena read no think times from the team's log, or they are out of order: median "
                         f"{ours.think_median_ms}, p99 {ours.think_p99_ms}, max {ours.think_max_ms}")
