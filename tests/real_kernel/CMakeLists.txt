@@ -28,4 +28,7 @@ foreach(g IN LISTS _games)
   set_tests_properties(real_kernel_${name} PROPERTIES LABELS real-kernel SKIP_RETURN_CODE 77 TIMEOUT 900
                        ENVIRONMENT "${_env}" RESOURCE_LOCK real_kernel_cpu_${name})
 endforeach()
+# The arena's port claims, which need no server (every build runs it).
+add_test(NAME arena_port_claims COMMAND ${RCRS_PYTHON3} ${_rk} ports --port 31800)
+set_tests_properties(arena_port_claims PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 60)
 add_custom_target(real_kernel_deps DEPENDS rcrs-fire-agent rcrs-mapgen)

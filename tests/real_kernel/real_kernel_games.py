@@ -12,6 +12,9 @@
       every agent in every cycle (timings aside).
   real_kernel_games.py kill --seed N
       Ours alone; the kernel is killed (SIGKILL) at about step 10: every agent must exit within 2 s, non-zero.
+  real_kernel_games.py ports
+      The arena's port claims (no server needed): a port another process's game has claimed, or that is in
+      use, is skipped; a released claim is free again.
 
 Exit 77 (ctest: skipped) with a loud message when the server or Java is missing.
 """
@@ -152,7 +155,7 @@ def cmd_game(arena, a) -> int:
 def cmd_kill(arena, a) -> int:
     work = Path(tempfile.mkdtemp(prefix=f"rk-kill-{a.seed}-"))
     scn = make_scenario(arena, a.seed, work)
-    port = arena.next_port(a.port)
+    port, claim = arena.claim_port(a.port)  # held for the whole test, closed when the process exits
     log = work / "game"
     game = subprocess.Popen([str(arena.SERVER / "run-game"), "--map", str(scn), "--steps", "100", "--port",
                              str(port), "--log", str(log), "--score", arena.SCORE, "--agents", "none", "--",
@@ -252,6 +255,52 @@ def cmd_split(arena, a) -> int:
     return 1 if failures else 0
 
 
+def cmd_ports(arena, a) -> int:
+    failures = []
+    import socket
+    base = a.port
+    # Another process claims base and holds it (as another arena's game does while its kernel starts).
+    holder = subprocess.Popen([sys.executable, "-c", (
+        "import importlib.machinery, importlib.util, sys, time\n"
+        f"loader = importlib.machinery.SourceFileLoader('arena', {str(ROOT / 'scripts' / 'arena')!r})\n"
+        "spec = importlib.util.spec_from_loader('arena', loader); m = importlib.util.module_from_spec(spec)\n"
+        "sys.modules['arena'] = m; loader.exec_module(m)\n"
+        f"port, claim = m.claim_port({base}); print(port, flush=True); time.sleep(60)\n")],
+        stdout=subprocess.PIPE, text=True)
+    try:
+        held = int(holder.stdout.readline())
+        if held != base:
+            failures.append(f"the other process claimed {held}, not the free {base}")
+        port, claim = arena.claim_port(base)
+        if port == held:
+            failures.append(f"port {port} was claimed twice")
+        # A port in use (a listener) is skipped as well.
+        with socket.socket() as s:
+            s.bind(("127.0.0.1", port + 2))
+            s.listen()
+            second, claim2 = arena.claim_port(port)
+            if second in (held, port, port + 2):
+                failures.append(f"claimed {second}: held {held}, claimed {port}, listening {port + 2}")
+            claim2.close()
+        claim.close()
+        again, claim3 = arena.claim_port(port)
+        if again != port:
+            failures.append(f"a released claim is not free again: got {again}, not {port}")
+        claim3.close()
+    finally:
+        holder.kill()
+        holder.wait()
+    after, claim4 = arena.claim_port(base)
+    if after != base:
+        failures.append(f"the claim of a process that ended is not free again: got {after}, not {base}")
+    claim4.close()
+    for f in failures:
+        print("FAIL:", f, flush=True)
+    if not failures:
+        print(f"port claims from {base}: held by another process skipped, in use skipped, released free again")
+    return 1 if failures else 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -268,8 +317,12 @@ def main() -> int:
     k = sub.add_parser("kill")
     k.add_argument("--seed", type=int, required=True)
     k.add_argument("--port", type=int, default=31500)
+    pt = sub.add_parser("ports")
+    pt.add_argument("--port", type=int, default=31800)
     a = ap.parse_args()
     arena = load_arena()
+    if a.cmd == "ports":
+        return cmd_ports(arena, a)
     require_server(arena)
     return {"game": cmd_game, "split": cmd_split, "kill": cmd_kill}[a.cmd](arena, a)
 
