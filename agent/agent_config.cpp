@@ -85,7 +85,8 @@ const std::vector<ConfigKey>& config_keys() {
              "threads the process's agents handle their senses on (each agent on one at a time; the team's "
              "memos are shared and exact, so the decisions do not depend on it); 0: the machine's cores, at "
              "most 4. Default 1: the real kernel sends the senses one after another, so a second thread "
-             "shortens only the busiest cycles and costs about 5 % more CPU (Sakae)",
+             "seldom has a second handling to run and competes with the kernel for the second core (Sakae "
+             "with the station: think median 31.1 against 24.5 ms, CPU 4.27 against 3.53 s)",
              "--threads"),
       text("team.mode", "centre", {"centre", "decentralised"},
            "centre: the fire station plans for all; decentralised: every brigade plans", "--mode"),
