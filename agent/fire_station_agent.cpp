@@ -25,11 +25,7 @@ Message FireStationAgent::decide() {
 std::vector<Message> FireStationAgent::communicate() {
   if (!plan_) return {};
   const AssignmentMessage a = assignments_of(*plan_, world().brigades(), world().now());
-  auto targets = std::make_shared<TeamTargets>();
-  for (const Assignment& x : a.assignments) {
-    (*targets)[x.brigade] = x.target != 0 ? std::vector<EntityId>{x.target} : std::vector<EntityId>{};
-  }
-  record().targets = std::move(targets);
+  record().targets = targets_of(a);
   const std::size_t budget = reporter().station_budget(context().settings.station_bandwidth_share,
                                                        world().stations().size(), world().brigades().size());
   auto out = say(reporter().speak(a, budget));

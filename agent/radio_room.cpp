@@ -83,6 +83,14 @@ AssignmentMessage assignments_of(const TeamPlan& plan, const std::vector<EntityI
   return a;
 }
 
+SharedTargets targets_of(const AssignmentMessage& a) {
+  auto targets = std::make_shared<TeamTargets>();
+  for (const Assignment& x : a.assignments) {
+    (*targets)[x.brigade] = x.target != 0 ? std::vector<EntityId>{x.target} : std::vector<EntityId>{};
+  }
+  return targets;
+}
+
 void RadioHearing::hear(const KASense& sense, WorldModel& world) {
   if (codec_ == nullptr || channel_ == 0) return;
   for (const AKSpeak& h : sense.hearing) {

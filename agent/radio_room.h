@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "agent/decision_log.h"
 #include "agent/radio_codec.h"
 #include "agent/world_model.h"
 #include "rcrs_protocol/messages.h"
@@ -40,6 +41,8 @@ ReportMessage report_of(const WorldModel& world);
 /// The station's assignments of cycle `time` from a team plan: one entry per brigade the plan covers (in the
 /// order of `brigades`), those with a target first so that a tight bandwidth keeps the useful part.
 AssignmentMessage assignments_of(const TeamPlan& plan, const std::vector<EntityId>& brigades, int time);
+/// An assignment message as team targets: each brigade's one target, or none.
+SharedTargets targets_of(const AssignmentMessage& a);
 
 /// Decodes heard radio and folds it in.
 class RadioHearing {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "agent/radio_room.h"
 #include "rcrs_protocol/logging.h"
 
 namespace rcrs::agent {
@@ -119,12 +120,10 @@ bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a,
   // The station's picture is older than ours: drop a target we have since seen out.
   const BuildingKnowledge* k = c.target != 0 ? world.building(c.target) : nullptr;
   if (k != nullptr && !k->burning() && k->observed_at > a.time) c.target = 0;
-  auto targets = std::make_shared<TeamTargets>();
   for (const auto& x : a.assignments) {
     if (x.target == 0) c.searchers.push_back(x.brigade);
-    (*targets)[x.brigade] = x.target != 0 ? std::vector<EntityId>{x.target} : std::vector<EntityId>{};
   }
-  c.targets = std::move(targets);
+  c.targets = targets_of(a);
   c.mode = "assigned";
   ++assigned_cycles_;
   return true;

@@ -94,7 +94,7 @@ void CycleBudget::configure(double budget_ms, int planners) {
   planners_ = std::max(1, planners);
 }
 
-void CycleBudget::begin_locked(int t, Clock::time_point now) {
+void CycleBudget::begin_locked(int t, Clock::time_point now, double cpu_ms) {
   if (t != cycle_) {
     cycle_ = t;
     used_ = 0;
@@ -104,7 +104,7 @@ void CycleBudget::begin_locked(int t, Clock::time_point now) {
   for (Running& r : running_) {
     if (r.thread == me) {  // begun twice without end(): the first handling is over
       r.since = now;
-      r.cpu_since_ms = thread_cpu_ms();
+      r.cpu_since_ms = cpu_ms;
       return;
     }
   }
@@ -112,15 +112,17 @@ void CycleBudget::begin_locked(int t, Clock::time_point now) {
     busy_since_ = now;
     busy_cycle_ = t;
   }
-  running_.push_back(Running{me, now, thread_cpu_ms()});
+  running_.push_back(Running{me, now, cpu_ms});
 }
 
 void CycleBudget::begin(int t) {
+  const double cpu = thread_cpu_ms();  // this thread's own clock: read before waiting for the lock
   const std::lock_guard lock(mutex_);
-  begin_locked(t, Clock::now());
+  begin_locked(t, Clock::now(), cpu);
 }
 
 double CycleBudget::end() {
+  const double cpu = thread_cpu_ms();
   const std::lock_guard lock(mutex_);
   const std::thread::id me = std::this_thread::get_id();
   const auto it = std::find_if(running_.begin(), running_.end(), [&](const Running& r) { return r.thread == me; });
@@ -129,7 +131,7 @@ double CycleBudget::end() {
   const double ms = std::chrono::duration<double, std::milli>(now - it->since).count();
   charged_ms_ += ms;
   times_[cycle_].handling_ms += ms;
-  times_[cycle_].cpu_ms += std::max(0.0, thread_cpu_ms() - it->cpu_since_ms);
+  times_[cycle_].cpu_ms += std::max(0.0, cpu - it->cpu_since_ms);
   running_.erase(it);
   if (running_.empty()) {
     times_[busy_cycle_].busy_ms += std::chrono::duration<double, std::milli>(now - busy_since_).count();
@@ -169,7 +171,7 @@ planner::Deadline CycleBudget::next(int t) {
   const Clock::time_point now = Clock::now();
   const std::thread::id me = std::this_thread::get_id();
   const bool running = std::any_of(running_.begin(), running_.end(), [&](const Running& r) { return r.thread == me; });
-  if (t != cycle_ || !running) begin_locked(t, now);
+  if (t != cycle_ || !running) begin_locked(t, now, thread_cpu_ms());
   const double left_ms = budget_ms_ - spent_locked(t, now);
   const int left = std::max(1, planners_ - used_);
   ++used_;

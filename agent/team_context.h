@@ -125,7 +125,7 @@ class CycleBudget {
     Clock::time_point since;
     double cpu_since_ms = 0;  // the thread's CPU time then (thread_cpu_ms())
   };
-  void begin_locked(int t, Clock::time_point now);
+  void begin_locked(int t, Clock::time_point now, double cpu_ms);
   double spent_locked(int t, Clock::time_point now) const;
 
   mutable std::mutex mutex_;  // guards everything below
