@@ -10,6 +10,7 @@ rcrs_add_library(agent_core
     decision_log.cpp
     fire_brigade_agent.cpp
     fire_executor.cpp
+    fire_growth.cpp
     fire_station_agent.cpp
     launcher.cpp
     plan_key.cpp

@@ -79,8 +79,8 @@ const std::vector<ConfigKey>& config_keys() {
              "fire stations to connect; -1: until the kernel has no more", "--fire-stations"),
       text("launcher.log-level", "info", {"trace", "debug", "info", "warn", "error", "critical", "off"},
            "log level of the team's stderr log", "--log-level"),
-      text("launcher.decision-log", "", {}, "write the per-cycle decision log (JSON lines) to this file; empty: none",
-           "--decision-log"),
+      text("launcher.decision-log", "", {},
+           "write the per-cycle decision log (JSON lines) to this file; empty: none", "--decision-log"),
       number("launcher.threads", T::kInt, "1", 0, 64,
              "threads the process's agents handle their senses on (each agent on one at a time; the team's "
              "memos are shared and exact, so the decisions do not depend on it); 0: the machine's cores, at "
@@ -110,25 +110,29 @@ const std::vector<ConfigKey>& config_keys() {
       boolean("team.plan-memo", "true",
               "the brigades of one process that plan the same team state in a cycle solve it once (a pure "
               "planner's plan for an exactly equal state; changes no decision; ours)"),
-      boolean("team.common-knowledge", "false",
-              "plan from what the team knows alike: every brigade where its last radio report puts it (its "
-              "own too), fire confidences and water needs in coarse steps, so brigades plan the same team plan "
-              "when they differ only in their own fresher sights (ours)"),
-      boolean("team.heard-commitment", "false",
-              "a brigade stays on the fire the team heard it spray last cycle (while planned and needed), "
-              "instead of the last target in this agent's own plans; the rest from the agent's own knowledge"),
+      boolean(
+          "team.common-knowledge", "false",
+          "plan from what the team knows alike: every brigade where its last radio report puts it (its "
+          "own too), fire confidences and water needs in coarse steps, so brigades plan the same team plan "
+          "when they differ only in their own fresher sights (ours)"),
+      boolean(
+          "team.heard-commitment", "false",
+          "a brigade stays on the fire the team heard it spray last cycle (while planned and needed), "
+          "instead of the last target in this agent's own plans; the rest from the agent's own knowledge"),
       number("team.keep-plan-max-age", T::kInt, "10", 0, 100000,
              "with team.keep-plan: plan again at least every this many cycles; 0: only on a change"),
-      number("team.keep-plan-interval", T::kInt, "0", 0, 1000,
-             "with team.keep-plan: a change that does not concern the brigade itself (its target, its tank, a "
-             "new fire while it has none) waits for the next cycle that is a multiple of this; 1: plan again "
-             "on every change; 0: by team size, 1 up to 16 brigades and 2 above (ours)"),
+      number(
+          "team.keep-plan-interval", T::kInt, "0", 0, 1000,
+          "with team.keep-plan: a change that does not concern the brigade itself (its target, its tank, a "
+          "new fire while it has none) waits for the next cycle that is a multiple of this; 1: plan again "
+          "on every change; 0: by team size, 1 up to 16 brigades and 2 above (ours)"),
       number("team.keep-plan-slack", T::kDouble, "20000", 0, 1e8,
              "with team.keep-plan: mm a brigade may move away from its planned target before the team plans "
              "again"),
-      boolean("centre.own-plan-first", "true",
-              "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's "
-              "assignment serves brigades the own plan leaves idle"),
+      boolean(
+          "centre.own-plan-first", "true",
+          "centre mode: a brigade whose own plan gives it a fire follows that (fresher) plan; the station's "
+          "assignment serves brigades the own plan leaves idle"),
       number("centre.own-plan-interval", T::kInt, "0", 0, 1000,
              "centre mode with centre.own-plan-first: a change that does not concern the brigade itself "
              "waits for the next cycle that is a multiple of this (its turn, with centre.own-plan-stagger), "
@@ -141,50 +145,73 @@ const std::vector<ConfigKey>& config_keys() {
               "29.7 s)"),
       number("centre.assignment-timeout", T::kInt, "5", 1, 1000,
              "cycles without an assignment after which a brigade plans for itself"),
-      number("radio.channel", T::kInt, "0", 0, 64, "radio channel to use; 0 = the first radio channel offered"),
-      boolean("radio.speak-first", "true",
-              "write Speak/Subscribe before the cycle's one action: a fast command collector may close the step "
-              "at the last action and drop what follows (false: action first)"),
-      number("radio.turn-fires", T::kInt, "1", 1, 50,
-             "fires a brigade's report must have room for; on a channel too narrow for every brigade to have it "
-             "each cycle, the brigades take turns (ours)"),
+      number("radio.channel", T::kInt, "0", 0, 64,
+             "radio channel to use; 0 = the first radio channel offered"),
+      boolean(
+          "radio.speak-first", "true",
+          "write Speak/Subscribe before the cycle's one action: a fast command collector may close the step "
+          "at the last action and drop what follows (false: action first)"),
+      number(
+          "radio.turn-fires", T::kInt, "1", 1, 50,
+          "fires a brigade's report must have room for; on a channel too narrow for every brigade to have it "
+          "each cycle, the brigades take turns (ours)"),
       number("radio.station-share", T::kDouble, "0.4", 0.05, 0.95,
-             "centre mode: the most of the channel bandwidth the stations keep for their assignments (each keeps "
+             "centre mode: the most of the channel bandwidth the stations keep for their assignments (each "
+             "keeps "
              "only what its assignments to every brigade can take; the brigades' reports get the rest)"),
-      number("world.report-max-age", T::kInt, "40", 1, 10000, "fire information older than this (cycles) is dropped"),
+      number("world.report-max-age", T::kInt, "40", 1, 10000,
+             "fire information older than this (cycles) is dropped"),
       number("world.confidence-half-life", T::kDouble, "12", 0.5, 10000,
              "cycles after which the confidence in an unconfirmed fire halves (ours)"),
-      number("world.confidence-min", T::kDouble, "0.15", 0, 1, "fires with a lower confidence are not planned"),
+      number("world.confidence-min", T::kDouble, "0.15", 0, 1,
+             "fires with a lower confidence are not planned"),
       number("water.refill-low", T::kDouble, "0.25", 0, 1, "go refilling when the tank is below this share"),
       number("water.refill-full", T::kDouble, "0.95", 0, 1, "rest at the refuge or hydrant until this share"),
       number("water.per-m2-degree", T::kDouble, "0.18", 0, 1000,
-             "water a fire needs per m² of total area and degree of temperature (resq-fire calibration: 500 m² at "
+             "water a fire needs per m² of total area and degree of temperature (resq-fire calibration: 500 "
+             "m² at "
              "100 degrees takes 9000 in one step)"),
-      number("water.heat-rate", T::kDouble, "25", 0, 1000,
-             "degrees a fire gains per cycle, to estimate the temperature of a fire seen earlier or not seen at "
-             "all"),
+      number(
+          "water.heat-rate", T::kDouble, "25", 0, 1000,
+          "degrees a fire gains per cycle, to estimate the temperature of a fire seen earlier or not seen at "
+          "all"),
+      text("water.model", "linear", {"linear", "resq"},
+           "how a fire's water need is estimated: linear (water.per-m2-degree x total area x temperature, "
+           "water.heat-rate degrees a cycle since it was seen, less the water sent since) or resq "
+           "(resq-fire's "
+           "physics: the temperature grows by a measured share of itself a cycle by material and fieryness, "
+           "the "
+           "water sent since is applied cycle by cycle, the need is what takes it below 47 degrees next "
+           "step)"),
       number("water.reserve", T::kDouble, "0.1", 0, 1,
              "with no refuge or hydrant: share of the team's water kept for fires that start later"),
-      number("water.max-rounds", T::kDouble, "2", 0.5, 100,
-             "a fire is fought only when the team can deliver its need within this many cycles (else the water "
-             "is wasted: the fire gains energy faster)"),
-      boolean("water.concentrate", "false",
-              "with no refuge or hydrant: fund a fire only when brigades not yet spoken for can deliver its need "
-              "within water.max-rounds cycles (false: as far as the water goes)"),
-      number("search.scouts", T::kInt, "0", 0, 1000,
-             "early game: brigades that search the parts of the map nobody has seen instead of fighting a known "
-             "fire (fires out of sight grow while unseen)"),
+      number(
+          "water.max-rounds", T::kDouble, "2", 0.5, 100,
+          "a fire is fought only when the team can deliver its need within this many cycles (else the water "
+          "is wasted: the fire gains energy faster)"),
+      boolean(
+          "water.concentrate", "false",
+          "with no refuge or hydrant: fund a fire only when brigades not yet spoken for can deliver its need "
+          "within water.max-rounds cycles (false: as far as the water goes)"),
+      number(
+          "search.scouts", T::kInt, "0", 0, 1000,
+          "early game: brigades that search the parts of the map nobody has seen instead of fighting a known "
+          "fire (fires out of sight grow while unseen)"),
       number("search.scout-until", T::kInt, "15", 0, 100000, "the last cycle with scouts"),
       number("search.scout-unseen-share", T::kDouble, "0.2", 0, 1,
              "scouts go only while at least this share of the buildings has never been seen"),
-      boolean("water.hold-thin", "false",
-              "a brigade in range of its fire waits while the crew in range this cycle delivers less than both "
-              "the fire's need and 1.5 times what it gains in a cycle (such water only slows the fire)"),
-      boolean("water.presume-out", "true",
-              "a fire the water sent since it was last seen covers is not planned for until seen burning again"),
+      boolean(
+          "water.hold-thin", "false",
+          "a brigade in range of its fire waits while the crew in range this cycle delivers less than both "
+          "the fire's need and 1.5 times what it gains in a cycle (such water only slows the fire)"),
+      boolean(
+          "water.presume-out", "true",
+          "a fire the water sent since it was last seen covers is not planned for until seen burning again"),
       number("search.view-range", T::kDouble, "30000", 1000, 1e7, "assumed line-of-sight range, mm (§7.3)"),
-      number("search.spread", T::kDouble, "60000", 0, 1e8, "brigades' search goals are kept this far apart, mm"),
-      number("move.range-margin", T::kDouble, "0.9", 0.1, 1, "approach a target to this share of max-distance"),
+      number("search.spread", T::kDouble, "60000", 0, 1e8,
+             "brigades' search goals are kept this far apart, mm"),
+      number("move.range-margin", T::kDouble, "0.9", 0.1, 1,
+             "approach a target to this share of max-distance"),
       number("move.building-penalty", T::kDouble, "3", 1, 1000, "path cost factor for crossing buildings"),
   };
   return keys;
@@ -272,6 +299,7 @@ AgentSettings ConfigTable::settings() const {
   s.keep_plan_interval = get_int("team.keep-plan-interval");
   s.water_per_m2_degree = get_double("water.per-m2-degree");
   s.water_heat_rate = get_double("water.heat-rate");
+  s.water_model = get("water.model") == "resq" ? WaterModel::kResq : WaterModel::kLinear;
   s.water_reserve = get_double("water.reserve");
   s.water_max_rounds = get_double("water.max-rounds");
   s.concentrate = get_bool("water.concentrate");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/fire_growth.h"
 #include "rcrs_protocol/config.h"
 
 namespace rcrs::agent {
@@ -70,6 +71,7 @@ struct AgentSettings {
   double keep_plan_slack_mm = 20000;     ///< team.keep-plan-slack: mm a brigade may move away from its target.
   double water_per_m2_degree = 0.18;     ///< water.per-m2-degree: need per m² of total area and degree.
   double water_heat_rate = 25;           ///< water.heat-rate: degrees a fire gains per cycle (estimates).
+  WaterModel water_model = WaterModel::kLinear;  ///< water.model: how a fire's need is estimated.
   double water_reserve = 0.1;            ///< water.reserve: share kept for later fires (finite water).
   double water_max_rounds = 2;           ///< water.max-rounds: deliverable within this many cycles.
   bool concentrate = false;              ///< water.concentrate: fund fires free brigades can put out in time.

@@ -125,6 +125,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.horizon_cap = s.horizon_cap;
   ps.water_per_m2_degree = s.water_per_m2_degree;
   ps.water_heat_rate = s.water_heat_rate;
+  ps.water_model = s.water_model;
   ps.water_reserve = s.water_reserve;
   ps.water_max_rounds = s.water_max_rounds;
   ps.concentrate = s.concentrate;

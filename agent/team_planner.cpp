@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#include "agent/fire_growth.h"
 #include "planner/registry.h"
 #include "rcrs_protocol/logging.h"
+#include "rcrs_protocol/urn.h"
 
 namespace rcrs::agent {
 
@@ -95,6 +97,51 @@ double TeamPlanner::water_need(const WorldModel& world, const KnownFire& fire) c
   return std::max<double>(rules_.max_sum, settings_.water_per_m2_degree * area * temp);
 }
 
+FireNeed TeamPlanner::need_now(const WorldModel& world, const KnownFire& f, bool heard_only) const {
+  if (settings_.water_model == WaterModel::kResq) return resq_need(world, f, heard_only);
+  FireNeed out{water_need(world, f), false};
+  const double sent = settings_.presume_out
+                          ? water_since(world, f.building, world.now() - f.age, world.now(), heard_only)
+                          : 0.0;
+  if (sent > 0) {
+    if (sent >= out.need) return FireNeed{out.need, true};
+    out.need = std::max<double>(rules_.max_sum, out.need - sent);
+  }
+  return out;
+}
+
+FireNeed TeamPlanner::resq_need(const WorldModel& world, const KnownFire& f, bool heard_only) const {
+  const double area = fire_area(world, f.building);
+  const Entity* e = world.entity(f.building);
+  const Material m = material_of(e != nullptr ? e->get_int(urn::prop::kBuildingCode).value_or(0) : 0);
+  const int now = world.now();
+  // From the sighting of its temperature; one not known is taken as a fresh fire's 100 degrees when it was
+  // first known burning, grown unwatered up to the sighting that still showed it burning.
+  double temperature = f.temperature;
+  int from = now - std::max(0, f.temperature_age);
+  if (f.temperature < 0) {
+    from = now - std::max(0, f.age);
+    const int before = std::max(0, f.burning_for - std::max(0, f.age));
+    temperature =
+        carry_forward(m, f.fieryness, 100.0, area, std::vector<double>(static_cast<std::size_t>(before), 0.0))
+            .temperature;
+  }
+  std::vector<double> water(static_cast<std::size_t>(std::max(0, now - from)), 0.0);
+  bool watered = false;
+  if (settings_.presume_out) {
+    for_each_water(world, f.building, from, now, heard_only, [&](int c, double w) {
+      if (c >= from && c < now) {
+        water[static_cast<std::size_t>(c - from)] += w;
+        watered = watered || w > 0;
+      }
+    });
+  }
+  const FireEstimate est = carry_forward(m, f.fieryness, temperature, area, water);
+  if (est.out && watered) return FireNeed{0.0, true};
+  const double t = std::max(est.temperature, kIgnitionDegrees);
+  return FireNeed{std::max<double>(rules_.max_sum, water_to_put_out(m, f.fieryness, t, area)), false};
+}
+
 TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,
                                                    const std::vector<EntityId>& brigades, planner::State& s,
                                                    std::vector<EntityId>& order) const {
@@ -124,10 +171,11 @@ double TeamPlanner::water_sent(EntityId building, int from, int to) const {
   return sum;
 }
 
-double TeamPlanner::water_since(const WorldModel& world, EntityId building, int from, int to,
-                                bool heard_only) const {
-  // Both sources hold only cycles with water, ascending: merge them by cycle. A cycle without water adds 0,
-  // so summing only the cycles with water, in ascending order, gives the per-cycle sum to the last bit.
+template <class Fn>
+void TeamPlanner::for_each_water(const WorldModel& world, EntityId building, int from, int to,
+                                 bool heard_only, Fn&& fn) const {
+  // Both sources hold only cycles with water, ascending: merge them by cycle, visiting each cycle with water
+  // once, in ascending order.
   const std::map<int, double>* own = nullptr;
   if (!heard_only) {
     if (const auto it = sent_.find(building); it != sent_.end()) own = &it->second;
@@ -135,17 +183,24 @@ double TeamPlanner::water_since(const WorldModel& world, EntityId building, int 
   std::map<int, double>::const_iterator o;
   if (own != nullptr) o = own->lower_bound(from);
   const auto own_before = [&](int c) { return own != nullptr && o != own->end() && o->first < c; };
-  double sum = 0;
   world.sprays().for_each_cycle(building, from, to, [&](int c, double heard) {
-    for (; own_before(c); ++o) sum += std::max(0.0, o->second);  // cycles only the own plans sent in
+    for (; own_before(c); ++o) fn(o->first, std::max(0.0, o->second));  // cycles only the own plans sent in
     if (own != nullptr && o != own->end() && o->first == c) {
-      sum += std::max(heard, o->second);
+      fn(c, std::max(heard, o->second));
       ++o;
     } else {
-      sum += heard;
+      fn(c, heard);
     }
   });
-  for (; own_before(to); ++o) sum += std::max(0.0, o->second);
+  for (; own_before(to); ++o) fn(o->first, std::max(0.0, o->second));
+}
+
+double TeamPlanner::water_since(const WorldModel& world, EntityId building, int from, int to,
+                                bool heard_only) const {
+  // A cycle without water adds 0, so summing only the cycles with water, in ascending order, gives the
+  // per-cycle sum to the last bit.
+  double sum = 0;
+  for_each_water(world, building, from, to, heard_only, [&sum](int, double w) { sum += w; });
   return sum;
 }
 
@@ -245,20 +300,15 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
       const BuildingKnowledge* k = world.building(id);
       if (k != nullptr && !k->burning() && k->fieryness < 4) value += 0.5 * pw.vertex(nb.vertex).area_m2;
     }
-    double need = water_need(world, f);
     // Water sent since the sighting that still shows it burning (the sprays this agent knows of, or where it
     // knows less, those its own plans sent; from common knowledge only the sprays heard of): covered fires
     // are presumed out.
-    const double sent = settings_.presume_out
-                            ? water_since(world, f.building, world.now() - f.age, world.now(), common)
-                            : 0.0;
-    if (sent > 0) {
-      if (sent >= need) {
-        if (presumed_out != nullptr) ++*presumed_out;
-        continue;
-      }
-      need = std::max<double>(rules_.max_sum, need - sent);
+    const FireNeed fn = need_now(world, f, common);
+    if (fn.presumed_out) {
+      if (presumed_out != nullptr) ++*presumed_out;
+      continue;
     }
+    double need = fn.need;
     if (finite && need > settings_.water_max_rounds * water.rate) {
       if (hopeless != nullptr) ++*hopeless;  // cannot be put out in time: the water would be wasted
       continue;

@@ -20,9 +20,10 @@
 #include <vector>
 
 #include "agent/fire_executor.h"
-#include "rcrs_map/planning_graph.h"
+#include "agent/fire_growth.h"
 #include "agent/world_model.h"
 #include "planner/planner.h"
+#include "rcrs_map/planning_graph.h"
 
 namespace rcrs::agent {
 
@@ -33,6 +34,7 @@ struct TeamPlannerSettings {
   int horizon_cap = 0;                        ///< The planner's horizon_cap unless `params` sets it (0: its own).
   double water_per_m2_degree = 0.18;          ///< Need per m² of total area and degree of temperature.
   double water_heat_rate = 25;                ///< Degrees gained per cycle (temperature estimates).
+  WaterModel water_model = WaterModel::kLinear;  ///< How a fire's need is estimated.
   double water_reserve = 0.1;                 ///< Finite water: share kept for fires that start later.
   double water_max_rounds = 2;                ///< A fire is fought only if deliverable within this many cycles.
   int young_cycles = 3;                       ///< Fires burning this long or less may use the reserve.
@@ -93,6 +95,12 @@ struct TeamState {
   double build_ms = 0;           ///< Wall time of building it, ms (part of TeamPlan::plan_ms).
 };
 
+/// A known fire's water need this cycle, after the water sent since it was seen.
+struct FireNeed {
+  double need = 0;            ///< RCRS water units (at least one brigade's max-sum).
+  bool presumed_out = false;  ///< The water sent since the sighting has put it out, as far as the team knows.
+};
+
 /// Plans for a set of brigades on one agent's world model.
 class TeamPlanner {
  public:
@@ -125,8 +133,12 @@ class TeamPlanner {
   planner::State build_state(const WorldModel& world, const std::vector<EntityId>& brigades,
                              std::vector<EntityId>& order, int& left_for_water, int* hopeless = nullptr,
                              int* presumed_out = nullptr) const;
-  /// The water a known fire still needs (RCRS units), before the water sent since it was seen.
+  /// The water a known fire still needs (RCRS units), before the water sent since it was seen (the linear
+  /// model).
   double water_need(const WorldModel& world, const KnownFire& fire) const;
+  /// A known fire's need this cycle by the configured water model, the water sent since its sighting
+  /// counted when `presume_out` is set (from the sprays heard of only, with `heard_only`).
+  FireNeed need_now(const WorldModel& world, const KnownFire& fire, bool heard_only) const;
   /// A building's total area (its ground area, 100 m² when neither is known), at least 10 m².
   double fire_area(const WorldModel& world, EntityId building) const;
   /// The water the team's plans sent onto `building` in cycles `from` to `to` − 1: with `from` the cycle of its
@@ -168,6 +180,13 @@ class TeamPlanner {
                          TeamPlan& plan) const;
   /// Books the crews' water of cycle `now`, except on held fires.
   void book_sprays(int now, const Crews& crews, const TeamPlan& plan);
+  /// Calls fn(cycle, water) for every cycle in [from, to) with water sent onto `building`, ascending (see
+  /// water_since).
+  template <class Fn>
+  void for_each_water(const WorldModel& world, EntityId building, int from, int to, bool heard_only,
+                      Fn&& fn) const;
+  /// need_now() by the resq-fire model.
+  FireNeed resq_need(const WorldModel& world, const KnownFire& fire, bool heard_only) const;
   std::vector<Candidate> fundable(std::vector<Candidate> fires, const TeamWater& water,
                                   int& left_for_water) const;
   std::vector<EntityId> brigade_targets(const WorldModel& world, EntityId brigade, const planner::AgentPlan& a,

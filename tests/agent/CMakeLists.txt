@@ -4,6 +4,7 @@ rcrs_add_test(agent_fire_test
     agent_config_test.cpp
     fire_agents_test.cpp
     fire_executor_test.cpp
+    fire_growth_test.cpp
     plan_key_test.cpp
     radio_codec_test.cpp
     radio_room_test.cpp

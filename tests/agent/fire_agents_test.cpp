@@ -589,6 +589,100 @@ TEST(TeamPlanner, AFireTheSentWaterCoversIsPresumedOutUntilSeenBurningAgain) {
   EXPECT_EQ(p5.target_of(301), 101);
 }
 
+namespace {
+
+/// Building `b` seen burning (fieryness 1) at `temperature` degrees.
+EntityChange see_hot(EntityId b, int temperature) {
+  EntityChange c = see_building(b, 1);
+  c.properties.back() = Property{urn::prop::kTemperature, temperature};
+  return c;
+}
+
+/// The chain world seen by brigade 301 in cycle 3 with building 102 (200 m², wood unless `code`) burning at
+/// `temperature`; `sprays[i]` units heard sprayed onto it by team mate 302 in cycle 3 + i, the world moved on
+/// to the cycle after the last. Returns 102 as the world now knows it.
+KnownFire hot_fire_after(WorldModel& w, int temperature, const std::vector<int>& sprays) {
+  ChangeSet cs;
+  cs.changes = {see_hot(102, temperature)};
+  w.apply_sense(3, cs);
+  int t = 3;
+  for (const int water : sprays) {
+    w.apply_sense(t + 1, ChangeSet{});
+    w.apply_teammate(302, TeammateReport{t, 2, 15000, false, {}, Spray{102, water}}, t + 1);
+    ++t;
+  }
+  for (const KnownFire& f : w.fires(0.0)) {
+    if (f.building == 102) return f;
+  }
+  return KnownFire{};
+}
+
+TeamPlanner model_planner(const WorldModel& w, WaterModel m) {
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  s.water_model = m;
+  return TeamPlanner(graph, s, FireRules{});
+}
+
+}  // namespace
+
+TEST(TeamPlanner, TheResqModelNeedsWhatTakesAFreshFireBelowIgnitionInTheComingStep) {
+  WorldModel w(301, chain_world(2, /*refuge=*/false, true, 15000));
+  const KnownFire f = hot_fire_after(w, 150, {});
+  ASSERT_EQ(f.building, 102);
+  ASSERT_EQ(f.temperature, 150);
+  const TeamPlanner resq = model_planner(w, WaterModel::kResq);
+  const FireNeed n = resq.need_now(w, f, false);
+  EXPECT_FALSE(n.presumed_out);
+  EXPECT_NEAR(n.need, water_to_put_out(Material::kWood, 1, 150, 200), 1e-9);
+  EXPECT_GT(n.need, 3000.0);  // more than one brigade's spray
+  // The same building of steel needs less: less heat per degree, and it burns more slowly.
+  auto steel = chain_world(2, false, true, 15000);
+  for (Entity& e : steel) {
+    if (e.id() == 102) e.set(urn::prop::kBuildingCode, 1);
+  }
+  WorldModel ws(301, steel);
+  const KnownFire fs = hot_fire_after(ws, 150, {});
+  EXPECT_NEAR(model_planner(ws, WaterModel::kResq).need_now(ws, fs, false).need,
+              water_to_put_out(Material::kSteel, 1, 150, 200), 1e-9);
+  EXPECT_LT(water_to_put_out(Material::kSteel, 1, 150, 200), n.need);
+}
+
+TEST(TeamPlanner, TheResqModelKeepsAHotFireThatThinSpraysOnlySlowedPlanned) {
+  // 102 at 300 degrees took 3000 a cycle for six cycles: the linear model's sum of sent water passes its
+  // need (6 x 3000 >= 0.18 x 200 x (300 + 6 x 25)), so it presumes the fire out; the fire gained more than
+  // a third of the water back every cycle, and by resq-fire's physics it still burns.
+  WorldModel w(301, chain_world(2, /*refuge=*/false, true, 15000));
+  const KnownFire f = hot_fire_after(w, 300, {3000, 3000, 3000, 3000, 3000, 3000});
+  ASSERT_EQ(f.building, 102);
+  ASSERT_EQ(f.temperature_age, 6);
+  EXPECT_TRUE(model_planner(w, WaterModel::kLinear).need_now(w, f, false).presumed_out);
+  const FireNeed resq = model_planner(w, WaterModel::kResq).need_now(w, f, false);
+  EXPECT_FALSE(resq.presumed_out);
+  EXPECT_GT(resq.need, 3000.0);
+  // Twice the water a cycle puts it out within three cycles, and the resq model knows it.
+  WorldModel w2(301, chain_world(2, false, true, 15000));
+  const KnownFire f2 = hot_fire_after(w2, 300, {6000, 6000, 6000});
+  EXPECT_TRUE(model_planner(w2, WaterModel::kResq).need_now(w2, f2, false).presumed_out);
+  // Heard only from common knowledge, or not counted at all (water.presume-out off): the same sprays.
+  EXPECT_TRUE(model_planner(w2, WaterModel::kResq).need_now(w2, f2, true).presumed_out);
+}
+
+TEST(TeamPlanner, TheResqModelGrowsAnUnwateredFireByAShareOfItselfNotByFixedDegrees) {
+  // Seen at 300 degrees four cycles ago: the linear model adds 4 x 25 degrees; resq-fire's wood grows by a
+  // fifth a cycle at that heat, so the need now is a third more than the linear one.
+  WorldModel w(301, chain_world(2, /*refuge=*/false, true, 15000));
+  const KnownFire f = hot_fire_after(w, 300, {0, 0, 0, 0});
+  ASSERT_EQ(f.temperature_age, 4);
+  const double linear = model_planner(w, WaterModel::kLinear).need_now(w, f, false).need;
+  const double resq = model_planner(w, WaterModel::kResq).need_now(w, f, false).need;
+  EXPECT_NEAR(linear, 0.18 * 200 * 400, 1e-6);
+  const FireEstimate grown = carry_forward(Material::kWood, 1, 300, 200, {0, 0, 0, 0});
+  EXPECT_NEAR(resq, water_to_put_out(Material::kWood, 1, grown.temperature, 200), 1e-6);
+  EXPECT_GT(resq, 1.3 * linear);
+}
+
 TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   // Building 106: 600 m² at 100 degrees needs 10800; one spray of 3000 from 302 does not cover it.
   auto entities = chain_world(2, /*refuge=*/true, true, 15000);
