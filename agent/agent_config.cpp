@@ -302,6 +302,8 @@ AgentSettings ConfigTable::settings() const {
   s.water_model = get("water.model") == "resq" ? WaterModel::kResq : WaterModel::kLinear;
   s.water_reserve = get_double("water.reserve");
   s.water_max_rounds = get_double("water.max-rounds");
+  s.doomed_within_m = get_double("water.doomed-within");
+  s.doomed_share = get_double("water.doomed-share");
   s.concentrate = get_bool("water.concentrate");
   s.presume_out = get_bool("water.presume-out");
   s.hold_thin = get_bool("water.hold-thin");

@@ -74,6 +74,8 @@ struct AgentSettings {
   WaterModel water_model = WaterModel::kLinear;  ///< water.model: how a fire's need is estimated.
   double water_reserve = 0.1;            ///< water.reserve: share kept for later fires (finite water).
   double water_max_rounds = 2;           ///< water.max-rounds: deliverable within this many cycles.
+  double doomed_within_m = 0;            ///< water.doomed-within: metres from a fire the team cannot put out.
+  double doomed_share = 0.25;            ///< water.doomed-share: the value such a neighbour keeps.
   bool concentrate = false;              ///< water.concentrate: fund fires free brigades can put out in time.
   bool presume_out = true;               ///< water.presume-out: water sent since a sighting counts.
   bool hold_thin = false;                ///< water.hold-thin: wait for the crew instead of thin water.

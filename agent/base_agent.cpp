@@ -128,6 +128,8 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.water_model = s.water_model;
   ps.water_reserve = s.water_reserve;
   ps.water_max_rounds = s.water_max_rounds;
+  ps.doomed_within_m = s.doomed_within_m;
+  ps.doomed_share = s.doomed_share;
   ps.concentrate = s.concentrate;
   ps.presume_out = s.presume_out;
   ps.hold_thin = s.hold_thin;

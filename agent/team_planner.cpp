@@ -285,6 +285,7 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
                                                             int* presumed_out) const {
   const planner::World& pw = *graph_->world();
   std::vector<Candidate> fires;
+  std::vector<int> infernos;  // fires the team cannot put out in time
   const bool common = settings_.common_knowledge;
   for (const KnownFire& f : common ? world.common_fires(settings_.confidence_min) : world.fires(settings_.confidence_min)) {
     const int v = graph_->index_of(f.building);
@@ -311,6 +312,7 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
     double need = fn.need;
     if (finite && need > settings_.water_max_rounds * water.rate) {
       if (hopeless != nullptr) ++*hopeless;  // cannot be put out in time: the water would be wasted
+      infernos.push_back(v);
       continue;
     }
     double weight = f.confidence;
@@ -321,6 +323,19 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
       need = std::max<double>(rules_.max_sum, std::exp2(std::round(std::log2(need) * 8.0) / 8.0));
     }
     fires.push_back({v, need, weight, value, f.burning_for <= settings_.young_cycles});
+  }
+  if (settings_.doomed_within_m > 0 && !infernos.empty()) {
+    // A fire next to one the team cannot put out lights again from it: water that puts it out saves little.
+    std::sort(infernos.begin(), infernos.end());
+    for (Candidate& c : fires) {
+      for (const auto& nb : pw.near_buildings(c.v)) {
+        if (nb.distance_m > settings_.doomed_within_m) break;
+        if (std::binary_search(infernos.begin(), infernos.end(), nb.vertex)) {
+          c.value *= settings_.doomed_share;
+          break;
+        }
+      }
+    }
   }
   return fires;
 }

@@ -37,6 +37,9 @@ struct TeamPlannerSettings {
   WaterModel water_model = WaterModel::kLinear;  ///< How a fire's need is estimated.
   double water_reserve = 0.1;                 ///< Finite water: share kept for fires that start later.
   double water_max_rounds = 2;                ///< A fire is fought only if deliverable within this many cycles.
+  /// Finite water: a fire within this many metres of one the team cannot put out in time (0: off) ...
+  double doomed_within_m = 0;
+  double doomed_share = 0.25;  ///< ... keeps this share of its value (it would light again from that one).
   int young_cycles = 3;                       ///< Fires burning this long or less may use the reserve.
   bool keep_targets = true;                   ///< A brigade keeps its last target while it is still planned.
   double confidence_min = 0.15;               ///< Fires below this confidence are left out.

@@ -683,6 +683,33 @@ TEST(TeamPlanner, TheResqModelGrowsAnUnwateredFireByAShareOfItselfNotByFixedDegr
   EXPECT_GT(resq, 1.3 * linear);
 }
 
+TEST(TeamPlanner, AFireNextToOneTheTeamCannotPutOutLosesTheWaterToAFireThatStaysOut) {
+  // No refuge; two brigades with 4000 each. 105 (500 m²) burns at 900 degrees: its need is far beyond two
+  // cycles of the team's 6000 a cycle, so it is left to burn. 104 (400 m², 12 m from 105) and 101 (100 m², far
+  // from it) burn at 100 degrees; the water covers one of them. 104 saves more area per unit of water and is
+  // funded, unless a fire next to 105 counts as doomed (water.doomed-within): 105 would light it again.
+  const auto state_with = [](double doomed_within_m) {
+    WorldModel w(301, chain_world(2, /*refuge=*/false, true, 4000));
+    ChangeSet cs;
+    cs.changes = {see_hot(105, 900), see_building(104, 1), see_building(101, 1)};
+    w.apply_sense(3, cs);
+    auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+    TeamPlannerSettings s;
+    s.planner = "greedy";
+    s.doomed_within_m = doomed_within_m;
+    TeamPlanner tp(graph, s, FireRules{});
+    std::vector<EntityId> order;
+    int left = 0, hopeless = 0;
+    const planner::State st = tp.build_state(w, {301, 302}, order, left, &hopeless);
+    EXPECT_EQ(hopeless, 1);
+    EXPECT_EQ(left, 1);
+    return std::make_pair(st.is_burning(graph->index_of(104)), st.is_burning(graph->index_of(101)));
+  };
+  EXPECT_EQ(state_with(0), std::make_pair(true, false));
+  EXPECT_EQ(state_with(15), std::make_pair(false, true));
+  EXPECT_EQ(state_with(5), std::make_pair(true, false));  // 104 is 12 m from 105: out of a 5 m reach
+}
+
 TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   // Building 106: 600 m² at 100 degrees needs 10800; one spray of 3000 from 302 does not cover it.
   auto entities = chain_world(2, /*refuge=*/true, true, 15000);
