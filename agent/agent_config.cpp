@@ -189,6 +189,14 @@ const std::vector<ConfigKey>& config_keys() {
           "water.max-rounds", T::kDouble, "2", 0.5, 100,
           "a fire is fought only when the team can deliver its need within this many cycles (else the water "
           "is wasted: the fire gains energy faster)"),
+      number(
+          "water.doomed-within", T::kDouble, "0", 0, 1000,
+          "with no refuge or hydrant: a fire within this many metres of a fire the team cannot put out in "
+          "time "
+          "(water.max-rounds) keeps only water.doomed-share of its value, since it would light again from it "
+          "(0: off)"),
+      number("water.doomed-share", T::kDouble, "0.25", 0, 1,
+             "the share of its value a fire next to one the team cannot put out keeps (water.doomed-within)"),
       boolean(
           "water.concentrate", "false",
           "with no refuge or hydrant: fund a fire only when brigades not yet spoken for can deliver its need "
@@ -254,10 +262,17 @@ const std::string& ConfigTable::get(const std::string& key) const {
   return *v;
 }
 
-// The values were checked when set: the typed views cannot fail on a known key.
-int ConfigTable::get_int(const std::string& key) const { return values_.get_int(key, 0); }
-double ConfigTable::get_double(const std::string& key) const { return values_.get_double(key, 0); }
-bool ConfigTable::get_bool(const std::string& key) const { return values_.get_bool(key, false); }
+// The values were checked when set: the typed views cannot fail on a known key, and an unknown one is an error
+// (get() throws), never a silent 0.
+int ConfigTable::get_int(const std::string& key) const {
+  return (void)get(key), values_.get_int(key, 0);
+}
+double ConfigTable::get_double(const std::string& key) const {
+  return (void)get(key), values_.get_double(key, 0);
+}
+bool ConfigTable::get_bool(const std::string& key) const {
+  return (void)get(key), values_.get_bool(key, false);
+}
 
 AgentSettings ConfigTable::settings() const {
   AgentSettings s;

@@ -131,7 +131,8 @@ std::optional<FireAction> FireExecutor::refill(const WorldModel& world, const He
   return std::nullopt;
 }
 
-std::optional<FireAction> FireExecutor::approach(const WorldModel& world, const Here& h, EntityId target) {
+std::optional<FireAction> FireExecutor::approach(const WorldModel& world, const Here& h, EntityId target,
+                                                 const std::vector<EntityId>& planned) {
   const auto to = *world.xy(target);
   if (!h.trapped) {
     if (auto p = router_->path_to_range(h.pos, to.first, to.second,
@@ -139,9 +140,12 @@ std::optional<FireAction> FireExecutor::approach(const WorldModel& world, const 
       return moving(*p, stuck_ > 0 ? "approach target (re-routed)" : "approach target", h.now);
     }
   }
-  // The target cannot be reached (blocked, trapped): spray what burns within range instead.
-  if (const EntityId near = fire_in_range(world, h.xy); near != 0 && h.shot > 0) {
-    return spray(near, h.shot, "extinguish in range (target unreachable)");
+  // The target cannot be reached (blocked, trapped): spray what burns within range instead (with finite water,
+  // what the plan covers).
+  if (h.shot > 0 && (!h.finite || !planned.empty())) {
+    if (const EntityId near = fire_in_range(world, h.xy, h.finite ? &planned : nullptr); near != 0) {
+      return spray(near, h.shot, "extinguish in range (target unreachable)");
+    }
   }
   return std::nullopt;
 }
@@ -171,6 +175,7 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     return rest;
   }
   h.trapped = trapped_until_ >= h.now;
+  h.finite = world.water_sources().empty();
   h.avoid = [this, &world](EntityId a) { return penalty(world, a); };
   h.shot = std::min(rules_.max_sum, h.water);
   update_refill(world, h.water);
@@ -186,7 +191,8 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     rest.why = "hold (crew assembling)";
     return rest;
   }
-  if (h.shot > 0 && !refilling_) {  // (a target in range was sprayed above)
+  if (h.shot > 0 && !refilling_ &&
+      (!h.finite || !planned.empty())) {  // (a target in range was sprayed above)
     if (const EntityId near = fire_in_range(world, h.xy, &planned, &held); near != 0) {
       return spray(near, h.shot, "extinguish in range");
     }
@@ -195,7 +201,7 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     if (auto a = refill(world, h)) return *a;
   }
   if (target_ok && h.water > 0 && router_ != nullptr) {
-    if (auto a = approach(world, h, target)) return *a;
+    if (auto a = approach(world, h, target, planned)) return *a;
   }
   if (auto a = search(world, h, search_goal)) return *a;
   rest.why = h.water == 0 && world.water_sources().empty() ? "tank empty" : "idle";

@@ -62,7 +62,8 @@ class FireExecutor {
   /// `search_goal` a building to go and look at when there is no target (0 = none).
   /// `planned` are the fires the team's plan covers: when the target is out of range, a planned fire within
   /// range is sprayed first (every fire in range when `planned` is empty), as a brigade that walks past a
-  /// fire it could put out loses the step it walks. `held` are fires the plan holds this cycle (their crew
+  /// fire it could put out loses the step it walks. With finite water (no refuge or hydrant) only a planned
+  /// fire is: an empty plan left the known fires out on purpose (beyond saving, or not worth the water). `held` are fires the plan holds this cycle (their crew
   /// in range is too thin to beat their growth): a brigade in range of a held target waits for the others.
   FireAction act(const WorldModel& world, EntityId target, EntityId search_goal,
                  const std::vector<EntityId>& planned = {}, const std::vector<EntityId>& held = {});
@@ -84,11 +85,13 @@ class FireExecutor {
     int water = 0;
     int shot = 0;  // water for one extinguish: min(max-sum, tank)
     bool trapped = false;
+    bool finite = false;  // no refuge or hydrant: water is spent on planned fires only
     AreaPenalty avoid;
   };
   void update_refill(const WorldModel& world, int water);
   std::optional<FireAction> refill(const WorldModel& world, const Here& h);
-  std::optional<FireAction> approach(const WorldModel& world, const Here& h, EntityId target);
+  std::optional<FireAction> approach(const WorldModel& world, const Here& h, EntityId target,
+                                     const std::vector<EntityId>& planned);
   std::optional<FireAction> search(const WorldModel& world, const Here& h, EntityId goal);
   FireAction moving(const AreaPath& path, const char* why, int now);
   FireAction move_along(const AreaPath& path, const char* why);

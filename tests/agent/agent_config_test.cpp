@@ -217,3 +217,20 @@ TEST(AgentConfig, PlannerParamsAreParsed) {
 
 }  // namespace
 }  // namespace rcrs::agent
+
+namespace rcrs::agent {
+namespace {
+
+TEST(AgentConfig, ATypedReadOfAKeyNotInTheTableIsAnErrorNotAZero) {
+  // settings() reads every key through the typed views; a key missing from the table (a typo in the code)
+  // once read as 0 without a word.
+  ConfigTable t;
+  EXPECT_THROW((void)t.get_double("water.no-such-key"), ConfigError);
+  EXPECT_THROW((void)t.get_int("water.no-such-key"), ConfigError);
+  EXPECT_THROW((void)t.get_bool("water.no-such-key"), ConfigError);
+  EXPECT_DOUBLE_EQ(t.get_double("water.doomed-share"), 0.25);
+  EXPECT_NO_THROW((void)t.settings());
+}
+
+}  // namespace
+}  // namespace rcrs::agent

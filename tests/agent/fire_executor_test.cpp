@@ -156,6 +156,30 @@ TEST(FireExecutor, AFireInRangeIsSprayedBeforeWalkingToTheTarget) {
   EXPECT_EQ(a.kind, FireAction::Kind::kMove);
 }
 
+TEST(FireExecutor, WithFiniteWaterOnlyAPlannedFireInRangeGetsWater) {
+  // No refuge or hydrant: the plan left 101 (in range) out on purpose, so an empty plan sprays nothing in
+  // passing; a plan that has 101 does. With a refuge every fire in range is sprayed, as above.
+  for (const bool refuge : {false, true}) {
+    Fixture f(refuge);
+    FireExecutor ex(&f.router, FireRules{kMaxSum, 30000, 15000}, ExecutorSettings{});
+    ChangeSet cs;
+    cs.changes = {see_building(101, 1)};
+    f.world.apply_sense(3, cs);
+    f.place(1, 0, 0, 15000, 3);
+    const FireAction none = ex.act(f.world, 0, 0);
+    if (refuge) {
+      ASSERT_EQ(none.kind, FireAction::Kind::kExtinguish);
+      EXPECT_EQ(none.target, 101);
+    } else {
+      EXPECT_NE(none.kind, FireAction::Kind::kExtinguish);
+    }
+    const FireAction planned = ex.act(f.world, 0, 0, {101});
+    ASSERT_EQ(planned.kind, FireAction::Kind::kExtinguish) << refuge;
+    EXPECT_EQ(planned.target, 101);
+    EXPECT_EQ(planned.why, "extinguish in range");
+  }
+}
+
 TEST(FireExecutor, AFireSprayedSinceItWasLastSeenWaitsForAFreshSighting) {
   for (const bool sprayed : {false, true}) {
     SCOPED_TRACE(sprayed ? "sprayed at cycle 3" : "not sprayed");
