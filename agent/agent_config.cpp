@@ -175,26 +175,28 @@ const std::vector<ConfigKey>& config_keys() {
           "water.heat-rate", T::kDouble, "25", 0, 1000,
           "degrees a fire gains per cycle, to estimate the temperature of a fire seen earlier or not seen at "
           "all"),
-      text("water.model", "linear", {"linear", "resq"},
-           "how a fire's water need is estimated: linear (water.per-m2-degree x total area x temperature, "
-           "water.heat-rate degrees a cycle since it was seen, less the water sent since) or resq "
-           "(resq-fire's "
-           "physics: the temperature grows by a measured share of itself a cycle by material and fieryness, "
-           "the "
-           "water sent since is applied cycle by cycle, the need is what takes it below 47 degrees next "
-           "step)"),
+      text("water.model", "auto", {"auto", "resq", "linear"},
+           "how a fire's water need is estimated: resq (resq-fire's physics: the temperature grows by a "
+           "measured "
+           "share of itself a cycle by material and fieryness, the water sent since is applied cycle by "
+           "cycle, the "
+           "need is what takes it below 47 degrees next step), linear (water.per-m2-degree x total area x "
+           "temperature, water.heat-rate degrees a cycle since it was seen, less the water sent since), auto "
+           "(resq where the water is finite, no refuge or hydrant; linear where brigades refill)"),
+      number(
+          "water.out-temperature", T::kDouble, "47", 0, 47,
+          "water.model resq: the temperature a fire's need cools it to in one step (47, resq-fire's ignition "
+          "point: just out; lower: out with a margin, as a building left warm heats its neighbours)"),
       number("water.reserve", T::kDouble, "0.1", 0, 1,
              "with no refuge or hydrant: share of the team's water kept for fires that start later"),
       number(
           "water.max-rounds", T::kDouble, "2", 0.5, 100,
           "a fire is fought only when the team can deliver its need within this many cycles (else the water "
           "is wasted: the fire gains energy faster)"),
-      number(
-          "water.doomed-within", T::kDouble, "0", 0, 1000,
-          "with no refuge or hydrant: a fire within this many metres of a fire the team cannot put out in "
-          "time "
-          "(water.max-rounds) keeps only water.doomed-share of its value, since it would light again from it "
-          "(0: off)"),
+      number("water.doomed-within", T::kDouble, "0", 0, 1000,
+             "with no refuge or hydrant: a fire within this many metres of a fire the team cannot put out in "
+             "time (water.max-rounds) keeps only water.doomed-share of its value, since it would light again "
+             "from it (0: off)"),
       number("water.doomed-share", T::kDouble, "0.25", 0, 1,
              "the share of its value a fire next to one the team cannot put out keeps (water.doomed-within)"),
       boolean(
@@ -314,7 +316,11 @@ AgentSettings ConfigTable::settings() const {
   s.keep_plan_interval = get_int("team.keep-plan-interval");
   s.water_per_m2_degree = get_double("water.per-m2-degree");
   s.water_heat_rate = get_double("water.heat-rate");
-  s.water_model = get("water.model") == "resq" ? WaterModel::kResq : WaterModel::kLinear;
+  const std::string& water_model = get("water.model");
+  s.water_model = water_model == "resq"     ? WaterModel::kResq
+                  : water_model == "linear" ? WaterModel::kLinear
+                                            : WaterModel::kAuto;
+  s.out_temperature = get_double("water.out-temperature");
   s.water_reserve = get_double("water.reserve");
   s.water_max_rounds = get_double("water.max-rounds");
   s.doomed_within_m = get_double("water.doomed-within");

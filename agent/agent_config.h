@@ -71,7 +71,8 @@ struct AgentSettings {
   double keep_plan_slack_mm = 20000;     ///< team.keep-plan-slack: mm a brigade may move away from its target.
   double water_per_m2_degree = 0.18;     ///< water.per-m2-degree: need per m² of total area and degree.
   double water_heat_rate = 25;           ///< water.heat-rate: degrees a fire gains per cycle (estimates).
-  WaterModel water_model = WaterModel::kLinear;  ///< water.model: how a fire's need is estimated.
+  WaterModel water_model = WaterModel::kAuto;  ///< water.model: how a fire's need is estimated.
+  double out_temperature = 47;  ///< water.out-temperature: resq model: the need cools a fire to this.
   double water_reserve = 0.1;            ///< water.reserve: share kept for later fires (finite water).
   double water_max_rounds = 2;           ///< water.max-rounds: deliverable within this many cycles.
   double doomed_within_m = 0;            ///< water.doomed-within: metres from a fire the team cannot put out.

@@ -126,6 +126,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.water_per_m2_degree = s.water_per_m2_degree;
   ps.water_heat_rate = s.water_heat_rate;
   ps.water_model = s.water_model;
+  ps.out_temperature = s.out_temperature;
   ps.water_reserve = s.water_reserve;
   ps.water_max_rounds = s.water_max_rounds;
   ps.doomed_within_m = s.doomed_within_m;

@@ -79,10 +79,10 @@ FireEstimate carry_forward(Material m, int fieryness, double temperature, double
   return e;
 }
 
-double water_to_put_out(Material m, int fieryness, double temperature, double area_m2) {
+double water_to_put_out(Material m, int fieryness, double temperature, double area_m2, double target) {
   const double per_degree = water_per_m2_degree(m) * std::max(area_m2, 1.0);
   const double hot = temperature * growth_per_step(m, fieryness, temperature);
-  return std::max(0.0, per_degree * (hot - kIgnitionDegrees));
+  return std::max(0.0, per_degree * (hot - std::min(target, kIgnitionDegrees)));
 }
 
 }  // namespace rcrs::agent

@@ -98,7 +98,9 @@ double TeamPlanner::water_need(const WorldModel& world, const KnownFire& fire) c
 }
 
 FireNeed TeamPlanner::need_now(const WorldModel& world, const KnownFire& f, bool heard_only) const {
-  if (settings_.water_model == WaterModel::kResq) return resq_need(world, f, heard_only);
+  const bool resq = settings_.water_model == WaterModel::kResq ||
+                    (settings_.water_model == WaterModel::kAuto && world.water_sources().empty());
+  if (resq) return resq_need(world, f, heard_only);
   FireNeed out{water_need(world, f), false};
   const double sent = settings_.presume_out
                           ? water_since(world, f.building, world.now() - f.age, world.now(), heard_only)
@@ -139,7 +141,9 @@ FireNeed TeamPlanner::resq_need(const WorldModel& world, const KnownFire& f, boo
   const FireEstimate est = carry_forward(m, f.fieryness, temperature, area, water);
   if (est.out && watered) return FireNeed{0.0, true};
   const double t = std::max(est.temperature, kIgnitionDegrees);
-  return FireNeed{std::max<double>(rules_.max_sum, water_to_put_out(m, f.fieryness, t, area)), false};
+  return FireNeed{
+      std::max<double>(rules_.max_sum, water_to_put_out(m, f.fieryness, t, area, settings_.out_temperature)),
+      false};
 }
 
 TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,

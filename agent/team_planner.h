@@ -9,7 +9,11 @@
 /// one brigade and still burnt down). Water the team's plan has sent onto a fire since the fire was last
 /// seen counts against its need: a fire whose need that water covers is presumed out and is not planned for
 /// again until someone sees it burning after the water landed (a brigade sprays from up to 50 m and sees only
-/// 30 m, so without this the team pours the next round onto a fire that is already out).
+/// 30 m, so without this the team pours the next round onto a fire that is already out). A fire's need comes
+/// from resq-fire's physics by default where the water is finite (WaterModel::kAuto, fire_growth.h): its
+/// temperature when seen, grown by
+/// a share of itself per cycle by material and fieryness, the water sent since applied cycle by cycle, and
+/// the water that takes it below the ignition point in the coming step.
 
 #include <spdlog/logger.h>
 
@@ -34,7 +38,8 @@ struct TeamPlannerSettings {
   int horizon_cap = 0;                        ///< The planner's horizon_cap unless `params` sets it (0: its own).
   double water_per_m2_degree = 0.18;          ///< Need per m² of total area and degree of temperature.
   double water_heat_rate = 25;                ///< Degrees gained per cycle (temperature estimates).
-  WaterModel water_model = WaterModel::kLinear;  ///< How a fire's need is estimated.
+  WaterModel water_model = WaterModel::kAuto;  ///< How a fire's need is estimated.
+  double out_temperature = kIgnitionDegrees;   ///< kResq: the need takes a fire down to this temperature.
   double water_reserve = 0.1;                 ///< Finite water: share kept for fires that start later.
   double water_max_rounds = 2;                ///< A fire is fought only if deliverable within this many cycles.
   /// Finite water: a fire within this many metres of one the team cannot put out in time (0: off) ...

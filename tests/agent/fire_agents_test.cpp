@@ -683,6 +683,20 @@ TEST(TeamPlanner, TheResqModelGrowsAnUnwateredFireByAShareOfItselfNotByFixedDegr
   EXPECT_GT(resq, 1.3 * linear);
 }
 
+TEST(TeamPlanner, TheAutoModelIsResqWithFiniteWaterAndLinearWhereBrigadesRefill) {
+  for (const bool refuge : {false, true}) {
+    WorldModel w(301, chain_world(2, refuge, true, 15000));
+    const KnownFire f = hot_fire_after(w, 300, {0, 0});
+    ASSERT_EQ(f.building, 102);
+    const double automatic = model_planner(w, WaterModel::kAuto).need_now(w, f, false).need;
+    const double resq = model_planner(w, WaterModel::kResq).need_now(w, f, false).need;
+    const double linear = model_planner(w, WaterModel::kLinear).need_now(w, f, false).need;
+    ASSERT_NE(resq, linear);
+    EXPECT_EQ(automatic, refuge ? linear : resq) << (refuge ? "refuge" : "no refuge");
+  }
+  EXPECT_EQ(TeamPlannerSettings{}.water_model, WaterModel::kAuto);
+}
+
 TEST(TeamPlanner, AFireNextToOneTheTeamCannotPutOutLosesTheWaterToAFireThatStaysOut) {
   // No refuge; two brigades with 4000 each. 105 (500 m²) burns at 900 degrees: its need is far beyond two
   // cycles of the team's 6000 a cycle, so it is left to burn. 104 (400 m², 12 m from 105) and 101 (100 m², far
@@ -723,6 +737,7 @@ TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   TeamPlannerSettings s;
   s.planner = "greedy";
   s.hold_thin = false;  // (one brigade's 3000 a cycle is a thin attack on it: see the next test)
+  s.water_model = WaterModel::kLinear;  // (the resq model applies the water cycle by cycle: tests above)
   TeamPlanner tp(graph, s, FireRules{});
   std::vector<EntityId> order;
   int left = 0;
@@ -874,16 +889,22 @@ TEST(TeamPlanner, BuriedBrigadesDropOutOfThePlan) {
 }
 
 TEST(CycleBudget, SplitsTheCycleOverThePlanners) {
+  // Bounds are taken from clock readings around the calls, so a thread preempted between them (a loaded
+  // machine) cannot fail the test: the first planner gets a quarter of the 100 ms from when it asks, and no
+  // planner's deadline passes the cycle's 100 ms from its start.
   CycleBudget b;
   b.configure(100, 4);
   const auto t0 = std::chrono::steady_clock::now();
   b.begin(5);
+  const auto after_begin = std::chrono::steady_clock::now();
   const auto d1 = b.next(5);
-  EXPECT_LE(d1.when() - t0, std::chrono::milliseconds(30));
+  const auto after_next = std::chrono::steady_clock::now();
+  EXPECT_LE(d1.when() - after_next, std::chrono::milliseconds(26));
+  EXPECT_GE(d1.when() - t0, std::chrono::milliseconds(24));
   b.next(5);
   b.next(5);
   const auto d4 = b.next(5);
-  EXPECT_LE(d4.when() - t0, std::chrono::milliseconds(101));
+  EXPECT_LE(d4.when() - after_begin, std::chrono::milliseconds(101));
   b.end();
   b.begin(6);
   EXPECT_GT(b.next(6).when() - t0, std::chrono::milliseconds(10));  // a new cycle starts a new budget

@@ -77,6 +77,11 @@ TEST(FireGrowth, AnUnwateredFireGrowsAndOutIsFinal) {
   EXPECT_EQ(out.temperature, 0.0);
   // No water and no steps: the sighting itself.
   EXPECT_EQ(carry_forward(Material::kSteel, 1, 250, 80, {}).temperature, 250.0);
+  // Cooling it further than just out takes the water of the extra degrees; no target above the ignition point.
+  EXPECT_NEAR(
+      water_to_put_out(Material::kWood, 1, 97, 244, 20) - water_to_put_out(Material::kWood, 1, 97, 244),
+      27 * 0.165 * 244, 1e-6);
+  EXPECT_EQ(water_to_put_out(Material::kWood, 1, 97, 244, 80), water_to_put_out(Material::kWood, 1, 97, 244));
   // A cold building needs nothing.
   EXPECT_EQ(water_to_put_out(Material::kWood, 1, 20, 100), 0.0);
 }

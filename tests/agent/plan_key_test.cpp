@@ -22,16 +22,18 @@ using testing::see_self;
 
 /// Brigade `self` of the two-brigade chain world, deciding decentralised with plan keeping on.
 struct Keeper {
-  explicit Keeper(EntityId self = 301, PlanKeySettings keep = {}, const std::string& planner_name = "spatap_ext")
+  explicit Keeper(EntityId self = 301, PlanKeySettings keep = {},
+                  const std::string& planner_name = "spatap_ext", WaterModel water = WaterModel::kResq)
       : world(self, chain_world(2)),
         graph(std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world.table()))),
-        planner(graph, settings(planner_name), FireRules{}),
+        planner(graph, settings(planner_name, water), FireRules{}),
         selector(&planner, SelectorSettings{false, true, 3, with_rules(keep)}, graph) {
     budget.configure(1e6, 1);
   }
-  static TeamPlannerSettings settings(const std::string& name) {
+  static TeamPlannerSettings settings(const std::string& name, WaterModel water) {
     TeamPlannerSettings s;
     s.planner = name;
+    s.water_model = water;
     return s;
   }
   static PlanKeySettings with_rules(PlanKeySettings k) {
@@ -108,7 +110,9 @@ TEST(PlanKeeping, AFireGoneOrChangingFierynessCallsThePlanner) {
 TEST(PlanKeeping, ABrigadeOnItsWayKeepsThePlanOneLeavingItsRouteDoesNot) {
   PlanKeySettings keep;
   keep.slack_mm = 5000;
-  Keeper k(301, keep);
+  // The linear water model: by resq-fire's physics the unseen 600 m² fire's need grows from three brigades'
+  // water to five in one cycle, a change that concerns the team and replans whatever the route.
+  Keeper k(301, keep, "spatap_ext", WaterModel::kLinear);
   // 301 on road 1, 302 on road 2; one fire at building 106 (above road 6).
   const TargetChoice first = k.at(3, {see_building(106, 1)}, 1, 2);
   ASSERT_EQ(first.target, 106);
@@ -120,7 +124,7 @@ TEST(PlanKeeping, ABrigadeOnItsWayKeepsThePlanOneLeavingItsRouteDoesNot) {
   EXPECT_EQ(k.at(5, {}, 2, 2).status, "reused");
   // A plan made with 301 on road 3, then 301 back on road 1: 40 m farther from its fire than where the
   // plan left it (beyond the slack).
-  Keeper k2(301, keep);
+  Keeper k2(301, keep, "spatap_ext", WaterModel::kLinear);
   ASSERT_EQ(k2.at(3, {see_building(106, 1)}, 3, 2).target, 106);
   const TargetChoice off = k2.at(4, {}, 1, 2);
   EXPECT_NE(off.status, "reused");
