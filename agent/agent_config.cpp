@@ -157,8 +157,7 @@ const std::vector<ConfigKey>& config_keys() {
           "each cycle, the brigades take turns (ours)"),
       number("radio.station-share", T::kDouble, "0.4", 0.05, 0.95,
              "centre mode: the most of the channel bandwidth the stations keep for their assignments (each "
-             "keeps "
-             "only what its assignments to every brigade can take; the brigades' reports get the rest)"),
+             "keeps only what its assignments to every brigade can take; the brigades' reports get the rest)"),
       number("world.report-max-age", T::kInt, "40", 1, 10000,
              "fire information older than this (cycles) is dropped"),
       number("world.confidence-half-life", T::kDouble, "12", 0.5, 10000,
@@ -169,20 +168,18 @@ const std::vector<ConfigKey>& config_keys() {
       number("water.refill-full", T::kDouble, "0.95", 0, 1, "rest at the refuge or hydrant until this share"),
       number("water.per-m2-degree", T::kDouble, "0.18", 0, 1000,
              "water a fire needs per m² of total area and degree of temperature (resq-fire calibration: 500 "
-             "m² at "
-             "100 degrees takes 9000 in one step)"),
+             "m² at 100 degrees takes 9000 in one step)"),
       number(
           "water.heat-rate", T::kDouble, "25", 0, 1000,
           "degrees a fire gains per cycle, to estimate the temperature of a fire seen earlier or not seen at "
           "all"),
       text("water.model", "auto", {"auto", "resq", "linear"},
            "how a fire's water need is estimated: resq (resq-fire's physics: the temperature grows by a "
-           "measured "
-           "share of itself a cycle by material and fieryness, the water sent since is applied cycle by "
-           "cycle, the "
-           "need is what takes it below 47 degrees next step), linear (water.per-m2-degree x total area x "
-           "temperature, water.heat-rate degrees a cycle since it was seen, less the water sent since), auto "
-           "(resq where the water is finite, no refuge or hydrant; linear where brigades refill)"),
+           "measured share of itself a cycle by material and fieryness, the water sent since is applied "
+           "cycle by cycle, the need is what takes it below 47 degrees next step), linear "
+           "(water.per-m2-degree x total area x temperature, water.heat-rate degrees a cycle since it was "
+           "seen, less the water sent since), auto (resq where the water is finite, no refuge or hydrant; "
+           "linear where brigades refill)"),
       number(
           "water.out-temperature", T::kDouble, "47", 0, 47,
           "water.model resq: the temperature a fire's need cools it to in one step (47, resq-fire's ignition "

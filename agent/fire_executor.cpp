@@ -82,6 +82,7 @@ double FireExecutor::penalty(const WorldModel& world, EntityId area) const {
 EntityId FireExecutor::fire_in_range(const WorldModel& world, std::pair<std::int64_t, std::int64_t> xy,
                                      const std::vector<EntityId>* only, const std::vector<EntityId>* held) const {
   // The cheapest fire to put out first: lowest fieryness, then smallest total area; fresh knowledge only.
+  if (only != nullptr && only->empty()) return 0;
   EntityId best = 0;
   std::pair<int, int> best_key{1 << 30, 1 << 30};
   for (const KnownFire& f : world.fires(0.0)) {
@@ -89,9 +90,7 @@ EntityId FireExecutor::fire_in_range(const WorldModel& world, std::pair<std::int
     // Seen a cycle ago and sprayed since: it may well be out already; only a fresh sighting earns water.
     if (f.age > 0 && world.sprays().water(f.building, world.now() - f.age, world.now()) > 0) continue;
     if (held != nullptr && std::binary_search(held->begin(), held->end(), f.building)) continue;
-    if (only != nullptr && !only->empty() && std::find(only->begin(), only->end(), f.building) == only->end()) {
-      continue;
-    }
+    if (only != nullptr && std::find(only->begin(), only->end(), f.building) == only->end()) continue;
     const Entity* e = world.entity(f.building);
     const std::pair<int, int> key{f.fieryness, e != nullptr ? e->total_area().value_or(0) : 0};
     if (key < best_key) {
@@ -142,10 +141,8 @@ std::optional<FireAction> FireExecutor::approach(const WorldModel& world, const 
   }
   // The target cannot be reached (blocked, trapped): spray what burns within range instead (with finite water,
   // what the plan covers).
-  if (h.shot > 0 && (!h.finite || !planned.empty())) {
-    if (const EntityId near = fire_in_range(world, h.xy, h.finite ? &planned : nullptr); near != 0) {
-      return spray(near, h.shot, "extinguish in range (target unreachable)");
-    }
+  if (const EntityId near = fire_in_range(world, h.xy, h.finite ? &planned : nullptr); near != 0 && h.shot > 0) {
+    return spray(near, h.shot, "extinguish in range (target unreachable)");
   }
   return std::nullopt;
 }
@@ -168,7 +165,7 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     rest.why = "no own position";
     return rest;
   }
-  Here h{*me->position(), *xy, world.now(), std::max(0, me->water().value_or(0)), 0, false, {}};
+  Here h{*me->position(), *xy, world.now(), std::max(0, me->water().value_or(0)), 0, false, false, {}};
   note_progress(h.pos, h.xy, h.now);
   if (world.self_immobile()) {
     rest.why = "buried";  // the kernel drops every command of a buried agent
@@ -191,9 +188,10 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     rest.why = "hold (crew assembling)";
     return rest;
   }
-  if (h.shot > 0 && !refilling_ &&
-      (!h.finite || !planned.empty())) {  // (a target in range was sprayed above)
-    if (const EntityId near = fire_in_range(world, h.xy, &planned, &held); near != 0) {
+  if (h.shot > 0 && !refilling_) {  // (a target in range was sprayed above)
+    // An empty plan with finite water left the known fires out on purpose: none is sprayed in passing.
+    const std::vector<EntityId>* only = h.finite || !planned.empty() ? &planned : nullptr;
+    if (const EntityId near = fire_in_range(world, h.xy, only, &held); near != 0) {
       return spray(near, h.shot, "extinguish in range");
     }
   }

@@ -63,8 +63,9 @@ class FireExecutor {
   /// `planned` are the fires the team's plan covers: when the target is out of range, a planned fire within
   /// range is sprayed first (every fire in range when `planned` is empty), as a brigade that walks past a
   /// fire it could put out loses the step it walks. With finite water (no refuge or hydrant) only a planned
-  /// fire is: an empty plan left the known fires out on purpose (beyond saving, or not worth the water). `held` are fires the plan holds this cycle (their crew
-  /// in range is too thin to beat their growth): a brigade in range of a held target waits for the others.
+  /// fire is: an empty plan left the known fires out on purpose (beyond saving, or not worth the water).
+  /// `held` are fires the plan holds this cycle (their crew in range is too thin to beat their growth): a
+  /// brigade in range of a held target waits for the others.
   FireAction act(const WorldModel& world, EntityId target, EntityId search_goal,
                  const std::vector<EntityId>& planned = {}, const std::vector<EntityId>& held = {});
   /// True while the brigade is on its way to, or resting at, a water source.
@@ -97,6 +98,8 @@ class FireExecutor {
   FireAction move_along(const AreaPath& path, const char* why);
   void note_progress(EntityId pos, std::pair<std::int64_t, std::int64_t> xy, int now);
   double penalty(const WorldModel& world, EntityId area) const;
+  /// The cheapest fire in spray range seen fresh: among `only` when given (an empty list: none), never one of
+  /// `held`.
   EntityId fire_in_range(const WorldModel& world, std::pair<std::int64_t, std::int64_t> xy,
                          const std::vector<EntityId>* only = nullptr,
                          const std::vector<EntityId>* held = nullptr) const;

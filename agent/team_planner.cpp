@@ -132,10 +132,8 @@ FireNeed TeamPlanner::resq_need(const WorldModel& world, const KnownFire& f, boo
   bool watered = false;
   if (settings_.presume_out) {
     for_each_water(world, f.building, from, now, heard_only, [&](int c, double w) {
-      if (c >= from && c < now) {
-        water[static_cast<std::size_t>(c - from)] += w;
-        watered = watered || w > 0;
-      }
+      water[static_cast<std::size_t>(c - from)] += w;
+      watered = watered || w > 0;
     });
   }
   const FireEstimate est = carry_forward(m, f.fieryness, temperature, area, water);

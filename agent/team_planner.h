@@ -11,9 +11,8 @@
 /// again until someone sees it burning after the water landed (a brigade sprays from up to 50 m and sees only
 /// 30 m, so without this the team pours the next round onto a fire that is already out). A fire's need comes
 /// from resq-fire's physics by default where the water is finite (WaterModel::kAuto, fire_growth.h): its
-/// temperature when seen, grown by
-/// a share of itself per cycle by material and fieryness, the water sent since applied cycle by cycle, and
-/// the water that takes it below the ignition point in the coming step.
+/// temperature when seen, grown by a share of itself per cycle by material and fieryness, the water sent
+/// since applied cycle by cycle, and the water that takes it below the ignition point in the coming step.
 
 #include <spdlog/logger.h>
 
