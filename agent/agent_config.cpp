@@ -192,8 +192,8 @@ const std::vector<ConfigKey>& config_keys() {
           "is wasted: the fire gains energy faster)"),
       number("water.doomed-within", T::kDouble, "0", 0, 1000,
              "with no refuge or hydrant: a fire within this many metres of a fire the team cannot put out in "
-             "time (water.max-rounds) keeps only water.doomed-share of its value, since it would light again "
-             "from it (0: off)"),
+             "time (water.max-rounds) or at all (its need above the team's water) keeps only "
+             "water.doomed-share of its value, since it would light again from it (0: off)"),
       number("water.doomed-share", T::kDouble, "0.25", 0, 1,
              "the share of its value a fire next to one the team cannot put out keeps (water.doomed-within)"),
       boolean(

@@ -49,6 +49,17 @@ double water_per_m2_degree(Material m) {
   return capacity * kFloorHeightM / kEnergyPerWater;
 }
 
+double peak_temperature(Material m) {
+  switch (m) {
+    case Material::kSteel:
+      return 500.0;
+    case Material::kConcrete:
+      return 300.0;
+    default:
+      return 900.0;
+  }
+}
+
 double growth_per_step(Material m, int fieryness, double temperature) {
   if (fieryness >= 3) return 0.98;  // little fuel left: it cools
   if (fieryness == 2) return m == Material::kWood ? 1.03 : 1.01;
@@ -66,10 +77,11 @@ FireEstimate carry_forward(Material m, int fieryness, double temperature, double
                            const std::vector<double>& water) {
   const double per_degree = water_per_m2_degree(m) * std::max(area_m2, 1.0);
   FireEstimate e{std::max(0.0, temperature), false};
+  const double peak = std::max(e.temperature, peak_temperature(m));
   for (const double w : water) {
     // resq-fire's step: the water lands, the fire burns, the water cools what there is.
-    e.temperature =
-        e.temperature * growth_per_step(m, fieryness, e.temperature) - std::max(0.0, w) / per_degree;
+    e.temperature = std::min(peak, e.temperature * growth_per_step(m, fieryness, e.temperature)) -
+                    std::max(0.0, w) / per_degree;
     if (e.temperature < kIgnitionDegrees) {
       e.temperature = std::max(0.0, e.temperature);
       e.out = true;
@@ -81,7 +93,8 @@ FireEstimate carry_forward(Material m, int fieryness, double temperature, double
 
 double water_to_put_out(Material m, int fieryness, double temperature, double area_m2, double target) {
   const double per_degree = water_per_m2_degree(m) * std::max(area_m2, 1.0);
-  const double hot = temperature * growth_per_step(m, fieryness, temperature);
+  const double hot = std::min(std::max(temperature, peak_temperature(m)),
+                              temperature * growth_per_step(m, fieryness, temperature));
   return std::max(0.0, per_degree * (hot - std::min(target, kIgnitionDegrees)));
 }
 

@@ -45,6 +45,12 @@ double growth_per_step(Material m, int fieryness, double temperature);
 /// resq-fire's ignition point (every material), degrees.
 inline constexpr double kIgnitionDegrees = 47.0;
 
+/// The hottest an unwatered fire of this material gets: fuel runs out before the growth above would take it
+/// further (the highest temperature of any building in 40 real-kernel games' energy logs, rounded up: wood
+/// 871 degrees, steel 496, concrete 277). Carrying a fire forward never takes it past this (or past the
+/// sighting's own temperature, when that was higher).
+double peak_temperature(Material m);
+
 /// One building's fire, carried forward step by step from a sighting.
 struct FireEstimate {
   double temperature = 0;  ///< Estimated temperature now.

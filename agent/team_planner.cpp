@@ -287,7 +287,7 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
                                                             int* presumed_out) const {
   const planner::World& pw = *graph_->world();
   std::vector<Candidate> fires;
-  std::vector<int> infernos;  // fires the team cannot put out in time
+  std::vector<int> infernos;  // fires the team cannot put out in time, or at all
   const bool common = settings_.common_knowledge;
   for (const KnownFire& f : common ? world.common_fires(settings_.confidence_min) : world.fires(settings_.confidence_min)) {
     const int v = graph_->index_of(f.building);
@@ -317,6 +317,8 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
       infernos.push_back(v);
       continue;
     }
+    // More than all the team's water: never funded (fundable), and a fire beside it lights again from it.
+    if (finite && need > water.total) infernos.push_back(v);
     double weight = f.confidence;
     if (common) {
       // Steps of 1/8 in confidence (rounded up: a fire seen now and one heard of a cycle later weigh alike)

@@ -724,6 +724,32 @@ TEST(TeamPlanner, AFireNextToOneTheTeamCannotPutOutLosesTheWaterToAFireThatStays
   EXPECT_EQ(state_with(5), std::make_pair(true, false));  // 104 is 12 m from 105: out of a 5 m reach
 }
 
+TEST(TeamPlanner, AFireNeedingMoreThanAllTheTeamsWaterDoomsItsNeighboursToo) {
+  // No refuge; two brigades with 3500 each (7000 in all, 6000 a cycle). 105 (500 m²) at 110 degrees needs
+  // about 8300: within two cycles of the team's rate, so not hopeless by water.max-rounds, but more than all
+  // the water the team has left, so never funded, and 104 beside it would light again from it.
+  const auto state_with = [](double doomed_within_m) {
+    WorldModel w(301, chain_world(2, /*refuge=*/false, true, 3500));
+    ChangeSet cs;
+    cs.changes = {see_hot(105, 110), see_building(104, 1), see_building(101, 1)};
+    w.apply_sense(3, cs);
+    auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+    TeamPlannerSettings s;
+    s.planner = "greedy";
+    s.doomed_within_m = doomed_within_m;
+    TeamPlanner tp(graph, s, FireRules{});
+    std::vector<EntityId> order;
+    int left = 0, hopeless = 0;
+    const planner::State st = tp.build_state(w, {301, 302}, order, left, &hopeless);
+    EXPECT_EQ(hopeless, 0);
+    EXPECT_FALSE(st.is_burning(graph->index_of(105)));
+    EXPECT_EQ(left, 2);  // 105, and one of 104 and 101
+    return std::make_pair(st.is_burning(graph->index_of(104)), st.is_burning(graph->index_of(101)));
+  };
+  EXPECT_EQ(state_with(0), std::make_pair(true, false));
+  EXPECT_EQ(state_with(15), std::make_pair(false, true));
+}
+
 TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   // Building 106: 600 m² at 100 degrees needs 10800; one spray of 3000 from 302 does not cover it.
   auto entities = chain_world(2, /*refuge=*/true, true, 15000);

@@ -86,5 +86,23 @@ TEST(FireGrowth, AnUnwateredFireGrowsAndOutIsFinal) {
   EXPECT_EQ(water_to_put_out(Material::kWood, 1, 20, 100), 0.0);
 }
 
+TEST(FireGrowth, AFireCarriedForwardStopsAtItsMaterialsPeak) {
+  // A wood fire seen at 450 degrees 30 cycles ago: the growth alone would give 450 × 1.14^30, some 23,000
+  // degrees; resq-fire's wood fires peak below 900.
+  const FireEstimate old = carry_forward(Material::kWood, 1, 450, 200, std::vector<double>(30, 0.0));
+  EXPECT_FALSE(old.out);
+  EXPECT_EQ(old.temperature, peak_temperature(Material::kWood));
+  EXPECT_LT(peak_temperature(Material::kConcrete), peak_temperature(Material::kSteel));
+  EXPECT_LT(peak_temperature(Material::kSteel), peak_temperature(Material::kWood));
+  // The need of a fire at its peak is that of the peak, not of a step's growth beyond it.
+  const double at_peak = water_to_put_out(Material::kSteel, 1, 500, 100);
+  EXPECT_NEAR(at_peak, 0.15 * 100 * (500 - kIgnitionDegrees), 1e-6);
+  // A sighting hotter than the peak is believed, and not grown further.
+  EXPECT_EQ(carry_forward(Material::kSteel, 1, 620, 100, {0, 0}).temperature, 620.0);
+  EXPECT_NEAR(water_to_put_out(Material::kSteel, 1, 620, 100), 0.15 * 100 * (620 - kIgnitionDegrees), 1e-6);
+  // Water still cools a fire held at its peak.
+  EXPECT_NEAR(carry_forward(Material::kWood, 1, 900, 100, {1650}).temperature, 800.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace rcrs::agent
