@@ -34,6 +34,7 @@ if(RCRS_BUILD_TESTS OR RCRS_BUILD_BENCHMARKS)
   endforeach()
   add_subdirectory(integration)
   add_subdirectory(real_kernel)
+  add_subdirectory(scripts)  # after real_kernel, which finds RCRS_PYTHON3
 elseif(RCRS_BUILD_FUZZERS)
   # A fuzz-only build (clang, no GoogleTest): only the protocol folder has fuzz targets.
   add_subdirectory(rcrs_protocol)
