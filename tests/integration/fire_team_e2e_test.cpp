@@ -1,6 +1,6 @@
 // End-to-end tests of rcrs-fire-agent against rcrs-mini-kernel on the RCRS test map (both as processes):
-// both modes and the greedy planner beat a do-nothing team with no rejected command; centre mode survives
-// radio noise; a killed kernel, a refused connection and an unreachable kernel end the team clearly.
+// both modes, the greedy planner and the DCOP allocators beat a do-nothing team with no rejected command;
+// centre mode survives radio noise; a killed kernel, a refused connection and an unreachable kernel end the team clearly.
 
 #include <gtest/gtest.h>
 
@@ -301,6 +301,24 @@ TEST_F(FireTeamE2E, DecentralisedModeBeatsDoingNothing) {
 
 TEST_F(FireTeamE2E, GreedyPlannerBeatsDoingNothing) {
   expect_good_run(run_team("greedy", {"--mode", "centre", "--planner", "greedy"}), "assigned");
+}
+
+// RMASBench's DCOP allocators play the same game as the team's planners (the station runs them centrally).
+TEST_F(FireTeamE2E, DcopGreedyPlannerBeatsDoingNothing) {
+  expect_good_run(run_team("dcop_greedy", {"--mode", "centre", "--planner", "dcop_greedy"}), "assigned");
+}
+
+TEST_F(FireTeamE2E, DsaPlannerBeatsDoingNothing) {
+  expect_good_run(run_team("dsa", {"--mode", "centre", "--planner", "dsa"}), "assigned");
+}
+
+TEST_F(FireTeamE2E, MaxSumPlannerBeatsDoingNothing) {
+  expect_good_run(run_team("max_sum", {"--mode", "centre", "--planner", "max_sum"}), "assigned");
+}
+
+TEST_F(FireTeamE2E, BinaryMaxSumPlannerBeatsDoingNothing) {
+  expect_good_run(run_team("binary_max_sum", {"--mode", "centre", "--planner", "binary_max_sum"}),
+                  "assigned");
 }
 
 TEST_F(FireTeamE2E, ConnectsUntilTheKernelHasNoMoreAgents) {
