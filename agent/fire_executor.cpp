@@ -141,7 +141,8 @@ std::optional<FireAction> FireExecutor::approach(const WorldModel& world, const 
   }
   // The target cannot be reached (blocked, trapped): spray what burns within range instead (with finite water,
   // what the plan covers).
-  if (const EntityId near = fire_in_range(world, h.xy, h.finite ? &planned : nullptr); near != 0 && h.shot > 0) {
+  if (h.shot <= 0) return std::nullopt;  // no water: nothing to look for in range
+  if (const EntityId near = fire_in_range(world, h.xy, h.finite ? &planned : nullptr); near != 0) {
     return spray(near, h.shot, "extinguish in range (target unreachable)");
   }
   return std::nullopt;

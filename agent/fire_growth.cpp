@@ -73,15 +73,25 @@ double growth_per_step(Material m, int fieryness, double temperature) {
   }
 }
 
+namespace {
+
+/// One step's unwatered growth of a fire at `temperature`, never past its material's peak, or past the
+/// temperature it was seen at when that was hotter.
+double grown(Material m, int fieryness, double temperature, double seen) {
+  return std::min(std::max(seen, peak_temperature(m)),
+                  temperature * growth_per_step(m, fieryness, temperature));
+}
+
+}  // namespace
+
 FireEstimate carry_forward(Material m, int fieryness, double temperature, double area_m2,
                            const std::vector<double>& water) {
   const double per_degree = water_per_m2_degree(m) * std::max(area_m2, 1.0);
   FireEstimate e{std::max(0.0, temperature), false};
-  const double peak = std::max(e.temperature, peak_temperature(m));
+  const double seen = e.temperature;
   for (const double w : water) {
     // resq-fire's step: the water lands, the fire burns, the water cools what there is.
-    e.temperature = std::min(peak, e.temperature * growth_per_step(m, fieryness, e.temperature)) -
-                    std::max(0.0, w) / per_degree;
+    e.temperature = grown(m, fieryness, e.temperature, seen) - std::max(0.0, w) / per_degree;
     if (e.temperature < kIgnitionDegrees) {
       e.temperature = std::max(0.0, e.temperature);
       e.out = true;
@@ -93,8 +103,7 @@ FireEstimate carry_forward(Material m, int fieryness, double temperature, double
 
 double water_to_put_out(Material m, int fieryness, double temperature, double area_m2, double target) {
   const double per_degree = water_per_m2_degree(m) * std::max(area_m2, 1.0);
-  const double hot = std::min(std::max(temperature, peak_temperature(m)),
-                              temperature * growth_per_step(m, fieryness, temperature));
+  const double hot = grown(m, fieryness, temperature, temperature);
   return std::max(0.0, per_degree * (hot - std::min(target, kIgnitionDegrees)));
 }
 

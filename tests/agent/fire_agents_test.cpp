@@ -697,57 +697,60 @@ TEST(TeamPlanner, TheAutoModelIsResqWithFiniteWaterAndLinearWhereBrigadesRefill)
   EXPECT_EQ(TeamPlannerSettings{}.water_model, WaterModel::kAuto);
 }
 
+/// The team state of brigades 301 and 302 (no refuge, `water` each) in cycle 3, with 105 (500 m²) burning at
+/// `hot_temperature` and 104 (400 m², 12 m from 105) and 101 (100 m², far from it) at 100 degrees, planned
+/// with water.doomed-within `doomed_within_m`.
+struct DoomedState {
+  bool b104 = false, b101 = false, b105 = false;  // planned for (burning in the state)
+  int hopeless = 0, left = 0;
+};
+DoomedState doomed_state(int water, int hot_temperature, double doomed_within_m) {
+  WorldModel w(301, chain_world(2, /*refuge=*/false, true, water));
+  ChangeSet cs;
+  cs.changes = {see_hot(105, hot_temperature), see_building(104, 1), see_building(101, 1)};
+  w.apply_sense(3, cs);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  s.doomed_within_m = doomed_within_m;
+  TeamPlanner tp(graph, s, FireRules{});
+  std::vector<EntityId> order;
+  DoomedState d;
+  const planner::State st = tp.build_state(w, {301, 302}, order, d.left, &d.hopeless);
+  d.b104 = st.is_burning(graph->index_of(104));
+  d.b101 = st.is_burning(graph->index_of(101));
+  d.b105 = st.is_burning(graph->index_of(105));
+  return d;
+}
+
 TEST(TeamPlanner, AFireNextToOneTheTeamCannotPutOutLosesTheWaterToAFireThatStaysOut) {
-  // No refuge; two brigades with 4000 each. 105 (500 m²) burns at 900 degrees: its need is far beyond two
-  // cycles of the team's 6000 a cycle, so it is left to burn. 104 (400 m², 12 m from 105) and 101 (100 m², far
-  // from it) burn at 100 degrees; the water covers one of them. 104 saves more area per unit of water and is
-  // funded, unless a fire next to 105 counts as doomed (water.doomed-within): 105 would light it again.
-  const auto state_with = [](double doomed_within_m) {
-    WorldModel w(301, chain_world(2, /*refuge=*/false, true, 4000));
-    ChangeSet cs;
-    cs.changes = {see_hot(105, 900), see_building(104, 1), see_building(101, 1)};
-    w.apply_sense(3, cs);
-    auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
-    TeamPlannerSettings s;
-    s.planner = "greedy";
-    s.doomed_within_m = doomed_within_m;
-    TeamPlanner tp(graph, s, FireRules{});
-    std::vector<EntityId> order;
-    int left = 0, hopeless = 0;
-    const planner::State st = tp.build_state(w, {301, 302}, order, left, &hopeless);
-    EXPECT_EQ(hopeless, 1);
-    EXPECT_EQ(left, 1);
-    return std::make_pair(st.is_burning(graph->index_of(104)), st.is_burning(graph->index_of(101)));
-  };
-  EXPECT_EQ(state_with(0), std::make_pair(true, false));
-  EXPECT_EQ(state_with(15), std::make_pair(false, true));
-  EXPECT_EQ(state_with(5), std::make_pair(true, false));  // 104 is 12 m from 105: out of a 5 m reach
+  // Two brigades with 4000 each. 105 at 900 degrees: its need is far beyond two cycles of the team's 6000 a
+  // cycle, so it is left to burn. The water covers one of 104 and 101. 104 saves more area per unit of water
+  // and is funded, unless a fire next to 105 counts as doomed (water.doomed-within): 105 would light it again.
+  for (const double within : {0.0, 15.0, 5.0}) {
+    const DoomedState d = doomed_state(4000, 900, within);
+    EXPECT_EQ(d.hopeless, 1) << within;
+    EXPECT_EQ(d.left, 1) << within;
+    // 104 is 12 m from 105: out of a 5 m reach.
+    EXPECT_EQ(std::make_pair(d.b104, d.b101),
+              within == 15.0 ? std::make_pair(false, true) : std::make_pair(true, false))
+        << within;
+  }
 }
 
 TEST(TeamPlanner, AFireNeedingMoreThanAllTheTeamsWaterDoomsItsNeighboursToo) {
-  // No refuge; two brigades with 3500 each (7000 in all, 6000 a cycle). 105 (500 m²) at 110 degrees needs
-  // about 8300: within two cycles of the team's rate, so not hopeless by water.max-rounds, but more than all
-  // the water the team has left, so never funded, and 104 beside it would light again from it.
-  const auto state_with = [](double doomed_within_m) {
-    WorldModel w(301, chain_world(2, /*refuge=*/false, true, 3500));
-    ChangeSet cs;
-    cs.changes = {see_hot(105, 110), see_building(104, 1), see_building(101, 1)};
-    w.apply_sense(3, cs);
-    auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
-    TeamPlannerSettings s;
-    s.planner = "greedy";
-    s.doomed_within_m = doomed_within_m;
-    TeamPlanner tp(graph, s, FireRules{});
-    std::vector<EntityId> order;
-    int left = 0, hopeless = 0;
-    const planner::State st = tp.build_state(w, {301, 302}, order, left, &hopeless);
-    EXPECT_EQ(hopeless, 0);
-    EXPECT_FALSE(st.is_burning(graph->index_of(105)));
-    EXPECT_EQ(left, 2);  // 105, and one of 104 and 101
-    return std::make_pair(st.is_burning(graph->index_of(104)), st.is_burning(graph->index_of(101)));
-  };
-  EXPECT_EQ(state_with(0), std::make_pair(true, false));
-  EXPECT_EQ(state_with(15), std::make_pair(false, true));
+  // Two brigades with 3500 each (7000 in all, 6000 a cycle). 105 at 110 degrees needs about 8300: within two
+  // cycles of the team's rate, so not hopeless by water.max-rounds, but more than all the water the team has
+  // left, so never funded, and 104 beside it would light again from it.
+  for (const double within : {0.0, 15.0}) {
+    const DoomedState d = doomed_state(3500, 110, within);
+    EXPECT_EQ(d.hopeless, 0) << within;
+    EXPECT_FALSE(d.b105) << within;
+    EXPECT_EQ(d.left, 2) << within;  // 105, and one of 104 and 101
+    EXPECT_EQ(std::make_pair(d.b104, d.b101),
+              within == 15.0 ? std::make_pair(false, true) : std::make_pair(true, false))
+        << within;
+  }
 }
 
 TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
