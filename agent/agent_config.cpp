@@ -155,9 +155,10 @@ const std::vector<ConfigKey>& config_keys() {
           "radio.turn-fires", T::kInt, "1", 1, 50,
           "fires a brigade's report must have room for; on a channel too narrow for every brigade to have it "
           "each cycle, the brigades take turns (ours)"),
-      number("radio.station-share", T::kDouble, "0.4", 0.05, 0.95,
-             "centre mode: the most of the channel bandwidth the stations keep for their assignments (each "
-             "keeps only what its assignments to every brigade can take; the brigades' reports get the rest)"),
+      number(
+          "radio.station-share", T::kDouble, "0.4", 0.05, 0.95,
+          "centre mode: the most of the channel bandwidth the stations keep for their assignments (each "
+          "keeps only what its assignments to every brigade can take; the brigades' reports get the rest)"),
       number("world.report-max-age", T::kInt, "40", 1, 10000,
              "fire information older than this (cycles) is dropped"),
       number("world.confidence-half-life", T::kDouble, "12", 0.5, 10000,
@@ -200,6 +201,11 @@ const std::vector<ConfigKey>& config_keys() {
           "water.concentrate", "false",
           "with no refuge or hydrant: fund a fire only when brigades not yet spoken for can deliver its need "
           "within water.max-rounds cycles (false: as far as the water goes)"),
+      text("fire.reward", "area", {"area", "threat", "saved"},
+           "what putting a fire out is worth to the planner: area (its own area; the funding of finite water "
+           "ranks by its area and half its unburnt neighbours'), threat (its area and half its unburnt "
+           "neighbours' within 20 m, for both), saved (as threat, its own area counted by the score factor "
+           "of the state it is put out into: heating 0.75, burning 0.5, inferno 0.25)"),
       number(
           "search.scouts", T::kInt, "0", 0, 1000,
           "early game: brigades that search the parts of the map nobody has seen instead of fighting a known "
@@ -323,6 +329,10 @@ AgentSettings ConfigTable::settings() const {
   s.doomed_within_m = get_double("water.doomed-within");
   s.doomed_share = get_double("water.doomed-share");
   s.concentrate = get_bool("water.concentrate");
+  const std::string& reward = get("fire.reward");
+  s.fire_reward = reward == "threat"  ? FireReward::kThreat
+                  : reward == "saved" ? FireReward::kSaved
+                                      : FireReward::kArea;
   s.presume_out = get_bool("water.presume-out");
   s.hold_thin = get_bool("water.hold-thin");
   s.scouts = get_int("search.scouts");

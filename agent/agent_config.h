@@ -78,6 +78,7 @@ struct AgentSettings {
   double doomed_within_m = 0;            ///< water.doomed-within: metres from a fire the team cannot put out.
   double doomed_share = 0.25;            ///< water.doomed-share: the value such a neighbour keeps.
   bool concentrate = false;              ///< water.concentrate: fund fires free brigades can put out in time.
+  FireReward fire_reward = FireReward::kArea;  ///< fire.reward: what putting a fire out is worth.
   bool presume_out = true;               ///< water.presume-out: water sent since a sighting counts.
   bool hold_thin = false;                ///< water.hold-thin: wait for the crew instead of thin water.
   int scouts = 0;                        ///< search.scouts: early-game brigades that look where nobody has.

@@ -132,6 +132,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.doomed_within_m = s.doomed_within_m;
   ps.doomed_share = s.doomed_share;
   ps.concentrate = s.concentrate;
+  ps.fire_reward = s.fire_reward;
   ps.presume_out = s.presume_out;
   ps.hold_thin = s.hold_thin;
   ps.scouts = s.scouts;

@@ -107,4 +107,15 @@ double water_to_put_out(Material m, int fieryness, double temperature, double ar
   return std::max(0.0, per_degree * (hot - std::min(target, kIgnitionDegrees)));
 }
 
+double saved_share(int fieryness) {
+  switch (fieryness) {
+    case 2:
+      return 0.5;
+    case 3:
+      return 0.25;
+    default:
+      return 0.75;
+  }
+}
+
 }  // namespace rcrs::agent

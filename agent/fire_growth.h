@@ -29,6 +29,23 @@ enum class WaterModel {
   kAuto,
 };
 
+/// What putting a fire out is worth, to the fires' funding and to the planner's reward.
+enum class FireReward {
+  /// The planner rewards a fire's own area; funding ranks by its area plus half its unburnt neighbours'.
+  kArea,
+  /// Both use the fire's area plus half the area of its unburnt neighbours within `spread_risk_m`.
+  kThreat,
+  /// As kThreat, but the fire's own area counts only as far as putting it out now saves it: the score's
+  /// factors of the states it is put out into (heating → minor damage 0.75, burning → moderate 0.5,
+  /// inferno → severe 0.25); a fire that has burnt long is worth what it still threatens.
+  kSaved,
+};
+
+/// The score factor of the state a fire of this fieryness is put out into (heating → minor damage 0.75,
+/// burning → moderate 0.5, inferno → severe 0.25; the building-damage score's factors). A fire whose
+/// fieryness is not known (anything but 1–3) counts as heating.
+double saved_share(int fieryness);
+
 /// resq-fire's building materials (BUILDING_CODE).
 enum class Material { kWood = 0, kSteel = 1, kConcrete = 2 };
 

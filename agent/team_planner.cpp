@@ -293,6 +293,7 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
     const int v = graph_->index_of(f.building);
     if (v < 0 || !pw.is_building(v) || !pw.vertex(v).flammable) continue;
     double value = pw.vertex(v).area_m2;
+    if (settings_.fire_reward == FireReward::kSaved) value *= saved_share(f.fieryness);
     for (const auto& nb : pw.near_buildings(v)) {
       if (nb.distance_m > settings_.spread_risk_m) break;
       const EntityId id = graph_->id_of(nb.vertex);
@@ -384,6 +385,7 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
   s.burning.assign(n, 0);
   s.water_need.assign(n, 0.0);
   s.fire_weight.assign(n, 1.0);
+  if (settings_.fire_reward != FireReward::kArea) s.fire_value.assign(n, 0.0);
   s.cycle = world.now();
   s.steps_left = std::max(1, settings_.timesteps - world.now());
   order.clear();
@@ -398,6 +400,7 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
     s.burning[static_cast<std::size_t>(c.v)] = 1;
     s.water_need[static_cast<std::size_t>(c.v)] = c.need;
     s.fire_weight[static_cast<std::size_t>(c.v)] = std::clamp(c.weight, 0.0, 1.0);
+    if (!s.fire_value.empty()) s.fire_value[static_cast<std::size_t>(c.v)] = c.value;
   }
   return s;
 }

@@ -49,6 +49,7 @@ struct TeamPlannerSettings {
   double confidence_min = 0.15;               ///< Fires below this confidence are left out.
   int timesteps = 300;                        ///< Run length (for steps_left).
   double spread_risk_m = 20.0;                ///< Near buildings within this count as area a fire threatens.
+  FireReward fire_reward = FireReward::kArea;  ///< What the planner is told putting a fire out is worth.
   int sent_memory = 10;                       ///< Cycles the plan's sprays are remembered for.
   bool concentrate = false;                   ///< Finite water: fund only fires free brigades can put out in time.
   bool presume_out = true;                    ///< Water sent since a fire was seen counts against its need.

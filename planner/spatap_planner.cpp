@@ -8,7 +8,7 @@ namespace rcrs::planner {
 
 double task_reward(const World& world, const State& state, int v) {
   const double total = world.total_building_area_m2();
-  const double area = std::max(world.vertex(v).area_m2, 1e-6);
+  const double area = std::max(state.value(world, v), 1e-6);
   return state.weight(v) * area / (total > 0 ? total : area);
 }
 

@@ -68,6 +68,16 @@ std::string State::validate(const World& world) const {
       }
     }
   }
+  if (!fire_value.empty()) {
+    if (fire_value.size() != n) {
+      return "fire_value has " + std::to_string(fire_value.size()) + " entries";
+    }
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!(fire_value[v] >= 0) || !std::isfinite(fire_value[v])) {
+        return "fire_value of vertex " + std::to_string(v) + " is negative or not finite";
+      }
+    }
+  }
   if (steps_left < 0) {
     return "steps_left is negative";
   }

@@ -6,7 +6,9 @@
 /// the paper's `burning` state (RCRS fieryness 1-3), 0 otherwise (roads are always 0). `water_need[v]` is the
 /// water (RCRS units) building v still needs to be put out (0 or empty: unknown; the paper's variant ignores
 /// it). `fire_weight[v]` in [0,1] is the planner's confidence that v really burns (stale reports; empty: all
-/// 1): it scales v's reward in the planners, never the dynamics. `agent_water[i]` is agent i's tank (empty:
+/// 1): it scales v's reward in the planners, never the dynamics. `fire_value[v]` > 0 is the area (m²) putting v
+/// out now saves (what the fire itself has left to lose and what it threatens; empty, or 0 at v: v's own area):
+/// the planners' reward for v is weight × value, and the dynamics never see it. `agent_water[i]` is agent i's tank (empty:
 /// unknown; carried for execution, planners do not use it). `steps_left` > 0 tells finite-horizon planners
 /// (Optimal) how many steps the episode still has. `cycle` only labels log lines.
 
@@ -26,6 +28,7 @@ struct State {
   std::vector<double> agent_water;    ///< Optional per agent: water in the tank.
   std::vector<double> water_need;     ///< Optional per vertex: water still needed to put it out.
   std::vector<double> fire_weight;    ///< Optional per vertex: confidence in [0,1] that it burns.
+  std::vector<double> fire_value;     ///< Optional per vertex: area (m²) saved by putting it out now.
   int steps_left = 0;                 ///< Steps left in the episode, 0 = unknown.
   int cycle = 0;                      ///< Cycle / step number, for log lines only.
 
@@ -41,6 +44,11 @@ struct State {
   double need(int v) const { return water_need.empty() ? 0.0 : water_need[static_cast<std::size_t>(v)]; }
   /// Fire confidence of v (1 when unknown).
   double weight(int v) const { return fire_weight.empty() ? 1.0 : fire_weight[static_cast<std::size_t>(v)]; }
+  /// The area (m²) putting v out saves: fire_value[v] when given and positive, else v's own area.
+  double value(const World& world, int v) const {
+    const double given = fire_value.empty() ? 0.0 : fire_value[static_cast<std::size_t>(v)];
+    return given > 0 ? given : world.vertex(v).area_m2;
+  }
   /// Empty when the state is consistent with `world`, else a message naming the first problem.
   std::string validate(const World& world) const;
 };

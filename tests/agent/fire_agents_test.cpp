@@ -753,6 +753,38 @@ TEST(TeamPlanner, AFireNeedingMoreThanAllTheTeamsWaterDoomsItsNeighboursToo) {
   }
 }
 
+TEST(TeamPlanner, AFiresRewardIsWhatPuttingItOutSaves) {
+  // 102 (200 m²) an inferno, 105 (500 m²) heating; each has two unburnt neighbours 12 m away (101 and 103:
+  // 100 and 300 m²; 104 and 106: 400 and 600 m²).
+  WorldModel w(301, chain_world(2));
+  ChangeSet cs;
+  cs.changes = {see_building(102, 3), see_building(105, 1)};
+  w.apply_sense(3, cs);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  const auto value_of = [&](FireReward reward) {
+    TeamPlannerSettings s;
+    s.planner = "greedy";
+    s.fire_reward = reward;
+    TeamPlanner tp(graph, s, FireRules{});
+    std::vector<EntityId> order;
+    int left = 0;
+    const planner::State st = tp.build_state(w, {301, 302}, order, left);
+    EXPECT_TRUE(st.validate(*graph->world()).empty());
+    return std::make_pair(st.value(*graph->world(), graph->index_of(102)),
+                          st.value(*graph->world(), graph->index_of(105)));
+  };
+  // Today's reward: the fire's own area.
+  EXPECT_EQ(value_of(FireReward::kArea), std::make_pair(200.0, 500.0));
+  // Its area and half its unburnt neighbours'.
+  EXPECT_EQ(value_of(FireReward::kThreat), std::make_pair(400.0, 1000.0));
+  // The inferno's own area counts a quarter (put out, it is severely damaged), heating three quarters.
+  EXPECT_EQ(value_of(FireReward::kSaved), std::make_pair(250.0, 875.0));
+  EXPECT_EQ(saved_share(1), 0.75);
+  EXPECT_EQ(saved_share(2), 0.5);
+  EXPECT_EQ(saved_share(3), 0.25);
+  EXPECT_EQ(saved_share(0), 0.75);  // not known: as heating
+}
+
 TEST(TeamPlanner, WaterSentOnABigFireLowersItsNeedWithoutDroppingIt) {
   // Building 106: 600 m² at 100 degrees needs 10800; one spray of 3000 from 302 does not cover it.
   auto entities = chain_world(2, /*refuge=*/true, true, 15000);

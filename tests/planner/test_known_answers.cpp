@@ -146,6 +146,36 @@ TEST(Corridor, ZeroConfidenceFiresAreIgnored) {
   }
 }
 
+// A fire's value (the area putting it out saves: what it threatens too) is its reward, in place of its own
+// area: the small fire S beside 1,000 m² it would light is worth more than B, though B is ten times its size.
+TEST(Corridor, AFiresValueOutweighsItsOwnArea) {
+  auto w = corridor();
+  const std::vector<int> fires{10, 11};
+  State s = State::make(*w, {3}, fires);
+  for (const char* name : {"spatap_ext", "spatap", "dcop_greedy", "dsa", "max_sum", "binary_max_sum"}) {
+    SCOPED_TRACE(name);
+    Plan by_area = make_planner(name, w)->plan(s);
+    ASSERT_FALSE(by_area.agents[0].targets.empty());
+    EXPECT_EQ(by_area.agents[0].targets.front(), 11);
+    State valued = s;
+    valued.fire_value.assign(static_cast<std::size_t>(w->size()), 0.0);  // 0: the fire's own area
+    Plan same = make_planner(name, w)->plan(valued);
+    EXPECT_EQ(same.agents[0].targets, by_area.agents[0].targets);
+    valued.fire_value[10] = 1010.0;
+    Plan by_value = make_planner(name, w)->plan(valued);
+    ASSERT_FALSE(by_value.agents[0].targets.empty());
+    EXPECT_EQ(by_value.agents[0].targets.front(), 10);
+    EXPECT_EQ(by_value.agents[0].next_vertex, 2);
+  }
+  State bad = s;
+  bad.fire_value.assign(static_cast<std::size_t>(w->size()), 0.0);
+  bad.fire_value[11] = -1.0;
+  EXPECT_NE(bad.validate(*w).find("fire_value of vertex 11"), std::string::npos) << bad.validate(*w);
+  EXPECT_EQ(make_planner("spatap_ext", w)->plan(bad).status, PlannerStatus::kInvalidInput);
+  bad.fire_value.pop_back();
+  EXPECT_NE(bad.validate(*w).find("fire_value has"), std::string::npos);
+}
+
 // The paper's five-vertex example as a whole plan: SPATAP-Ext, SA and SPATAP step to 2 (index 1).
 TEST(PaperExample, PlannersStepOntoTheShorterPath) {
   auto w = testing::drawn_world({road(0, 0), road(10, 0), road(5, -10), road(20, 0), building(30, 0, 100)},

@@ -81,6 +81,10 @@ TEST(PlanMemo, EveryFieldAPlannerReadsIsInTheKey) {
   s.fire_weight[static_cast<std::size_t>(fire)] = 0.5;
   changed.emplace_back("a fire's confidence", s);
   s = base;
+  s.fire_value.assign(static_cast<std::size_t>(w->size()), 0.0);
+  s.fire_value[static_cast<std::size_t>(fire)] = 500.0;
+  changed.emplace_back("a fire's value", s);
+  s = base;
   s.steps_left = 79;
   changed.emplace_back("steps left", s);
   for (const auto& [what, st] : changed) {
