@@ -32,6 +32,17 @@ TEST(AgentConfig, FileAndOverridesSetValues) {
   EXPECT_EQ(s.assignment_timeout, 9);
 }
 
+TEST(AgentConfig, FireRewardTakesItsThreeNamesAndNothingElse) {
+  ConfigTable t;
+  EXPECT_EQ(t.settings().fire_reward, FireReward::kArea);
+  t.set("fire.reward", "threat");
+  EXPECT_EQ(t.settings().fire_reward, FireReward::kThreat);
+  t.set("fire.reward", "saved");
+  EXPECT_EQ(t.settings().fire_reward, FireReward::kSaved);
+  EXPECT_THROW(t.set("fire.reward", "volume"), ConfigError);
+  EXPECT_EQ(t.settings().fire_reward, FireReward::kSaved);  // the bad value changed nothing
+}
+
 TEST(AgentConfig, ErrorsNameKeyFileAndLine) {
   ConfigTable t;
   try {
