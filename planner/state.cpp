@@ -5,6 +5,23 @@
 
 namespace rcrs::planner {
 
+namespace {
+
+/// Empty when the optional per-vertex `values` are not given or have `n` entries that all pass `ok`, else a
+/// message naming the vector and the first problem.
+template <class Ok>
+std::string per_vertex(const char* name, const std::vector<double>& values, std::size_t n, Ok ok,
+                       const char* fault) {
+  if (values.empty()) return {};
+  if (values.size() != n) return std::string(name) + " has " + std::to_string(values.size()) + " entries";
+  for (std::size_t v = 0; v < n; ++v) {
+    if (!ok(values[v])) return std::string(name) + " of vertex " + std::to_string(v) + " " + fault;
+  }
+  return {};
+}
+
+}  // namespace
+
 State State::make(const World& world, std::vector<int> agents, std::span<const int> burning_vertices) {
   State s;
   s.agent_vertex = std::move(agents);
@@ -48,35 +65,13 @@ std::string State::validate(const World& world) const {
     return "agent_water has " + std::to_string(agent_water.size()) + " entries for " +
            std::to_string(agent_vertex.size()) + " agents";
   }
-  if (!water_need.empty()) {
-    if (water_need.size() != n) {
-      return "water_need has " + std::to_string(water_need.size()) + " entries";
-    }
-    for (std::size_t v = 0; v < n; ++v) {
-      if (!(water_need[v] >= 0) || !std::isfinite(water_need[v])) {
-        return "water_need of vertex " + std::to_string(v) + " is negative or not finite";
-      }
-    }
-  }
-  if (!fire_weight.empty()) {
-    if (fire_weight.size() != n) {
-      return "fire_weight has " + std::to_string(fire_weight.size()) + " entries";
-    }
-    for (std::size_t v = 0; v < n; ++v) {
-      if (!(fire_weight[v] >= 0 && fire_weight[v] <= 1)) {
-        return "fire_weight of vertex " + std::to_string(v) + " is outside [0,1]";
-      }
-    }
-  }
-  if (!fire_value.empty()) {
-    if (fire_value.size() != n) {
-      return "fire_value has " + std::to_string(fire_value.size()) + " entries";
-    }
-    for (std::size_t v = 0; v < n; ++v) {
-      if (!(fire_value[v] >= 0) || !std::isfinite(fire_value[v])) {
-        return "fire_value of vertex " + std::to_string(v) + " is negative or not finite";
-      }
-    }
+  const auto non_negative = [](double x) { return x >= 0 && std::isfinite(x); };
+  const auto share = [](double x) { return x >= 0 && x <= 1; };
+  for (const std::string& problem :
+       {per_vertex("water_need", water_need, n, non_negative, "is negative or not finite"),
+        per_vertex("fire_weight", fire_weight, n, share, "is outside [0,1]"),
+        per_vertex("fire_value", fire_value, n, non_negative, "is negative or not finite")}) {
+    if (!problem.empty()) return problem;
   }
   if (steps_left < 0) {
     return "steps_left is negative";
