@@ -76,6 +76,16 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
   selector_.emplace(&planner(), sel, map().graph, logger());
 }
 
+bool FireBrigadeAgent::out_of_play() const {
+  if (!world().self_trapped()) return false;
+  const auto xy = world().xy(id());
+  if (!xy) return false;
+  for (const KnownFire& f : world().fires(0.0)) {
+    if (in_extinguish_range(world(), *xy, f.building, rules().max_distance)) return false;
+  }
+  return true;
+}
+
 std::size_t FireBrigadeAgent::place_in_team() const {
   const std::vector<EntityId>& team = world().brigades();
   return static_cast<std::size_t>(std::lower_bound(team.begin(), team.end(), id()) - team.begin());
@@ -98,6 +108,7 @@ FireAction FireBrigadeAgent::pursue(TargetChoice c) {
 Message FireBrigadeAgent::decide() {
   DecisionRecord& rec = record();
   FireAction act;
+  world().set_self_out_of_play(out_of_play());  // before the plan and the report read it
   if (world().now() < context().settings.start_time) {
     act.why = "before start-time";
     rec.mode = "idle";
@@ -105,6 +116,11 @@ Message FireBrigadeAgent::decide() {
     // Buried or dead: the kernel drops every command, so no plan is worth its time (the team plans without
     // it); the executor still notes where it stands and rests.
     rec.mode = "immobile";
+    act = executor_->act(world(), 0, 0, {}, {});
+  } else if (world().self_out_of_play()) {
+    // Held inside a blockade with nothing burning in range: the same, until a fire comes within range (its
+    // reports tell the team, which plans without it meanwhile).
+    rec.mode = "trapped";
     act = executor_->act(world(), 0, 0, {}, {});
   } else {
     act = pursue(selector_->select(world(), hearing().assignment(), context().budget));

@@ -37,6 +37,9 @@ class FireBrigadeAgent : public RoleAgent<kBrigadeRole> {
   /// This brigade's place among the team's brigades as every agent knows them (ascending ids; the team grows
   /// when a brigade is first seen in a sense, so it is read when needed).
   std::size_t place_in_team() const;
+  /// True when this brigade stands inside a blockade and nothing it believes burning is within the kernel's
+  /// extinguish range of it: it can do nothing for the team until that changes.
+  bool out_of_play() const;
 
   std::unique_ptr<FireExecutor> executor_;
   std::optional<TargetSelector> selector_;

@@ -172,7 +172,9 @@ FireAction FireExecutor::act(const WorldModel& world, EntityId target, EntityId 
     rest.why = "buried";  // the kernel drops every command of a buried agent
     return rest;
   }
-  h.trapped = trapped_until_ >= h.now;
+  // Inside a blockade traffic3 does not move it at all (TrafficAgent.beginTimestep): no move is tried, and an
+  // unreachable target leaves its water to the plan's fires in range.
+  h.trapped = world.self_trapped() || trapped_until_ >= h.now;
   h.finite = world.water_sources().empty();
   h.avoid = [this, &world](EntityId a) { return penalty(world, a); };
   h.shot = std::min(rules_.max_sum, h.water);

@@ -101,7 +101,8 @@ Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const 
   put_varint(out, static_cast<std::uint32_t>(pos));
   put_varint(out, static_cast<std::uint32_t>(std::max(0, msg.water) / 100));
   const int sprayed = msg.sprayed != 0 && msg.sprayed_water >= 100 ? buildings_.index_of(msg.sprayed) : -1;
-  out.push_back(static_cast<std::uint8_t>((msg.immobile ? 1 : 0) | (sprayed >= 0 ? 2 : 0)));  // flags
+  out.push_back(static_cast<std::uint8_t>((msg.immobile ? 1 : 0) | (sprayed >= 0 ? 2 : 0) |
+                                          (msg.out_of_play ? 4 : 0)));  // flags
   if (sprayed >= 0) {  // version 3: this cycle's spray
     put_varint(out, static_cast<std::uint32_t>(sprayed));
     put_varint(out, static_cast<std::uint32_t>(msg.sprayed_water / 100));
@@ -206,11 +207,12 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
     m.time = static_cast<int>(time);
     std::uint32_t pos = 0, water = 0, n = 0;
     std::uint8_t flags = 0;
-    if (!r.varint(pos) || !areas_ || pos >= areas_->size() || !r.varint(water) || water > 10000000 || !r.byte(flags) ||
-        flags > 3) {
+    if (!r.varint(pos) || !areas_ || pos >= areas_->size() || !r.varint(water) || water > 10000000 ||
+        !r.byte(flags) || flags > 7) {
       return std::nullopt;
     }
     m.immobile = (flags & 1) != 0;
+    m.out_of_play = (flags & 4) != 0;
     if ((flags & 2) != 0) {
       std::uint32_t sb = 0, sw = 0;
       if (!r.varint(sb) || sb >= buildings_.size() || !r.varint(sw) || sw == 0 || sw > 100000) return std::nullopt;

@@ -39,6 +39,9 @@ struct ReportMessage {
   bool immobile = false;               ///< The sender is buried or dead: plan without it.
   EntityId sprayed = 0;                ///< The building it sprayed at `time` (0: none).
   int sprayed_water = 0;               ///< The water of that spray (rounded down to 100).
+  /// The sender is trapped inside a blockade with no fire in its range: plan without it until it says
+  /// otherwise.
+  bool out_of_play = false;
   bool operator==(const ReportMessage&) const = default;
 };
 

@@ -13,6 +13,7 @@ TeammateReport to_teammate_report(const ReportMessage& report) {
   out.position = report.position;
   out.water = report.water;
   out.immobile = report.immobile;
+  out.out_of_play = report.out_of_play;
   out.sprayed = Spray{report.sprayed, report.sprayed_water};
   out.sightings.reserve(report.fires.size());
   for (const FireReportEntry& f : report.fires) {
@@ -63,6 +64,7 @@ ReportMessage report_of(const WorldModel& world) {
   r.position = me != nullptr ? me->position().value_or(0) : 0;
   r.water = me != nullptr ? me->water().value_or(0) : 0;
   r.immobile = world.self_immobile();
+  r.out_of_play = world.self_out_of_play();
   r.fires = report_entries(world);
   if (const auto s = world.sprays().of(world.self(), world.now())) {
     r.sprayed = s->building;

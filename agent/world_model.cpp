@@ -23,6 +23,20 @@ double polygon_area(const std::vector<double>& xy) {
   }
   return std::abs(a) / 2;
 }
+
+/// True when (x, y) lies inside the polygon x0,y0,x1,y1,... (even-odd crossings; a point on an edge may go
+/// either way, as it may in traffic3's java.awt test).
+bool polygon_contains(const std::vector<std::int32_t>& xy, double x, double y) {
+  const std::size_t n = xy.size() / 2;
+  if (n < 3) return false;
+  bool inside = false;
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const double xi = xy[2 * i], yi = xy[2 * i + 1];
+    const double xj = xy[2 * j], yj = xy[2 * j + 1];
+    if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) inside = !inside;
+  }
+  return inside;
+}
 }  // namespace
 
 double distance_mm(std::pair<std::int64_t, std::int64_t> a, std::pair<std::int64_t, std::int64_t> b) {
@@ -209,6 +223,28 @@ void WorldModel::apply_sense(int time, const ChangeSet& changes) {
     for (const EntityId road : roads) update_cover(road);
   }
   if (const auto me = xy(self_)) mark_covered(in_view(me->first, me->second), time);
+  update_self_trapped();
+}
+
+void WorldModel::update_self_trapped() {
+  self_trapped_ = false;
+  const Entity* me = table_.find(self_);
+  if (me == nullptr || me->urn() != urn::entity::kFireBrigade) return;
+  const auto pos = me->position();
+  const auto x = me->get_int(urn::prop::kX);
+  const auto y = me->get_int(urn::prop::kY);
+  const Entity* road = pos ? table_.find(*pos) : nullptr;
+  const auto* list = road != nullptr && x && y ? road->get_int_list(urn::prop::kBlockades) : nullptr;
+  if (list != nullptr) {
+    for (const EntityId b : *list) {
+      const Entity* be = table_.find(b);
+      const auto* apexes = be != nullptr ? be->get_int_list(urn::prop::kApexes) : nullptr;
+      if (apexes != nullptr && polygon_contains(*apexes, *x, *y)) {
+        self_trapped_ = true;
+        return;
+      }
+    }
+  }
 }
 
 void WorldModel::observe_brigade(EntityId fb, const Entity& e, int time) {
@@ -258,9 +294,19 @@ std::vector<EntityId> WorldModel::active_brigades() const {
   std::vector<EntityId> out;
   for (const EntityId fb : brigades_) {
     const BrigadeKnowledge* k = brigade(fb);
-    if (k == nullptr || k->can_act()) out.push_back(fb);
+    if (k == nullptr || k->in_play()) out.push_back(fb);
   }
   return out;
+}
+
+void WorldModel::set_self_out_of_play(bool out) {
+  if (!std::binary_search(brigades_.begin(), brigades_.end(), self_)) return;  // a brigade's own finding
+  brigade_known_[self_].out_of_play = out;
+}
+
+bool WorldModel::self_out_of_play() const {
+  const BrigadeKnowledge* k = brigade(self_);
+  return k != nullptr && k->out_of_play;
 }
 
 bool WorldModel::self_immobile() const {
@@ -284,6 +330,7 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
     } else {
       bk.buriedness = 0;  // the sender says it can act
     }
+    bk.out_of_play = report.out_of_play;
     mark_covered_at(report.position, report.time);
   }
   if (known(report.sprayed.building) != nullptr) sprays_.note(sender, report.time, report.sprayed);

@@ -50,8 +50,13 @@ struct BrigadeKnowledge {
   /// knows of where it is; 0: none heard yet), and the report's cycle.
   EntityId heard_position = 0;
   int heard_at = -1;
+  /// True when it is trapped inside a blockade with no fire in its range (its own finding, or its report's):
+  /// it can do nothing for the team, so the team plans without it.
+  bool out_of_play = false;
   /// True when the brigade can act (not buried, not dead).
   bool can_act() const { return buriedness <= 0 && hp > 0; }
+  /// True when the team plans for it: it can act and is not out of play.
+  bool in_play() const { return can_act() && !out_of_play; }
 };
 
 /// A burning building as the planner should see it.
@@ -81,6 +86,7 @@ struct TeammateReport {
   bool immobile = false;                    ///< Buried or dead: plan without it.
   std::vector<BuildingSighting> sightings;  ///< Buildings it saw.
   Spray sprayed;                            ///< What it sprayed at `time` (building 0: nothing).
+  bool out_of_play = false;                 ///< Trapped with no fire in range: plan without it.
 };
 
 /// Settings of the knowledge bookkeeping.
@@ -175,10 +181,21 @@ class WorldModel {
   /// Knowledge of one brigade, or nullptr.
   const BrigadeKnowledge* brigade(EntityId id) const;
 
-  /// The brigades that can act as far as this agent knows (not buried, not dead), ascending.
+  /// The brigades the team plans for, as far as this agent knows (not buried, not dead, not out of play),
+  /// ascending.
   std::vector<EntityId> active_brigades() const;
   /// True when this agent itself is buried or dead (its commands would all be dropped).
   bool self_immobile() const;
+  /// True when this brigade stands inside one of the blockades of its own road (its position within a
+  /// blockade's apexes, as traffic3 tests it at the start of every step): the traffic simulator does not move
+  /// it until the blockade is cleared, but it can still spray what burns in range. It stays in the team's
+  /// plan (the plan's fires in its range are its to spray).
+  bool self_trapped() const { return self_trapped_; }
+  /// Notes whether this brigade is out of play (trapped with no fire in its range, as the agent finds it
+  /// with the kernel's extinguish range): the team's plans leave it out while it is, its own included.
+  void set_self_out_of_play(bool out);
+  /// True when this brigade noted itself out of play.
+  bool self_out_of_play() const;
   /// Share (0..1) of a road's area covered by the blockades this agent knows of; 0 for other areas.
   double blockade_cover(EntityId area) const;
   /// Roads with at least one known blockade.
@@ -219,6 +236,8 @@ class WorldModel {
   std::optional<KnownFire> own_fire(EntityId b, const BuildingKnowledge& k, double min_confidence) const;
   void observe_brigade(EntityId fb, const Entity& e, int time);
   void update_cover(EntityId road);
+  /// Sets self_trapped() from the agent's position and the blockades of the road it stands on.
+  void update_self_trapped();
 
   EntityId self_ = 0;
   int now_ = 0;
@@ -239,6 +258,7 @@ class WorldModel {
   static constexpr int kSprayMemory = 20;  // cycles of sprays kept
   static constexpr std::size_t kPendingCoverMax = 4096;  // noted covers marked at the latest at this many
   std::unordered_map<EntityId, double> cover_;  // roads with known blockades -> covered share
+  bool self_trapped_ = false;                   // self_trapped(), set by update_self_trapped()
   // Coarse grid of buildings for "covered" marking (cell = view range).
   std::unordered_map<std::int64_t, std::vector<EntityId>> grid_;
   std::int64_t cell_ = 30000;

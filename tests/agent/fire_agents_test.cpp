@@ -218,6 +218,51 @@ TEST(FireBrigadeAgent, ABuriedBrigadeRestsWithoutPlanningAndPlansAgainOnceFree) 
   EXPECT_EQ(x->target, 102);
 }
 
+TEST(FireBrigadeAgent, TrappedInABlockadeWithNothingInRangeItIsOutOfPlayAndSaysSo) {
+  Harness<FireBrigadeAgent> h(301);  // on road 1 at (0, 0); the extinguish range is 50 m
+  h.connect();
+  const auto at = [](int t, EntityId fire) {
+    ChangeSet c = testing::blockade_on(1, 901, {-3000, -3000, 3000, -3000, 3000, 3000, -3000, 3000});
+    c.changes.push_back(see_self(301, 1, 0, 0, 15000));
+    c.changes.push_back(see_building(fire, 1));
+    return c;
+  };
+  const auto report_in = [&](const std::vector<Message>& out) -> std::optional<ReportMessage> {
+    for (const auto& m : out) {
+      if (const auto* s = std::get_if<AKSpeak>(&m)) {
+        if (const auto d = h.codec.decode(s->message)) {
+          if (const auto* r = std::get_if<ReportMessage>(&*d)) return *r;
+        }
+      }
+    }
+    return std::nullopt;
+  };
+  // 106 burns 101 m away: out of reach for good. It rests without planning and its report says so.
+  for (int t = 3; t <= 4; ++t) {
+    const auto out = h.sense(t, at(t, 106));
+    ASSERT_EQ(actions_in(out), 1) << "cycle " << t;
+    bool rested = false;
+    for (const auto& m : out) rested |= std::holds_alternative<AKRest>(m);
+    EXPECT_TRUE(rested) << "cycle " << t;
+    const auto r = report_in(out);
+    ASSERT_TRUE(r.has_value()) << "cycle " << t;
+    EXPECT_TRUE(r->out_of_play);
+    EXPECT_FALSE(r->immobile);
+  }
+  EXPECT_EQ(h.agent->fallback_cycles(), 0) << "no plan while out of play";
+  // 102 catches fire 25 m away: in play again, it plans and sprays it, and says it is back.
+  const auto out = h.sense(5, at(5, 102));
+  const AKExtinguish* x = nullptr;
+  for (const auto& m : out) {
+    if (const auto* e = std::get_if<AKExtinguish>(&m)) x = e;
+  }
+  ASSERT_NE(x, nullptr);
+  EXPECT_EQ(x->target, 102);
+  const auto r = report_in(out);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_FALSE(r->out_of_play);
+}
+
 TEST(FireBrigadeAgent, OnAChannelTooNarrowForEveryoneEachCycleTheBrigadesTakeTurns) {
   Config narrow = kernel_config();
   narrow.set("comms.channels.1.bandwidth", "20");  // two brigades: 10 bytes each, less than one fire's report
@@ -947,6 +992,32 @@ TEST(TeamPlanner, BuriedBrigadesDropOutOfThePlan) {
   r.immobile = false;
   w.apply_teammate(303, r, 5);
   EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301, 303}));
+}
+
+TEST(TeamPlanner, BrigadesOutOfPlayDropOutOfThePlanWhileTheySaySo) {
+  WorldModel w(301, chain_world(3, true, true, 15000));
+  ChangeSet cs;
+  cs.changes = {see_self(301, 1, 0, 0, 15000), see_building(103, 1)};
+  w.apply_sense(3, cs);
+  ASSERT_EQ(w.active_brigades(), (std::vector<EntityId>{301, 302, 303}));
+  // 303 reports itself trapped with nothing in range; 301 finds the same of itself.
+  TeammateReport r{3, 3, 15000, false, {}, {}, true};
+  w.apply_teammate(303, r, 3);
+  w.set_self_out_of_play(true);
+  EXPECT_TRUE(w.self_out_of_play());
+  EXPECT_FALSE(w.self_immobile());
+  EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{302}));
+  // Both back in play.
+  r.time = 4;
+  r.out_of_play = false;
+  w.apply_teammate(303, r, 4);
+  w.set_self_out_of_play(false);
+  EXPECT_EQ(w.active_brigades(), (std::vector<EntityId>{301, 302, 303}));
+  // A station's model has no own brigade to take out.
+  WorldModel station(400, chain_world(3, true, true, 15000));
+  station.set_self_out_of_play(true);
+  EXPECT_FALSE(station.self_out_of_play());
+  EXPECT_EQ(station.active_brigades(), (std::vector<EntityId>{301, 302, 303}));
 }
 
 TEST(CycleBudget, SplitsTheCycleOverThePlanners) {

@@ -9,6 +9,7 @@ namespace {
 
 constexpr int kMaxSum = planner::kRcrsWaterPerAgentStep;  // fire.extinguish.max-sum
 
+using testing::blockade_on;
 using testing::chain_world;
 using testing::see_building;
 using testing::see_self;
@@ -274,6 +275,70 @@ TEST(WorldModelBlockades, CoverIsTheBlockedShareOfTheRoad) {
   cleared.deletes = {900};
   w.apply_sense(4, cleared);
   EXPECT_EQ(w.blockade_cover(50), 0.0);
+}
+
+TEST(WorldModelBlockades, ABrigadeInsideABlockadeOfItsRoadIsTrapped) {
+  Fixture f(false);  // brigade 301 on road 1 at (0, 0)
+  f.place(1, 0, 0, 15000, 3);
+  EXPECT_FALSE(f.world.self_trapped());
+  // A blockade on its road that does not hold its position: not trapped.
+  f.world.apply_sense(4, blockade_on(1, 900, {2000, -3000, 8000, -3000, 8000, 3000, 2000, 3000}));
+  EXPECT_FALSE(f.world.self_trapped());
+  // One around its position: trapped. It can still spray, so it is neither immobile nor out of the plan.
+  f.world.apply_sense(5, blockade_on(1, 901, {-3000, -3000, 3000, -3000, 3000, 3000, -3000, 3000}));
+  EXPECT_TRUE(f.world.self_trapped());
+  EXPECT_FALSE(f.world.self_immobile());
+  EXPECT_EQ(f.world.active_brigades(), std::vector<EntityId>{301});
+  // Moved off it (the same blockade, another road): free.
+  f.place(2, 20000, 0, 15000, 6);
+  EXPECT_FALSE(f.world.self_trapped());
+  // Back on road 1, after the blockade was cleared: free.
+  ChangeSet cleared;
+  EntityChange r;
+  r.id = 1;
+  r.urn = urn::entity::kRoad;
+  r.properties.push_back(Property{urn::prop::kBlockades, std::vector<std::int32_t>{}});
+  cleared.changes = {r, see_self(301, 1, 0, 0, 15000)};
+  cleared.deletes = {901};
+  f.world.apply_sense(7, cleared);
+  EXPECT_FALSE(f.world.self_trapped());
+}
+
+TEST(FireExecutor, InsideABlockadeItNeverTriesAMove) {
+  // The target 105 is 81 m away, out of the 50 m range. A free brigade walks there (or to its search goal, or
+  // to the refuge to refill); one inside a blockade, which traffic3 would not move, sprays a planned fire in
+  // range if there is one and otherwise rests.
+  for (const bool trapped : {false, true}) {
+    SCOPED_TRACE(trapped ? "inside a blockade" : "free");
+    Fixture f(false);
+    FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
+    f.place(1, 0, 0, 15000, 3);
+    if (trapped)
+      f.world.apply_sense(3, blockade_on(1, 901, {-3000, -3000, 3000, -3000, 3000, 3000, -3000, 3000}));
+    ChangeSet cs;
+    cs.changes = {see_building(102, 1), see_building(105, 1)};
+    f.world.apply_sense(3, cs);
+    const FireAction target = ex.act(f.world, 105, 0, {105});
+    EXPECT_EQ(target.kind, trapped ? FireAction::Kind::kRest : FireAction::Kind::kMove);
+    FireExecutor searching(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
+    EXPECT_EQ(searching.act(f.world, 0, 106, {105}).kind,
+              trapped ? FireAction::Kind::kRest : FireAction::Kind::kMove);
+    // 102 (25 m) in the plan: sprayed either way.
+    FireExecutor planned(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
+    const FireAction in_range = planned.act(f.world, 105, 0, {102, 105});
+    ASSERT_EQ(in_range.kind, FireAction::Kind::kExtinguish);
+    EXPECT_EQ(in_range.target, 102);
+  }
+  // With a refuge, low water: a free brigade goes to refill, a trapped one stays.
+  for (const bool trapped : {false, true}) {
+    SCOPED_TRACE(trapped ? "refill, inside a blockade" : "refill, free");
+    Fixture f(true);
+    FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
+    f.place(1, 0, 0, 0, 3);
+    if (trapped)
+      f.world.apply_sense(3, blockade_on(1, 901, {-3000, -3000, 3000, -3000, 3000, 3000, -3000, 3000}));
+    EXPECT_EQ(ex.act(f.world, 0, 0).kind, trapped ? FireAction::Kind::kRest : FireAction::Kind::kMove);
+  }
 }
 
 }  // namespace

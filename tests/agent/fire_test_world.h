@@ -89,6 +89,22 @@ inline EntityChange see_building(EntityId b, int f) {
   return c;
 }
 
+/// A change set putting blockade `id` with `apexes` on `road` (the road's BLOCKADES list names it alone).
+inline ChangeSet blockade_on(EntityId road, EntityId id, std::vector<std::int32_t> apexes) {
+  EntityChange blk;
+  blk.id = id;
+  blk.urn = urn::entity::kBlockade;
+  blk.properties.push_back(Property{urn::prop::kPosition, road});
+  blk.properties.push_back(Property{urn::prop::kApexes, std::move(apexes)});
+  EntityChange r;
+  r.id = road;
+  r.urn = urn::entity::kRoad;
+  r.properties.push_back(Property{urn::prop::kBlockades, std::vector<std::int32_t>{id}});
+  ChangeSet cs;
+  cs.changes = {blk, r};
+  return cs;
+}
+
 /// A change set moving brigade `fb` to `area` at (x, y) with `water`.
 inline EntityChange see_self(EntityId fb, EntityId area, int x, int y, int water) {
   EntityChange c;

@@ -124,6 +124,20 @@ TEST(RadioCodec, ReportsCarryTemperatureAndTheImmobileFlag) {
   EXPECT_FALSE(std::get<ReportMessage>(*codec.decode(codec.encode(r, 100))).immobile);
 }
 
+TEST(RadioCodec, ReportsCarryTheOutOfPlayFlagBesideTheOthers) {
+  const RadioCodec codec(table_of(testing::chain_world(3)));
+  for (const bool immobile : {false, true}) {
+    for (const bool out : {false, true}) {
+      for (const EntityId sprayed : {0, 105}) {
+        ReportMessage r{7, 2, 9000, {{103, 1, 0, 240}}, immobile, sprayed, sprayed != 0 ? 3000 : 0, out};
+        const auto got = codec.decode(codec.encode(r, 100));
+        ASSERT_TRUE(got.has_value());
+        EXPECT_EQ(std::get<ReportMessage>(*got), r);
+      }
+    }
+  }
+}
+
 TEST(RadioCodec, ReportsCarryTheSendersSprayOfTheCycle) {
   const RadioCodec codec(table_of(testing::chain_world(3)));
   ReportMessage r{7, 2, 9000, {{103, 1, 0, 240}}, false, 105, 3050};
