@@ -5,7 +5,8 @@
       One generated paper-recipe scenario, played by the do-nothing team and by ours (100 steps unless --steps;
       with more steps ours is compared at step 100). Passes when ours ends above the do-nothing team and the
       kernel rejected none of our commands except those of agents it reports buried, and every non-buried
-      brigade acted in every cycle from ignore-until on.
+      brigade acted in every cycle from ignore-until on; with blockades (stock), no brigade sent a move for a
+      step in which traffic3 held it inside a blockade (it cannot move there, and must see so itself).
   real_kernel_games.py split --seed N [--processes 3,3,2,S]
       Ours in one process, then split over processes started at once (brigades per process, S = the
       station), on one fire-only scenario: the same final score to the last digit and the same decision of
@@ -26,6 +27,7 @@ import importlib.machinery
 import importlib.util
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -96,12 +98,37 @@ def acted_every_cycle(decisions: Path, buried: set[int], first: int, last: int) 
 
 
 def buried_agents(kernel_log: Path) -> set[int]:
-    import re
     out = set()
     for line in kernel_log.read_text(errors="replace").splitlines():
         m = re.search(r"Agent .*\((\d+)\) is buried", line)
         if m:
             out.add(int(m.group(1)))
+    return out
+
+
+def held_in_blockades(traffic_log: Path) -> set[tuple[int, int]]:
+    """(agent, timestep) for every agent traffic3 held inside a blockade at the start of that timestep."""
+    out = set()
+    step = 0
+    for line in traffic_log.read_text(errors="replace").splitlines():
+        m = re.search(r"TrafficSimulator : Timestep (\d+)$", line)
+        if m:
+            step = int(m.group(1))
+            continue
+        m = re.search(r"TrafficAgent\[id:(\d+);.*\] inside blockade", line)
+        if m:
+            out.add((int(m.group(1)), step))
+    return out
+
+
+def moves_while_held(decisions: Path, held: set[tuple[int, int]]) -> list[str]:
+    """Move commands of brigades traffic3 held inside a blockade in the step the move was for."""
+    out = []
+    for line in decisions.read_text().splitlines():
+        r = json.loads(line)
+        if r.get("action") == "move" and (r["agent"], r["cycle"]) in held:
+            out.append(f"brigade {r['agent']} sent a move in cycle {r['cycle']} while traffic3 held it inside a "
+                       f"blockade ({r.get('why')})")
     return out
 
 
@@ -145,6 +172,12 @@ def cmd_game(arena, a) -> int:
     missing = acted_every_cycle(work / "ours" / "decisions.jsonl", buried_agents(work / "ours" / "kernel.log"),
                                 3, a.steps)
     failures += missing
+    if a.setting == "stock":
+        # A brigade standing inside a blockade cannot move (traffic3 holds it): it must see that itself.
+        held = held_in_blockades(work / "ours" / "traffic.log")
+        print(f"traffic3 held {len({agent for agent, _ in held})} brigades inside blockades "
+              f"({len(held)} brigade-steps)", flush=True)
+        failures += moves_while_held(work / "ours" / "decisions.jsonl", held)[:5]
     for f in failures:
         print("FAIL:", f, flush=True)
     if not failures:
