@@ -59,10 +59,17 @@ struct Share {
   std::string stations;
 };
 
-/// Runs the mini kernel (fast, short think time) and the team, split over one process per share (all
-/// started at once); `kernel_cfg` / `team_extra` add flags. Decisions of all processes are collected.
+/// The kernel's think time of the games that must repeat one another decision for decision. A step ends as
+/// soon as every agent has acted (--fast), so a long think time costs nothing, and it keeps a process that a
+/// loaded machine holds off the CPU for a few hundred milliseconds from missing a cycle (with 300 ms the
+/// four-process game once parted from the one-process game beside four real-kernel games).
+constexpr int kIdentityThinkMs = 3000;
+
+/// Runs the mini kernel (fast, a short think time unless told) and the team, split over one process per share
+/// (all started at once); `kernel_cfg` / `team_extra` add flags. Decisions of all processes are collected.
 RunResult run_split_team(const std::string& tag, const std::vector<std::string>& team_extra,
-                         const std::vector<Share>& shares, const std::string& kernel_cfg = "") {
+                         const std::vector<Share>& shares, const std::string& kernel_cfg = "",
+                         int think_ms = 300) {
   TempDir dir(tag);
   dir.make_map(kTestGml, team_scenario());
   std::vector<std::string> kargs = {RCRS_MINI_KERNEL_BIN,
@@ -73,7 +80,7 @@ RunResult run_split_team(const std::string& tag, const std::vector<std::string>&
                                     "--steps",
                                     std::to_string(kSteps),
                                     "--think-time",
-                                    "300",
+                                    std::to_string(think_ms),
                                     "--fast",
                                     "--ignore-until",
                                     std::to_string(kIgnoreUntil),
@@ -139,8 +146,13 @@ RunResult run_split_team(const std::string& tag, const std::vector<std::string>&
 /// The whole team in one process (8 brigades and 1 station unless told).
 RunResult run_team(const std::string& tag, const std::vector<std::string>& team_extra,
                    const std::string& kernel_cfg = "", const std::string& brigades = "8",
-                   const std::string& stations = "1") {
-  return run_split_team(tag, team_extra, {{brigades, stations}}, kernel_cfg);
+                   const std::string& stations = "1", int think_ms = 300) {
+  return run_split_team(tag, team_extra, {{brigades, stations}}, kernel_cfg, think_ms);
+}
+
+/// The whole team in one process, at the identity tests' think time.
+RunResult run_team_for_identity(const std::string& tag, const std::vector<std::string>& team_extra) {
+  return run_team(tag, team_extra, "", "8", "1", kIdentityThinkMs);
 }
 
 /// Each agent's decisions by cycle, without the measured times (the only fields that may differ between
@@ -240,9 +252,10 @@ TEST_F(FireTeamE2E, FourProcessesPlayTheSameGameAsOne) {
 #endif
   // Brigades 3 + 3 + 2 and the station in a fourth process, all connecting at once, against the whole team
   // in one process: every agent decides the same in every cycle, and the score is the same to the last digit.
-  const RunResult one = run_team("one-process", {"--mode", "centre"});
+  const RunResult one = run_team_for_identity("one-process", {"--mode", "centre"});
   const RunResult four =
-      run_split_team("four-processes", {"--mode", "centre"}, {{"3", "0"}, {"3", "0"}, {"2", "0"}, {"0", "1"}});
+      run_split_team("four-processes", {"--mode", "centre"}, {{"3", "0"}, {"3", "0"}, {"2", "0"}, {"0", "1"}},
+                     "", kIdentityThinkMs);
   ASSERT_EQ(one.agent_rc, 0) << one.agent_err;
   ASSERT_EQ(four.agent_rc, 0) << four.agent_err;
   EXPECT_EQ(four.summary["agents_acknowledged"], 9);
@@ -256,9 +269,9 @@ TEST_F(FireTeamE2E, ThePlanMemoChangesNoDecision) {
   GTEST_SKIP() << "the cycle budget binds in a sanitizer build: which plans finish in time depends on timing";
 #endif
   // Decentralised: every brigade plans the whole team, and those whose states are equal are served one plan.
-  const RunResult with = run_team("memo", {"--mode", "decentralised", "--log-level", "info"});
-  const RunResult without =
-      run_team("no-memo", {"--mode", "decentralised", "--set", "team.plan-memo=false", "--log-level", "info"});
+  const RunResult with = run_team_for_identity("memo", {"--mode", "decentralised", "--log-level", "info"});
+  const RunResult without = run_team_for_identity(
+      "no-memo", {"--mode", "decentralised", "--set", "team.plan-memo=false", "--log-level", "info"});
   ASSERT_EQ(with.agent_rc, 0) << with.agent_err;
   ASSERT_EQ(without.agent_rc, 0) << without.agent_err;
   const std::regex served(R"(team plan memo: (\d+) plans served)");
@@ -276,9 +289,10 @@ TEST_F(FireTeamE2E, SeveralThreadsPlayTheSameGameAsOne) {
 #endif
   // Decentralised (every brigade plans the team, sharing the process's memos): the agents handling on three
   // threads decide as on one, in every cycle, and the team's think time per cycle is reported for both.
-  const RunResult one = run_team("one-thread", {"--mode", "decentralised", "--threads", "1", "--log-level", "info"});
-  const RunResult three =
-      run_team("three-threads", {"--mode", "decentralised", "--threads", "3", "--log-level", "info"});
+  const RunResult one = run_team_for_identity(
+      "one-thread", {"--mode", "decentralised", "--threads", "1", "--log-level", "info"});
+  const RunResult three = run_team_for_identity(
+      "three-threads", {"--mode", "decentralised", "--threads", "3", "--log-level", "info"});
   ASSERT_EQ(one.agent_rc, 0) << one.agent_err;
   ASSERT_EQ(three.agent_rc, 0) << three.agent_err;
   EXPECT_NE(one.agent_err.find("on 1 thread, the handlings summed"), std::string::npos) << one.agent_err.substr(0, 2000);
