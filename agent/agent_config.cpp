@@ -217,6 +217,9 @@ const std::vector<ConfigKey>& config_keys() {
           "water.hold-thin", "false",
           "a brigade in range of its fire waits while the crew in range this cycle delivers less than both "
           "the fire's need and 1.5 times what it gains in a cycle (such water only slows the fire)"),
+      boolean("water.drop-empty", "false",
+              "with finite water (no refuge or hydrant) the team plans without brigades whose tank is empty "
+              "(they can put nothing out again; they search instead)"),
       boolean(
           "water.presume-out", "true",
           "a fire the water sent since it was last seen covers is not planned for until seen burning again"),
@@ -334,6 +337,7 @@ AgentSettings ConfigTable::settings() const {
                   : reward == "saved" ? FireReward::kSaved
                                       : FireReward::kArea;
   s.presume_out = get_bool("water.presume-out");
+  s.drop_empty = get_bool("water.drop-empty");
   s.hold_thin = get_bool("water.hold-thin");
   s.scouts = get_int("search.scouts");
   s.scout_until = get_int("search.scout-until");

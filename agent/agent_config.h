@@ -80,6 +80,7 @@ struct AgentSettings {
   bool concentrate = false;              ///< water.concentrate: fund fires free brigades can put out in time.
   FireReward fire_reward = FireReward::kArea;  ///< fire.reward: what putting a fire out is worth.
   bool presume_out = true;               ///< water.presume-out: water sent since a sighting counts.
+  bool drop_empty = false;               ///< water.drop-empty: finite water, plan without empty tanks.
   bool hold_thin = false;                ///< water.hold-thin: wait for the crew instead of thin water.
   int scouts = 0;                        ///< search.scouts: early-game brigades that look where nobody has.
   int scout_until = 15;                  ///< search.scout-until: the last cycle with scouts.

@@ -134,6 +134,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.concentrate = s.concentrate;
   ps.fire_reward = s.fire_reward;
   ps.presume_out = s.presume_out;
+  ps.drop_empty = s.drop_empty;
   ps.hold_thin = s.hold_thin;
   ps.scouts = s.scouts;
   ps.scout_until = s.scout_until;

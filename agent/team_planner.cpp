@@ -148,8 +148,12 @@ TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,
                                                    const std::vector<EntityId>& brigades, planner::State& s,
                                                    std::vector<EntityId>& order) const {
   TeamWater team;
+  // With finite water (no refuge, no hydrant) an empty tank stays empty: such a brigade can put nothing out,
+  // and a plan that counted it as a crew member would send too few of the others.
+  const bool finite = world.water_sources().empty();
   for (const EntityId fb : brigades) {
     auto [pos, water] = brigade_now(world, fb);
+    if (finite && water <= 0 && settings_.drop_empty) continue;
     if (settings_.common_knowledge) {
       if (const BrigadeKnowledge* k = world.brigade(fb); k != nullptr && k->heard_at >= 0) pos = k->heard_position;
     }

@@ -53,6 +53,7 @@ struct TeamPlannerSettings {
   int sent_memory = 10;                       ///< Cycles the plan's sprays are remembered for.
   bool concentrate = false;                   ///< Finite water: fund only fires free brigades can put out in time.
   bool presume_out = true;                    ///< Water sent since a fire was seen counts against its need.
+  bool drop_empty = false;                    ///< Finite water: brigades with an empty tank are not planned.
   int scouts = 0;                             ///< Early game: brigades sent to look where nobody has been.
   bool hold_thin = false;                     ///< Hold a fire while its crew in range is too thin to matter.
   double hold_margin = 1.5;                   ///< ... i.e. delivers less than this times the fire's growth.

@@ -931,6 +931,33 @@ TEST(TeamPlanner, AThinAttackOnABigFireWaitsForItsCrew) {
   }
 }
 
+TEST(TeamPlanner, WithFiniteWaterAnEmptyTankDropsOutOfThePlanWhenAsked) {
+  // 302's tank is empty. Without a refuge it stays empty: with water.drop-empty the team plans without it.
+  // With a refuge it will refill, so it stays in.
+  for (const bool refuge : {false, true}) {
+    for (const bool drop : {false, true}) {
+      SCOPED_TRACE(std::string(refuge ? "refuge" : "no refuge") + (drop ? ", drop empty" : ""));
+      WorldModel w(301, chain_world(2, refuge, true, 15000));
+      ChangeSet cs;
+      cs.changes = {see_self(301, 1, 0, 0, 15000), see_building(104, 1)};
+      w.apply_sense(3, cs);
+      TeammateReport empty{3, 2, 0, false, {}, {}};
+      w.apply_teammate(302, empty, 3);
+      auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+      TeamPlannerSettings s;
+      s.planner = "greedy";
+      s.drop_empty = drop;
+      TeamPlanner tp(graph, s, FireRules{});
+      const TeamState in = tp.team_state(w, {301, 302});
+      const bool dropped = drop && !refuge;
+      EXPECT_EQ(in.order, dropped ? std::vector<EntityId>{301} : (std::vector<EntityId>{301, 302}));
+      const TeamPlan p = tp.plan(w, in, planner::Deadline::in(std::chrono::milliseconds(50)));
+      EXPECT_EQ(p.target_of(301), 104);
+      if (dropped) EXPECT_EQ(p.target_of(302), 0);
+    }
+  }
+}
+
 TEST(TeamPlanner, EarlyScoutsSearchWhereNobodyHasLooked) {
   // 301 and 302 stand within 50 m of the fire at 101 (they spray); 303 stands on road 5, 81 m away and 15 m
   // from building 105, which nobody has seen.
