@@ -189,7 +189,8 @@ class WorldModel {
   /// True when this brigade stands inside one of the blockades of its own road (its position within a
   /// blockade's apexes, as traffic3 tests it at the start of every step): the traffic simulator does not move
   /// it until the blockade is cleared, but it can still spray what burns in range. It stays in the team's
-  /// plan (the plan's fires in its range are its to spray).
+  /// plan while a fire is within its range (the plan's fires there are its to spray), else the agent notes it
+  /// out of play (set_self_out_of_play).
   bool self_trapped() const { return self_trapped_; }
   /// Notes whether this brigade is out of play (trapped with no fire in its range, as the agent finds it
   /// with the kernel's extinguish range): the team's plans leave it out while it is, its own included.

@@ -222,7 +222,7 @@ TEST(FireBrigadeAgent, TrappedInABlockadeWithNothingInRangeItIsOutOfPlayAndSaysS
   Harness<FireBrigadeAgent> h(301);  // on road 1 at (0, 0); the extinguish range is 50 m
   h.connect();
   const auto at = [](int t, EntityId fire) {
-    ChangeSet c = testing::blockade_on(1, 901, {-3000, -3000, 3000, -3000, 3000, 3000, -3000, 3000});
+    ChangeSet c = testing::blockade_around(1, 901, 0, 0);
     c.changes.push_back(see_self(301, 1, 0, 0, 15000));
     c.changes.push_back(see_building(fire, 1));
     return c;

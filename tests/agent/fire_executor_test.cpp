@@ -9,6 +9,7 @@ namespace {
 
 constexpr int kMaxSum = planner::kRcrsWaterPerAgentStep;  // fire.extinguish.max-sum
 
+using testing::blockade_around;
 using testing::blockade_on;
 using testing::chain_world;
 using testing::see_building;
@@ -285,7 +286,7 @@ TEST(WorldModelBlockades, ABrigadeInsideABlockadeOfItsRoadIsTrapped) {
   f.world.apply_sense(4, blockade_on(1, 900, {2000, -3000, 8000, -3000, 8000, 3000, 2000, 3000}));
   EXPECT_FALSE(f.world.self_trapped());
   // One around its position: trapped. It can still spray, so it is neither immobile nor out of the plan.
-  f.world.apply_sense(5, blockade_on(1, 901, {-3000, -3000, 3000, -3000, 3000, 3000, -3000, 3000}));
+  f.world.apply_sense(5, blockade_around(1, 901, 0, 0));
   EXPECT_TRUE(f.world.self_trapped());
   EXPECT_FALSE(f.world.self_immobile());
   EXPECT_EQ(f.world.active_brigades(), std::vector<EntityId>{301});
@@ -304,6 +305,12 @@ TEST(WorldModelBlockades, ABrigadeInsideABlockadeOfItsRoadIsTrapped) {
   EXPECT_FALSE(f.world.self_trapped());
 }
 
+/// Brigade 301 on road 1 at (0, 0) with `water` at cycle 3, inside a blockade when `trapped`.
+void place_maybe_trapped(Fixture& f, int water, bool trapped) {
+  f.place(1, 0, 0, water, 3);
+  if (trapped) f.world.apply_sense(3, blockade_around(1, 901, 0, 0));
+}
+
 TEST(FireExecutor, InsideABlockadeItNeverTriesAMove) {
   // The target 105 is 81 m away, out of the 50 m range. A free brigade walks there (or to its search goal, or
   // to the refuge to refill); one inside a blockade, which traffic3 would not move, sprays a planned fire in
@@ -312,9 +319,7 @@ TEST(FireExecutor, InsideABlockadeItNeverTriesAMove) {
     SCOPED_TRACE(trapped ? "inside a blockade" : "free");
     Fixture f(false);
     FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
-    f.place(1, 0, 0, 15000, 3);
-    if (trapped)
-      f.world.apply_sense(3, blockade_on(1, 901, {-3000, -3000, 3000, -3000, 3000, 3000, -3000, 3000}));
+    place_maybe_trapped(f, 15000, trapped);
     ChangeSet cs;
     cs.changes = {see_building(102, 1), see_building(105, 1)};
     f.world.apply_sense(3, cs);
@@ -334,9 +339,7 @@ TEST(FireExecutor, InsideABlockadeItNeverTriesAMove) {
     SCOPED_TRACE(trapped ? "refill, inside a blockade" : "refill, free");
     Fixture f(true);
     FireExecutor ex(&f.router, FireRules{kMaxSum, 50000, 15000}, ExecutorSettings{});
-    f.place(1, 0, 0, 0, 3);
-    if (trapped)
-      f.world.apply_sense(3, blockade_on(1, 901, {-3000, -3000, 3000, -3000, 3000, 3000, -3000, 3000}));
+    place_maybe_trapped(f, 0, trapped);
     EXPECT_EQ(ex.act(f.world, 0, 0).kind, trapped ? FireAction::Kind::kRest : FireAction::Kind::kMove);
   }
 }

@@ -105,6 +105,12 @@ inline ChangeSet blockade_on(EntityId road, EntityId id, std::vector<std::int32_
   return cs;
 }
 
+/// A change set putting blockade `id` on `road` as a 6 m square around (x, y): an agent standing there is inside it.
+inline ChangeSet blockade_around(EntityId road, EntityId id, int x, int y) {
+  return blockade_on(road, id,
+                     {x - 3000, y - 3000, x + 3000, y - 3000, x + 3000, y + 3000, x - 3000, y + 3000});
+}
+
 /// A change set moving brigade `fb` to `area` at (x, y) with `water`.
 inline EntityChange see_self(EntityId fb, EntityId area, int x, int y, int water) {
   EntityChange c;
