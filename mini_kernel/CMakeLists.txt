@@ -9,6 +9,8 @@ rcrs_add_library(mini_kernel
     kernel_engine.cpp
     kernel_fire_model.cpp
     kernel_geometry.cpp
+    kernel_gis.cpp
+    kernel_resq_fire.cpp
     kernel_server.cpp
   PUBLIC_LINKS
     rcrs::rcrs_protocol

@@ -37,6 +37,14 @@ perception.los.precision.hp: 1000
 perception.los.precision.damage: 50
 random.seed: 1023
 kernel-move.distance-per-step: 40000
+gis.map.floor-placement.random: true
+gis.map.floor-placement.random.floor-rate.1: 2
+gis.map.floor-placement.random.floor-rate.2: 1
+gis.map.floor-placement.random.floor-rate.3: 1
+gis.map.building-code-placement.random: true
+gis.map.building-code-placement.random.code-rate.0: 75
+gis.map.building-code-placement.random.code-rate.1: 20
+gis.map.building-code-placement.random.code-rate.2: 5
 )";
   parse(defaults, "<defaults>");
 }

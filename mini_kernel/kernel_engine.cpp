@@ -10,6 +10,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "mini_kernel/kernel_gis.h"
 #include "rcrs_map/scenario.h"
 #include "rcrs_protocol/logging.h"
 #include "rcrs_protocol/urn.h"
@@ -81,6 +82,7 @@ KernelScenario load_kernel_scenario(const std::filesystem::path& dir, const Kern
     ks.agents.push_back({id, u::entity::kFireBrigade, false});
   for (EntityId id : loaded.scenario.fire_stations) ks.agents.push_back({id, u::entity::kFireStation, false});
   ks.fires = loaded.scenario.fires;
+  apply_gis_placement(ks.world, config, loaded.map.buildings_in_file_order);
   return ks;
 }
 
@@ -165,7 +167,7 @@ KernelEngine::KernelEngine(KernelScenario scenario, const KernelConfig& config,
       options_(EngineOptions::from_config(config)),
       log_(or_null_logger(std::move(logger))),
       geometry_(world_),
-      fire_(world_, FireParams::from_config(config), options_.seed),
+      fire_(make_fire_simulation(world_, config, options_.seed, log_)),
       comms_(config, options_.seed * 7919 + 17) {
   for (const auto& [id, e] : world_.entities()) {
     if (u::is_human_type(e.urn())) humans_.push_back(id);
@@ -190,7 +192,7 @@ KernelEngine::KernelEngine(KernelScenario scenario, const KernelConfig& config,
     }
   }
   // Hidden building properties of the ground truth: defined from the start.
-  for (const BuildingFire& b : fire_.buildings()) {
+  for (const BuildingFire& b : fire_->buildings()) {
     Entity* e = world_.find_mutable(b.id);
     if (!e->is_defined(u::prop::kFieryness)) e->set(u::prop::kFieryness, std::int32_t{0});
     if (!e->is_defined(u::prop::kBrokenness)) e->set(u::prop::kBrokenness, std::int32_t{0});
@@ -460,7 +462,7 @@ bool KernelEngine::apply_extinguish(const AKExtinguish& e) {
   }
   used += e.water;
   fb->set(u::prop::kWaterQuantity, std::int32_t{tank - e.water});
-  fire_.add_water(e.target, e.water);
+  fire_->add_water(e.target, e.water);
   return true;
 }
 
@@ -503,7 +505,7 @@ void KernelEngine::apply_rescue(const AKRescue& r) {
 }
 
 void KernelEngine::sync_buildings() {
-  for (const BuildingFire& b : fire_.buildings()) {
+  for (const BuildingFire& b : fire_->buildings()) {
     Entity* e = world_.find_mutable(b.id);
     e->set(u::prop::kFieryness, b.fieryness);
     e->set(u::prop::kTemperature, static_cast<std::int32_t>(b.temperature()));
@@ -602,11 +604,11 @@ StepReport KernelEngine::end_step(const std::vector<KernelCommand>& commands) {
     }
   }
   if (time_ == 1) {
-    for (EntityId f : fires_) fire_.ignite(f);
+    for (EntityId f : fires_) fire_->ignite(f);
   }
-  fire_.step();
+  fire_->step();
   sync_buildings();
-  rep.burning = fire_.burning_count();
+  rep.burning = fire_->burning_count();
   rep.score = score();
   scores_.push_back(rep.score);
   return rep;

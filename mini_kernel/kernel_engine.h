@@ -13,13 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "rcrs_protocol/entity.h"
-#include "rcrs_protocol/messages.h"
 #include "mini_kernel/kernel_comms.h"
 #include "mini_kernel/kernel_config.h"
 #include "mini_kernel/kernel_counters.h"
 #include "mini_kernel/kernel_fire_model.h"
 #include "mini_kernel/kernel_geometry.h"
+#include "mini_kernel/kernel_resq_fire.h"
+#include "rcrs_protocol/entity.h"
+#include "rcrs_protocol/messages.h"
 
 namespace rcrs::kernel {
 
@@ -128,7 +129,7 @@ class KernelEngine {
   /// The ground truth.
   const EntityTable& world() const { return world_; }
   /// The fire model.
-  const KernelFireModel& fire() const { return fire_; }
+  const FireSimulation& fire() const { return *fire_; }
   /// The area geometry.
   const KernelGeometry& geometry() const { return geometry_; }
   /// The options in use.
@@ -164,7 +165,7 @@ class KernelEngine {
   EngineOptions options_;
   std::shared_ptr<spdlog::logger> log_;
   KernelGeometry geometry_;
-  KernelFireModel fire_;
+  std::unique_ptr<FireSimulation> fire_;
   CommsModel comms_;
   RejectCounters counters_;
   AgentCounts counts_;

@@ -229,9 +229,9 @@ const BuildingFire* KernelFireModel::find(EntityId id) const {
   return it == index_.end() ? nullptr : &buildings_[it->second];
 }
 
-int KernelFireModel::burning_count() const {
+int FireSimulation::burning_count() const {
   int n = 0;
-  for (const auto& b : buildings_) n += (b.fieryness >= 1 && b.fieryness <= 3) ? 1 : 0;
+  for (const auto& b : buildings()) n += (b.fieryness >= 1 && b.fieryness <= 3) ? 1 : 0;
   return n;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -68,26 +69,48 @@ struct BuildingFire {
   double temperature() const { return capacity > 0 ? energy / capacity : 0; }
 };
 
-/// The mini kernel's fire simulation over the buildings of a world.
-class KernelFireModel {
+/// A fire simulation over the buildings of a world, as the engine drives it: scenario ignitions, accepted
+/// water, one step per cycle, and each building's state for the senses and the score. Two models implement
+/// it: KernelFireModel (`fire-model.kind: outline`, this project's own) and ResqFireModel (`resq`,
+/// resq-fire's physics; kernel_resq_fire.h).
+class FireSimulation {
+ public:
+  virtual ~FireSimulation() = default;
+  /// Sets a building burning (scenario fire); false if not a flammable building.
+  virtual bool ignite(EntityId id) = 0;
+  /// Adds water to a building's store (accepted AKExtinguish); false if not a building.
+  virtual bool add_water(EntityId id, double water) = 0;
+  /// One cycle of the fire.
+  virtual void step() = 0;
+  /// The building's state, or nullptr when `id` is not a building.
+  virtual const BuildingFire* find(EntityId id) const = 0;
+  /// Every building, in ascending id order.
+  virtual const std::vector<BuildingFire>& buildings() const = 0;
+  /// The model's name: "outline" or "resq".
+  virtual std::string_view kind() const = 0;
+  /// Number of buildings with fieryness 1..3.
+  int burning_count() const;
+};
+
+/// The mini kernel's own fire simulation over the buildings of a world.
+class KernelFireModel final : public FireSimulation {
  public:
   /// Builds the state of every building-family entity of `world` (area from BUILDING_AREA_TOTAL, material
   /// from BUILDING_CODE, footprint from EDGES) and precomputes the footprint gaps up to radiation_max_gap.
   KernelFireModel(const EntityTable& world, FireParams params, std::uint64_t seed);
 
   /// Sets a building burning at ignite_temperature (scenario fire); false if not a flammable building.
-  bool ignite(EntityId id);
+  bool ignite(EntityId id) override;
   /// Adds water to a building's store (accepted AKExtinguish); false if not a building.
-  bool add_water(EntityId id, double water);
+  bool add_water(EntityId id, double water) override;
   /// One step: burn, cool with water, radiate and lose heat to the air, cool again, update fieryness.
-  void step();
+  void step() override;
 
   /// The building's state, or nullptr when `id` is not a building.
-  const BuildingFire* find(EntityId id) const;
+  const BuildingFire* find(EntityId id) const override;
   /// Every building, in ascending id order.
-  const std::vector<BuildingFire>& buildings() const { return buildings_; }
-  /// Number of buildings with fieryness 1..3.
-  int burning_count() const;
+  const std::vector<BuildingFire>& buildings() const override { return buildings_; }
+  std::string_view kind() const override { return "outline"; }
   /// The footprint gap (m) between two buildings, when within radiation_max_gap.
   std::optional<double> gap(EntityId a, EntityId b) const;
   /// The parameters in use.

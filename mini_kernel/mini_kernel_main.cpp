@@ -29,6 +29,7 @@ struct CliOptions {
   std::optional<std::int64_t> seed;
   std::string log_level = "info";
   std::string buildings;
+  std::string fire_model, rays;
 };
 
 void add_options(CLI::App& app, CliOptions& o) {
@@ -60,6 +61,13 @@ void add_options(CLI::App& app, CliOptions& o) {
   app.add_option("--buildings", o.buildings,
                  "CSV of building,floors[,code]: the floors and materials the real kernel's GIS drew (its "
                  "fire.log; scripts/real-buildings), instead of the GML's");
+  app.add_option("--fire-model", o.fire_model,
+                 "fire-model.kind: outline (this project's own model) or resq (resq-fire's physics)")
+      ->check(CLI::IsMember({"outline", "resq"}));
+  app.add_option(
+      "--rays", o.rays,
+      "fire-model.rays-dir: resq-fire's ray cache folder (e.g. rcrs-server's rays/); without it, or "
+      "without a file for the map, the resq model samples the rays as resq-fire does");
   app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, off");
 }
 
@@ -72,6 +80,8 @@ rcrs::kernel::KernelConfig make_config(CliOptions& o) {
   if (o.ignore_until) config.set("kernel.agents.ignoreuntil", std::to_string(*o.ignore_until), "--ignore-until");
   if (o.connect_time) config.set("kernel.startup.connect-time", std::to_string(*o.connect_time), "--connect-time");
   if (o.seed) config.set("random.seed", std::to_string(*o.seed), "--seed");
+  if (!o.fire_model.empty()) config.set("fire-model.kind", o.fire_model, "--fire-model");
+  if (!o.rays.empty()) config.set("fire-model.rays-dir", o.rays, "--rays");
   o.so.port = static_cast<std::uint16_t>(o.port);
   o.so.record_map = std::filesystem::absolute(o.map_dir);
   o.so.steps = static_cast<int>(config.get_int("kernel.timesteps", 300));

@@ -294,6 +294,7 @@ GmlMap parse_gml_map(std::string_view xml, const std::string& source_name, const
         entity.set(prop::kBrokenness, 0);
       }
       map.buildings.push_back(f.id);
+      map.buildings_in_file_order.push_back(f.id);
     } else {
       map.roads.push_back(f.id);
     }

@@ -34,6 +34,8 @@ struct GmlMap {
   std::string source;               ///< The file path (or source name) it was read from.
   EntityTable entities;             ///< Roads (4354) and buildings (4356), as KAConnectOK holds them.
   std::vector<EntityId> buildings;  ///< Building ids, ascending.
+  std::vector<EntityId>
+      buildings_in_file_order;      ///< Building ids as the file lists them (the real GIS's draws follow it).
   std::vector<EntityId> roads;      ///< Road ids, ascending.
   double origin_x_m = 0;            ///< Minimum node X in metres (the kernel's origin).
   double origin_y_m = 0;            ///< Minimum node Y in metres.

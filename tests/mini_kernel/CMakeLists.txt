@@ -4,6 +4,8 @@ rcrs_add_test(kernel_unit_tests
     kernel_config_test.cpp
     kernel_engine_test.cpp
     kernel_fire_model_test.cpp
+    kernel_resq_fire_test.cpp
+    kernel_gis_test.cpp
     kernel_comms_test.cpp
   LINKS rcrs::mini_kernel)
 if(RCRS_BUILD_BENCHMARKS)

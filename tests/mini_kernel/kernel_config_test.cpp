@@ -78,7 +78,7 @@ TEST(KernelConfig, ShippedConfigFilesStateTheDefaults) {
   // kernel.cfg restates the built-in defaults.
   const KernelConfig defaults;
   for (const auto& [k, v] : from_files.values()) {
-    if (k.rfind("fire-model.", 0) == 0) continue;
+    if (k.rfind("fire-model.", 0) == 0 || k.rfind("resq-fire.", 0) == 0) continue;  // kernel_resq_fire_test
     EXPECT_EQ(defaults.get(k, "<absent>"), v) << k;
   }
 }
