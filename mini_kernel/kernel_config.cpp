@@ -28,6 +28,13 @@ comms.channels.2.type: radio
 comms.channels.2.bandwidth: 1024
 comms.channels.3.type: radio
 comms.channels.3.bandwidth: 1024
+comms.channels.0.noise.input.dropout.p: 0.1
+comms.channels.1.noise.input.failure.p: 0.1
+comms.channels.1.noise.output.dropout.p: 0.05
+comms.channels.2.noise.input.failure.p: 0.1
+comms.channels.2.noise.output.dropout.p: 0.05
+comms.channels.3.noise.input.failure.p: 0.1
+comms.channels.3.noise.output.dropout.p: 0.05
 clear.repair.rate: 15
 clear.repair.distance: 10000
 clear.repair.rad: 2000

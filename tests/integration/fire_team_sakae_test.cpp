@@ -87,8 +87,11 @@ void measure(const std::string& mode) {
   EXPECT_LE(mb, 300.0);
   // The think time is quoted, not asserted (a wall time on a shared machine): what must hold is that every
   // command arrived in its cycle, i.e. the kernel rejected none (a late one is rejected for its time).
-  for (const auto& [reason, n] : summary["rejected"].items())
-    ADD_FAILURE() << "rejected " << n << ": " << reason;
+  // The radio's noise (comms-05-medium's, the kernel's default) is counted beside them but rejects nothing.
+  for (const auto& [reason, n] : summary["rejected"].items()) {
+    if (reason != "noise-failure" && reason != "noise-dropout")
+      ADD_FAILURE() << "rejected " << n << ": " << reason;
+  }
 }
 
 TEST(FireTeamSakae, CentreModeThinkTimeAndMemory) {
