@@ -10,6 +10,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "mini_kernel/kernel_collapse.h"
 #include "mini_kernel/kernel_gis.h"
 #include "rcrs_map/scenario.h"
 #include "rcrs_protocol/logging.h"
@@ -605,6 +606,12 @@ StepReport KernelEngine::end_step(const std::vector<KernelCommand>& commands) {
   }
   if (time_ == 1) {
     for (EntityId f : fires_) fire_->ignite(f);
+    // The earthquake of the collapse and misc simulators: brokenness, and the humans it buries.
+    const EarthquakeResult quake = apply_earthquake(world_, config_);
+    if (!quake.buried.empty()) {
+      log_->info("t=1 earthquake: {} buildings broken, {} humans buried", quake.broken_buildings,
+                 quake.buried.size());
+    }
   }
   fire_->step();
   sync_buildings();

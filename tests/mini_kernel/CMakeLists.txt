@@ -6,6 +6,7 @@ rcrs_add_test(kernel_unit_tests
     kernel_fire_model_test.cpp
     kernel_resq_fire_test.cpp
     kernel_gis_test.cpp
+    kernel_collapse_test.cpp
     kernel_comms_test.cpp
   LINKS rcrs::mini_kernel)
 if(RCRS_BUILD_BENCHMARKS)
