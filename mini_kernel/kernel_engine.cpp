@@ -79,11 +79,13 @@ KernelScenario load_kernel_scenario(const std::filesystem::path& dir, const Kern
   map::LoadedMap loaded = map::load_map_directory(dir, gml, so);
   KernelScenario ks;
   ks.world = std::move(loaded.map.entities);
-  for (EntityId id : loaded.placement.fire_brigades)
-    ks.agents.push_back({id, u::entity::kFireBrigade, false});
+  // The GIS's draws: floors and materials, then the scenario humans' ids, from one generator.
+  ScenarioHumans humans{loaded.placement.fire_brigades, loaded.placement.police_forces,
+                        loaded.placement.ambulance_teams, loaded.placement.civilians};
+  apply_gis(ks.world, config, loaded.map.buildings_in_file_order, humans);
+  for (EntityId id : humans.fire_brigades) ks.agents.push_back({id, u::entity::kFireBrigade, false});
   for (EntityId id : loaded.scenario.fire_stations) ks.agents.push_back({id, u::entity::kFireStation, false});
   ks.fires = loaded.scenario.fires;
-  apply_gis_placement(ks.world, config, loaded.map.buildings_in_file_order);
   return ks;
 }
 
@@ -152,6 +154,9 @@ EngineOptions EngineOptions::from_config(const KernelConfig& c) {
   o.refill_rate = static_cast<int>(c.get_int("fire.tank.refill_rate", o.refill_rate));
   o.hydrant_rate = static_cast<int>(c.get_int("fire.tank.refill_hydrant_rate", o.hydrant_rate));
   o.los_range = c.get_double("perception.los.max-distance", o.los_range);
+  o.los_rays = static_cast<int>(c.get_int("perception.los.ray-count", o.los_rays));
+  if (o.los_rays < 1 || o.los_rays > 100000)
+    throw std::runtime_error("perception.los.ray-count must be 1..100000");
   o.precision_hp = static_cast<int>(c.get_int("perception.los.precision.hp", o.precision_hp));
   o.precision_damage = static_cast<int>(c.get_int("perception.los.precision.damage", o.precision_damage));
   o.move_per_step = c.get_double("kernel-move.distance-per-step", o.move_per_step);
@@ -309,15 +314,10 @@ EntityChange KernelEngine::building_change(const Entity& b, EntityId my_area) co
 }
 
 void KernelEngine::sense_areas(EntityId agent, double x, double y, EntityId my_area, KASense& s) const {
-  // Areas: outline within range and the nearest outline point not hidden behind another building's wall.
-  for (EntityId aid : geometry_.areas_within(x, y, options_.los_range)) {
+  // Areas: what the real kernel's LineOfSightPerception's rays reach.
+  for (EntityId aid : geometry_.visible_areas(x, y, options_.los_range, options_.los_rays)) {
     const Entity* a = world_.find(aid);
     if (!a) continue;
-    if (aid != my_area && aid != agent) {
-      double px = 0, py = 0;
-      KernelGeometry::outline_distance(*geometry_.area(aid), x, y, &px, &py);
-      if (geometry_.wall_between(x, y, px, py, aid, my_area)) continue;
-    }
     if (aid == agent) continue;  // a centre's own building: sent as self below
     if (u::is_building_type(a->urn())) {
       s.updates.changes.push_back(building_change(*a, my_area));
@@ -339,9 +339,9 @@ void KernelEngine::sense_humans(EntityId agent, double x, double y, EntityId my_
     if (hid == agent) continue;
     const Entity& h = *world_.find(hid);
     const double hx = h.x().value_or(0), hy = h.y().value_or(0);
-    if (std::hypot(hx - x, hy - y) > options_.los_range) continue;
-    const EntityId harea = h.position().value_or(0);
-    if (harea != my_area && geometry_.wall_between(x, y, hx, hy, harea, my_area)) continue;
+    // The kernel's nearby set is a square of ±range; the ray to the human must not cross a wall.
+    if (std::abs(hx - x) > options_.los_range || std::abs(hy - y) > options_.los_range) continue;
+    if (geometry_.sight_blocked(x, y, hx, hy)) continue;
     EntityChange c{hid, h.urn(), {}};
     Entity tmp(hid, h.urn());
     copy_props(h, tmp,

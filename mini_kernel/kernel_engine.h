@@ -67,6 +67,7 @@ struct EngineOptions {
   int refill_rate = 1500;        ///< fire.tank.refill_rate.
   int hydrant_rate = 400;        ///< fire.tank.refill_hydrant_rate.
   double los_range = 30000;      ///< perception.los.max-distance, mm.
+  int los_rays = 72;             ///< perception.los.ray-count.
   int precision_hp = 1000;       ///< perception.los.precision.hp.
   int precision_damage = 50;     ///< perception.los.precision.damage.
   double move_per_step = 40000;  ///< kernel-move.distance-per-step, mm (calibration: ~40 m/step).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "rcrs_protocol/urn.h"
 
@@ -148,6 +149,96 @@ std::vector<EntityId> KernelGeometry::areas_within(double x, double y, double r)
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+namespace {
+
+/// rescuecore2's Line2D.getIntersection: the parameter along (ox, oy) + t (dx, dy) where it meets the other
+/// line (both infinite), NaN when they are parallel.
+double line_intersection(double ox, double oy, double dx, double dy, double px, double py, double qx,
+                         double qy) {
+  const double d = (dx * qy) - (dy * qx);
+  const double t = ((px - ox) * qy) - ((py - oy) * qx);
+  if (d > -1e-13 && d < 1e-13) return std::numeric_limits<double>::quiet_NaN();
+  return t / d;
+}
+
+}  // namespace
+
+std::vector<EntityId> KernelGeometry::visible_areas(double x, double y, double range, int rays) const {
+  // The kernel's nearby set: areas whose box meets the square of ±range, in its HashSet's bucket order.
+  std::vector<std::size_t> nearby;
+  std::vector<char> seen(areas_.size(), 0);
+  for (std::size_t c : cells_for(x - range, y - range, x + range, y + range)) {
+    for (std::size_t i : area_cells_[c]) {
+      if (seen[i]) continue;
+      seen[i] = 1;
+      const auto& a = areas_[i];
+      if (a.min_x > x + range || a.max_x < x - range || a.min_y > y + range || a.max_y < y - range) continue;
+      nearby.push_back(i);
+    }
+  }
+  std::uint32_t cap = 16;
+  while (static_cast<double>(nearby.size()) > 0.75 * cap) cap *= 2;
+  auto bucket = [&](std::size_t i) {
+    const auto h = static_cast<std::uint32_t>(areas_[i].id);
+    return (h ^ (h >> 16)) & (cap - 1);
+  };
+  std::sort(nearby.begin(), nearby.end(), [&](std::size_t a, std::size_t b) {
+    return bucket(a) != bucket(b) ? bucket(a) < bucket(b) : areas_[a].id < areas_[b].id;
+  });
+  struct Line {
+    double px, py, qx, qy;  // origin and direction
+    std::size_t area;
+    bool blocking;
+  };
+  std::vector<Line> lines;
+  for (std::size_t i : nearby) {
+    const bool building = urn::is_building_type(areas_[i].urn);
+    for (const Edge& e : areas_[i].edges) {
+      lines.push_back({double(e.start_x), double(e.start_y), double(e.end_x) - e.start_x,
+                       double(e.end_y) - e.start_y, i, building && !e.passable()});
+    }
+  }
+  std::vector<char> visible(areas_.size(), 0);
+  std::vector<std::pair<double, std::size_t>> hits;
+  const double step = std::numbers::pi * 2 / rays;
+  for (int r = 0; r < rays; ++r) {
+    const double angle = r * step;
+    const double dx = std::sin(angle) * range, dy = std::cos(angle) * range;
+    hits.clear();
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const Line& l = lines[k];
+      const double d1 = line_intersection(x, y, dx, dy, l.px, l.py, l.qx, l.qy);
+      const double d2 = line_intersection(l.px, l.py, l.qx, l.qy, x, y, dx, dy);
+      if (d2 >= 0 && d2 <= 1 && d1 > 0 && d1 <= 1) hits.push_back({d1, k});
+    }
+    std::stable_sort(hits.begin(), hits.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [d, k] : hits) {
+      visible[lines[k].area] = 1;
+      if (lines[k].blocking) break;
+    }
+  }
+  std::vector<EntityId> out;
+  for (std::size_t i = 0; i < areas_.size(); ++i) {
+    if (visible[i]) out.push_back(areas_[i].id);
+  }
+  return out;
+}
+
+bool KernelGeometry::sight_blocked(double x0, double y0, double x1, double y1) const {
+  const double dx = x1 - x0, dy = y1 - y0;
+  for (std::size_t c : cells_for(std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1))) {
+    for (std::size_t i : wall_cells_[c]) {
+      const Wall& w = walls_[i];
+      const double qx = w.x1 - w.x0, qy = w.y1 - w.y0;
+      const double d1 = line_intersection(x0, y0, dx, dy, w.x0, w.y0, qx, qy);
+      const double d2 = line_intersection(w.x0, w.y0, qx, qy, x0, y0, dx, dy);
+      if (d2 >= 0 && d2 <= 1 && d1 > 0 && d1 <= 1) return true;
+    }
+  }
+  return false;
 }
 
 bool KernelGeometry::wall_between(double x0, double y0, double x1, double y1, EntityId ignore_a,

@@ -44,6 +44,14 @@ class KernelGeometry {
   /// Smallest distance from (x, y) to the area's outline (0 inside is not detected: outline distance only).
   static double outline_distance(const AreaGeometry& a, double x, double y, double* px = nullptr,
                                  double* py = nullptr);
+  /// What the real kernel's LineOfSightPerception sees from (x, y): `rays` rays of length `range` at angles
+  /// 2πi/rays (direction (sin, cos)); each ray takes every area whose edge it crosses, nearest first, up to and
+  /// including the first building wall (a building edge with no neighbour). Edges crossed at the same
+  /// distance are taken in the order of the kernel's nearby set. Ids ascending.
+  std::vector<EntityId> visible_areas(double x, double y, double range, int rays) const;
+  /// True when the segment from (x0, y0) to (x1, y1) crosses a building wall at a point after its start (the
+  /// real kernel's test for seeing a human: the ray's visible length is below 1).
+  bool sight_blocked(double x0, double y0, double x1, double y1) const;
   /// True when the segment crosses a building wall (a building edge with no neighbour), ignoring the walls of
   /// `ignore_a` and `ignore_b`.
   bool wall_between(double x0, double y0, double x1, double y1, EntityId ignore_a, EntityId ignore_b) const;

@@ -1,6 +1,7 @@
 #include "mini_kernel/kernel_gis.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
@@ -120,8 +121,18 @@ std::int32_t JavaMersenneTwister::next_int(std::int32_t n) {
   return val;
 }
 
-int apply_gis_placement(EntityTable& world, const KernelConfig& config,
-                        const std::vector<EntityId>& file_order) {
+namespace {
+
+JavaMersenneTwister config_random(const KernelConfig& config) {
+  try {
+    return JavaMersenneTwister(JavaMersenneTwister::seed_from_config(config.get("random.seed", "1023")));
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
+}
+
+int place(EntityTable& world, const KernelConfig& config, const std::vector<EntityId>& file_order,
+          JavaMersenneTwister& rng) {
   const bool floors_random = config.get_bool("gis.map.floor-placement.random", false);
   const bool codes_random = config.get_bool("gis.map.building-code-placement.random", false);
   if (!floors_random && !codes_random) return 0;
@@ -143,13 +154,6 @@ int apply_gis_placement(EntityTable& world, const KernelConfig& config,
   std::vector<int> floor_cum, code_cum;
   if (floors_random) floor_cum = cumulative("gis.map.floor-placement.random.floor-rate.", 1, max_floor);
   if (codes_random) code_cum = cumulative("gis.map.building-code-placement.random.code-rate.", 0, max_code);
-  std::array<std::uint8_t, 16> seed;
-  try {
-    seed = JavaMersenneTwister::seed_from_config(config.get("random.seed", "1023"));
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(e.what());
-  }
-  JavaMersenneTwister rng(seed);
   // The GIS walks a HashSet of the GML's buildings (hash = id) built from its id-keyed HashMap, which
   // it filled in file order: bucket of the set, then bucket of the map, then file order.
   std::vector<EntityId> ids;
@@ -208,6 +212,39 @@ int apply_gis_placement(EntityTable& world, const KernelConfig& config,
     if (const auto ground = e->ground_area()) e->set(u::prop::kBuildingAreaTotal, *ground * floors);
   }
   return static_cast<int>(ids.size());
+}
+
+}  // namespace
+
+int apply_gis_placement(EntityTable& world, const KernelConfig& config,
+                        const std::vector<EntityId>& file_order) {
+  JavaMersenneTwister rng = config_random(config);
+  return place(world, config, file_order, rng);
+}
+
+int apply_gis(EntityTable& world, const KernelConfig& config, const std::vector<EntityId>& file_order,
+              ScenarioHumans& humans) {
+  JavaMersenneTwister rng = config_random(config);
+  const int placed = place(world, config, file_order, rng);
+  if (!config.get_bool("senario.human.random-id", true)) return placed;
+  for (std::vector<EntityId>* list :
+       {&humans.fire_brigades, &humans.police_forces, &humans.ambulance_teams, &humans.civilians}) {
+    for (EntityId& id : *list) {
+      const Entity* old = world.find(id);
+      if (old == nullptr)
+        throw std::runtime_error("scenario human " + std::to_string(id) + " is not in the world");
+      EntityId fresh;
+      do {
+        fresh = rng.next_int(std::numeric_limits<std::int32_t>::max());
+      } while (world.find(fresh) != nullptr);
+      Entity moved(fresh, old->urn());
+      for (const Property& p : old->properties()) moved.set(p.urn, p.value);
+      world.erase(id);
+      world.insert(std::move(moved));
+      id = fresh;
+    }
+  }
+  return placed;
 }
 
 }  // namespace rcrs::kernel

@@ -47,4 +47,16 @@ class JavaMersenneTwister {
 int apply_gis_placement(EntityTable& world, const KernelConfig& config,
                         const std::vector<EntityId>& file_order);
 
+/// The humans a scenario created, by kind, each list in scenario order (the order the GIS creates them).
+struct ScenarioHumans {
+  std::vector<EntityId> fire_brigades, police_forces, ambulance_teams, civilians;
+};
+
+/// The GIS's draws of a game: its random floors and building codes (apply_gis_placement), then, from the same
+/// generator, each scenario human's id (`senario.human.random-id`, default true as in rcrs-server:
+/// nextInt(2^31 - 1), drawn again while taken), fire brigades first, then police, ambulances and civilians.
+/// Renumbers the humans of `world` and the lists of `humans` in place. Returns the number of buildings drawn.
+int apply_gis(EntityTable& world, const KernelConfig& config, const std::vector<EntityId>& file_order,
+              ScenarioHumans& humans);
+
 }  // namespace rcrs::kernel

@@ -276,6 +276,28 @@ TEST(KernelGeometry, WalkStopsPartWayAndCrossesAtEdgeMidpoints) {
   EXPECT_EQ(g.areas_within(5000, 5000, 6000), (std::vector<EntityId>{1, 2, 101}));
 }
 
+TEST(KernelGeometry, SeesWhatTheRealKernelsRaysReach) {
+  const KernelScenario s = test::row_world();
+  const KernelGeometry g(s.world);
+  // From inside building 101: its walls stop the rays east and north; through its open south side the
+  // rays reach road 1 and beyond. The refuge 103, 15 m away, is behind 101's east wall; road 6 is too far.
+  const std::vector<EntityId> inside = g.visible_areas(5000, 15000, 30000, 72);
+  auto has = [](const std::vector<EntityId>& v, EntityId id) {
+    return std::find(v.begin(), v.end(), id) != v.end();
+  };
+  EXPECT_TRUE(has(inside, 101));
+  EXPECT_TRUE(has(inside, 1));
+  EXPECT_FALSE(has(inside, 103));
+  EXPECT_FALSE(has(inside, 6));
+  // From road 1 the rays run along the open row and into the buildings through their open sides.
+  const std::vector<EntityId> road = g.visible_areas(5000, 5000, 30000, 72);
+  for (EntityId id : {1, 2, 3, 101, 102}) EXPECT_TRUE(has(road, id)) << id;
+  EXPECT_FALSE(has(road, 6));
+  // Seeing a human: a wall after the start blocks, an open side does not.
+  EXPECT_FALSE(g.sight_blocked(5000, 5000, 5000, 15000));
+  EXPECT_TRUE(g.sight_blocked(5000, 5000, 25000, 15000));  // 102's east wall
+}
+
 }  // namespace
 }  // namespace rcrs::kernel
 

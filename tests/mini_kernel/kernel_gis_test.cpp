@@ -88,6 +88,23 @@ TEST(GisPlacement, DrawsTheTestMapsBuildingsAsTheRealKernelDid) {
   EXPECT_GT(changed_from_gml, 10) << "without the keys the GML's one floor stays";
 }
 
+TEST(GisPlacement, DrawsTheHumanIdsTheRealKernelGave) {
+  const auto map = kShared / "rcrs-maps/test/map";
+  if (!std::filesystem::exists(map / "map.gml")) GTEST_SKIP() << "needs ../shared (rcrs-maps/test)";
+  // After the 74 draws of the 37 buildings' floors and codes, the next draw of the kernel's generator names
+  // the scenario's first fire brigade: 210552869 in every test-map game of the real kernel at the default seed
+  // (its decision logs, 2026-12-24).
+  const KernelScenario s = load_kernel_scenario(map, KernelConfig{});
+  ASSERT_FALSE(s.agents.empty());
+  EXPECT_EQ(s.agents.front().id, 210552869);
+  EXPECT_EQ(s.world.find(210552869)->urn(), u::entity::kFireBrigade);
+  EXPECT_EQ(s.world.find(210552869)->position(), 256);
+  KernelConfig consecutive;
+  consecutive.set("senario.human.random-id", "false");
+  const KernelScenario c = load_kernel_scenario(map, consecutive);
+  EXPECT_LT(c.agents.front().id, 10000) << "the largest area id + 1";
+}
+
 TEST(GisPlacement, OffWhenConfiguredSoAndMissingRatesAreNamed) {
   EntityTable t;
   Entity b(5, u::entity::kBuilding);
