@@ -31,4 +31,7 @@ endforeach()
 # The arena's port claims, which need no server (every build runs it).
 add_test(NAME arena_port_claims COMMAND ${RCRS_PYTHON3} ${_rk} ports --port 31800)
 set_tests_properties(arena_port_claims PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 60)
+# The arena's mini-against-real table (no server needed).
+add_test(NAME arena_mini_against_real COMMAND ${RCRS_PYTHON3} ${_rk} mini-real)
+set_tests_properties(arena_mini_against_real PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 60)
 add_custom_target(real_kernel_deps DEPENDS rcrs-fire-agent rcrs-mapgen)

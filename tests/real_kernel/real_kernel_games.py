@@ -334,6 +334,35 @@ def cmd_ports(arena, a) -> int:
     return 1 if failures else 0
 
 
+def cmd_mini_real(arena, a) -> int:
+    """The arena's mini-against-real table: per scenario the signed difference, per team the mean absolute one;
+    a scenario played on one kernel only, or a game without a score, is left out."""
+    games = []
+    for sc, kernel, team, score in [("s1", "real", "ours", 0.50), ("s1", "mini", "ours", 0.60),
+                                    ("s2", "real", "ours", 0.90), ("s2", "mini", "ours", 0.80),
+                                    ("s3", "real", "ours", 0.30),  # no mini game
+                                    ("s1", "real", "dummy", 0.20), ("s1", "mini", "dummy", 0.20),
+                                    ("s2", "real", "dummy", 0.40), ("s2", "mini", "dummy", None)]:
+        g = arena.Game(sc, "fire", team, kernel)
+        g.score = score
+        games.append(g)
+    text = "\n".join(arena.mini_against_real(games, ["s1", "s2", "s3"]))
+    print(text)
+    failures = []
+    for want in ["| s1 | fire | ours | 0.500 | 0.600 | +0.100 |", "| s2 | fire | ours | 0.900 | 0.800 | -0.100 |",
+                 "ours (fire): mean absolute difference **0.100** over 2 scenarios",
+                 "dummy (fire): mean absolute difference **0.000** over 1 scenarios"]:
+        if want not in text:
+            failures.append(f"missing: {want}")
+    if "| s3 |" in text:
+        failures.append("a scenario without a mini game is listed")
+    if arena.mini_against_real([g for g in games if g.kernel == "real"], ["s1"]):
+        failures.append("a table without mini games")
+    for f in failures:
+        print("FAIL:", f, flush=True)
+    return 1 if failures else 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -352,10 +381,13 @@ def main() -> int:
     k.add_argument("--port", type=int, default=31500)
     pt = sub.add_parser("ports")
     pt.add_argument("--port", type=int, default=31800)
+    sub.add_parser("mini-real")
     a = ap.parse_args()
     arena = load_arena()
     if a.cmd == "ports":
         return cmd_ports(arena, a)
+    if a.cmd == "mini-real":
+        return cmd_mini_real(arena, a)
     require_server(arena)
     return {"game": cmd_game, "split": cmd_split, "kill": cmd_kill}[a.cmd](arena, a)
 
