@@ -15,7 +15,9 @@ double noise_p(const KernelConfig& c, const std::string& prefix) {
 
 }  // namespace
 
-CommsModel::CommsModel(const KernelConfig& config, std::uint64_t seed) : rng_(seed) {
+CommsModel::CommsModel(const KernelConfig& config, std::uint64_t seed,
+                       std::optional<JavaMersenneTwister> kernel_random)
+    : rng_(seed), twister_(std::move(kernel_random)) {
   const std::int64_t count = config.get_int("comms.channels.count", 0);
   if (count < 0 || count > 1000) throw std::runtime_error("config key comms.channels.count: out of range");
   max_platoon_ = config.get_int("comms.channels.max.platoon", 1);
@@ -38,6 +40,8 @@ CommsModel::CommsModel(const KernelConfig& config, std::uint64_t seed) : rng_(se
     ch.noise.output_dropout = noise_p(config, p + "noise.output.dropout");
     channels_.push_back(ch);
   }
+  members_.assign(channels_.size(), {});
+  most_members_.assign(channels_.size(), 0);
 }
 
 std::vector<std::int32_t> CommsModel::subscriptions(EntityId id) const {
@@ -87,12 +91,14 @@ std::map<EntityId, std::vector<AKSpeak>> CommsModel::process(const std::vector<A
         continue;
       }
     } else {
+      // As rcrs-server's RadioChannel: every message spoken counts against the bandwidth, the ones it discards
+      // and the ones input noise destroys too, so once a channel is over its bandwidth it carries nothing more.
       const auto bytes = static_cast<std::int64_t>(sp->message.size());
-      if (used[sp->channel] + bytes > ch.bandwidth) {
+      used[sp->channel] += bytes;
+      if (used[sp->channel] > ch.bandwidth) {
         counters.add(reason::kRadioBandwidth, from);
         continue;
       }
-      used[sp->channel] += bytes;  // counted even when input noise destroys the message
     }
     transmit(*sp, ch, sender, receivers, counters, heard);
   }
@@ -100,8 +106,10 @@ std::map<EntityId, std::vector<AKSpeak>> CommsModel::process(const std::vector<A
 }
 
 bool CommsModel::draw(double p) {
+  if (p <= 0) return false;
+  if (twister_) return twister_->next_double() < p;
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  return p > 0 && u(rng_) < p;
+  return u(rng_) < p;
 }
 
 void CommsModel::transmit(const AKSpeak& sp, const Channel& ch, const CommsParticipant* sender,
@@ -135,9 +143,18 @@ void CommsModel::transmit(const AKSpeak& sp, const Channel& ch, const CommsParti
       if (std::hypot(r.x - sender->x, r.y - sender->y) <= static_cast<double>(ch.range)) deliver(r.id);
     }
   } else {
-    for (const auto& [id, list] : subs_) {
-      if (std::find(list.begin(), list.end(), sp.channel) != list.end()) deliver(id);
-    }
+    // The channel's subscriber set in the real kernel's HashSet order: bucket, then insertion order.
+    const std::vector<EntityId>& members = members_[sp.channel];
+    std::uint32_t cap = 16;
+    while (static_cast<double>(most_members_[sp.channel]) > 0.75 * cap) cap *= 2;
+    std::vector<EntityId> order = members;
+    auto bucket = [cap](EntityId id) {
+      const auto h = static_cast<std::uint32_t>(id);
+      return (h ^ (h >> 16)) & (cap - 1);
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](EntityId a, EntityId b) { return bucket(a) < bucket(b); });
+    for (EntityId id : order) deliver(id);
   }
 }
 
@@ -157,6 +174,17 @@ void CommsModel::subscribe(const std::vector<AKSubscribe>& subscribes,
       if (c >= 0 && c < static_cast<std::int32_t>(channels_.size()) && !channels_[c].voice) keep.push_back(c);
     }
     subs_[s.agent_id] = keep;
+    // The real kernel takes the agent off every channel, then onto the requested ones.
+    for (std::size_t c = 0; c < members_.size(); ++c) {
+      auto& m = members_[c];
+      m.erase(std::remove(m.begin(), m.end(), s.agent_id), m.end());
+    }
+    for (std::int32_t c : keep) {
+      auto& m = members_[static_cast<std::size_t>(c)];
+      if (std::find(m.begin(), m.end(), s.agent_id) == m.end()) m.push_back(s.agent_id);
+      most_members_[static_cast<std::size_t>(c)] =
+          std::max(most_members_[static_cast<std::size_t>(c)], m.size());
+    }
   }
 }
 

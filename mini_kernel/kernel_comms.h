@@ -8,10 +8,11 @@
 #include <random>
 #include <vector>
 
-#include "rcrs_protocol/entity.h"
-#include "rcrs_protocol/messages.h"
 #include "mini_kernel/kernel_config.h"
 #include "mini_kernel/kernel_counters.h"
+#include "mini_kernel/kernel_gis.h"
+#include "rcrs_protocol/entity.h"
+#include "rcrs_protocol/messages.h"
 
 namespace rcrs::kernel {
 
@@ -44,8 +45,11 @@ struct CommsParticipant {
 /// Channels, subscriptions and the per-step delivery of AKSpeak.
 class CommsModel {
  public:
-  /// Reads `comms.channels.*` from the config; `seed` drives the noise.
-  CommsModel(const KernelConfig& config, std::uint64_t seed);
+  /// Reads `comms.channels.*` from the config. The noise draws from `kernel_random` when given (the real
+  /// kernel's generator, as the GIS left it: its radio noise draws from it, message by message and receiver by
+  /// receiver), otherwise from a generator seeded with `seed`.
+  CommsModel(const KernelConfig& config, std::uint64_t seed,
+             std::optional<JavaMersenneTwister> kernel_random = std::nullopt);
 
   /// Processes one step's filtered Subscribe and Speak commands (subscribes first, then speaks by ascending
   /// sender id and arrival order) and returns what each receiver hears. `who` looks up a participant by id
@@ -73,7 +77,12 @@ class CommsModel {
   std::int64_t max_platoon_ = 1;
   std::int64_t max_centre_ = 2;
   std::map<EntityId, std::vector<std::int32_t>> subs_;
+  // Per channel, its subscribers in the order of the real kernel's HashSet (insertion order within a
+  // bucket), and the most it ever held (the set's table never shrinks).
+  std::vector<std::vector<EntityId>> members_;
+  std::vector<std::size_t> most_members_;
   std::mt19937_64 rng_;
+  std::optional<JavaMersenneTwister> twister_;
 };
 
 }  // namespace rcrs::kernel

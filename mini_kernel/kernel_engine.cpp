@@ -82,7 +82,7 @@ KernelScenario load_kernel_scenario(const std::filesystem::path& dir, const Kern
   // The GIS's draws: floors and materials, then the scenario humans' ids, from one generator.
   ScenarioHumans humans{loaded.placement.fire_brigades, loaded.placement.police_forces,
                         loaded.placement.ambulance_teams, loaded.placement.civilians};
-  apply_gis(ks.world, config, loaded.map.buildings_in_file_order, humans);
+  apply_gis(ks.world, config, loaded.map.buildings_in_file_order, humans, &ks.kernel_random);
   for (EntityId id : humans.fire_brigades) ks.agents.push_back({id, u::entity::kFireBrigade, false});
   for (EntityId id : loaded.scenario.fire_stations) ks.agents.push_back({id, u::entity::kFireStation, false});
   ks.fires = loaded.scenario.fires;
@@ -174,7 +174,7 @@ KernelEngine::KernelEngine(KernelScenario scenario, const KernelConfig& config,
       log_(or_null_logger(std::move(logger))),
       geometry_(world_),
       fire_(make_fire_simulation(world_, config, options_.seed, log_)),
-      comms_(config, options_.seed * 7919 + 17) {
+      comms_(config, options_.seed * 7919 + 17, scenario.kernel_random) {
   for (const auto& [id, e] : world_.entities()) {
     if (u::is_human_type(e.urn())) humans_.push_back(id);
     static constexpr std::pair<std::int32_t, int AgentCounts::*> kCountOf[] = {

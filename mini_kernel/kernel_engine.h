@@ -18,6 +18,7 @@
 #include "mini_kernel/kernel_counters.h"
 #include "mini_kernel/kernel_fire_model.h"
 #include "mini_kernel/kernel_geometry.h"
+#include "mini_kernel/kernel_gis.h"
 #include "mini_kernel/kernel_resq_fire.h"
 #include "rcrs_protocol/entity.h"
 #include "rcrs_protocol/messages.h"
@@ -42,6 +43,9 @@ struct KernelScenario {
   EntityTable world;              ///< Ground truth (areas, humans; hidden building properties set).
   std::vector<AgentSlot> agents;  ///< Controllable entities in scenario order (brigades, then stations).
   std::vector<EntityId> fires;    ///< Buildings ignited at step 1.
+  /// The real kernel's random generator after the GIS's draws (the radio's noise draws from it); empty for a
+  /// scenario not loaded from a map folder, whose noise then draws from the engine's own seeded generator.
+  std::optional<JavaMersenneTwister> kernel_random;
 };
 
 /// Loads `dir/map.gml` + `dir/scenario.xml` (via the agent map importer) into a KernelScenario: brigades get

@@ -216,6 +216,12 @@ int place(EntityTable& world, const KernelConfig& config, const std::vector<Enti
 
 }  // namespace
 
+double JavaMersenneTwister::next_double() {
+  const auto hi = static_cast<std::int64_t>(next(26));
+  const auto lo = static_cast<std::int64_t>(next(27));
+  return static_cast<double>((hi << 27) + lo) * 0x1.0p-53;
+}
+
 int apply_gis_placement(EntityTable& world, const KernelConfig& config,
                         const std::vector<EntityId>& file_order) {
   JavaMersenneTwister rng = config_random(config);
@@ -223,10 +229,13 @@ int apply_gis_placement(EntityTable& world, const KernelConfig& config,
 }
 
 int apply_gis(EntityTable& world, const KernelConfig& config, const std::vector<EntityId>& file_order,
-              ScenarioHumans& humans) {
+              ScenarioHumans& humans, std::optional<JavaMersenneTwister>* kernel_random) {
   JavaMersenneTwister rng = config_random(config);
   const int placed = place(world, config, file_order, rng);
-  if (!config.get_bool("senario.human.random-id", true)) return placed;
+  if (!config.get_bool("senario.human.random-id", true)) {
+    if (kernel_random) *kernel_random = rng;
+    return placed;
+  }
   for (std::vector<EntityId>* list :
        {&humans.fire_brigades, &humans.police_forces, &humans.ambulance_teams, &humans.civilians}) {
     for (EntityId& id : *list) {
@@ -244,6 +253,7 @@ int apply_gis(EntityTable& world, const KernelConfig& config, const std::vector<
       id = fresh;
     }
   }
+  if (kernel_random) *kernel_random = rng;
   return placed;
 }
 

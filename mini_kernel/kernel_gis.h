@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ class JavaMersenneTwister {
   std::uint32_t next(int bits);
   /// Uniform in [0, n), as java.util.Random.nextInt(int); n > 0.
   std::int32_t next_int(std::int32_t n);
+  /// Uniform in [0, 1), as java.util.Random.nextDouble().
+  double next_double();
 
  private:
   std::array<std::uint32_t, 624> mt_{};
@@ -56,7 +59,9 @@ struct ScenarioHumans {
 /// generator, each scenario human's id (`senario.human.random-id`, default true as in rcrs-server:
 /// nextInt(2^31 - 1), drawn again while taken), fire brigades first, then police, ambulances and civilians.
 /// Renumbers the humans of `world` and the lists of `humans` in place. Returns the number of buildings drawn.
+/// `kernel_random`, when given, receives the generator after these draws: the real kernel's radio noise
+/// draws from it next.
 int apply_gis(EntityTable& world, const KernelConfig& config, const std::vector<EntityId>& file_order,
-              ScenarioHumans& humans);
+              ScenarioHumans& humans, std::optional<JavaMersenneTwister>* kernel_random = nullptr);
 
 }  // namespace rcrs::kernel

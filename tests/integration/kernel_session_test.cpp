@@ -177,7 +177,11 @@ TEST(KernelSession, RefillAtARefuge) {
 
 TEST(KernelSession, RadioHeardNextStepBandwidthAndVoiceRange) {
   REQUIRE_TEST_MAP();
-  FiltersGame game(5, {{"comms.channels.1.bandwidth", "10"}});
+  // Without the radio's noise (the defaults are comms-05-medium's): this test is about delivery.
+  FiltersGame game(5, {{"comms.channels.1.bandwidth", "10"},
+                       {"comms.channels.0.noise.input.dropout.use", "no"},
+                       {"comms.channels.1.noise.input.failure.use", "no"},
+                       {"comms.channels.1.noise.output.dropout.use", "no"}});
   auto& [map, run, c, id] = game;
   for (const EntityId i : id) ASSERT_NE(i, 0);
   std::vector<std::vector<KASense>> senses(4);

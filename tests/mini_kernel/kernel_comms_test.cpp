@@ -45,9 +45,11 @@ TEST(KernelComms, SubscribeLimitsAndRadioBandwidthByAscendingId) {
   EXPECT_TRUE(m.subscriptions(10).empty());
   EXPECT_EQ(m.subscriptions(20), (std::vector<std::int32_t>{1, 2}));
   EXPECT_TRUE(m.subscriptions(12).empty());
-  // Bandwidth 1024 on channel 2: 12 (600 B) and 11 (600 B) speak; 11 has the lower id and gets through.
-  auto heard = m.process({}, {speak(12, 2, 600), speak(11, 2, 600)}, people(), rc);
-  EXPECT_EQ(rc.count(reason::kRadioBandwidth), 1);
+  // Bandwidth 1024 on channel 2: 12 (600 B) and 11 (600 B) speak; 11 has the lower id and gets through. The
+  // discarded 600 bytes still count, as in rcrs-server, so 20's 10 bytes after them are discarded too.
+  auto heard = m.process({}, {speak(12, 2, 600), speak(11, 2, 600), speak(20, 2, 10)}, people(), rc);
+  EXPECT_EQ(rc.count(reason::kRadioBandwidth), 2);
+  EXPECT_EQ(rc.count(reason::kRadioBandwidth, 20), 1);
   ASSERT_EQ(heard[20].size(), 1u);
   EXPECT_EQ(heard[20][0].agent_id, 11);
   EXPECT_EQ(heard[11].size(), 1u);  // hears itself on its subscribed channel
@@ -81,6 +83,35 @@ TEST(KernelComms, NoiseIsSeededAndCounted) {
   EXPECT_LT(a.second, 140);
   const auto empty = std::count(a.first.begin(), a.first.end(), std::size_t{1});
   EXPECT_GT(empty, 20);  // dropout: delivered with 0 bytes
+}
+
+TEST(KernelComms, NoiseDrawsFromTheRealKernelsGeneratorMessageThenReceivers) {
+  // With the kernel's generator, as rcrs-server's ChannelCommunicationModel draws: per radio message one input
+  // failure draw, then, when it survives, one output dropout draw per subscriber in the subscriber set's order.
+  KernelConfig c;
+  c.set("comms.channels.1.noise.input.failure.p", "0.3");
+  c.set("comms.channels.1.noise.output.dropout.p", "0.3");
+  const JavaMersenneTwister start(JavaMersenneTwister::seed_from_config("1023"));
+  CommsModel m(c, 7, start);
+  RejectCounters rc;
+  m.process({AKSubscribe{.agent_id = 20, .time = 3, .channels = {1}},
+             AKSubscribe{.agent_id = 11, .time = 3, .channels = {1}}},
+            {}, people(), rc);
+  JavaMersenneTwister expect = start;
+  // Subscribers 20 and 11: buckets 20 & 15 = 4 and 11 & 15 = 11, so 20 draws first.
+  for (int i = 0; i < 100; ++i) {
+    auto h = m.process({}, {speak(10, 1, 4)}, people(), rc);
+    if (expect.next_double() < 0.3) {
+      EXPECT_FALSE(h.count(20) || h.count(11)) << "message " << i << " lost on input";
+      continue;
+    }
+    for (EntityId r : {20, 11}) {
+      const bool dropped = expect.next_double() < 0.3;
+      ASSERT_EQ(h.count(r), 1u) << "message " << i << " to " << r;
+      EXPECT_EQ(h[r].at(0).message.empty(), dropped) << "message " << i << " to " << r;
+    }
+  }
+  EXPECT_GT(rc.count(reason::kNoiseFailure), 10);
 }
 
 }  // namespace
