@@ -160,8 +160,15 @@ void CommsModel::transmit(const AKSpeak& sp, const Channel& ch, const CommsParti
 
 void CommsModel::subscribe(const std::vector<AKSubscribe>& subscribes,
                            const std::map<EntityId, const CommsParticipant*>& by_id, RejectCounters& counters) {
-  // 1. Subscriptions (replace; too many → the whole subscribe ignored; unknown channels skipped).
-  for (const AKSubscribe& s : subscribes) {
+  // 1. Subscriptions (replace; too many → the whole subscribe ignored; unknown channels skipped), in ascending
+  // agent id as the real kernel collects its agents' commands: the subscriber sets' order, and so the order of
+  // the noise draws, does not depend on which connection's command arrived first.
+  std::vector<const AKSubscribe*> order;
+  for (const AKSubscribe& s : subscribes) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const AKSubscribe* a, const AKSubscribe* b) { return a->agent_id < b->agent_id; });
+  for (const AKSubscribe* sp : order) {
+    const AKSubscribe& s = *sp;
     auto it = by_id.find(s.agent_id);
     const bool centre = it != by_id.end() && it->second->centre;
     const std::int64_t limit = centre ? max_centre_ : max_platoon_;

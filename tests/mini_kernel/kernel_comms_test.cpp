@@ -112,6 +112,22 @@ TEST(KernelComms, NoiseDrawsFromTheRealKernelsGeneratorMessageThenReceivers) {
     }
   }
   EXPECT_GT(rc.count(reason::kNoiseFailure), 10);
+  // The subscriptions' arrival order does not matter (the kernel takes commands by ascending agent id), so a
+  // team split over processes hears what one process hears. 11 and 27 share a bucket of the set (11 & 15).
+  auto hearing = [&](std::vector<AKSubscribe> subs) {
+    CommsModel k(c, 7, start);
+    RejectCounters r;
+    k.process(subs, {}, people(), r);
+    std::vector<std::size_t> got;
+    for (int i = 0; i < 50; ++i) {
+      auto h = k.process({}, {speak(10, 1, 4)}, people(), r);
+      for (EntityId id : {11, 27}) got.push_back(h.count(id) ? h[id].at(0).message.size() + 1 : 0);
+    }
+    return got;
+  };
+  const AKSubscribe s11{.agent_id = 11, .time = 3, .channels = {1}},
+      s27{.agent_id = 27, .time = 3, .channels = {1}};
+  EXPECT_EQ(hearing({s11, s27}), hearing({s27, s11}));
 }
 
 }  // namespace
