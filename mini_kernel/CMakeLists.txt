@@ -3,6 +3,7 @@
 # through rcrs_map and knows nothing of agent behaviour.
 rcrs_add_library(mini_kernel
   SOURCES
+    java_random.cpp
     kernel_collapse.cpp
     kernel_comms.cpp
     kernel_config.cpp

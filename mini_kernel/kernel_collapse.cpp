@@ -6,64 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "mini_kernel/java_random.h"
 #include "mini_kernel/kernel_config.h"
-#include "mini_kernel/kernel_gis.h"
-#include "mini_kernel/kernel_resq_fire.h"
 #include "rcrs_protocol/urn.h"
 
 namespace rcrs::kernel {
 namespace {
 
 namespace u = rcrs::urn;
-
-std::uint32_t spread(EntityId id) {
-  const auto h = static_cast<std::uint32_t>(id);
-  return h ^ (h >> 16);
-}
-/// The table size of a java.util.HashMap/HashSet grown from 16 by insertions.
-std::uint32_t grown_table(std::size_t n) {
-  std::uint32_t cap = 16;
-  while (static_cast<double>(n) > 0.75 * cap) cap *= 2;
-  return cap;
-}
-
-/// java.util.Random's nextDouble/nextGaussian over the Mersenne Twister's bits (uncommons' RNGs extend Random).
-class TwisterDraws {
- public:
-  explicit TwisterDraws(JavaMersenneTwister& mt) : mt_(mt) {}
-  double next_double() {
-    const auto hi = static_cast<std::int64_t>(mt_.next(26));
-    const auto lo = static_cast<std::int64_t>(mt_.next(27));
-    return static_cast<double>((hi << 27) + lo) * 0x1.0p-53;
-  }
-  double next_gaussian() {
-    if (have_) {
-      have_ = false;
-      return cached_;
-    }
-    double v1, v2, s;
-    do {
-      v1 = 2 * next_double() - 1;
-      v2 = 2 * next_double() - 1;
-      s = v1 * v1 + v2 * v2;
-    } while (s >= 1 || s == 0);
-    const double m = std::sqrt(-2 * std::log(s) / s);
-    cached_ = v2 * m;
-    have_ = true;
-    return v1 * m;
-  }
-  std::int64_t next_long() {
-    const auto hi = static_cast<std::int32_t>(mt_.next(32));
-    const auto lo = static_cast<std::int32_t>(mt_.next(32));
-    return static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(hi)) << 32) +
-           static_cast<std::int64_t>(lo);
-  }
-
- private:
-  JavaMersenneTwister& mt_;
-  double cached_ = 0;
-  bool have_ = false;
-};
 
 constexpr const char* kCodes[3] = {"wood", "steel", "concrete"};
 
@@ -102,23 +52,16 @@ EarthquakeResult apply_earthquake(EntityTable& world, const KernelConfig& config
   }
   std::sort(all.begin(), all.end());
   std::sort(buildings.begin(), buildings.end());
-  const std::uint32_t model_cap = grown_table(all.size());
-  const std::uint32_t set_cap = grown_table(buildings.size());
+  const std::uint32_t model_cap = java_grown_table(all.size());
+  const std::uint32_t set_cap = java_grown_table(buildings.size());
   // The collapse simulator's building set, filled from its entity map (bucket order, then the map's).
   std::stable_sort(buildings.begin(), buildings.end(), [&](EntityId a, EntityId b) {
-    const std::uint32_t sa = spread(a) & (set_cap - 1), sb = spread(b) & (set_cap - 1);
+    const std::uint32_t sa = java_bucket(a, set_cap), sb = java_bucket(b, set_cap);
     if (sa != sb) return sa < sb;
-    return (spread(a) & (model_cap - 1)) < (spread(b) & (model_cap - 1));
+    return java_bucket(a, model_cap) < java_bucket(b, model_cap);
   });
-  const std::array<std::uint8_t, 16> seed = [&] {
-    try {
-      return JavaMersenneTwister::seed_from_config(config.get("random.seed", "1023"));
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(e.what());
-    }
-  }();
-  JavaMersenneTwister collapse_mt(seed);
-  TwisterDraws collapse(collapse_mt);
+  // Each simulator process has its own Config and so its own generator of the same seed.
+  JavaMersenneTwister collapse = config_random(config);
   for (EntityId id : buildings) {
     Entity* b = world.find_mutable(id);
     const int code = std::clamp(b->get_int(u::prop::kBuildingCode).value_or(0), 0, 2);
@@ -138,10 +81,9 @@ EarthquakeResult apply_earthquake(EntityTable& world, const KernelConfig& config
   // its entity map; a human in a newly broken building is buried when the first draw is below the rate.
   std::vector<EntityId> by_map = all;
   std::stable_sort(by_map.begin(), by_map.end(), [&](EntityId a, EntityId b) {
-    return (spread(a) & (model_cap - 1)) < (spread(b) & (model_cap - 1));
+    return java_bucket(a, model_cap) < java_bucket(b, model_cap);
   });
-  JavaMersenneTwister misc_mt(seed);
-  TwisterDraws misc(misc_mt);
+  JavaMersenneTwister misc = config_random(config);
   static constexpr const char* kBury[4] = {"none", "partial", "half", "all"};
   static constexpr std::array<std::array<double, 4>, 3> kRate = {
       {{0, 1, 1, 1}, {0, 0.008, 0.008, 0.008}, {0, 0.008, 0.008, 0.008}}};

@@ -144,16 +144,10 @@ void CommsModel::transmit(const AKSpeak& sp, const Channel& ch, const CommsParti
     }
   } else {
     // The channel's subscriber set in the real kernel's HashSet order: bucket, then insertion order.
-    const std::vector<EntityId>& members = members_[sp.channel];
-    std::uint32_t cap = 16;
-    while (static_cast<double>(most_members_[sp.channel]) > 0.75 * cap) cap *= 2;
-    std::vector<EntityId> order = members;
-    auto bucket = [cap](EntityId id) {
-      const auto h = static_cast<std::uint32_t>(id);
-      return (h ^ (h >> 16)) & (cap - 1);
-    };
+    const std::uint32_t cap = java_grown_table(most_members_[sp.channel]);
+    std::vector<EntityId> order = members_[sp.channel];
     std::stable_sort(order.begin(), order.end(),
-                     [&](EntityId a, EntityId b) { return bucket(a) < bucket(b); });
+                     [cap](EntityId a, EntityId b) { return java_bucket(a, cap) < java_bucket(b, cap); });
     for (EntityId id : order) deliver(id);
   }
 }

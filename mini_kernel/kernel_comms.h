@@ -8,9 +8,9 @@
 #include <random>
 #include <vector>
 
+#include "mini_kernel/java_random.h"
 #include "mini_kernel/kernel_config.h"
 #include "mini_kernel/kernel_counters.h"
-#include "mini_kernel/kernel_gis.h"
 #include "rcrs_protocol/entity.h"
 #include "rcrs_protocol/messages.h"
 

@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "mini_kernel/java_random.h"
 #include "mini_kernel/kernel_comms.h"
 #include "mini_kernel/kernel_config.h"
 #include "mini_kernel/kernel_counters.h"
 #include "mini_kernel/kernel_fire_model.h"
 #include "mini_kernel/kernel_geometry.h"
-#include "mini_kernel/kernel_gis.h"
 #include "mini_kernel/kernel_resq_fire.h"
 #include "rcrs_protocol/entity.h"
 #include "rcrs_protocol/messages.h"

@@ -5,27 +5,10 @@
 #include <limits>
 #include <numbers>
 
+#include "mini_kernel/java_random.h"
 #include "rcrs_protocol/urn.h"
 
 namespace rcrs::kernel {
-namespace {
-
-double cross(double ax, double ay, double bx, double by) {
-  return ax * by - ay * bx;
-}
-
-bool segments_intersect(double p0x, double p0y, double p1x, double p1y, double q0x, double q0y, double q1x,
-                        double q1y) {
-  const double rx = p1x - p0x, ry = p1y - p0y, sx = q1x - q0x, sy = q1y - q0y;
-  const double den = cross(rx, ry, sx, sy);
-  if (std::abs(den) < 1e-12) return false;  // parallel: treat as not blocking
-  const double t = cross(q0x - p0x, q0y - p0y, sx, sy) / den;
-  const double u = cross(q0x - p0x, q0y - p0y, rx, ry) / den;
-  return t > 1e-9 && t < 1 - 1e-9 && u >= 0 && u <= 1;
-}
-
-}  // namespace
-
 KernelGeometry::KernelGeometry(const EntityTable& world, double cell_mm) : cell_(cell_mm) {
   std::vector<EntityId> ids;
   for (const auto& [id, e] : world.entities()) {
@@ -113,44 +96,6 @@ std::optional<std::pair<double, double>> KernelGeometry::crossing(EntityId from,
   return std::nullopt;
 }
 
-double KernelGeometry::outline_distance(const AreaGeometry& a, double x, double y, double* px, double* py) {
-  double best = std::numeric_limits<double>::max();
-  double bx = a.cx, by = a.cy;
-  for (const Edge& e : a.edges) {
-    const double dx = e.end_x - e.start_x, dy = e.end_y - e.start_y;
-    const double len2 = dx * dx + dy * dy;
-    double t = len2 == 0 ? 0 : ((x - e.start_x) * dx + (y - e.start_y) * dy) / len2;
-    t = std::clamp(t, 0.0, 1.0);
-    const double qx = e.start_x + t * dx, qy = e.start_y + t * dy;
-    const double d = std::hypot(x - qx, y - qy);
-    if (d < best) {
-      best = d;
-      bx = qx;
-      by = qy;
-    }
-  }
-  if (a.edges.empty()) best = std::hypot(x - a.cx, y - a.cy);
-  if (px) *px = bx;
-  if (py) *py = by;
-  return best;
-}
-
-std::vector<EntityId> KernelGeometry::areas_within(double x, double y, double r) const {
-  std::vector<EntityId> out;
-  std::vector<char> seen(areas_.size(), 0);
-  for (std::size_t c : cells_for(x - r, y - r, x + r, y + r)) {
-    for (std::size_t i : area_cells_[c]) {
-      if (seen[i]) continue;
-      seen[i] = 1;
-      const auto& a = areas_[i];
-      if (a.min_x - r > x || a.max_x + r < x || a.min_y - r > y || a.max_y + r < y) continue;
-      if (outline_distance(a, x, y) <= r) out.push_back(a.id);
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 namespace {
 
 /// rescuecore2's Line2D.getIntersection: the parameter along (ox, oy) + t (dx, dy) where it meets the other
@@ -168,39 +113,35 @@ double line_intersection(double ox, double oy, double dx, double dy, double px, 
 std::vector<EntityId> KernelGeometry::visible_areas(double x, double y, double range, int rays) const {
   // The kernel's nearby set: areas whose box meets the square of ±range, in its HashSet's bucket order.
   std::vector<std::size_t> nearby;
-  std::vector<char> seen(areas_.size(), 0);
   for (std::size_t c : cells_for(x - range, y - range, x + range, y + range)) {
     for (std::size_t i : area_cells_[c]) {
-      if (seen[i]) continue;
-      seen[i] = 1;
       const auto& a = areas_[i];
       if (a.min_x > x + range || a.max_x < x - range || a.min_y > y + range || a.max_y < y - range) continue;
       nearby.push_back(i);
     }
   }
-  std::uint32_t cap = 16;
-  while (static_cast<double>(nearby.size()) > 0.75 * cap) cap *= 2;
-  auto bucket = [&](std::size_t i) {
-    const auto h = static_cast<std::uint32_t>(areas_[i].id);
-    return (h ^ (h >> 16)) & (cap - 1);
-  };
+  std::sort(nearby.begin(), nearby.end());
+  nearby.erase(std::unique(nearby.begin(), nearby.end()), nearby.end());
+  const std::uint32_t cap = java_grown_table(nearby.size());
+  auto bucket = [&](std::size_t i) { return java_bucket(areas_[i].id, cap); };
   std::sort(nearby.begin(), nearby.end(), [&](std::size_t a, std::size_t b) {
     return bucket(a) != bucket(b) ? bucket(a) < bucket(b) : areas_[a].id < areas_[b].id;
   });
   struct Line {
     double px, py, qx, qy;  // origin and direction
-    std::size_t area;
+    std::size_t near;       // index into nearby
     bool blocking;
   };
   std::vector<Line> lines;
-  for (std::size_t i : nearby) {
-    const bool building = urn::is_building_type(areas_[i].urn);
-    for (const Edge& e : areas_[i].edges) {
+  for (std::size_t n = 0; n < nearby.size(); ++n) {
+    const AreaGeometry& a = areas_[nearby[n]];
+    const bool building = urn::is_building_type(a.urn);
+    for (const Edge& e : a.edges) {
       lines.push_back({double(e.start_x), double(e.start_y), double(e.end_x) - e.start_x,
-                       double(e.end_y) - e.start_y, i, building && !e.passable()});
+                       double(e.end_y) - e.start_y, n, building && !e.passable()});
     }
   }
-  std::vector<char> visible(areas_.size(), 0);
+  std::vector<char> visible(nearby.size(), 0);
   std::vector<std::pair<double, std::size_t>> hits;
   const double step = std::numbers::pi * 2 / rays;
   for (int r = 0; r < rays; ++r) {
@@ -216,14 +157,15 @@ std::vector<EntityId> KernelGeometry::visible_areas(double x, double y, double r
     std::stable_sort(hits.begin(), hits.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [d, k] : hits) {
-      visible[lines[k].area] = 1;
+      visible[lines[k].near] = 1;
       if (lines[k].blocking) break;
     }
   }
   std::vector<EntityId> out;
-  for (std::size_t i = 0; i < areas_.size(); ++i) {
-    if (visible[i]) out.push_back(areas_[i].id);
+  for (std::size_t n = 0; n < nearby.size(); ++n) {
+    if (visible[n]) out.push_back(areas_[nearby[n]].id);
   }
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -236,18 +178,6 @@ bool KernelGeometry::sight_blocked(double x0, double y0, double x1, double y1) c
       const double d1 = line_intersection(x0, y0, dx, dy, w.x0, w.y0, qx, qy);
       const double d2 = line_intersection(w.x0, w.y0, qx, qy, x0, y0, dx, dy);
       if (d2 >= 0 && d2 <= 1 && d1 > 0 && d1 <= 1) return true;
-    }
-  }
-  return false;
-}
-
-bool KernelGeometry::wall_between(double x0, double y0, double x1, double y1, EntityId ignore_a,
-                                  EntityId ignore_b) const {
-  for (std::size_t c : cells_for(std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1))) {
-    for (std::size_t i : wall_cells_[c]) {
-      const Wall& w = walls_[i];
-      if (w.owner == ignore_a || w.owner == ignore_b) continue;
-      if (segments_intersect(x0, y0, x1, y1, w.x0, w.y0, w.x1, w.y1)) return true;
     }
   }
   return false;

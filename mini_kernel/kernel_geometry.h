@@ -39,11 +39,6 @@ class KernelGeometry {
   const AreaGeometry* area(EntityId id) const;
   /// The midpoint of a passable edge of `from` whose neighbour is `to`; nullopt when they share none.
   std::optional<std::pair<double, double>> crossing(EntityId from, EntityId to) const;
-  /// Ids of areas whose outline comes within `r` of (x, y), ascending.
-  std::vector<EntityId> areas_within(double x, double y, double r) const;
-  /// Smallest distance from (x, y) to the area's outline (0 inside is not detected: outline distance only).
-  static double outline_distance(const AreaGeometry& a, double x, double y, double* px = nullptr,
-                                 double* py = nullptr);
   /// What the real kernel's LineOfSightPerception sees from (x, y): `rays` rays of length `range` at angles
   /// 2πi/rays (direction (sin, cos)); each ray takes every area whose edge it crosses, nearest first, up to and
   /// including the first building wall (a building edge with no neighbour). Edges crossed at the same
@@ -52,9 +47,6 @@ class KernelGeometry {
   /// True when the segment from (x0, y0) to (x1, y1) crosses a building wall at a point after its start (the
   /// real kernel's test for seeing a human: the ray's visible length is below 1).
   bool sight_blocked(double x0, double y0, double x1, double y1) const;
-  /// True when the segment crosses a building wall (a building edge with no neighbour), ignoring the walls of
-  /// `ignore_a` and `ignore_b`.
-  bool wall_between(double x0, double y0, double x1, double y1, EntityId ignore_a, EntityId ignore_b) const;
 
   /// Validates a path as §5.7 (leading entries equal to the current area skipped; each next entry shares a
   /// passable edge with the previous; a destination with an empty path is rejected) and walks it for at most

@@ -6,39 +6,16 @@
 /// after another in its building set's order. The mini kernel makes the same draws, so its buildings are the
 /// real kernel's without a real game to read them from.
 
-#include <array>
 #include <cstdint>
 #include <optional>
-#include <string>
 #include <vector>
 
+#include "mini_kernel/java_random.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::kernel {
 
 class KernelConfig;
-
-/// uncommons-maths' MersenneTwisterRNG: MT19937 seeded by init_by_array over 16 seed bytes read as four
-/// big-endian ints, with java.util.Random's nextInt(n) on top.
-class JavaMersenneTwister {
- public:
-  /// Seeds from up to 16 bytes (missing bytes are 0), as rescuecore2's Config hands the seed over.
-  explicit JavaMersenneTwister(const std::array<std::uint8_t, 16>& seed);
-  /// The seed rescuecore2's Config.getRandom() derives from a `random.seed` value: the value read as a
-  /// hexadecimal integer, its minimal two's-complement bytes, big-endian, then zeros. Throws
-  /// std::invalid_argument when the value is not hexadecimal or needs more than 16 bytes.
-  static std::array<std::uint8_t, 16> seed_from_config(const std::string& value);
-  /// The next `bits` (1..32) random bits.
-  std::uint32_t next(int bits);
-  /// Uniform in [0, n), as java.util.Random.nextInt(int); n > 0.
-  std::int32_t next_int(std::int32_t n);
-  /// Uniform in [0, 1), as java.util.Random.nextDouble().
-  double next_double();
-
- private:
-  std::array<std::uint32_t, 624> mt_{};
-  int index_ = 624;
-};
 
 /// Applies the GIS's random floors and building codes to every Building-family entity of `world` when the
 /// config turns them on (`gis.map.floor-placement.random`, `gis.map.building-code-placement.random`, with

@@ -19,8 +19,6 @@ namespace {
 
 namespace u = rcrs::urn;
 
-constexpr std::uint64_t kMultiplier = 0x5DEECE66DULL;
-constexpr std::uint64_t kMask = (1ULL << 48) - 1;
 constexpr double kStefanBoltzmann = 0.000000056704;
 constexpr int kFloorHeight = 3;
 constexpr float kWeightGrid = 0.2f;
@@ -83,17 +81,6 @@ struct JavaPolygon {
   }
 };
 
-/// The bucket order of a java.util.HashMap/HashSet keyed by ids whose hashCode is the id.
-std::uint32_t java_spread(EntityId id) {
-  const auto h = static_cast<std::uint32_t>(id);
-  return h ^ (h >> 16);
-}
-std::uint32_t java_table_size(std::size_t entries) {
-  std::uint32_t cap = 16;
-  while (static_cast<double>(entries) > 0.75 * cap) cap *= 2;
-  return cap;
-}
-
 struct IntPoint {
   std::int32_t x, y;
 };
@@ -146,36 +133,6 @@ IntPoint random_point_around(IntPoint a, double length, JavaRandom& rnd) {
 }
 
 }  // namespace
-
-JavaRandom::JavaRandom(std::int64_t seed) : seed_((static_cast<std::uint64_t>(seed) ^ kMultiplier) & kMask) {}
-
-std::int32_t JavaRandom::next(int bits) {
-  seed_ = (seed_ * kMultiplier + 0xBULL) & kMask;
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(seed_ >> (48 - bits)));
-}
-
-double JavaRandom::next_double() {
-  const auto hi = static_cast<std::int64_t>(next(26));
-  const auto lo = static_cast<std::int64_t>(next(27));
-  return static_cast<double>((hi << 27) + lo) * 0x1.0p-53;
-}
-
-double JavaRandom::next_gaussian() {
-  if (have_next_next_gaussian_) {
-    have_next_next_gaussian_ = false;
-    return next_next_gaussian_;
-  }
-  double v1, v2, s;
-  do {
-    v1 = 2 * next_double() - 1;
-    v2 = 2 * next_double() - 1;
-    s = v1 * v1 + v2 * v2;
-  } while (s >= 1 || s == 0);
-  const double multiplier = std::sqrt(-2 * std::log(s) / s);
-  next_next_gaussian_ = v2 * multiplier;
-  have_next_next_gaussian_ = true;
-  return v1 * multiplier;
-}
 
 ResqFireParams ResqFireParams::from_config(const KernelConfig& c) {
   ResqFireParams p;
@@ -231,7 +188,7 @@ ResqFireModel::ResqFireModel(const EntityTable& world, ResqFireParams params, st
   water_.assign(n, 0);
   inflammable_.assign(n, true);
   watered_.assign(n, false);
-  code_.assign(n, 0);
+  material_.assign(n, 0);
   wall_area_.assign(n, 0.0);
   walls_.resize(n);
   cells_.resize(n);
@@ -261,8 +218,10 @@ ResqFireModel::ResqFireModel(const EntityTable& world, ResqFireParams params, st
     b.flammable = inflammable_[i];
     b.x = e.x().value_or(0);
     b.y = e.y().value_or(0);
-    code_[i] = e.get_int(u::prop::kBuildingCode).value_or(0);
-    const int m = code_[i] == 0 ? 0 : (code_[i] == 1 ? 1 : 2);
+    // Building code 0 wood, 1 steel, any other concrete (as resq-fire reads it).
+    const int code = e.get_int(u::prop::kBuildingCode).value_or(0);
+    const int m = code == 0 ? 0 : (code == 1 ? 1 : 2);
+    material_[i] = m;
     const float ground = static_cast<float>(e.ground_area().value_or(0));
     const int floors = e.get_int(u::prop::kFloors).value_or(1);
     const float volume = ground * static_cast<float>(floors) * static_cast<float>(kFloorHeight);
@@ -290,15 +249,14 @@ ResqFireModel::ResqFireModel(const EntityTable& world, ResqFireParams params, st
     buildings_.push_back(b);
   }
   // resq-fire iterates a HashSet of its buildings, filled from the kernel's entity map: bucket order.
-  const std::uint32_t set_cap = java_table_size(n);
-  const std::uint32_t model_cap = java_table_size(world.entities().size());
+  const std::uint32_t set_cap = java_grown_table(n);
+  const std::uint32_t model_cap = java_grown_table(world.entities().size());
   order_.resize(n);
   for (std::size_t i = 0; i < n; ++i) order_[i] = i;
   std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
-    const std::uint32_t ha = java_spread(ids[a]), hb = java_spread(ids[b]);
-    const std::uint32_t sa = ha & (set_cap - 1), sb = hb & (set_cap - 1);
+    const std::uint32_t sa = java_bucket(ids[a], set_cap), sb = java_bucket(ids[b], set_cap);
     if (sa != sb) return sa < sb;
-    return (ha & (model_cap - 1)) < (hb & (model_cap - 1));
+    return java_bucket(ids[a], model_cap) < java_bucket(ids[b], model_cap);
   });
   // Walls: consecutive apexes, zero-length ones skipped but the closing one; wall area counts all but
   // the closing wall, at one floor's height (as resq-fire counts it).
@@ -498,7 +456,7 @@ void ResqFireModel::sample_rays(std::int64_t seed) {
 std::int32_t ResqFireModel::fieryness(std::size_t i) const {
   if (!inflammable_[i]) return 0;
   const float fuel = fuel_[i], init = initial_fuel_[i];
-  if (temperature(i) >= params_.ignition[code_[i] == 0 ? 0 : (code_[i] == 1 ? 1 : 2)]) {
+  if (temperature(i) >= params_.ignition[material_[i]]) {
     if (fuel >= init * 0.66) return 1;
     if (fuel >= init * 0.33) return 2;
     if (fuel > 0) return 3;
@@ -515,7 +473,7 @@ bool ResqFireModel::ignite(EntityId id) {
   if (it == index_.end()) return false;
   const std::size_t i = it->second;
   if (!inflammable_[i] || fuel_[i] <= 0) return false;
-  const float ign = params_.ignition[code_[i] == 0 ? 0 : (code_[i] == 1 ? 1 : 2)];
+  const float ign = params_.ignition[material_[i]];
   energy_[i] = static_cast<double>(capacity_[i] * ign) * 1.5;
   publish();
   return true;
@@ -554,8 +512,7 @@ void ResqFireModel::step() {
   const std::size_t n = buildings_.size();
   // Burn.
   for (std::size_t i : order_) {
-    const int m = code_[i] == 0 ? 0 : (code_[i] == 1 ? 1 : 2);
-    if (temperature(i) >= params_.ignition[m] && fuel_[i] > 0 && inflammable_[i]) {
+    if (temperature(i) >= params_.ignition[material_[i]] && fuel_[i] > 0 && inflammable_[i]) {
       float consumed = 0;
       if (fuel_[i] != 0) {
         const auto tf = static_cast<float>(temperature(i) / 1000.0f);

@@ -19,30 +19,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "mini_kernel/java_random.h"
 #include "mini_kernel/kernel_fire_model.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::kernel {
 
 class KernelConfig;
-
-/// java.util.Random as its documentation specifies it (the 48-bit linear congruential generator, nextDouble
-/// from 53 bits, nextGaussian by the polar method): resq-fire draws its burn rates and rays from it.
-class JavaRandom {
- public:
-  explicit JavaRandom(std::int64_t seed);
-  /// The next `bits` (1..32) random bits, as Random.next(bits).
-  std::int32_t next(int bits);
-  /// Uniform in [0, 1), as Random.nextDouble().
-  double next_double();
-  /// Standard normal, as Random.nextGaussian().
-  double next_gaussian();
-
- private:
-  std::uint64_t seed_;
-  double next_next_gaussian_ = 0;
-  bool have_next_next_gaussian_ = false;
-};
 
 /// resq-fire's parameters, read from the same keys as rcrs-server's resq-fire.cfg (defaults: that file).
 struct ResqFireParams {
@@ -123,7 +106,7 @@ class ResqFireModel final : public FireSimulation {
   std::vector<double> energy_;
   std::vector<std::int32_t> water_;
   std::vector<bool> inflammable_, watered_;
-  std::vector<int> code_;
+  std::vector<int> material_;      // 0 wood, 1 steel, 2 concrete
   std::vector<double> wall_area_;  // m²
   std::vector<std::vector<Wall>> walls_;
   std::vector<std::vector<Cell>> cells_;

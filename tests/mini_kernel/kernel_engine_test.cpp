@@ -270,10 +270,10 @@ TEST(KernelGeometry, WalkStopsPartWayAndCrossesAtEdgeMidpoints) {
   EXPECT_DOUBLE_EQ(c.y, 3000);
   EXPECT_FALSE(g.walk(1, 5000, 5000, {2, 102, 9999}, -1, -1, 40000).valid);
   EXPECT_FALSE(g.walk(1, 5000, 5000, {2, 3, 103, 102}, -1, -1, 40000).valid);  // 103 and 102 share a wall
-  // Walls: the segment through building 101 (from road 1 up to y 25 m) crosses its walls.
-  EXPECT_TRUE(g.wall_between(5000, 5000, 5000, 25000, 0, 0));
-  EXPECT_FALSE(g.wall_between(5000, 5000, 45000, 5000, 0, 0));
-  EXPECT_EQ(g.areas_within(5000, 5000, 6000), (std::vector<EntityId>{1, 2, 101}));
+  // Walls: the segment through building 101 (from road 1 up to y 25 m) crosses its north wall; along the
+  // roads it crosses none.
+  EXPECT_TRUE(g.sight_blocked(5000, 5000, 5000, 25000));
+  EXPECT_FALSE(g.sight_blocked(5000, 5000, 45000, 5000));
 }
 
 TEST(KernelGeometry, SeesWhatTheRealKernelsRaysReach) {
