@@ -185,6 +185,20 @@ const std::vector<ConfigKey>& config_keys() {
           "water.out-temperature", T::kDouble, "47", 0, 47,
           "water.model resq: the temperature a fire's need cools it to in one step (47, resq-fire's ignition "
           "point: just out; lower: out with a margin, as a building left warm heats its neighbours)"),
+      text("water.shot", "full", {"full", "need"},
+           "how much water a spray carries: full (min(fire.extinguish.max-sum, tank)), need (the brigade's "
+           "even share, among the planned crew in range, of the water that cools the fire to "
+           "water.shot-target degrees in the coming step by the resq model, times water.shot-margin; at "
+           "least water.shot-min, at most a full shot)"),
+      number("water.shot-target", T::kDouble, "0", 0, 47,
+             "water.shot need: the temperature a sized spray cools the fire to (0: all its energy)"),
+      number("water.shot-margin", T::kDouble, "1.25", 0.5, 10,
+             "water.shot need: factor on the sized need (the fire's growth estimate is a median)"),
+      number("water.shot-min", T::kDouble, "500", 0, 3000,
+             "water.shot need: the least water a sized spray carries"),
+      number("water.shot-isolation", T::kDouble, "0", 0, 1000,
+             "water.shot need: a fire with another known fire within this many metres gets a full shot (the "
+             "neighbour's radiation relights a building cooled only to its need; 0: off)"),
       number("water.reserve", T::kDouble, "0.1", 0, 1,
              "with no refuge or hydrant: share of the team's water kept for fires that start later"),
       number(
@@ -327,6 +341,11 @@ AgentSettings ConfigTable::settings() const {
                   : water_model == "linear" ? WaterModel::kLinear
                                             : WaterModel::kAuto;
   s.out_temperature = get_double("water.out-temperature");
+  s.size_shots = get("water.shot") == "need";
+  s.shot_target = get_double("water.shot-target");
+  s.shot_margin = get_double("water.shot-margin");
+  s.shot_min = get_double("water.shot-min");
+  s.shot_isolation_m = get_double("water.shot-isolation");
   s.water_reserve = get_double("water.reserve");
   s.water_max_rounds = get_double("water.max-rounds");
   s.doomed_within_m = get_double("water.doomed-within");

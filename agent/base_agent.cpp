@@ -135,6 +135,11 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.fire_reward = s.fire_reward;
   ps.presume_out = s.presume_out;
   ps.drop_empty = s.drop_empty;
+  ps.size_shots = s.size_shots;
+  ps.shot_target = s.shot_target;
+  ps.shot_margin = s.shot_margin;
+  ps.shot_min = s.shot_min;
+  ps.shot_isolation_m = s.shot_isolation_m;
   ps.hold_thin = s.hold_thin;
   ps.scouts = s.scouts;
   ps.scout_until = s.scout_until;

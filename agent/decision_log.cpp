@@ -128,6 +128,7 @@ std::string DecisionLog::to_json(const DecisionRecord& r) {
   if (!r.replan.empty()) j.text("replan", r.replan);
   j.text("role", r.role);
   if (r.route_next != 0) j.integer("route_next", r.route_next);
+  if (r.shot > 0) j.integer("shot", r.shot);
   j.text("status", r.status);
   j.integer("target", r.target);
   j.id_lists("targets", r.targets != nullptr ? *r.targets : TeamTargets{});

@@ -37,6 +37,7 @@ struct DecisionRecord {
   SharedTargets targets;  ///< Brigade → ordered targets (own plan or assignment); null: none.
   std::string action;     ///< "rest", "move", "extinguish".
   EntityId target = 0;                                ///< Extinguish target or 0.
+  int shot = 0;                                       ///< Extinguish: the water sent (0: not written).
   std::string why;                                    ///< Executor's reason.
   int radio_bytes = 0;                                ///< Bytes spoken this cycle.
   std::vector<EntityId> believed_fires;               ///< Buildings the agent believes burning, ascending.

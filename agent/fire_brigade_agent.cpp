@@ -102,7 +102,11 @@ FireAction FireBrigadeAgent::pursue(TargetChoice c) {
     std::sort(searchers.begin(), searchers.end());
     goal = search_.goal_for_self(world(), searchers);
   }
-  return executor_->act(world(), c.target, goal, planned, c.held);
+  FireAction act = executor_->act(world(), c.target, goal, planned, c.held);
+  if (act.kind == FireAction::Kind::kExtinguish) {
+    act.water = planner().shot_for(world(), id(), act.target, c.targets.get(), act.water);
+  }
+  return act;
 }
 
 Message FireBrigadeAgent::decide() {
@@ -128,6 +132,7 @@ Message FireBrigadeAgent::decide() {
   if (act.kind == FireAction::Kind::kExtinguish) world().note_own_spray(Spray{act.target, act.water});
   rec.action = action_name(act.kind);
   rec.target = act.target;
+  if (act.kind == FireAction::Kind::kExtinguish) rec.shot = act.water;
   rec.why = act.why;
   if (act.kind == FireAction::Kind::kMove && !act.path.empty()) {
     rec.route_next = act.path.size() > 1 ? act.path[1] : act.path.front();  // the area it moves into

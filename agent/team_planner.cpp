@@ -112,10 +112,14 @@ FireNeed TeamPlanner::need_now(const WorldModel& world, const KnownFire& f, bool
   return out;
 }
 
-FireNeed TeamPlanner::resq_need(const WorldModel& world, const KnownFire& f, bool heard_only) const {
-  const double area = fire_area(world, f.building);
+TeamPlanner::ResqEstimate TeamPlanner::resq_estimate(const WorldModel& world, const KnownFire& f,
+                                                     bool heard_only) const {
+  ResqEstimate out;
+  out.area = fire_area(world, f.building);
   const Entity* e = world.entity(f.building);
-  const Material m = material_of(e != nullptr ? e->get_int(urn::prop::kBuildingCode).value_or(0) : 0);
+  out.material = material_of(e != nullptr ? e->get_int(urn::prop::kBuildingCode).value_or(0) : 0);
+  const Material m = out.material;
+  const double area = out.area;
   const int now = world.now();
   // From the sighting of its temperature; one not known is taken as a fresh fire's 100 degrees when it was
   // first known burning, grown unwatered up to the sighting that still showed it burning.
@@ -129,19 +133,67 @@ FireNeed TeamPlanner::resq_need(const WorldModel& world, const KnownFire& f, boo
             .temperature;
   }
   std::vector<double> water(static_cast<std::size_t>(std::max(0, now - from)), 0.0);
-  bool watered = false;
   if (settings_.presume_out) {
     for_each_water(world, f.building, from, now, heard_only, [&](int c, double w) {
       water[static_cast<std::size_t>(c - from)] += w;
-      watered = watered || w > 0;
+      out.watered = out.watered || w > 0;
     });
   }
-  const FireEstimate est = carry_forward(m, f.fieryness, temperature, area, water);
-  if (est.out && watered) return FireNeed{0.0, true};
-  const double t = std::max(est.temperature, kIgnitionDegrees);
-  return FireNeed{
-      std::max<double>(rules_.max_sum, water_to_put_out(m, f.fieryness, t, area, settings_.out_temperature)),
-      false};
+  out.now = carry_forward(m, f.fieryness, temperature, area, water);
+  return out;
+}
+
+FireNeed TeamPlanner::resq_need(const WorldModel& world, const KnownFire& f, bool heard_only) const {
+  const ResqEstimate r = resq_estimate(world, f, heard_only);
+  if (r.now.out && r.watered) return FireNeed{0.0, true};
+  const double t = std::max(r.now.temperature, kIgnitionDegrees);
+  return FireNeed{std::max<double>(rules_.max_sum, water_to_put_out(r.material, f.fieryness, t, r.area,
+                                                                    settings_.out_temperature)),
+                  false};
+}
+
+int TeamPlanner::shot_for(const WorldModel& world, EntityId brigade, EntityId fire,
+                          const TeamTargets* targets, int max_shot) const {
+  if (!settings_.size_shots || max_shot <= 0) return max_shot;
+  std::optional<KnownFire> known;
+  for (const KnownFire& f : world.fires(0.0)) {
+    if (f.building == fire) {
+      known = f;
+      break;
+    }
+  }
+  if (!known) return max_shot;
+  if (settings_.shot_isolation_m > 0) {
+    const auto at = world.xy(fire);
+    const double reach = settings_.shot_isolation_m * 1000.0;
+    for (const KnownFire& f : world.fires(0.0)) {
+      if (f.building == fire || !at) continue;
+      const auto xy = world.xy(f.building);
+      if (xy && std::hypot(static_cast<double>(xy->first - at->first),
+                           static_cast<double>(xy->second - at->second)) <= reach) {
+        return max_shot;
+      }
+    }
+  }
+  const ResqEstimate r = resq_estimate(world, *known, false);
+  const double t = std::max(r.now.temperature, kIgnitionDegrees);
+  const double need = settings_.shot_margin *
+                      water_to_put_out(r.material, known->fieryness, t, r.area, settings_.shot_target);
+  // The crew that sprays it this cycle: the brigades whose first target it is, in range where this brigade
+  // knows them to be (itself always).
+  int crew = 1;
+  if (targets != nullptr) {
+    for (const auto& [fb, ids] : *targets) {
+      if (fb == brigade || ids.empty() || ids.front() != fire) continue;
+      const auto xy = brigade_xy(world, fb);
+      if (xy && brigade_now(world, fb).water > 0 &&
+          in_extinguish_range(world, *xy, fire, rules_.max_distance)) {
+        ++crew;
+      }
+    }
+  }
+  const double share = std::max(settings_.shot_min, std::ceil(need / crew));
+  return static_cast<int>(std::min<double>(max_shot, share));
 }
 
 TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,

@@ -22,6 +22,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "agent/decision_log.h"
 #include "agent/fire_executor.h"
 #include "agent/fire_growth.h"
 #include "agent/world_model.h"
@@ -54,6 +55,15 @@ struct TeamPlannerSettings {
   bool concentrate = false;                   ///< Finite water: fund only fires free brigades can put out in time.
   bool presume_out = true;                    ///< Water sent since a fire was seen counts against its need.
   bool drop_empty = false;                    ///< Finite water: brigades with an empty tank are not planned.
+  /// Shot sizing (water.shot need): a spray carries the crew member's share of what the fire needs, not a
+  /// full max-sum shot; the need cools the fire to `shot_target` degrees, times `shot_margin`.
+  bool size_shots = false;
+  double shot_target = 0;     ///< Degrees the sized shots cool a fire to (0: all its energy).
+  double shot_margin = 1.25;  ///< Factor on the sized need (the growth estimate is a median).
+  double shot_min = 500;      ///< A sized shot carries at least this much water.
+  /// A fire with another known fire within this many metres gets a full shot (its neighbour's radiation
+  /// relights a building cooled to the need; the water left over in its store keeps it cool); 0: off.
+  double shot_isolation_m = 0;
   int scouts = 0;                             ///< Early game: brigades sent to look where nobody has been.
   bool hold_thin = false;                     ///< Hold a fire while its crew in range is too thin to matter.
   double hold_margin = 1.5;                   ///< ... i.e. delivers less than this times the fire's growth.
@@ -148,6 +158,12 @@ class TeamPlanner {
   /// A known fire's need this cycle by the configured water model, the water sent since its sighting
   /// counted when `presume_out` is set (from the sprays heard of only, with `heard_only`).
   FireNeed need_now(const WorldModel& world, const KnownFire& fire, bool heard_only) const;
+  /// Shot sizing: the water `brigade`'s spray onto `fire` should carry this cycle, its even share (with
+  /// settings' margin and floor) of the water that cools the fire to settings' shot_target in the coming
+  /// step, among the brigades `targets` sends onto it that stand in range now (the brigade itself counted);
+  /// `max_shot` when the fire is not a known one or sizing is off.
+  int shot_for(const WorldModel& world, EntityId brigade, EntityId fire, const TeamTargets* targets,
+               int max_shot) const;
   /// A building's total area (its ground area, 100 m² when neither is known), at least 10 m².
   double fire_area(const WorldModel& world, EntityId building) const;
   /// The water the team's plans sent onto `building` in cycles `from` to `to` − 1: with `from` the cycle of its
@@ -196,6 +212,14 @@ class TeamPlanner {
                       Fn&& fn) const;
   /// need_now() by the resq-fire model.
   FireNeed resq_need(const WorldModel& world, const KnownFire& fire, bool heard_only) const;
+  /// The resq model's estimate of a known fire now, from its newest sighting and the water sent since.
+  struct ResqEstimate {
+    FireEstimate now;      ///< Temperature now; out once the water sent put it out.
+    bool watered = false;  ///< Some water was sent since the sighting.
+    Material material = Material::kWood;
+    double area = 0;  ///< Total area, m².
+  };
+  ResqEstimate resq_estimate(const WorldModel& world, const KnownFire& fire, bool heard_only) const;
   std::vector<Candidate> fundable(std::vector<Candidate> fires, const TeamWater& water,
                                   int& left_for_water) const;
   std::vector<EntityId> brigade_targets(const WorldModel& world, EntityId brigade, const planner::AgentPlan& a,

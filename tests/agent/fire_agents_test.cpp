@@ -1151,4 +1151,46 @@ TEST(CycleBudget, ChargesTheHandlingsOfSeveralThreadsSummedAndTheirWallTimeOnce)
 }
 
 }  // namespace
+
+TEST(TeamPlanner, SizedShotsCarryTheCrewMembersShareOfAYoungFiresNeedAndAFullShotForAHotOne) {
+  WorldModel w(301, chain_world(2, /*refuge=*/false, true, 15000));
+  const KnownFire young = hot_fire_after(w, 50, {});
+  ASSERT_EQ(young.building, 102);
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "greedy";
+  s.water_model = WaterModel::kResq;
+  // Sizing off: a full shot whatever the fire.
+  EXPECT_EQ(TeamPlanner(graph, s, FireRules{}).shot_for(w, 301, 102, nullptr, 3000), 3000);
+  s.size_shots = true;
+  const TeamPlanner tp(graph, s, FireRules{});
+  // 102 (200 m² of wood) at 50 degrees: all its energy after the coming step's burning, with the margin.
+  const double need = s.shot_margin * water_to_put_out(Material::kWood, 1, 50, 200, 0);
+  ASSERT_LT(need, 3000.0);
+  EXPECT_EQ(tp.shot_for(w, 301, 102, nullptr, 3000), static_cast<int>(std::ceil(need)));
+  // Its last 800 units: never more than the tank's shot.
+  EXPECT_EQ(tp.shot_for(w, 301, 102, nullptr, 800), 800);
+  // Team mate 302 stands in range with 102 as its first target: each carries half.
+  const TeamTargets both{{301, {102}}, {302, {102}}};
+  EXPECT_EQ(tp.shot_for(w, 301, 102, &both, 3000),
+            static_cast<int>(std::max(s.shot_min, std::ceil(need / 2))));
+  // A team mate sent elsewhere does not share it.
+  const TeamTargets apart{{301, {102}}, {302, {101}}};
+  EXPECT_EQ(tp.shot_for(w, 301, 102, &apart, 3000), static_cast<int>(std::ceil(need)));
+  // A fire the team does not know gets a full shot; so does a hot one whose need passes a shot.
+  EXPECT_EQ(tp.shot_for(w, 301, 105, nullptr, 3000), 3000);
+  WorldModel hot(301, chain_world(2, false, true, 15000));
+  hot_fire_after(hot, 300, {});
+  EXPECT_EQ(tp.shot_for(hot, 301, 102, nullptr, 3000), 3000);
+  // With water.shot-isolation, a fire 20 m from another known fire gets a full shot (its neighbour's heat
+  // relights a building cooled only to its need); one farther than the isolation distance is still sized.
+  ChangeSet next;
+  next.changes = {see_hot(101, 300), see_hot(102, 50)};
+  w.apply_sense(4, next);
+  s.shot_isolation_m = 30;
+  EXPECT_EQ(TeamPlanner(graph, s, FireRules{}).shot_for(w, 301, 102, nullptr, 3000), 3000);
+  s.shot_isolation_m = 15;
+  EXPECT_LT(TeamPlanner(graph, s, FireRules{}).shot_for(w, 301, 102, nullptr, 3000), 3000);
+}
+
 }  // namespace rcrs::agent

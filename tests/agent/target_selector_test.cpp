@@ -215,15 +215,18 @@ TEST(DecisionLog, PlanFieldsAreWrittenOnlyWhenKnown) {
   EXPECT_FALSE(j.contains("plan_fallback"));
   EXPECT_FALSE(j.contains("plan_next"));
   EXPECT_FALSE(j.contains("route_next"));
+  EXPECT_FALSE(j.contains("shot"));
   r.plan_cluster = 2;
   r.plan_fallback = true;
   r.plan_next = 5;
   r.route_next = 4;
+  r.shot = 1200;
   j = nlohmann::json::parse(DecisionLog::to_json(r));
   EXPECT_EQ(j["plan_cluster"], 2);
   EXPECT_EQ(j["plan_fallback"], true);
   EXPECT_EQ(j["plan_next"], 5);
   EXPECT_EQ(j["route_next"], 4);
+  EXPECT_EQ(j["shot"], 1200);
 }
 
 TEST(DecisionLog, TheLineIsByteForByteWhatAJsonObjectOfTheRecordDumps) {
@@ -256,6 +259,7 @@ TEST(DecisionLog, TheLineIsByteForByteWhatAJsonObjectOfTheRecordDumps) {
     if (r.plan_fallback) j["plan_fallback"] = *r.plan_fallback;
     if (r.plan_next != 0) j["plan_next"] = r.plan_next;
     if (r.route_next != 0) j["route_next"] = r.route_next;
+    if (r.shot > 0) j["shot"] = r.shot;
     if (!r.replan.empty()) j["replan"] = r.replan;
     return j.dump();
   };
@@ -283,6 +287,7 @@ TEST(DecisionLog, TheLineIsByteForByteWhatAJsonObjectOfTheRecordDumps) {
   r.plan_fallback = false;
   r.plan_next = 298;
   r.route_next = 256;
+  r.shot = 1734;
   r.replan = "fire 195694 needs other brigades";
   EXPECT_EQ(DecisionLog::to_json(r), reference(r));
   r.plan_ms = -0.5;
