@@ -185,15 +185,18 @@ const std::vector<ConfigKey>& config_keys() {
           "water.out-temperature", T::kDouble, "47", 0, 47,
           "water.model resq: the temperature a fire's need cools it to in one step (47, resq-fire's ignition "
           "point: just out; lower: out with a margin, as a building left warm heats its neighbours)"),
-      text("water.shot", "full", {"full", "need"},
+      text("water.shot", "need", {"full", "need"},
            "how much water a spray carries: full (min(fire.extinguish.max-sum, tank)), need (the brigade's "
            "even share, among the planned crew in range, of the water that cools the fire to "
            "water.shot-target degrees in the coming step by the resq model, times water.shot-margin; at "
            "least water.shot-min, at most a full shot)"),
       number("water.shot-target", T::kDouble, "0", 0, 47,
              "water.shot need: the temperature a sized spray cools the fire to (0: all its energy)"),
-      number("water.shot-margin", T::kDouble, "1.25", 0.5, 10,
-             "water.shot need: factor on the sized need (the fire's growth estimate is a median)"),
+      number("water.shot-margin", T::kDouble, "0.8", 0.5, 10,
+             "water.shot need: factor on the sized need (0.8: four fifths of a fire's energy, which leaves a "
+             "young "
+             "fire near 15 degrees, far below resq-fire's 47 of ignition; measured better than 1, 1.25 and "
+             "1.5)"),
       number("water.shot-min", T::kDouble, "500", 0, 3000,
              "water.shot need: the least water a sized spray carries"),
       number("water.shot-isolation", T::kDouble, "0", 0, 1000,

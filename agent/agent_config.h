@@ -81,9 +81,9 @@ struct AgentSettings {
   FireReward fire_reward = FireReward::kArea;  ///< fire.reward: what putting a fire out is worth.
   bool presume_out = true;               ///< water.presume-out: water sent since a sighting counts.
   bool drop_empty = false;               ///< water.drop-empty: finite water, plan without empty tanks.
-  bool size_shots = false;               ///< water.shot need: a spray carries its share of the fire's need.
+  bool size_shots = true;                ///< water.shot need: a spray carries its share of the fire's need.
   double shot_target = 0;                ///< water.shot-target: degrees a sized spray cools a fire to.
-  double shot_margin = 1.25;             ///< water.shot-margin: factor on the sized need.
+  double shot_margin = 0.8;              ///< water.shot-margin: factor on the sized need.
   double shot_min = 500;                 ///< water.shot-min: the least water of a sized spray.
   double shot_isolation_m = 0;           ///< water.shot-isolation: a fire this near another gets a full shot.
   bool hold_thin = false;                ///< water.hold-thin: wait for the crew instead of thin water.

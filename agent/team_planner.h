@@ -57,9 +57,9 @@ struct TeamPlannerSettings {
   bool drop_empty = false;                    ///< Finite water: brigades with an empty tank are not planned.
   /// Shot sizing (water.shot need): a spray carries the crew member's share of what the fire needs, not a
   /// full max-sum shot; the need cools the fire to `shot_target` degrees, times `shot_margin`.
-  bool size_shots = false;
+  bool size_shots = true;
   double shot_target = 0;     ///< Degrees the sized shots cool a fire to (0: all its energy).
-  double shot_margin = 1.25;  ///< Factor on the sized need (the growth estimate is a median).
+  double shot_margin = 0.8;   ///< Factor on the sized need (0.8: four fifths of the fire's energy).
   double shot_min = 500;      ///< A sized shot carries at least this much water.
   /// A fire with another known fire within this many metres gets a full shot (its neighbour's radiation
   /// relights a building cooled to the need; the water left over in its store keeps it cool); 0: off.

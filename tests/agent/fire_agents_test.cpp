@@ -1160,7 +1160,8 @@ TEST(TeamPlanner, SizedShotsCarryTheCrewMembersShareOfAYoungFiresNeedAndAFullSho
   TeamPlannerSettings s;
   s.planner = "greedy";
   s.water_model = WaterModel::kResq;
-  // Sizing off: a full shot whatever the fire.
+  // Sizing off (water.shot full): a full shot whatever the fire.
+  s.size_shots = false;
   EXPECT_EQ(TeamPlanner(graph, s, FireRules{}).shot_for(w, 301, 102, nullptr, 3000), 3000);
   s.size_shots = true;
   const TeamPlanner tp(graph, s, FireRules{});
