@@ -194,9 +194,8 @@ const std::vector<ConfigKey>& config_keys() {
              "water.shot need: the temperature a sized spray cools the fire to (0: all its energy)"),
       number("water.shot-margin", T::kDouble, "0.8", 0.5, 10,
              "water.shot need: factor on the sized need (0.8: four fifths of a fire's energy, which leaves a "
-             "young "
-             "fire near 15 degrees, far below resq-fire's 47 of ignition; measured better than 1, 1.25 and "
-             "1.5)"),
+             "young fire near 15 degrees, far below resq-fire's 47 of ignition; measured better than 1, 1.25 "
+             "and 1.5)"),
       number("water.shot-min", T::kDouble, "500", 0, 3000,
              "water.shot need: the least water a sized spray carries"),
       number("water.shot-isolation", T::kDouble, "0", 0, 1000,

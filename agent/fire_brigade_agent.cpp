@@ -129,10 +129,12 @@ Message FireBrigadeAgent::decide() {
   } else {
     act = pursue(selector_->select(world(), hearing().assignment(), context().budget));
   }
-  if (act.kind == FireAction::Kind::kExtinguish) world().note_own_spray(Spray{act.target, act.water});
+  if (act.kind == FireAction::Kind::kExtinguish) {
+    world().note_own_spray(Spray{act.target, act.water});
+    rec.shot = act.water;
+  }
   rec.action = action_name(act.kind);
   rec.target = act.target;
-  if (act.kind == FireAction::Kind::kExtinguish) rec.shot = act.water;
   rec.why = act.why;
   if (act.kind == FireAction::Kind::kMove && !act.path.empty()) {
     rec.route_next = act.path.size() > 1 ? act.path[1] : act.path.front();  // the area it moves into

@@ -77,6 +77,13 @@ std::optional<std::pair<std::int64_t, std::int64_t>> brigade_xy(const WorldModel
 
 }  // namespace
 
+int TeamPlanner::water_in_range(const WorldModel& world, EntityId fb, EntityId target) const {
+  const int water = brigade_now(world, fb).water;
+  const auto xy = brigade_xy(world, fb);
+  if (!xy || water <= 0 || !in_extinguish_range(world, *xy, target, rules_.max_distance)) return 0;
+  return std::min(water, rules_.max_sum);
+}
+
 double TeamPlanner::fire_area(const WorldModel& world, EntityId building) const {
   // The planning graph holds the map's total area (else ground area) of every building: the same number
   // without a property look-up, whenever it is known and positive.
@@ -155,19 +162,12 @@ FireNeed TeamPlanner::resq_need(const WorldModel& world, const KnownFire& f, boo
 int TeamPlanner::shot_for(const WorldModel& world, EntityId brigade, EntityId fire,
                           const TeamTargets* targets, int max_shot) const {
   if (!settings_.size_shots || max_shot <= 0) return max_shot;
-  std::optional<KnownFire> known;
-  for (const KnownFire& f : world.fires(0.0)) {
-    if (f.building == fire) {
-      known = f;
-      break;
-    }
-  }
+  const std::optional<KnownFire> known = world.fire(fire, 0.0);
   if (!known) return max_shot;
-  if (settings_.shot_isolation_m > 0) {
-    const auto at = world.xy(fire);
+  if (const auto at = world.xy(fire); settings_.shot_isolation_m > 0 && at) {
     const double reach = settings_.shot_isolation_m * 1000.0;
     for (const KnownFire& f : world.fires(0.0)) {
-      if (f.building == fire || !at) continue;
+      if (f.building == fire) continue;
       const auto xy = world.xy(f.building);
       if (xy && std::hypot(static_cast<double>(xy->first - at->first),
                            static_cast<double>(xy->second - at->second)) <= reach) {
@@ -184,12 +184,7 @@ int TeamPlanner::shot_for(const WorldModel& world, EntityId brigade, EntityId fi
   int crew = 1;
   if (targets != nullptr) {
     for (const auto& [fb, ids] : *targets) {
-      if (fb == brigade || ids.empty() || ids.front() != fire) continue;
-      const auto xy = brigade_xy(world, fb);
-      if (xy && brigade_now(world, fb).water > 0 &&
-          in_extinguish_range(world, *xy, fire, rules_.max_distance)) {
-        ++crew;
-      }
+      if (fb != brigade && !ids.empty() && ids.front() == fire && water_in_range(world, fb, fire) > 0) ++crew;
     }
   }
   const double share = std::max(settings_.shot_min, std::ceil(need / crew));
@@ -303,10 +298,7 @@ std::unordered_map<EntityId, double> TeamPlanner::crews_in_range(const WorldMode
   for (const EntityId fb : order) {
     const EntityId target = plan.target_of(fb);
     if (target == 0) continue;
-    const int water = brigade_now(world, fb).water;
-    const auto xy = brigade_xy(world, fb);
-    if (!xy || water <= 0 || !in_extinguish_range(world, *xy, target, rules_.max_distance)) continue;
-    crew[target] += std::min(water, rules_.max_sum);
+    if (const int water = water_in_range(world, fb, target); water > 0) crew[target] += water;
   }
   return crew;
 }

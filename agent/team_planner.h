@@ -210,6 +210,9 @@ class TeamPlanner {
   template <class Fn>
   void for_each_water(const WorldModel& world, EntityId building, int from, int to, bool heard_only,
                       Fn&& fn) const;
+  /// The water `fb` can spray onto `target` this cycle where this agent knows it to be: min(tank, max-sum)
+  /// when it stands in range with water, else 0.
+  int water_in_range(const WorldModel& world, EntityId fb, EntityId target) const;
   /// need_now() by the resq-fire model.
   FireNeed resq_need(const WorldModel& world, const KnownFire& fire, bool heard_only) const;
   /// The resq model's estimate of a known fire now, from its newest sighting and the water sent since.

@@ -395,6 +395,11 @@ std::vector<KnownFire> WorldModel::fires(double min_confidence) const {
   return out;
 }
 
+std::optional<KnownFire> WorldModel::fire(EntityId b, double min_confidence) const {
+  const BuildingKnowledge* k = building(b);
+  return k != nullptr ? own_fire(b, *k, min_confidence) : std::nullopt;
+}
+
 std::vector<KnownFire> WorldModel::common_fires(double min_confidence) const {
   std::vector<KnownFire> out;
   for (std::size_t i = 0; i < buildings_.size(); ++i) {

@@ -206,6 +206,8 @@ class WorldModel {
   double confidence(EntityId building) const;
   /// The burning buildings with confidence ≥ `min_confidence`, by id.
   std::vector<KnownFire> fires(double min_confidence) const;
+  /// Building `b` as fires() would list it, without walking every building; none when it is not there.
+  std::optional<KnownFire> fire(EntityId b, double min_confidence) const;
   /// The fires as the team knows them alike: a building some report heard on the radio (this agent's own
   /// included) told of as that newest heard observation says; one never heard of as this agent knows it (a
   /// fresh sight not reported yet). Brigades that heard the same reports get the same list.

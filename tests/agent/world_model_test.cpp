@@ -52,8 +52,18 @@ TEST(WorldModel, ConfidenceDecaysWithAgeAndOldFiresAreDropped) {
   EXPECT_NEAR(w.confidence(103), 0.5, 1e-9);
   EXPECT_EQ(w.fires(0.6).size(), 0u);
   EXPECT_EQ(w.fires(0.4).size(), 1u);
+  // One building's fire, as fires() lists it: by the same confidence bound, none for a building not burning
+  // or an id that is no building.
+  ASSERT_TRUE(w.fire(103, 0.4).has_value());
+  EXPECT_EQ(w.fire(103, 0.4)->building, 103);
+  EXPECT_DOUBLE_EQ(w.fire(103, 0.4)->confidence, w.fires(0.4).front().confidence);
+  EXPECT_EQ(w.fire(103, 0.4)->fieryness, w.fires(0.4).front().fieryness);
+  EXPECT_FALSE(w.fire(103, 0.6).has_value());
+  EXPECT_FALSE(w.fire(104, 0.0).has_value());
+  EXPECT_FALSE(w.fire(3, 0.0).has_value());
   w.apply_sense(16, ChangeSet{});
   EXPECT_EQ(w.fires(0.0).size(), 0u);  // older than report_max_age
+  EXPECT_FALSE(w.fire(103, 0.0).has_value());
 }
 
 TEST(WorldModel, ReportsMergeOnlyNewerInformation) {
