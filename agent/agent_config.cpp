@@ -201,6 +201,9 @@ const std::vector<ConfigKey>& config_keys() {
       number("water.shot-isolation", T::kDouble, "0", 0, 1000,
              "water.shot need: a fire with another known fire within this many metres gets a full shot (the "
              "neighbour's radiation relights a building cooled only to its need; 0: off)"),
+      boolean("water.book-shots", "true",
+              "water.shot need: the team's own account of the water its plan sends books each crew member's "
+              "sized share (false: a full shot each, as if sizing were off)"),
       number("water.reserve", T::kDouble, "0.1", 0, 1,
              "with no refuge or hydrant: share of the team's water kept for fires that start later"),
       number(
@@ -348,6 +351,7 @@ AgentSettings ConfigTable::settings() const {
   s.shot_margin = get_double("water.shot-margin");
   s.shot_min = get_double("water.shot-min");
   s.shot_isolation_m = get_double("water.shot-isolation");
+  s.book_shots = get_bool("water.book-shots");
   s.water_reserve = get_double("water.reserve");
   s.water_max_rounds = get_double("water.max-rounds");
   s.doomed_within_m = get_double("water.doomed-within");

@@ -86,6 +86,7 @@ struct AgentSettings {
   double shot_margin = 0.8;              ///< water.shot-margin: factor on the sized need.
   double shot_min = 500;                 ///< water.shot-min: the least water of a sized spray.
   double shot_isolation_m = 0;           ///< water.shot-isolation: a fire this near another gets a full shot.
+  bool book_shots = true;                ///< water.book-shots: the plan books the sized shots it sends.
   bool hold_thin = false;                ///< water.hold-thin: wait for the crew instead of thin water.
   int scouts = 0;                        ///< search.scouts: early-game brigades that look where nobody has.
   int scout_until = 15;                  ///< search.scout-until: the last cycle with scouts.

@@ -140,6 +140,7 @@ BaseAgent::PlanningSetup BaseAgent::make_planning_setup() {
   ps.shot_margin = s.shot_margin;
   ps.shot_min = s.shot_min;
   ps.shot_isolation_m = s.shot_isolation_m;
+  ps.book_shots = s.book_shots;
   ps.hold_thin = s.hold_thin;
   ps.scouts = s.scouts;
   ps.scout_until = s.scout_until;

@@ -159,11 +159,10 @@ FireNeed TeamPlanner::resq_need(const WorldModel& world, const KnownFire& f, boo
                   false};
 }
 
-int TeamPlanner::shot_for(const WorldModel& world, EntityId brigade, EntityId fire,
-                          const TeamTargets* targets, int max_shot) const {
-  if (!settings_.size_shots || max_shot <= 0) return max_shot;
+double TeamPlanner::sized_share(const WorldModel& world, EntityId fire, int crew) const {
+  if (!settings_.size_shots) return -1;
   const std::optional<KnownFire> known = world.fire(fire, 0.0);
-  if (!known) return max_shot;
+  if (!known) return -1;
   if (const auto at = world.xy(fire); settings_.shot_isolation_m > 0 && at) {
     const double reach = settings_.shot_isolation_m * 1000.0;
     for (const KnownFire& f : world.fires(0.0)) {
@@ -171,7 +170,7 @@ int TeamPlanner::shot_for(const WorldModel& world, EntityId brigade, EntityId fi
       const auto xy = world.xy(f.building);
       if (xy && std::hypot(static_cast<double>(xy->first - at->first),
                            static_cast<double>(xy->second - at->second)) <= reach) {
-        return max_shot;
+        return -1;
       }
     }
   }
@@ -179,6 +178,12 @@ int TeamPlanner::shot_for(const WorldModel& world, EntityId brigade, EntityId fi
   const double t = std::max(r.now.temperature, kIgnitionDegrees);
   const double need = settings_.shot_margin *
                       water_to_put_out(r.material, known->fieryness, t, r.area, settings_.shot_target);
+  return std::max(settings_.shot_min, std::ceil(need / std::max(1, crew)));
+}
+
+int TeamPlanner::shot_for(const WorldModel& world, EntityId brigade, EntityId fire,
+                          const TeamTargets* targets, int max_shot) const {
+  if (!settings_.size_shots || max_shot <= 0) return max_shot;
   // The crew that sprays it this cycle: the brigades whose first target it is, in range where this brigade
   // knows them to be (itself always).
   int crew = 1;
@@ -187,8 +192,8 @@ int TeamPlanner::shot_for(const WorldModel& world, EntityId brigade, EntityId fi
       if (fb != brigade && !ids.empty() && ids.front() == fire && water_in_range(world, fb, fire) > 0) ++crew;
     }
   }
-  const double share = std::max(settings_.shot_min, std::ceil(need / crew));
-  return static_cast<int>(std::min<double>(max_shot, share));
+  const double share = sized_share(world, fire, crew);
+  return share < 0 ? max_shot : static_cast<int>(std::min<double>(max_shot, share));
 }
 
 TeamPlanner::TeamWater TeamPlanner::place_brigades(const WorldModel& world,
@@ -291,23 +296,27 @@ void TeamPlanner::choose_scouts(const WorldModel& world, const std::vector<Entit
   }
 }
 
-std::unordered_map<EntityId, double> TeamPlanner::crews_in_range(const WorldModel& world,
-                                                                 const std::vector<EntityId>& order,
-                                                                 const TeamPlan& plan) const {
-  std::unordered_map<EntityId, double> crew;
+TeamPlanner::Crews TeamPlanner::crews_in_range(const WorldModel& world, const std::vector<EntityId>& order,
+                                               const TeamPlan& plan) const {
+  Crews crews;
   for (const EntityId fb : order) {
     const EntityId target = plan.target_of(fb);
     if (target == 0) continue;
-    if (const int water = water_in_range(world, fb, target); water > 0) crew[target] += water;
+    if (const int water = water_in_range(world, fb, target); water > 0) {
+      Crew& c = crews[target];
+      c.water += water;
+      c.shots.push_back(water);
+    }
   }
-  return crew;
+  return crews;
 }
 
 void TeamPlanner::hold_thin_attacks(const WorldModel& world, const Crews& crews, const planner::State& state,
                                     TeamPlan& plan) const {
   plan.held.clear();
   if (!settings_.hold_thin) return;
-  for (const auto& [fire, water] : crews) {
+  for (const auto& [fire, crew] : crews) {
+    const double water = crew.water;
     const int v = graph_->index_of(fire);
     if (v < 0 || !state.is_burning(v)) continue;
     // What the fire gains per cycle (the need's growth at water.heat-rate degrees a cycle), with a margin:
@@ -318,15 +327,25 @@ void TeamPlanner::hold_thin_attacks(const WorldModel& world, const Crews& crews,
   std::sort(plan.held.begin(), plan.held.end());
 }
 
-void TeamPlanner::book_sprays(int now, const Crews& crews, const TeamPlan& plan) {
+void TeamPlanner::book_sprays(const WorldModel& world, const Crews& crews, const TeamPlan& plan) {
+  const int now = world.now();
   for (auto it = sent_.begin(); it != sent_.end();) {
     auto& cycles = it->second;
     cycles.erase(cycles.begin(), cycles.lower_bound(now - settings_.sent_memory));  // long seen since
     cycles.erase(now);                                                              // a replan books afresh
     it = cycles.empty() ? sent_.erase(it) : std::next(it);
   }
-  for (const auto& [fire, water] : crews) {
-    if (!std::binary_search(plan.held.begin(), plan.held.end(), fire)) sent_[fire][now] += water;
+  for (const auto& [fire, crew] : crews) {
+    if (std::binary_search(plan.held.begin(), plan.held.end(), fire)) continue;
+    double water = crew.water;
+    if (settings_.book_shots) {
+      // What the shots carry: each member sprays min(its full shot, its share), as shot_for sizes it.
+      if (const double share = sized_share(world, fire, static_cast<int>(crew.shots.size())); share >= 0) {
+        water = 0;
+        for (const int shot : crew.shots) water += std::min<double>(shot, share);
+      }
+    }
+    sent_[fire][now] += water;
   }
 }
 
@@ -492,7 +511,7 @@ void TeamPlanner::refresh(const WorldModel& world, const std::vector<EntityId>& 
   // only decides which fires a crew may hold (hold_thin).
   const Crews crews = crews_in_range(world, brigades, plan);
   hold_thin_attacks(world, crews, state, plan);
-  book_sprays(world.now(), crews, plan);
+  book_sprays(world, crews, plan);
 }
 
 TeamState TeamPlanner::team_state(const WorldModel& world, const std::vector<EntityId>& brigades) const {
@@ -545,7 +564,7 @@ TeamPlan TeamPlanner::plan(const WorldModel& world, const TeamState& input, cons
   choose_scouts(world, order, out);
   const Crews crews = crews_in_range(world, order, out);
   hold_thin_attacks(world, crews, state, out);
-  book_sprays(world.now(), crews, out);
+  book_sprays(world, crews, out);
   return out;
 }
 

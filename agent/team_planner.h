@@ -64,6 +64,8 @@ struct TeamPlannerSettings {
   /// A fire with another known fire within this many metres gets a full shot (its neighbour's radiation
   /// relights a building cooled to the need; the water left over in its store keeps it cool); 0: off.
   double shot_isolation_m = 0;
+  /// The plan books each crew member's sized share as the water it sends (false: a full shot each).
+  bool book_shots = true;
   int scouts = 0;                             ///< Early game: brigades sent to look where nobody has been.
   bool hold_thin = false;                     ///< Hold a fire while its crew in range is too thin to matter.
   double hold_margin = 1.5;                   ///< ... i.e. delivers less than this times the fire's growth.
@@ -197,14 +199,23 @@ class TeamPlanner {
   /// Early game, much of the map unseen: the `scouts` brigades nearest to unseen buildings (and not about
   /// to spray) drop their targets and search, so that fires burning out of sight are found while still young.
   void choose_scouts(const WorldModel& world, const std::vector<EntityId>& order, TeamPlan& plan) const;
-  /// Fire → the water its crew within reach can deliver this cycle (brigades whose first target is in range).
-  using Crews = std::unordered_map<EntityId, double>;
+  /// The brigades whose first target is a fire and who stand in range of it this cycle.
+  struct Crew {
+    double water = 0;        ///< What they can deliver together: the sum of `shots`.
+    std::vector<int> shots;  ///< Each member's full shot, min(tank, max-sum).
+  };
+  /// Fire → its crew within reach this cycle.
+  using Crews = std::unordered_map<EntityId, Crew>;
   Crews crews_in_range(const WorldModel& world, const std::vector<EntityId>& order, const TeamPlan& plan) const;
   /// Marks the fires whose crew in range is too thin (TeamPlan::held).
   void hold_thin_attacks(const WorldModel& world, const Crews& crews, const planner::State& state,
                          TeamPlan& plan) const;
-  /// Books the crews' water of cycle `now`, except on held fires.
-  void book_sprays(int now, const Crews& crews, const TeamPlan& plan);
+  /// Books the crews' water of the cycle, except on held fires: what their shots carry (each member's sized
+  /// share, settings' book_shots; else a full shot each).
+  void book_sprays(const WorldModel& world, const Crews& crews, const TeamPlan& plan);
+  /// Shot sizing: one crew member's share of what `fire` needs among a crew of `crew` in range, with the
+  /// settings' margin and floor; negative when sizing is off or the fire is not known (a full shot).
+  double sized_share(const WorldModel& world, EntityId fire, int crew) const;
   /// Calls fn(cycle, water) for every cycle in [from, to) with water sent onto `building`, ascending (see
   /// water_since).
   template <class Fn>

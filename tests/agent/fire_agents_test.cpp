@@ -611,7 +611,14 @@ TEST(TeamPlanner, AFireTheSentWaterCoversIsPresumedOutUntilSeenBurningAgain) {
   const TeamPlan p3 = tp.plan(w, {301, 302}, deadline());
   ASSERT_EQ(p3.target_of(301), 101);  // both brigades stand within 50 m: each spray is booked
   EXPECT_EQ(p3.fires, 1);
-  const double booked = 3000.0 * ((p3.target_of(302) == 101) ? 2 : 1);
+  // Booked is what the sized shots carry: each crew member's shot as shot_for sizes it, well below the two
+  // full shots of 3000 (the need of a 100 m² fire at 100 degrees is far less).
+  const bool both = p3.target_of(302) == 101;
+  const TeamTargets t3(p3.targets.begin(), p3.targets.end());
+  const double booked =
+      tp.shot_for(w, 301, 101, &t3, 3000) + (both ? tp.shot_for(w, 302, 101, &t3, 3000) : 0);
+  EXPECT_LT(booked, 3000.0);
+  EXPECT_GE(booked, s.shot_min);
   EXPECT_DOUBLE_EQ(tp.water_sent(101, 3, 4), booked);
   EXPECT_DOUBLE_EQ(tp.water_sent(101, 4, 5), 0.0);
   // Replanning in the same cycle books afresh instead of adding the same sprays twice, and this cycle's own
@@ -632,6 +639,34 @@ TEST(TeamPlanner, AFireTheSentWaterCoversIsPresumedOutUntilSeenBurningAgain) {
   EXPECT_EQ(p5.fires, 1);
   EXPECT_EQ(p5.fires_presumed_out, 0);
   EXPECT_EQ(p5.target_of(301), 101);
+}
+
+TEST(TeamPlanner, FullShotsAreBookedWhenSizingIsOffOrBookingFull) {
+  // The same fire as above: without sizing (water.shot full), or with water.book-shots false, each crew
+  // member in range is booked a full shot, min(tank, max-sum).
+  for (const bool size : {false, true}) {
+    auto entities = chain_world(2, /*refuge=*/false, true, 15000);
+    WorldModel w(301, entities);
+    ChangeSet cs;
+    cs.changes = {see_building(101, 1)};
+    w.apply_sense(3, cs);
+    auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+    TeamPlannerSettings s;
+    s.planner = "greedy";
+    s.size_shots = size;
+    s.book_shots = !size;  // sizing on but booking full, or sizing off (booking then has nothing to size)
+    TeamPlanner tp(graph, s, FireRules{});
+    const TeamPlan p = tp.plan(w, {301, 302}, planner::Deadline::in(std::chrono::milliseconds(50)));
+    ASSERT_EQ(p.target_of(301), 101);
+    const TeamTargets targets(p.targets.begin(), p.targets.end());
+    EXPECT_DOUBLE_EQ(tp.water_sent(101, 3, 4), 3000.0 * ((p.target_of(302) == 101) ? 2 : 1)) << size;
+    // The sprays themselves stay sized when only the booking is full.
+    if (size) {
+      EXPECT_LT(tp.shot_for(w, 301, 101, &targets, 3000), 3000);
+    } else {
+      EXPECT_EQ(tp.shot_for(w, 301, 101, &targets, 3000), 3000);
+    }
+  }
 }
 
 namespace {
