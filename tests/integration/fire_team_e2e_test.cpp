@@ -65,11 +65,16 @@ struct Share {
 /// four-process game once parted from the one-process game beside four real-kernel games).
 constexpr int kIdentityThinkMs = 3000;
 
-/// Runs the mini kernel (fast, a short think time unless told) and the team, split over one process per share
+/// The kernel's think time of the other games: the real kernel's default. With --fast it costs nothing either,
+/// and the sanitizer build's agents, on a machine loaded by real-kernel games, once missed 300 ms in 2 and 4
+/// cycles of a game (the kernel rejected those commands as late).
+constexpr int kGameThinkMs = 1000;
+
+/// Runs the mini kernel (fast, kGameThinkMs unless told) and the team, split over one process per share
 /// (all started at once); `kernel_cfg` / `team_extra` add flags. Decisions of all processes are collected.
 RunResult run_split_team(const std::string& tag, const std::vector<std::string>& team_extra,
                          const std::vector<Share>& shares, const std::string& kernel_cfg = "",
-                         int think_ms = 300) {
+                         int think_ms = kGameThinkMs) {
   TempDir dir(tag);
   dir.make_map(kTestGml, team_scenario());
   std::vector<std::string> kargs = {RCRS_MINI_KERNEL_BIN,
@@ -146,7 +151,7 @@ RunResult run_split_team(const std::string& tag, const std::vector<std::string>&
 /// The whole team in one process (8 brigades and 1 station unless told).
 RunResult run_team(const std::string& tag, const std::vector<std::string>& team_extra,
                    const std::string& kernel_cfg = "", const std::string& brigades = "8",
-                   const std::string& stations = "1", int think_ms = 300) {
+                   const std::string& stations = "1", int think_ms = kGameThinkMs) {
   return run_split_team(tag, team_extra, {{brigades, stations}}, kernel_cfg, think_ms);
 }
 
