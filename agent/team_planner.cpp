@@ -302,11 +302,7 @@ TeamPlanner::Crews TeamPlanner::crews_in_range(const WorldModel& world, const st
   for (const EntityId fb : order) {
     const EntityId target = plan.target_of(fb);
     if (target == 0) continue;
-    if (const int water = water_in_range(world, fb, target); water > 0) {
-      Crew& c = crews[target];
-      c.water += water;
-      c.shots.push_back(water);
-    }
+    if (const int water = water_in_range(world, fb, target); water > 0) crews[target].shots.push_back(water);
   }
   return crews;
 }
@@ -316,7 +312,7 @@ void TeamPlanner::hold_thin_attacks(const WorldModel& world, const Crews& crews,
   plan.held.clear();
   if (!settings_.hold_thin) return;
   for (const auto& [fire, crew] : crews) {
-    const double water = crew.water;
+    const double water = crew.water();
     const int v = graph_->index_of(fire);
     if (v < 0 || !state.is_burning(v)) continue;
     // What the fire gains per cycle (the need's growth at water.heat-rate degrees a cycle), with a margin:
@@ -337,7 +333,7 @@ void TeamPlanner::book_sprays(const WorldModel& world, const Crews& crews, const
   }
   for (const auto& [fire, crew] : crews) {
     if (std::binary_search(plan.held.begin(), plan.held.end(), fire)) continue;
-    double water = crew.water;
+    double water = crew.water();
     if (settings_.book_shots) {
       // What the shots carry: each member sprays min(its full shot, its share), as shot_for sizes it.
       if (const double share = sized_share(world, fire, static_cast<int>(crew.shots.size())); share >= 0) {

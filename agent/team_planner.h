@@ -18,6 +18,7 @@
 
 #include <map>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -201,8 +202,9 @@ class TeamPlanner {
   void choose_scouts(const WorldModel& world, const std::vector<EntityId>& order, TeamPlan& plan) const;
   /// The brigades whose first target is a fire and who stand in range of it this cycle.
   struct Crew {
-    double water = 0;        ///< What they can deliver together: the sum of `shots`.
     std::vector<int> shots;  ///< Each member's full shot, min(tank, max-sum).
+    /// What they can deliver together.
+    double water() const { return std::accumulate(shots.begin(), shots.end(), 0.0); }
   };
   /// Fire → its crew within reach this cycle.
   using Crews = std::unordered_map<EntityId, Crew>;

@@ -596,14 +596,30 @@ TEST(TeamPlanner, WaterSinceIsThePerCycleSumOfTheLargerOfHeardAndOwnWater) {
   EXPECT_EQ(tp.water_since(w, 106, 0, 9, false), 0.0);  // a building nobody sprayed
 }
 
+namespace {
+
+/// Brigade 301's chain world (two brigades, no refuge) in cycle 3, seeing building 101 burning: 100 m² at 100
+/// degrees, 15 m from 301 (one spray of 3000 puts it out); and its planning graph.
+struct Fire101Seen {
+  static ChangeSet sighting() {
+    ChangeSet cs;
+    cs.changes = {see_building(101, 1)};
+    return cs;
+  }
+  Fire101Seen() : w(301, chain_world(2, /*refuge=*/false, true, 15000)) {
+    w.apply_sense(3, sighting());
+    graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  }
+  WorldModel w;
+  std::shared_ptr<const map::PlanningGraph> graph;
+};
+
+}  // namespace
+
 TEST(TeamPlanner, AFireTheSentWaterCoversIsPresumedOutUntilSeenBurningAgain) {
-  // Brigade 301 stands 15 m from building 101 (100 m² at 100 degrees: one spray of 3000 puts it out).
-  auto entities = chain_world(2, /*refuge=*/false, true, 15000);
-  WorldModel w(301, entities);
-  ChangeSet cs;
-  cs.changes = {see_building(101, 1)};
-  w.apply_sense(3, cs);
-  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  Fire101Seen f;
+  WorldModel& w = f.w;
+  const auto& graph = f.graph;
   TeamPlannerSettings s;
   s.planner = "greedy";
   TeamPlanner tp(graph, s, FireRules{});
@@ -634,7 +650,7 @@ TEST(TeamPlanner, AFireTheSentWaterCoversIsPresumedOutUntilSeenBurningAgain) {
   EXPECT_EQ(p4.fires_presumed_out, 1);
   EXPECT_EQ(p4.target_of(301), 0);
   // Cycle 5: seen burning after the water landed: it is planned for again, with its whole need.
-  w.apply_sense(5, cs);
+  w.apply_sense(5, Fire101Seen::sighting());
   const TeamPlan p5 = tp.plan(w, {301, 302}, deadline());
   EXPECT_EQ(p5.fires, 1);
   EXPECT_EQ(p5.fires_presumed_out, 0);
@@ -645,17 +661,13 @@ TEST(TeamPlanner, FullShotsAreBookedWhenSizingIsOffOrBookingFull) {
   // The same fire as above: without sizing (water.shot full), or with water.book-shots false, each crew
   // member in range is booked a full shot, min(tank, max-sum).
   for (const bool size : {false, true}) {
-    auto entities = chain_world(2, /*refuge=*/false, true, 15000);
-    WorldModel w(301, entities);
-    ChangeSet cs;
-    cs.changes = {see_building(101, 1)};
-    w.apply_sense(3, cs);
-    auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+    Fire101Seen f;
+    const WorldModel& w = f.w;
     TeamPlannerSettings s;
     s.planner = "greedy";
     s.size_shots = size;
     s.book_shots = !size;  // sizing on but booking full, or sizing off (booking then has nothing to size)
-    TeamPlanner tp(graph, s, FireRules{});
+    TeamPlanner tp(f.graph, s, FireRules{});
     const TeamPlan p = tp.plan(w, {301, 302}, planner::Deadline::in(std::chrono::milliseconds(50)));
     ASSERT_EQ(p.target_of(301), 101);
     const TeamTargets targets(p.targets.begin(), p.targets.end());
