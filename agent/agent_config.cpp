@@ -138,6 +138,12 @@ const std::vector<ConfigKey>& config_keys() {
              "waits for the next cycle that is a multiple of this (its turn, with centre.own-plan-stagger), "
              "the station's assignment and the kept plan covering it in between; 0: 4 above 16 brigades, "
              "else team.keep-plan-interval's (ours)"),
+      boolean(
+          "centre.station-between-turns", "true",
+          "with centre.own-plan-interval's clock above 1: a change that concerns the brigade itself (its "
+          "target gone, its tank, a new fire while it has none) between its turns is met by the station's "
+          "fresh assignment when that gives it a fire it knows burning, instead of an own plan out of "
+          "turn"),
       boolean("centre.own-plan-stagger", "false",
               "with centre.own-plan-interval's clock: each brigade's turn shifted by its place in the team, "
               "so that every cycle holds a share of the own plans (false: all brigades on the same cycles, "
@@ -330,6 +336,7 @@ AgentSettings ConfigTable::settings() const {
   s.refill_low = get_double("water.refill-low");
   s.refill_full = get_double("water.refill-full");
   s.own_plan_first = get_bool("centre.own-plan-first");
+  s.station_between_turns = get_bool("centre.station-between-turns");
   s.centre_plan_interval = get_int("centre.own-plan-interval");
   s.centre_plan_stagger = get_bool("centre.own-plan-stagger");
   s.keep_plan = get_bool("team.keep-plan");

@@ -70,6 +70,7 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
     const std::size_t team = world().brigades().size();
     sel.keep.interval = centre_plan_interval(s.centre_plan_interval, sel.keep.interval, team);
     if (s.centre_plan_stagger) sel.keep.phase = static_cast<int>(place_in_team()) % sel.keep.interval;
+    sel.station_between_turns = s.station_between_turns;
   }
   sel.keep.max_sum = rules().max_sum;
   sel.keep.refill_below = s.refill_low * rules().tank_max;

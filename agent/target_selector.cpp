@@ -67,7 +67,9 @@ bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, const Te
   if (!replan_reason_.empty()) {
     const int every = std::max(1, settings_.keep.interval);
     const bool turn = (world.now() + settings_.keep.phase) % every == 0;
-    if (every == 1 || turn || concerns_self(kept_key_, key, world.self(), kept_first_)) {
+    if (every == 1 || turn) return false;
+    if (concerns_self(kept_key_, key, world.self(), kept_first_)) {
+      self_change_off_turn_ = true;
       return false;
     }
     log_->debug("fb {} c{}: {}: waiting for the planning interval ({} cycles)", world.self(), world.now(),
@@ -85,20 +87,30 @@ bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, const Te
   return true;
 }
 
-void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c) {
+bool TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c,
+                              const AssignmentMessage* defer_to) {
   const bool keeping = settings_.keep.enabled && graph_ != nullptr;
   PlanKey key;
   TeamState input;
   if (keeping) {
     key = key_now(world, input);
-    if (reuse(world, key, input, c)) return;
+    self_change_off_turn_ = false;
+    if (reuse(world, key, input, c)) return false;
+    if (defer_to != nullptr && self_change_off_turn_ && assigns_burning(world, *defer_to)) {
+      // Between its turns: the station's plan has it covered until the brigade's next own plan.
+      follow(world, *defer_to, c);
+      ++deferred_cycles_;
+      log_->debug("fb {} c{}: {}: the station's assignment serves until its turn", world.self(), world.now(),
+                  replan_reason_);
+      return true;
+    }
   }
   // The state the key was taken from is the planner's input (the world has not changed since).
   TeamPlan p = keeping ? planner_->plan(world, input, budget.next(world.now()))
                        : planner_->plan(world, world.active_brigades(), budget.next(world.now()));
   ++planner_calls_;
   take(world, p, nullptr, c);
-  if (!keeping) return;
+  if (!keeping) return false;
   c.replan = replan_reason_;
   log_->debug("fb {} c{}: planning again: {}", world.self(), world.now(), replan_reason_);
   kept_first_.clear();
@@ -107,6 +119,7 @@ void TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
   kept_targets_ = c.targets;
   kept_key_ = std::move(key);
   kept_at_ = world.now();
+  return false;
 }
 
 bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c) {
@@ -129,6 +142,14 @@ bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a,
   return true;
 }
 
+bool TargetSelector::assigns_burning(const WorldModel& world, const AssignmentMessage& a) const {
+  const auto mine = std::find_if(a.assignments.begin(), a.assignments.end(),
+                                 [&](const Assignment& x) { return x.brigade == world.self(); });
+  if (mine == a.assignments.end() || mine->target == 0) return false;
+  const BuildingKnowledge* k = world.building(mine->target);
+  return k != nullptr && k->burning();
+}
+
 bool TargetSelector::keep_last(const WorldModel& world, TargetChoice& c) const {
   // The cycle's planning budget is spent: keep the last target while it still burns (a late plan is never
   // worth a missed cycle).
@@ -149,19 +170,23 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
   bool planned = false;
   bool own_done = false;
   const bool keeping = settings_.keep.enabled && graph_ != nullptr;
+  const bool fresh = settings_.centre && heard && t - heard->time <= settings_.assignment_timeout;
   if (settings_.centre && settings_.own_plan_first) {
+    bool deferred = false;
     if (!budget.exhausted(t)) {
-      plan_own(world, budget, c);
+      const AssignmentMessage* defer_to = settings_.station_between_turns && fresh ? &*heard : nullptr;
+      deferred = plan_own(world, budget, c, defer_to);
       own_done = true;
     } else if (keeping) {
       own_done = reuse_now(world, c);  // a kept plan costs no planning
     }
-    if (own_done) {
+    if (deferred) {
+      planned = true;  // follow() named the mode
+    } else if (own_done) {
       c.mode = "own plan (centre)";
       planned = c.target != 0;
     }
   }
-  const bool fresh = settings_.centre && heard && t - heard->time <= settings_.assignment_timeout;
   if (!planned && fresh) planned = follow(world, *heard, c);
   bool reused_late = false;
   if (!planned && !own_done && budget.exhausted(t) && keeping) {

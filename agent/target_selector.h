@@ -30,6 +30,10 @@ struct SelectorSettings {
   bool own_plan_first = true;  ///< centre.own-plan-first.
   int assignment_timeout = 5;  ///< centre.assignment-timeout: cycles an assignment stays fresh.
   PlanKeySettings keep;        ///< When the last own plan is kept instead of planning again (plan_key.h).
+  /// centre.station-between-turns: with own_plan_first and a planning interval above 1, a change that
+  /// concerns the brigade itself between its turns is met by the station's fresh assignment when that gives
+  /// it a fire it knows burning, instead of an own plan out of turn.
+  bool station_between_turns = true;
 };
 
 /// One cycle's choice, with what the decision log shows of it.
@@ -68,6 +72,8 @@ class TargetSelector {
   int fallback_cycles() const { return fallback_cycles_; }
   /// Cycles in which it followed an assignment.
   int assigned_cycles() const { return assigned_cycles_; }
+  /// Cycles in which a change of its own between its turns was met by the station's assignment.
+  int deferred_cycles() const { return deferred_cycles_; }
   /// Own plans that called the planner.
   int planner_calls() const { return planner_calls_; }
   /// Own plans that kept the last plan (nothing that matters changed).
@@ -76,7 +82,10 @@ class TargetSelector {
   const std::string& replan_reason() const { return replan_reason_; }
 
  private:
-  void plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c);
+  /// The own plan into `c`: the kept one while it fits, else the planner's. With `defer_to`, a change that
+  /// concerns the brigade between its turns is met by that assignment instead (true: `c` follows it).
+  bool plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c,
+                const AssignmentMessage* defer_to = nullptr);
   /// Keeps the last own plan when nothing that matters changed since (fills `c`); `key`: the key of now,
   /// taken from `input` (the state of now, which brings a kept plan up to this cycle).
   bool reuse(const WorldModel& world, const PlanKey& key, const TeamState& input, TargetChoice& c);
@@ -88,6 +97,8 @@ class TargetSelector {
   void take(const WorldModel& world, const TeamPlan& p, SharedTargets targets, TargetChoice& c) const;
   bool follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c);
   bool keep_last(const WorldModel& world, TargetChoice& c) const;
+  /// True when `a` gives this brigade a target it knows burning.
+  bool assigns_burning(const WorldModel& world, const AssignmentMessage& a) const;
 
   TeamPlanner* planner_;
   SelectorSettings settings_;
@@ -100,10 +111,12 @@ class TargetSelector {
   int kept_at_ = -1;                                // its cycle
   std::unordered_map<EntityId, EntityId> kept_first_;  // brigade -> first target in it
   std::string replan_reason_;
+  bool self_change_off_turn_ = false;  // the last reuse() refused: a change of its own between turns
   int planner_calls_ = 0;
   int reused_plans_ = 0;
   int fallback_cycles_ = 0;
   int assigned_cycles_ = 0;
+  int deferred_cycles_ = 0;
 };
 
 }  // namespace rcrs::agent

@@ -9,6 +9,9 @@
 
 #include <bit>
 #include <cmath>
+#include <memory>
+#include <optional>
+#include <utility>
 
 #include "agent/target_selector.h"
 #include "tests/agent/fire_test_world.h"
@@ -23,11 +26,13 @@ using testing::see_self;
 /// Brigade `self` of the two-brigade chain world, deciding decentralised with plan keeping on.
 struct Keeper {
   explicit Keeper(EntityId self = 301, PlanKeySettings keep = {},
-                  const std::string& planner_name = "spatap_ext", WaterModel water = WaterModel::kResq)
+                  const std::string& planner_name = "spatap_ext", WaterModel water = WaterModel::kResq,
+                  bool centre = false, bool station_between_turns = false)
       : world(self, chain_world(2)),
         graph(std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world.table()))),
         planner(graph, settings(planner_name, water), FireRules{}),
-        selector(&planner, SelectorSettings{false, true, 3, with_rules(keep)}, graph) {
+        selector(&planner, SelectorSettings{centre, true, 3, with_rules(keep), station_between_turns},
+                 graph) {
     budget.configure(1e6, 1);
   }
   static TeamPlannerSettings settings(const std::string& name, WaterModel water) {
@@ -50,10 +55,11 @@ struct Keeper {
     cs.changes.push_back(see_self(302, area302, (area302 - 1) * 20000, 0, 15000));
     world.apply_sense(t, cs);
     budget.begin(t);
-    TargetChoice c = selector.select(world, {}, budget);
+    TargetChoice c = selector.select(world, heard, budget);
     budget.end();
     return c;
   }
+  std::optional<AssignmentMessage> heard;  ///< The station's newest assignment as heard (centre mode).
   WorldModel world;
   std::shared_ptr<const map::PlanningGraph> graph;
   TeamPlanner planner;
@@ -170,6 +176,48 @@ TEST(PlanKeeping, OthersChangesWaitForTheIntervalOwnOnesDoNot) {
   EXPECT_NE(own.status, "reused");
   EXPECT_EQ(k.selector.planner_calls(), 3);
   EXPECT_EQ(own.target, 105);
+}
+
+TEST(PlanKeeping, BetweenTurnsTheStationsAssignmentMeetsAChangeOfTheBrigadesOwn) {
+  // Centre mode on a clock of 4. 301's own plan sends it to 101; in cycle 6, between its turns, 101 is out
+  // and the station (cycle 5) gives it 105, which it knows burning.
+  PlanKeySettings keep;
+  keep.interval = 4;
+  const auto play = [&](bool between, EntityId station_target) {
+    auto k = std::make_unique<Keeper>(301, keep, "spatap_ext", WaterModel::kResq, true, between);
+    k->heard = AssignmentMessage{4, {{301, 101}, {302, 0}}};
+    const TargetChoice first = k->at(5, {see_building(101, 1), see_building(105, 1)});
+    EXPECT_EQ(first.mode, "own plan (centre)");
+    EXPECT_EQ(first.target, 101);
+    k->heard = AssignmentMessage{5, {{301, station_target}, {302, 0}}};
+    const TargetChoice out = k->at(6, {see_building(101, 8), see_building(105, 1)});
+    return std::make_pair(std::move(k), out);
+  };
+  {
+    auto [k, c] = play(true, 105);
+    EXPECT_EQ(c.mode, "assigned") << "the station covers it until its turn";
+    EXPECT_EQ(c.target, 105);
+    EXPECT_EQ(k->selector.planner_calls(), 1);
+    EXPECT_EQ(k->selector.deferred_cycles(), 1);
+    // Its turn (cycle 8): its own plan again.
+    const TargetChoice due = k->at(8, {see_building(101, 8), see_building(105, 1)});
+    EXPECT_EQ(due.mode, "own plan (centre)");
+    EXPECT_EQ(due.target, 105);
+    EXPECT_EQ(k->selector.planner_calls(), 2);
+  }
+  {
+    auto [k, c] = play(false, 105);  // switched off: an own plan out of turn, as before
+    EXPECT_EQ(c.mode, "own plan (centre)");
+    EXPECT_EQ(c.target, 105);
+    EXPECT_EQ(k->selector.planner_calls(), 2);
+    EXPECT_EQ(k->selector.deferred_cycles(), 0);
+  }
+  {
+    auto [k, c] = play(true, 106);  // the station's target is not known burning here: its own plan
+    EXPECT_EQ(c.mode, "own plan (centre)");
+    EXPECT_EQ(c.target, 105);
+    EXPECT_EQ(k->selector.deferred_cycles(), 0);
+  }
 }
 
 TEST(PlanKeeping, APhaseShiftsTheBrigadesTurnOnTheClock) {
