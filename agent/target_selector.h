@@ -1,10 +1,11 @@
 #pragma once
 /// @file A brigade's choice of target for one cycle (architecture.md, "Centre mode"). In centre mode the
 /// brigade first runs its own plan (same planner, fresher picture: the station's assignment rests on reports
-/// two cycles old) when `own_plan_first` and the cycle's budget allows; the station's newest assignment,
-/// while fresh, serves a brigade that plan leaves without fire; with the budget spent the last target is kept
-/// while it still burns; otherwise the brigade's own plan decides ("fallback" in centre mode,
-/// "decentralised").
+/// two cycles old) when `own_plan_first` and the cycle's budget allows (between its turns on the own plans'
+/// clock, a change of its own is met by a fresh assignment that gives it a fire it knows burning, with
+/// `station_between_turns`); the station's newest assignment, while fresh, serves a brigade that plan leaves
+/// without fire; with the budget spent the last target is kept while it still burns; otherwise the brigade's
+/// own plan decides ("fallback" in centre mode, "decentralised").
 
 #include <map>
 #include <memory>

@@ -345,6 +345,21 @@ void TeamPlanner::book_sprays(const WorldModel& world, const Crews& crews, const
   }
 }
 
+const BuildingKnowledge* TeamPlanner::known_of(const WorldModel& world, int v) const {
+  if (indexed_for_ != &world || indexed_buildings_ != world.buildings().size()) {
+    // The world's building order, per planning-graph vertex (once per world).
+    indexed_for_ = &world;
+    indexed_buildings_ = world.buildings().size();
+    world_index_.assign(static_cast<std::size_t>(graph_->world()->size()), -1);
+    for (std::size_t u = 0; u < world_index_.size(); ++u) {
+      if (const auto i = world.index_of(graph_->id_of(static_cast<int>(u))))
+        world_index_[u] = static_cast<int>(*i);
+    }
+  }
+  const int i = v >= 0 && static_cast<std::size_t>(v) < world_index_.size() ? world_index_[v] : -1;
+  return i < 0 ? nullptr : world.building_at(static_cast<std::size_t>(i));
+}
+
 std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& world, bool finite,
                                                             const TeamWater& water, int* hopeless,
                                                             int* presumed_out) const {
@@ -359,13 +374,12 @@ std::vector<TeamPlanner::Candidate> TeamPlanner::candidates(const WorldModel& wo
     if (settings_.fire_reward == FireReward::kSaved) value *= saved_share(f.fieryness);
     for (const auto& nb : pw.near_buildings(v)) {
       if (nb.distance_m > settings_.spread_risk_m) break;
-      const EntityId id = graph_->id_of(nb.vertex);
-      if (common) {  // unburnt as the team knows it
-        if (world.building(id) != nullptr && world.common_fieryness(id) == 0) value += 0.5 * pw.vertex(nb.vertex).area_m2;
-        continue;
-      }
-      const BuildingKnowledge* k = world.building(id);
-      if (k != nullptr && !k->burning() && k->fieryness < 4) value += 0.5 * pw.vertex(nb.vertex).area_m2;
+      const BuildingKnowledge* k = known_of(world, nb.vertex);
+      if (k == nullptr) continue;
+      // Unburnt as the team knows it (common knowledge: the newest heard, else its own), or as this agent does.
+      const int fieryness = common && k->heard_at >= 0 ? k->heard_fieryness : k->fieryness;
+      if (common ? fieryness == 0 : !k->burning() && k->fieryness < 4)
+        value += 0.5 * pw.vertex(nb.vertex).area_m2;
     }
     // Water sent since the sighting that still shows it burning (the sprays this agent knows of, or where it
     // knows less, those its own plans sent; from common knowledge only the sprays heard of): covered fires

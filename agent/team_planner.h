@@ -195,6 +195,8 @@ class TeamPlanner {
   };
   TeamWater place_brigades(const WorldModel& world, const std::vector<EntityId>& brigades, planner::State& s,
                            std::vector<EntityId>& order) const;
+  /// The knowledge `world` holds of the building at planning-graph vertex `v` (null: not a building it knows).
+  const BuildingKnowledge* known_of(const WorldModel& world, int v) const;
   std::vector<Candidate> candidates(const WorldModel& world, bool finite, const TeamWater& water,
                                     int* hopeless, int* presumed_out) const;
   /// Early game, much of the map unseen: the `scouts` brigades nearest to unseen buildings (and not about
@@ -242,6 +244,10 @@ class TeamPlanner {
                                         const planner::State& state, std::unordered_map<int, int>& load);
 
   std::shared_ptr<const map::PlanningGraph> graph_;
+  // known_of(): the world's building index per planning-graph vertex, for the world it was made for.
+  mutable const WorldModel* indexed_for_ = nullptr;
+  mutable std::vector<int> world_index_;
+  mutable std::size_t indexed_buildings_ = 0;
   TeamPlannerSettings settings_;
   FireRules rules_;
   std::shared_ptr<spdlog::logger> log_;

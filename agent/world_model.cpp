@@ -372,8 +372,12 @@ void WorldModel::apply_own_report(const TeammateReport& report, int now) {
 
 double WorldModel::confidence(EntityId building) const {
   const BuildingKnowledge* k = this->building(building);
-  if (k == nullptr || k->observed_at < 0) return 0.0;
-  const double age = std::max(0, now_ - k->observed_at);
+  return k == nullptr ? 0.0 : confidence_of(*k);
+}
+
+double WorldModel::confidence_of(const BuildingKnowledge& k) const {
+  if (k.observed_at < 0) return 0.0;
+  const double age = std::max(0, now_ - k.observed_at);
   return std::pow(0.5, age / settings_.confidence_half_life);
 }
 
@@ -381,7 +385,7 @@ std::optional<KnownFire> WorldModel::own_fire(EntityId b, const BuildingKnowledg
   if (!k.burning() || k.observed_at < 0) return std::nullopt;
   const int age = now_ - k.observed_at;
   if (age > settings_.report_max_age) return std::nullopt;
-  const double c = confidence(b);
+  const double c = confidence_of(k);
   if (c < min_confidence) return std::nullopt;
   return KnownFire{b, k.fieryness, age, k.burning_since >= 0 ? now_ - k.burning_since : 0, c, k.temperature,
                    k.temperature_at >= 0 ? now_ - k.temperature_at : 0};

@@ -167,6 +167,10 @@ class WorldModel {
   const BuildingKnowledge* building(EntityId id) const;
   /// A building's index in buildings() (and known_buildings(), coverage()), or none for non-buildings.
   std::optional<std::size_t> index_of(EntityId building) const;
+  /// The knowledge of the building at `index` of buildings() (no look-up by id); null when out of range.
+  const BuildingKnowledge* building_at(std::size_t index) const {
+    return index < known_.size() ? &known_[index] : nullptr;
+  }
   /// Knowledge of every building, in the order of buildings(): `known_buildings()[i]` is
   /// `*building(buildings()[i])`, for a walk over all buildings without a look-up per building.
   const std::vector<BuildingKnowledge>& known_buildings() const { return known_; }
@@ -237,6 +241,7 @@ class WorldModel {
   static void hear_position(BrigadeKnowledge& k, const TeammateReport& report);
   /// Building `b` as a fire from this agent's own knowledge `k`, if it is one (burning, recent, confident).
   std::optional<KnownFire> own_fire(EntityId b, const BuildingKnowledge& k, double min_confidence) const;
+  double confidence_of(const BuildingKnowledge& k) const;  // confidence() of knowledge at hand
   void observe_brigade(EntityId fb, const Entity& e, int time);
   void update_cover(EntityId road);
   /// Sets self_trapped() from the agent's position and the blockades of the road it stands on.
