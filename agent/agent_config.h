@@ -61,8 +61,7 @@ struct AgentSettings {
   bool own_plan_first = true;            ///< centre.own-plan-first: own plan before the station's assignment.
   int centre_plan_interval = 0;          ///< centre.own-plan-interval: own plans' clock (0: by team size).
   bool centre_plan_stagger = false;      ///< centre.own-plan-stagger: the brigades' turns shifted by id.
-  bool station_between_turns =
-      true;  ///< centre.station-between-turns: the station covers own changes between turns.
+  bool station_between_turns = true;     ///< centre.station-between-turns: the station between turns.
   bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
   bool plan_memo = true;                 ///< team.plan-memo: equal team states of a process are planned once.
   bool common_knowledge = false;         ///< team.common-knowledge: plan from what the team knows alike.

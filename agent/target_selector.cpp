@@ -7,6 +7,17 @@
 
 namespace rcrs::agent {
 
+namespace {
+
+/// Brigade `brigade`'s entry of assignment `a`, or null when it has none.
+const Assignment* assignment_of(const AssignmentMessage& a, EntityId brigade) {
+  const auto it = std::find_if(a.assignments.begin(), a.assignments.end(),
+                               [&](const Assignment& x) { return x.brigade == brigade; });
+  return it == a.assignments.end() ? nullptr : &*it;
+}
+
+}  // namespace
+
 std::vector<EntityId> TargetChoice::planned_fires() const {
   std::vector<EntityId> out;
   if (targets == nullptr) return out;
@@ -50,28 +61,25 @@ PlanKey TargetSelector::key_now(const WorldModel& world, TeamState& input) const
 bool TargetSelector::reuse_now(const WorldModel& world, TargetChoice& c) {
   TeamState input;
   const PlanKey key = key_now(world, input);
-  return reuse(world, key, input, c);
+  return reuse(world, key, input, c) == Reuse::kKept;
 }
 
-bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, const TeamState& input,
-                           TargetChoice& c) {
+TargetSelector::Reuse TargetSelector::reuse(const WorldModel& world, const PlanKey& key, const TeamState& input,
+                                            TargetChoice& c) {
   if (!kept_) {
     replan_reason_ = "no plan yet";
-    return false;
+    return Reuse::kReplan;
   }
   if (settings_.keep.max_age > 0 && world.now() - kept_at_ >= settings_.keep.max_age) {
     replan_reason_ = "the plan is " + std::to_string(world.now() - kept_at_) + " cycles old";
-    return false;
+    return Reuse::kReplan;
   }
   replan_reason_ = plan_change(kept_key_, key, kept_first_, *graph_, settings_.keep);
   if (!replan_reason_.empty()) {
     const int every = std::max(1, settings_.keep.interval);
     const bool turn = (world.now() + settings_.keep.phase) % every == 0;
-    if (every == 1 || turn) return false;
-    if (concerns_self(kept_key_, key, world.self(), kept_first_)) {
-      self_change_off_turn_ = true;
-      return false;
-    }
+    if (every == 1 || turn) return Reuse::kReplan;
+    if (concerns_self(kept_key_, key, world.self(), kept_first_)) return Reuse::kOwnChangeBetweenTurns;
     log_->debug("fb {} c{}: {}: waiting for the planning interval ({} cycles)", world.self(), world.now(),
                 replan_reason_, every);
     replan_reason_.clear();
@@ -84,7 +92,7 @@ bool TargetSelector::reuse(const WorldModel& world, const PlanKey& key, const Te
   ++reused_plans_;
   log_->debug("fb {} c{}: team plan of c{} kept (nothing that matters changed)", world.self(), world.now(),
               kept_at_);
-  return true;
+  return Reuse::kKept;
 }
 
 bool TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c,
@@ -94,9 +102,9 @@ bool TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
   TeamState input;
   if (keeping) {
     key = key_now(world, input);
-    self_change_off_turn_ = false;
-    if (reuse(world, key, input, c)) return false;
-    if (defer_to != nullptr && self_change_off_turn_ && assigns_burning(world, *defer_to)) {
+    const Reuse kept = reuse(world, key, input, c);
+    if (kept == Reuse::kKept) return false;
+    if (defer_to != nullptr && kept == Reuse::kOwnChangeBetweenTurns && assigns_burning(world, *defer_to)) {
       // Between its turns: the station's plan has it covered until the brigade's next own plan.
       follow(world, *defer_to, c);
       ++deferred_cycles_;
@@ -123,9 +131,8 @@ bool TargetSelector::plan_own(const WorldModel& world, CycleBudget& budget, Targ
 }
 
 bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a, TargetChoice& c) {
-  const auto mine = std::find_if(a.assignments.begin(), a.assignments.end(),
-                                 [&](const Assignment& x) { return x.brigade == world.self(); });
-  if (mine == a.assignments.end()) return false;
+  const Assignment* mine = assignment_of(a, world.self());
+  if (mine == nullptr) return false;
   c.searchers.clear();
   c.own_step.reset();
   c.held.clear();
@@ -143,9 +150,8 @@ bool TargetSelector::follow(const WorldModel& world, const AssignmentMessage& a,
 }
 
 bool TargetSelector::assigns_burning(const WorldModel& world, const AssignmentMessage& a) const {
-  const auto mine = std::find_if(a.assignments.begin(), a.assignments.end(),
-                                 [&](const Assignment& x) { return x.brigade == world.self(); });
-  if (mine == a.assignments.end() || mine->target == 0) return false;
+  const Assignment* mine = assignment_of(a, world.self());
+  if (mine == nullptr || mine->target == 0) return false;
   const BuildingKnowledge* k = world.building(mine->target);
   return k != nullptr && k->burning();
 }

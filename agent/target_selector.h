@@ -87,9 +87,15 @@ class TargetSelector {
   /// concerns the brigade between its turns is met by that assignment instead (true: `c` follows it).
   bool plan_own(const WorldModel& world, CycleBudget& budget, TargetChoice& c,
                 const AssignmentMessage* defer_to = nullptr);
+  /// What reuse() made of the last own plan.
+  enum class Reuse {
+    kKept,                   ///< nothing that matters changed: kept (`c` filled)
+    kReplan,                 ///< plan again (no plan yet, too old, or changed on the brigade's turn)
+    kOwnChangeBetweenTurns,  ///< plan again: a change that concerns the brigade itself, between its turns
+  };
   /// Keeps the last own plan when nothing that matters changed since (fills `c`); `key`: the key of now,
   /// taken from `input` (the state of now, which brings a kept plan up to this cycle).
-  bool reuse(const WorldModel& world, const PlanKey& key, const TeamState& input, TargetChoice& c);
+  Reuse reuse(const WorldModel& world, const PlanKey& key, const TeamState& input, TargetChoice& c);
   /// The key of the state the planner would get now (`input`: that state).
   PlanKey key_now(const WorldModel& world, TeamState& input) const;
   /// reuse() on the key of now, when no plan follows (the state is not needed after).
@@ -112,7 +118,6 @@ class TargetSelector {
   int kept_at_ = -1;                                // its cycle
   std::unordered_map<EntityId, EntityId> kept_first_;  // brigade -> first target in it
   std::string replan_reason_;
-  bool self_change_off_turn_ = false;  // the last reuse() refused: a change of its own between turns
   int planner_calls_ = 0;
   int reused_plans_ = 0;
   int fallback_cycles_ = 0;

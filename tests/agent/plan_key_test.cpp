@@ -23,7 +23,8 @@ using testing::chain_world;
 using testing::see_building;
 using testing::see_self;
 
-/// Brigade `self` of the two-brigade chain world, deciding decentralised with plan keeping on.
+/// Brigade `self` of the two-brigade chain world, deciding with plan keeping on (decentralised, or in centre
+/// mode with `heard` as the station's newest assignment).
 struct Keeper {
   explicit Keeper(EntityId self = 301, PlanKeySettings keep = {},
                   const std::string& planner_name = "spatap_ext", WaterModel water = WaterModel::kResq,
