@@ -1,16 +1,17 @@
 #include "agent/launcher.h"
 
+#include <pthread.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -22,28 +23,87 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <pthread.h>
 #include <thread>
 
 #include "agent/fire_brigade_agent.h"
 #include "agent/fire_station_agent.h"
 #include "planner/registry.h"
 #include "rcrs_protocol/connection.h"
+#include "rcrs_protocol/shared_connection.h"
 
 namespace rcrs::agent {
 
 namespace {
 
+/// The process's links to the kernel: a connection per agent (launcher.agents-per-connection 1), or agents
+/// sharing connections of that many (0: one for all). Used under the launcher's agents mutex.
+class LinkPool {
+ public:
+  LinkPool(boost::asio::io_context& io, const AgentSettings& settings, std::shared_ptr<spdlog::logger> log)
+      : io_(io), settings_(settings), log_(std::move(log)) {}
+
+  /// A link for a new agent labelled `label`.
+  std::shared_ptr<KernelLink> link_for(const std::string& label) {
+    const int per = settings_.agents_per_connection;
+    if (per == 1) {
+      ++connections_;
+      return Connection::create(io_, options(label));
+    }
+    if (!current_ || current_->closed() || (per > 0 && current_->links() >= static_cast<std::size_t>(per))) {
+      SharedConnection::Options o;
+      o.connection = options("agents #" + std::to_string(shared_.size() + 1));
+      current_ = SharedConnection::create(io_, std::move(o));
+      shared_.push_back(current_);
+      ++connections_;
+    }
+    return current_->add_link(label);
+  }
+
+  /// Connections opened.
+  int connections() const { return connections_; }
+
+  /// The shared connections' counters, summed (after the run).
+  SharedConnection::Stats shared_stats() const {
+    SharedConnection::Stats sum;
+    for (const auto& c : shared_) {
+      const auto& s = c->stats();
+      sum.writes += s.writes;
+      sum.frames += s.frames;
+      sum.timed_out += s.timed_out;
+      sum.unroutable += s.unroutable;
+      sum.undecodable += s.undecodable;
+    }
+    return sum;
+  }
+
+ private:
+  Connection::Options options(const std::string& label) const {
+    Connection::Options o;
+    o.host = settings_.host;
+    o.port = static_cast<std::uint16_t>(settings_.port);
+    o.logger = log_;
+    o.label = label;
+    return o;
+  }
+
+  boost::asio::io_context& io_;
+  const AgentSettings& settings_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::shared_ptr<SharedConnection> current_;
+  std::vector<std::shared_ptr<SharedConnection>> shared_;
+  int connections_ = 0;
+};
+
 /// Starts agents of one kind: `count` at once, or (count < 0) one after the other until "No more agents".
 class AgentChain {
  public:
-  AgentChain(std::string role, int count, boost::asio::io_context& io, std::shared_ptr<TeamContext> ctx,
+  AgentChain(std::string role, int count, LinkPool& links, std::shared_ptr<TeamContext> ctx,
              std::shared_ptr<spdlog::logger> log, int& next_request_id,
              std::vector<std::unique_ptr<BaseAgent>>& agents, std::mutex& agents_mutex,
              std::function<void()> on_agent_end)
       : role_(std::move(role)),
         count_(count),
-        io_(io),
+        links_(links),
         ctx_(std::move(ctx)),
         log_(std::move(log)),
         next_request_id_(next_request_id),
@@ -62,15 +122,10 @@ class AgentChain {
 
  private:
   void launch_one() {
-    Connection::Options o;
-    o.host = ctx_->settings.host;
-    o.port = static_cast<std::uint16_t>(ctx_->settings.port);
-    o.logger = log_;
     // Called from the agent thread of the agent that just connected (a chain) or before the threads run.
     std::unique_lock lock(agents_mutex_);
     const int request_id = next_request_id_++;
-    o.label = role_ + " #" + std::to_string(request_id);
-    auto link = Connection::create(io_, o);
+    auto link = links_.link_for(role_ + " #" + std::to_string(request_id));
     std::unique_ptr<BaseAgent> a;
     if (role_ == "station") {
       a = std::make_unique<FireStationAgent>(link, ctx_, log_, request_id);
@@ -78,8 +133,10 @@ class AgentChain {
       a = std::make_unique<FireBrigadeAgent>(link, ctx_, log_, request_id);
     }
     const bool chain = count_ < 0;
-    a->on_connected = [this, chain, weak = std::weak_ptr<Connection>(link)](BaseAgent& agent) {
-      if (auto c = weak.lock()) c->set_label((agent.role() == "station" ? "fs " : "fb ") + std::to_string(agent.id()));
+    a->on_connected = [this, chain, weak = std::weak_ptr<KernelLink>(link)](BaseAgent& agent) {
+      if (auto c = std::dynamic_pointer_cast<Connection>(weak.lock())) {
+        c->set_label((agent.role() == "station" ? "fs " : "fb ") + std::to_string(agent.id()));
+      }
       if (chain) launch_one();
     };
     a->on_finished = [this](BaseAgent&) { on_agent_end_(); };
@@ -92,7 +149,7 @@ class AgentChain {
 
   std::string role_;
   int count_;
-  boost::asio::io_context& io_;
+  LinkPool& links_;
   std::shared_ptr<TeamContext> ctx_;
   std::shared_ptr<spdlog::logger> log_;
   int& next_request_id_;
@@ -330,8 +387,8 @@ long peak_rss_kb() {
 /// The report of a finished run: each agent's end, the team's think time per cycle, the peak memory; the
 /// exit code is normal only when every agent ended normally and a brigade (if asked for) connected.
 void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAgent>>& agents,
-               const TeamContext& ctx, bool stations_count_up, bool brigades_count_up, bool ok,
-               spdlog::logger& log) {
+               const TeamContext& ctx, const LinkPool& links, bool stations_count_up, bool brigades_count_up,
+               bool ok, spdlog::logger& log) {
   int connected_brigades = 0;
   for (const auto& a : agents) {
     const AgentExit& e = a->exit();
@@ -372,6 +429,18 @@ void summarise(LauncherReport& report, const std::vector<std::unique_ptr<BaseAge
       agents.size(), shutdowns, report.think_median_ms, report.think_max_ms, report.cycles,
       report.think_p99_ms, report.threads, report.threads == 1 ? "" : "s", report.handling_median_ms,
       report.handling_max_ms, report.cpu_median_ms, static_cast<double>(report.peak_rss_kb) / 1024.0);
+  report.connections = links.connections();
+  const SharedConnection::Stats sc = links.shared_stats();
+  if (ctx.settings.agents_per_connection == 1) {
+    log.info("launcher: {} connection{} to the kernel, one per agent", report.connections,
+             report.connections == 1 ? "" : "s");
+  } else {
+    log.info(
+        "launcher: {} agents on {} connection{} to the kernel: {} writes of {} commands ({} after waiting "
+        "for the others' actions); {} kernel messages for no agent of theirs, {} undecodable frames skipped",
+        agents.size(), report.connections, report.connections == 1 ? "" : "s", sc.writes, sc.frames,
+        sc.timed_out, sc.unroutable, sc.undecodable);
+  }
   const planner::ModelCacheStats m = ctx.maps.model_stats();
   if (m.hits + m.misses > 0) {
     log.info(
@@ -424,8 +493,11 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
       boost::asio::post(watchdog_strand, [&watchdog] { watchdog.cancel(); });
     }
   };
-  AgentChain fb("brigade", ctx->settings.fire_brigades, io, ctx, log, next_request_id, agents, agents_mutex, on_end);
-  AgentChain fs("station", ctx->settings.fire_stations, io, ctx, log, next_request_id, agents, agents_mutex, on_end);
+  LinkPool links(io, ctx->settings, log);
+  AgentChain fb("brigade", ctx->settings.fire_brigades, links, ctx, log, next_request_id, agents,
+                agents_mutex, on_end);
+  AgentChain fs("station", ctx->settings.fire_stations, links, ctx, log, next_request_id, agents,
+                agents_mutex, on_end);
   // The no-sense watchdog: once a second, every connected agent checks (on its own strand) how long its
   // kernel has been silent.
   std::function<void()> arm_watchdog = [&] {
@@ -459,7 +531,7 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
     signalled = stop.signalled();
     flush_decisions();
   }
-  summarise(report, agents, *ctx, fs.counting_up(), fb.counting_up(), signalled == 0, *log);
+  summarise(report, agents, *ctx, links, fs.counting_up(), fb.counting_up(), signalled == 0, *log);
   return report;
 }
 

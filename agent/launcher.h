@@ -1,8 +1,9 @@
 #pragma once
 /// @file The `rcrs-fire-agent` launcher: command line and config file into AgentSettings, one io_context run by
-/// `launcher.threads` threads, one connection per agent on its own strand (brigades and stations; a count of
-/// -1 connects until the kernel answers "No more agents"), a summary at the end (exits, the team's think time
-/// per cycle, peak memory) and the exit code.
+/// `launcher.threads` threads, the agents on connections of `launcher.agents-per-connection` each (default:
+/// all on one, rcrs::SharedConnection; 1: a connection each), each connection on its own strand (brigades
+/// and stations; a count of -1 connects until the kernel answers "No more agents"), a summary at the end
+/// (exits, the team's think time per cycle, connections, peak memory) and the exit code.
 
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@ struct LauncherReport {
   /// for a core.
   double cpu_median_ms = 0;
   int threads = 1;                 ///< Threads the agents ran on.
+  int connections = 0;             ///< TCP connections to the kernel opened (launcher.agents-per-connection).
   int cycles = 0;                  ///< Cycles measured.
   long peak_rss_kb = 0;            ///< Peak resident set of the process (kB).
 };

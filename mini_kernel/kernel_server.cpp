@@ -210,6 +210,8 @@ struct KernelServer::Impl {
     // that the engine counts them (KernelSession would drop them silently).
     lo.session.reject_unknown_messages = true;
     lo.session.keep_foreign_commands = true;
+    // Several agents may share a connection, as with the real kernel (launcher.agents-per-connection).
+    lo.session.several_agents = true;
     // Hostile or broken clients: a silent or unacknowledging connection loses its slot after the connect time;
     // the number of open connections is capped.
     lo.session.handshake_timeout = std::chrono::milliseconds(std::max(0, opt.connect_time_ms));

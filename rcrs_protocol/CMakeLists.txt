@@ -26,6 +26,7 @@ rcrs_add_library(rcrs_protocol
     kernel_link.cpp
     framed_socket.cpp
     connection.cpp
+    shared_connection.cpp
     kernel_session.cpp
     ${_rcrs_proto_out}/rcrs.pb.cc
   PUBLIC_LINKS

@@ -61,6 +61,10 @@ class Connection : public KernelLink, public std::enable_shared_from_this<Connec
   std::uint64_t frames_received() const { return socket_ ? socket_->frames_received() : 0; }
   /// Frames written so far.
   std::uint64_t frames_sent() const { return socket_ ? socket_->frames_sent() : 0; }
+  /// Writes started so far (the frames queued in one handler, or up to one flush(), go out in one).
+  std::uint64_t writes() const { return socket_ ? socket_->writes() : 0; }
+  /// The connection's strand: timers of an owner whose handlers must run where the connection's do.
+  boost::asio::strand<boost::asio::io_context::executor_type> executor() const { return strand_; }
 
  private:
   Connection(boost::asio::io_context& io, Options options);

@@ -82,6 +82,8 @@ class FramedSocket : public std::enable_shared_from_this<FramedSocket> {
   std::size_t queued() const { return queue_.size(); }
   /// Bytes of the frames queued or in flight.
   std::size_t queued_bytes() const { return queued_bytes_; }
+  /// The socket's executor (for timers of the owner).
+  boost::asio::any_io_executor executor() { return socket_.get_executor(); }
   /// "address:port" of the peer, or "?" when unknown.
   const std::string& remote() const { return remote_; }
   /// Frames received so far.

@@ -68,6 +68,15 @@ struct RefusedConnection : std::enable_shared_from_this<RefusedConnection> {
 // ---- KernelSession
 // -------------------------------------------------------------------------------------------
 
+/// The sessions of one socket. The first session is kept alive by the socket's pending operations; its
+/// siblings by this list, which is emptied when the socket closes (or the first session goes).
+struct KernelSession::Group {
+  std::vector<std::shared_ptr<KernelSession>> siblings;
+  std::function<void(std::shared_ptr<KernelSession>)> on_session{};  // the listener's, for each sibling
+  std::uint64_t opened = 0;                                          // siblings opened so far
+  KernelSession* first = nullptr;                                    // the session that reads the socket
+};
+
 std::shared_ptr<KernelSession> KernelSession::create(boost::asio::ip::tcp::socket socket,
                                                      std::uint64_t number,
                                                      std::shared_ptr<std::uint64_t> sequence,
@@ -83,9 +92,70 @@ KernelSession::KernelSession(boost::asio::ip::tcp::socket socket, std::uint64_t 
       options_(options),
       log_(or_null_logger(options.logger)),
       label_("session " + std::to_string(number)),
-      handshake_timer_(socket.get_executor()) {
+      handshake_timer_(socket.get_executor()),
+      group_(std::make_shared<Group>()) {
+  group_->first = this;
   socket_ = FramedSocket::create(std::move(socket), options_.max_frame, log_, label_);
   socket_->set_limits(FramedSocket::Limits{options_.max_queued_bytes, options_.partial_frame_timeout});
+}
+
+KernelSession::KernelSession(const KernelSession& first, std::uint64_t sibling)
+    : socket_(first.socket_),
+      number_(first.number_),
+      sequence_(first.sequence_),
+      options_(first.options_),
+      log_(first.log_),
+      label_(first.label_ + "." + std::to_string(sibling)),
+      handshake_timer_(first.socket_->executor()),
+      group_(first.group_),
+      first_(false) {}
+
+KernelSession::~KernelSession() {
+  // The first session goes with its socket: so do its siblings (breaks the group's references to them).
+  if (first_ && group_) {
+    group_->first = nullptr;
+    auto siblings = std::move(group_->siblings);
+    group_->siblings.clear();
+  }
+}
+
+std::shared_ptr<KernelSession> KernelSession::open_sibling() {
+  auto s = std::shared_ptr<KernelSession>(new KernelSession(*this, ++group_->opened));
+  group_->siblings.push_back(s);
+  log_->info("{}: another agent on the connection of session {}", s->label_, number_);
+  if (group_->on_session) group_->on_session(s);
+  return s;
+}
+
+KernelSession& KernelSession::route(const Message& message) {
+  if (!options_.several_agents) return *this;
+  std::vector<KernelSession*> all{this};
+  for (const auto& s : group_->siblings) all.push_back(s.get());
+  const auto open = [](const KernelSession* s) {
+    return s->state_ != State::kClosing && s->state_ != State::kClosed;
+  };
+  if (std::holds_alternative<AKConnect>(message)) {
+    for (KernelSession* s : all) {
+      if (s->state_ == State::kAwaitingConnect) return *s;
+    }
+    return *open_sibling();
+  }
+  if (const auto* a = std::get_if<AKAcknowledge>(&message)) {
+    for (KernelSession* s : all) {
+      if (s->state_ == State::kAwaitingAcknowledge && s->connect_ &&
+          s->connect_->request_id == a->request_id) {
+        return *s;
+      }
+    }
+    return *this;
+  }
+  if (is_command(message)) {
+    const auto from = agent_id_of(message);
+    for (KernelSession* s : all) {
+      if (open(s) && from && s->agent_id_ == *from) return *s;
+    }
+  }
+  return *this;  // the first session's rules decide (a foreign command, a violation)
 }
 
 std::string KernelSession::who() const {
@@ -143,7 +213,8 @@ void KernelSession::on_frame(std::vector<std::uint8_t>& body) {
     violation(bad_message(), decoded.error().what);
     return;
   }
-  on_message(std::move(decoded).value());
+  Message message = std::move(decoded).value();
+  route(message).on_message(std::move(message));
 }
 
 void KernelSession::on_message(Message message) {
@@ -263,7 +334,13 @@ void KernelSession::shutdown() {
   socket_->send_frame(encode_frame(Shutdown{}));
   state_ = State::kClosing;
   log_->info("{}: Shutdown sent", label_);
-  socket_->close_after_writes();
+  // The socket closes with its last agent's Shutdown.
+  const auto done = [](const KernelSession* k) {
+    return k->state_ == State::kClosing || k->state_ == State::kClosed;
+  };
+  bool all = group_->first == nullptr || done(group_->first);
+  for (const auto& sib : group_->siblings) all = all && done(sib.get());
+  if (all) socket_->close_after_writes();
 }
 
 void KernelSession::close() {
@@ -305,6 +382,12 @@ void KernelSession::finish() {
   Handlers h = std::move(handlers_);
   handlers_ = {};
   if (h.on_close) h.on_close(*this);
+  if (first_) {
+    // The socket is closed: every agent on it is gone.
+    auto siblings = std::move(group_->siblings);
+    group_->siblings.clear();
+    for (const auto& sib : siblings) sib->finish();
+  }
 }
 
 // ---- KernelListener
@@ -357,6 +440,7 @@ void KernelListener::accept_next() {
         } else {
           auto session =
               KernelSession::create(std::move(s), ++self->accepted_, self->sequence_, self->options_.session);
+          if (self->options_.session.several_agents) session->group_->on_session = self->on_session_;
           ++self->open_;
           session->on_finished_ = [weak = std::weak_ptr<KernelListener>(self)] {
             if (auto l = weak.lock(); l && l->open_ > 0) --l->open_;

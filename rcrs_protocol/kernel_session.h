@@ -67,6 +67,12 @@ struct KernelSessionOptions {
   std::size_t max_queued_bytes = std::size_t{16} << 20;
   /// Once a frame from the client has started, the longest wait for its next byte (errc::timed_out). 0 = none.
   std::chrono::milliseconds partial_frame_timeout{10000};
+  /// Several agents on one connection, as the real kernel allows (rcrs-protocol.md §1): an AKConnect that the
+  /// connection's sessions cannot take (each already has an agent, or one awaiting an answer) opens a new
+  /// session on the same socket, handed to the listener's on_session like a new connection. The socket's
+  /// messages go to the session they name: AKAcknowledge by request id, commands by agent id. False: a
+  /// second AKConnect is a protocol violation (one agent per connection).
+  bool several_agents = false;
 };
 
 /// The kernel's end of one agent connection.
@@ -109,9 +115,10 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
   void send(const Message& message);
   /// Sends pre-encoded bytes as one write (fault injection: split or corrupt frames).
   void send_frame(Bytes frame);
-  /// Sends Shutdown and closes once it is written.
+  /// Sends Shutdown; closes once it is written (with several agents on the socket: once every session of
+  /// the socket has been shut down).
   void shutdown();
-  /// Closes now.
+  /// Closes now (the connection: every agent on its socket).
   void close();
 
   /// Commands received so far and not yet taken, in arrival order.
@@ -141,6 +148,12 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
  private:
   KernelSession(boost::asio::ip::tcp::socket socket, std::uint64_t number,
                 std::shared_ptr<std::uint64_t> sequence, const KernelSessionOptions& options);
+  /// Another agent's session on `first`'s socket (KernelSessionOptions::several_agents).
+  KernelSession(const KernelSession& first, std::uint64_t sibling);
+  /// The sessions of one socket: the first reads it and routes each message to the session it names.
+  struct Group;
+  KernelSession& route(const Message& message);
+  std::shared_ptr<KernelSession> open_sibling();
   void on_frame(std::vector<std::uint8_t>& body);
   void on_message(Message message);
   void violation(boost::system::error_code ec, const std::string& reason);
@@ -164,7 +177,14 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
   boost::asio::steady_timer handshake_timer_;
   std::uint64_t handshake_generation_ = 0;
   std::function<void()> on_finished_{};  // the listener's count of open sessions
+  std::shared_ptr<Group> group_;         // the socket's sessions (this one first)
+  bool first_ = true;                    // the session that reads the socket (the others are its siblings)
   friend class KernelListener;
+
+ public:
+  ~KernelSession();
+  KernelSession(const KernelSession&) = delete;
+  KernelSession& operator=(const KernelSession&) = delete;
 };
 
 /// Accepts agent connections on a (loopback) address.

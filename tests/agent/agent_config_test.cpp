@@ -195,8 +195,8 @@ TEST(LauncherFlags, HelpListsEveryFlagOfTheTableWithItsKey) {
     EXPECT_NE(help.find(long_flag), std::string::npos) << long_flag << "\n" << help;
     EXPECT_NE(help.find("[" + k.name + ", default '" + k.default_value + "']"), std::string::npos) << k.name;
   }
-  EXPECT_EQ(flagged, 10)
-      << "host, port, brigades, stations, log level, decision log, threads, mode, planner, start time";
+  EXPECT_EQ(flagged, 11) << "host, port, brigades, stations, log level, decision log, threads, agents per "
+                            "connection, mode, planner, start time";
   for (const char* f : {"-c,--config", "--set", "--list-planners", "--print-config"})
     EXPECT_NE(help.find(f), std::string::npos) << f;
 }

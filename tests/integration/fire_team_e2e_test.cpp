@@ -314,6 +314,36 @@ TEST_F(FireTeamE2E, SeveralThreadsPlayTheSameGameAsOne) {
   EXPECT_EQ(one.summary["final_score"].get<double>(), three.summary["final_score"].get<double>());
 }
 
+TEST_F(FireTeamE2E, OneConnectionForAllPlaysTheSameGameAsAConnectionEach) {
+#ifdef RCRS_SANITIZED
+  GTEST_SKIP() << "the cycle budget binds in a sanitizer build: which plans finish in time depends on timing";
+#endif
+  // The default puts every agent of the process on one TCP connection and writes a step's commands together;
+  // a connection per agent (the Java launchers' way) must decide the same in every cycle.
+  const RunResult shared =
+      run_team_for_identity("one-connection", {"--mode", "centre", "--log-level", "info"});
+  const RunResult each = run_team_for_identity(
+      "connection-each", {"--mode", "centre", "--agents-per-connection", "1", "--log-level", "info"});
+  ASSERT_EQ(shared.agent_rc, 0) << shared.agent_err;
+  ASSERT_EQ(each.agent_rc, 0) << each.agent_err;
+  EXPECT_EQ(shared.summary["agents_acknowledged"], 9);
+  EXPECT_TRUE(shared.summary["dropped"].empty());
+  const std::regex batched(
+      R"(launcher: (\d+) agents on 1 connection to the kernel: (\d+) writes of (\d+) commands)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(shared.agent_err, m, batched)) << shared.agent_err.substr(0, 3000);
+  // About one write per step for the nine agents' commands (Speak, Subscribe and the action of each).
+  const int writes = std::stoi(m[2].str());
+  EXPECT_GE(writes, kSteps - kIgnoreUntil + 1);
+  EXPECT_LT(writes, 2 * (kSteps - kIgnoreUntil + 1));
+  EXPECT_GE(std::stoi(m[3].str()), 9 * (kSteps - kIgnoreUntil + 1));
+  EXPECT_NE(each.agent_err.find("connections to the kernel, one per agent"), std::string::npos)
+      << each.agent_err.substr(0, 3000);
+  EXPECT_EQ(decisions_by_agent(shared).size(), static_cast<std::size_t>(9 * (kSteps - kIgnoreUntil + 1)));
+  EXPECT_EQ(differing_decisions(shared, each, "one connection", "a connection each"), 0);
+  EXPECT_EQ(shared.summary["final_score"].get<double>(), each.summary["final_score"].get<double>());
+}
+
 TEST_F(FireTeamE2E, DecentralisedModeBeatsDoingNothing) {
   expect_good_run(run_team("dec", {"--mode", "decentralised"}), "decentralised");
 }
@@ -459,7 +489,7 @@ TEST(FireTeamGarbage, GarbageStopsTheAffectedAgentOnly) {
   const int port = acceptor.local_endpoint().port();
   TempDir dir("garbage");
   Child team({RCRS_FIRE_AGENT_BIN, "-p", std::to_string(port), "--fire-brigades", "2", "--fire-stations", "0",
-              "--mode", "decentralised", "--log-level", "info"},
+              "--mode", "decentralised", "--log-level", "info", "--agents-per-connection", "1"},
              dir.dir() / "a.out", dir.dir() / "a.err");
   auto read_msg = [](tcp::socket& s) -> std::optional<Message> {
     std::uint8_t hdr[4];

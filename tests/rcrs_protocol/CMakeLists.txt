@@ -12,6 +12,7 @@ if(RCRS_BUILD_TESTS)
       loopback_test.cpp
       kernel_limits_test.cpp
       framed_socket_test.cpp
+      shared_connection_test.cpp
     LINKS rcrs::rcrs_protocol)
   # Lowers RLIMIT_NOFILE in a forked child: its own executable, so no other test shares the process.
   rcrs_add_test(rcrs_protocol_fd_limit_tests
