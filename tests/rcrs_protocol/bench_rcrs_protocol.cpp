@@ -2,9 +2,16 @@
 // apply it to the EntityTable. Target: under 10 ms.
 #include <benchmark/benchmark.h>
 
+#include <boost/asio/io_context.hpp>
+#include <map>
+#include <memory>
 #include <random>
+#include <vector>
 
+#include "rcrs_protocol/connection.h"
+#include "rcrs_protocol/kernel_session.h"
 #include "rcrs_protocol/messages.h"
+#include "rcrs_protocol/shared_connection.h"
 #include "rcrs_protocol/urn.h"
 
 namespace {
@@ -122,6 +129,91 @@ void BM_EncodeDecodeCommand(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EncodeDecodeCommand);
+
+// One step of N agents over loopback, both ends in this thread: the kernel sends each agent its KASense, each
+// answers with a Speak and a Rest, and the step is over once the kernel holds every Rest. Arg 1: agents; arg
+// 2: 1 = a connection each, 0 = all on one SharedConnection (the team's default). The time is both ends'
+// CPU, so it counts the system calls and wake-ups a step costs, not the kernel's or the agents' work.
+void BM_StepOverLoopback(benchmark::State& state) {
+  const int agents = static_cast<int>(state.range(0));
+  const bool each = state.range(1) == 1;
+  boost::asio::io_context io;
+  KernelListener::Options lo;
+  lo.session.several_agents = true;
+  auto listener = KernelListener::create(io, lo);
+  std::map<EntityId, std::shared_ptr<KernelSession>> sessions;
+  int acted = 0;
+  listener->start([&](std::shared_ptr<KernelSession> s) {
+    KernelSession::Handlers h;
+    h.on_connect = [](KernelSession& ss, const AKConnect& c) {
+      Entity fb(1000 + c.request_id, urn::entity::kFireBrigade);
+      ss.accept(1000 + c.request_id, {fb}, Config{});
+    };
+    h.on_acknowledge = [&sessions, weak = std::weak_ptr<KernelSession>(s)](KernelSession& ss) {
+      sessions[*ss.agent_id()] = weak.lock();
+    };
+    h.on_command = [&acted](KernelSession&, const ReceivedCommand& rc) {
+      acted += is_action_command(rc.command);
+    };
+    s->set_handlers(std::move(h));
+  });
+  std::vector<std::shared_ptr<KernelLink>> links;
+  std::shared_ptr<SharedConnection> shared;
+  if (!each) {
+    SharedConnection::Options o;
+    o.connection.port = listener->port();
+    shared = SharedConnection::create(io, o);
+  }
+  for (int i = 1; i <= agents; ++i) {
+    std::shared_ptr<KernelLink> link;
+    if (each) {
+      Connection::Options o;
+      o.port = listener->port();
+      link = Connection::create(io, o);
+    } else {
+      link = shared->add_link("fb");
+    }
+    KernelLink* raw = link.get();
+    LinkHandlers h;
+    h.on_open = [raw, i] {
+      raw->send(AKConnect{.request_id = i,
+                          .version = 2,
+                          .name = "bench",
+                          .requested_entity_types = {urn::entity::kFireBrigade}});
+    };
+    h.on_message = [raw, i](Message m) {
+      if (std::holds_alternative<KAConnectOK>(m)) {
+        raw->send(AKAcknowledge{.request_id = i, .agent_id = 1000 + i});
+      } else if (const auto* s = std::get_if<KASense>(&m)) {
+        raw->send(AKSpeak{.agent_id = s->agent_id, .time = s->time, .channel = 1, .message = Bytes(24, 'r')});
+        raw->send(AKRest{.agent_id = s->agent_id, .time = s->time});
+        raw->flush();
+      }
+    };
+    link->set_handlers(std::move(h));
+    link->start();
+    links.push_back(std::move(link));
+  }
+  while (sessions.size() < static_cast<std::size_t>(agents)) io.run_one();
+  int t = 3;
+  for (auto _ : state) {
+    acted = 0;
+    for (auto& [id, s] : sessions) s->send_sense(KASense{id, t, {}, {}});
+    while (acted < agents) io.run_one();
+    for (auto& [id, s] : sessions) benchmark::DoNotOptimize(s->take_commands());
+    ++t;
+  }
+  state.counters["agents"] = agents;
+  for (auto& [id, s] : sessions) s->close();
+  io.run_for(std::chrono::milliseconds(50));
+}
+BENCHMARK(BM_StepOverLoopback)
+    ->ArgNames({"agents", "each"})
+    ->Args({48, 1})
+    ->Args({48, 0})
+    ->Args({8, 1})
+    ->Args({8, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
