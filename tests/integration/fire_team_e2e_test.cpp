@@ -296,12 +296,16 @@ TEST_F(FireTeamE2E, SeveralThreadsPlayTheSameGameAsOne) {
   // threads decide as on one, in every cycle, and the team's think time per cycle is reported for both.
   const RunResult one = run_team_for_identity(
       "one-thread", {"--mode", "decentralised", "--threads", "1", "--log-level", "info"});
+  // Three connections of three agents each, so that the three threads have strands to run in parallel.
   const RunResult three = run_team_for_identity(
-      "three-threads", {"--mode", "decentralised", "--threads", "3", "--log-level", "info"});
+      "three-threads",
+      {"--mode", "decentralised", "--threads", "3", "--agents-per-connection", "3", "--log-level", "info"});
   ASSERT_EQ(one.agent_rc, 0) << one.agent_err;
   ASSERT_EQ(three.agent_rc, 0) << three.agent_err;
   EXPECT_NE(one.agent_err.find("on 1 thread, the handlings summed"), std::string::npos) << one.agent_err.substr(0, 2000);
   EXPECT_NE(three.agent_err.find("on 3 threads, the handlings summed"), std::string::npos) << three.agent_err.substr(0, 2000);
+  EXPECT_NE(three.agent_err.find("agents on 3 connections to the kernel"), std::string::npos)
+      << three.agent_err.substr(0, 3000);
   // The think times per cycle: median <= p99 <= max, over every cycle of the game.
   const std::regex times("think time per cycle: median ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) cycles \\(p99 ([0-9.]+) ms");
   std::smatch m;
