@@ -88,13 +88,14 @@ const std::vector<ConfigKey>& config_keys() {
              "seldom has a second handling to run and competes with the kernel for the second core (Sakae "
              "with the station: think median 31.1 against 24.5 ms, CPU 4.27 against 3.53 s)",
              "--threads"),
-      number("launcher.agents-per-connection", T::kInt, "0", 0, 100000,
-             "agents that share one TCP connection to the kernel (the kernel routes each agent's senses and "
-             "commands by its id); the commands of a step of all agents on a connection go out in one write "
-             "once each has sent its action. 0: all of the process's agents on one connection; 1: a "
-             "connection each, as the Java and Python launchers do. The agents of one connection handle on "
-             "one thread, whatever launcher.threads says",
-             "--agents-per-connection"),
+      number(
+          "launcher.agents-per-connection", T::kInt, "0", 0, 100000,
+          "agents that share one TCP connection to the kernel (the kernel routes each agent's senses and "
+          "commands by its id); the commands of a step of all agents on a connection go out in one write "
+          "once each has sent its action. 0: the process's agents spread over one connection per thread "
+          "(launcher.threads; one connection with one thread); 1: a connection each, as the Java and Python "
+          "launchers do. The agents of one connection handle on one thread at a time",
+          "--agents-per-connection"),
       text("team.mode", "centre", {"centre", "decentralised"},
            "centre: the fire station plans for all; decentralised: every brigade plans", "--mode"),
       text("team.planner", "spatap_ext", {}, "registered planner name (see --list-planners)", "--planner"),

@@ -41,7 +41,7 @@ struct AgentSettings {
   std::string log_level = "info";        ///< launcher.log-level.
   std::string decision_log;              ///< launcher.decision-log: JSON-lines file; empty = none.
   int threads = 1;                       ///< launcher.threads: threads for the agents (0: by the machine).
-  /// launcher.agents-per-connection: agents sharing one TCP connection (0: all of the process's; 1: one
+  /// launcher.agents-per-connection: agents sharing one TCP connection (0: one connection per thread; 1: a
   /// connection each).
   int agents_per_connection = 0;
   std::string mode = "centre";           ///< team.mode: centre | decentralised.

@@ -35,12 +35,14 @@ namespace rcrs::agent {
 
 namespace {
 
-/// The process's links to the kernel: a connection per agent (launcher.agents-per-connection 1), or agents
-/// sharing connections of that many (0: one for all). Used under the launcher's agents mutex.
+/// The process's links to the kernel: a connection per agent (launcher.agents-per-connection 1), agents
+/// sharing connections of that many, or (0) spread over one shared connection per thread the agents run on
+/// (one with one thread). Used under the launcher's agents mutex.
 class LinkPool {
  public:
-  LinkPool(boost::asio::io_context& io, const AgentSettings& settings, std::shared_ptr<spdlog::logger> log)
-      : io_(io), settings_(settings), log_(std::move(log)) {}
+  LinkPool(boost::asio::io_context& io, const AgentSettings& settings, int threads,
+           std::shared_ptr<spdlog::logger> log)
+      : io_(io), settings_(settings), threads_(std::max(1, threads)), log_(std::move(log)) {}
 
   /// A link for a new agent labelled `label`.
   std::shared_ptr<KernelLink> link_for(const std::string& label) {
@@ -49,14 +51,23 @@ class LinkPool {
       ++connections_;
       return Connection::create(io_, options(label));
     }
-    if (!current_ || current_->closed() || (per > 0 && current_->links() >= static_cast<std::size_t>(per))) {
+    std::shared_ptr<SharedConnection>* slot = nullptr;
+    if (per == 0) {
+      // Round robin over one connection per thread, so that every thread has a strand of agents to run.
+      if (round_.size() < static_cast<std::size_t>(threads_))
+        round_.resize(static_cast<std::size_t>(threads_));
+      slot = &round_[next_++ % round_.size()];
+    } else {
+      slot = &current_;
+    }
+    if (!*slot || (*slot)->closed() || (per > 0 && (*slot)->links() >= static_cast<std::size_t>(per))) {
       SharedConnection::Options o;
       o.connection = options("agents #" + std::to_string(shared_.size() + 1));
-      current_ = SharedConnection::create(io_, std::move(o));
-      shared_.push_back(current_);
+      *slot = SharedConnection::create(io_, std::move(o));
+      shared_.push_back(*slot);
       ++connections_;
     }
-    return current_->add_link(label);
+    return (*slot)->add_link(label);
   }
 
   /// Connections opened.
@@ -89,8 +100,11 @@ class LinkPool {
   boost::asio::io_context& io_;
   const AgentSettings& settings_;
   std::shared_ptr<spdlog::logger> log_;
-  std::shared_ptr<SharedConnection> current_;
-  std::vector<std::shared_ptr<SharedConnection>> shared_;
+  int threads_;
+  std::shared_ptr<SharedConnection> current_;             // agents-per-connection > 1
+  std::vector<std::shared_ptr<SharedConnection>> round_;  // agents-per-connection 0: one per thread
+  std::size_t next_ = 0;
+  std::vector<std::shared_ptr<SharedConnection>> shared_;  // every shared connection opened
   int connections_ = 0;
 };
 
@@ -493,7 +507,8 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
       boost::asio::post(watchdog_strand, [&watchdog] { watchdog.cancel(); });
     }
   };
-  LinkPool links(io, ctx->settings, log);
+  const int threads = agent_threads(ctx->settings.threads);
+  LinkPool links(io, ctx->settings, threads, log);
   AgentChain fb("brigade", ctx->settings.fire_brigades, links, ctx, log, next_request_id, agents,
                 agents_mutex, on_end);
   AgentChain fs("station", ctx->settings.fire_stations, links, ctx, log, next_request_id, agents,
@@ -513,7 +528,6 @@ LauncherReport run_launcher_report(const std::vector<std::string>& args) {
     });
   };
   boost::asio::post(watchdog_strand, arm_watchdog);
-  const int threads = agent_threads(ctx->settings.threads);
   report.threads = threads;
   int signalled = 0;
   {

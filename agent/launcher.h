@@ -1,7 +1,7 @@
 #pragma once
 /// @file The `rcrs-fire-agent` launcher: command line and config file into AgentSettings, one io_context run by
 /// `launcher.threads` threads, the agents on connections of `launcher.agents-per-connection` each (default:
-/// all on one, rcrs::SharedConnection; 1: a connection each), each connection on its own strand (brigades
+/// one rcrs::SharedConnection per thread; 1: a connection each), each connection on its own strand (brigades
 /// and stations; a count of -1 connects until the kernel answers "No more agents"), a summary at the end
 /// (exits, the team's think time per cycle, connections, peak memory) and the exit code.
 

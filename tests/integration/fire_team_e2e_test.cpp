@@ -296,10 +296,9 @@ TEST_F(FireTeamE2E, SeveralThreadsPlayTheSameGameAsOne) {
   // threads decide as on one, in every cycle, and the team's think time per cycle is reported for both.
   const RunResult one = run_team_for_identity(
       "one-thread", {"--mode", "decentralised", "--threads", "1", "--log-level", "info"});
-  // Three connections of three agents each, so that the three threads have strands to run in parallel.
+  // By default a shared connection per thread, so that the three threads have strands to run in parallel.
   const RunResult three = run_team_for_identity(
-      "three-threads",
-      {"--mode", "decentralised", "--threads", "3", "--agents-per-connection", "3", "--log-level", "info"});
+      "three-threads", {"--mode", "decentralised", "--threads", "3", "--log-level", "info"});
   ASSERT_EQ(one.agent_rc, 0) << one.agent_err;
   ASSERT_EQ(three.agent_rc, 0) << three.agent_err;
   EXPECT_NE(one.agent_err.find("on 1 thread, the handlings summed"), std::string::npos) << one.agent_err.substr(0, 2000);
@@ -343,6 +342,13 @@ TEST_F(FireTeamE2E, OneConnectionForAllPlaysTheSameGameAsAConnectionEach) {
   EXPECT_GE(std::stoi(m[3].str()), 9 * (kSteps - kIgnoreUntil + 1));
   EXPECT_NE(each.agent_err.find("connections to the kernel, one per agent"), std::string::npos)
       << each.agent_err.substr(0, 3000);
+  // Four to a connection: the nine agents on three (4 + 4 + 1).
+  const RunResult four = run_team_for_identity(
+      "four-per-connection", {"--mode", "centre", "--agents-per-connection", "4", "--log-level", "info"});
+  ASSERT_EQ(four.agent_rc, 0) << four.agent_err;
+  EXPECT_NE(four.agent_err.find("9 agents on 3 connections to the kernel"), std::string::npos)
+      << four.agent_err.substr(0, 3000);
+  EXPECT_EQ(differing_decisions(shared, four, "one connection", "four per connection"), 0);
   EXPECT_EQ(decisions_by_agent(shared).size(), static_cast<std::size_t>(9 * (kSteps - kIgnoreUntil + 1)));
   EXPECT_EQ(differing_decisions(shared, each, "one connection", "a connection each"), 0);
   EXPECT_EQ(shared.summary["final_score"].get<double>(), each.summary["final_score"].get<double>());
