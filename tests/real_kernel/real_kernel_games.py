@@ -156,6 +156,16 @@ def cmd_game(arena, a) -> int:
           f"(final {ours.score}), do-nothing {dummy.score}; rejected {arena.reasons_text(ours.rejected)}; "
           f"team CPU {ours.team_cpu_s} s, peak {ours.team_rss_mb} MB, think per cycle median "
           f"{ours.think_median_ms} ms, p99 {ours.think_p99_ms} ms, max {ours.think_max_ms} ms", flush=True)
+    print(f"kernel: CPU {ours.kernel_cpu_s} s, peak {ours.kernel_rss_mb} MB, {ours.kernel_threads} threads with ours; "
+          f"{dummy.kernel_threads} threads with the Java dummy team", flush=True)
+    if not ours.kernel_cpu_s or not ours.kernel_threads or not dummy.kernel_threads:
+        failures.append(f"the arena sampled no kernel process: CPU {ours.kernel_cpu_s}, threads "
+                        f"{ours.kernel_threads} (ours), {dummy.kernel_threads} (dummy)")
+    elif not ours.kernel_threads < dummy.kernel_threads:
+        # The Java launcher opens a connection per agent, a reader and a writer thread each in the kernel; ours
+        # puts the process's agents on one.
+        failures.append(f"the kernel ran {ours.kernel_threads} threads for our team against "
+                        f"{dummy.kernel_threads} for the Java dummy team: our agents do not share a connection")
     if ours.think_cpu_median_ms is None or not 0 < ours.think_cpu_median_ms <= (ours.think_median_ms or 0) + 0.05:
         failures.append(f"the arena read no CPU time per cycle from the team's log, or it is above the wall "
                         f"time (one thread): on CPU {ours.think_cpu_median_ms}, wall {ours.think_median_ms}")
