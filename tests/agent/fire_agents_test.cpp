@@ -1000,7 +1000,9 @@ TEST(TeamPlanner, WithFiniteWaterAnEmptyTankDropsOutOfThePlanWhenAsked) {
       EXPECT_EQ(in.order, dropped ? std::vector<EntityId>{301} : (std::vector<EntityId>{301, 302}));
       const TeamPlan p = tp.plan(w, in, planner::Deadline::in(std::chrono::milliseconds(50)));
       EXPECT_EQ(p.target_of(301), 104);
-      if (dropped) EXPECT_EQ(p.target_of(302), 0);
+      if (dropped) {
+        EXPECT_EQ(p.target_of(302), 0);
+      }
     }
   }
 }

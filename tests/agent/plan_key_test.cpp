@@ -305,7 +305,9 @@ TEST(PlanKeeping, BrigadesThatKnowTheSameHoldTheSameTeamPlan) {
     const TargetChoice ca = a.at(t, seen[i], pos301[i], pos302[i]);
     const TargetChoice cb = b.at(t, seen[i], pos301[i], pos302[i]);
     ASSERT_EQ(ca.targets == nullptr, cb.targets == nullptr) << "cycle " << t;
-    if (ca.targets != nullptr) EXPECT_EQ(*ca.targets, *cb.targets) << "cycle " << t;
+    if (ca.targets != nullptr) {
+      EXPECT_EQ(*ca.targets, *cb.targets) << "cycle " << t;
+    }
     EXPECT_EQ(ca.status, cb.status) << "cycle " << t;
     reused += ca.status == "reused" ? 1 : 0;
   }
