@@ -42,7 +42,10 @@ class LinkPool {
  public:
   LinkPool(boost::asio::io_context& io, const AgentSettings& settings, int threads,
            std::shared_ptr<spdlog::logger> log)
-      : io_(io), settings_(settings), threads_(std::max(1, threads)), log_(std::move(log)) {}
+      : io_(io),
+        settings_(settings),
+        log_(std::move(log)),
+        round_(static_cast<std::size_t>(std::max(1, threads))) {}
 
   /// A link for a new agent labelled `label`.
   std::shared_ptr<KernelLink> link_for(const std::string& label) {
@@ -54,8 +57,6 @@ class LinkPool {
     std::shared_ptr<SharedConnection>* slot = nullptr;
     if (per == 0) {
       // Round robin over one connection per thread, so that every thread has a strand of agents to run.
-      if (round_.size() < static_cast<std::size_t>(threads_))
-        round_.resize(static_cast<std::size_t>(threads_));
       slot = &round_[next_++ % round_.size()];
     } else {
       slot = &current_;
@@ -100,7 +101,6 @@ class LinkPool {
   boost::asio::io_context& io_;
   const AgentSettings& settings_;
   std::shared_ptr<spdlog::logger> log_;
-  int threads_;
   std::shared_ptr<SharedConnection> current_;             // agents-per-connection > 1
   std::vector<std::shared_ptr<SharedConnection>> round_;  // agents-per-connection 0: one per thread
   std::size_t next_ = 0;

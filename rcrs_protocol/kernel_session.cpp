@@ -114,7 +114,6 @@ KernelSession::~KernelSession() {
   // The first session goes with its socket: so do its siblings (breaks the group's references to them).
   if (first_ && group_) {
     group_->first = nullptr;
-    auto siblings = std::move(group_->siblings);
     group_->siblings.clear();
   }
 }
@@ -131,9 +130,6 @@ KernelSession& KernelSession::route(const Message& message) {
   if (!options_.several_agents) return *this;
   std::vector<KernelSession*> all{this};
   for (const auto& s : group_->siblings) all.push_back(s.get());
-  const auto open = [](const KernelSession* s) {
-    return s->state_ != State::kClosing && s->state_ != State::kClosed;
-  };
   if (std::holds_alternative<AKConnect>(message)) {
     for (KernelSession* s : all) {
       if (s->state_ == State::kAwaitingConnect) return *s;
@@ -152,7 +148,7 @@ KernelSession& KernelSession::route(const Message& message) {
   if (is_command(message)) {
     const auto from = agent_id_of(message);
     for (KernelSession* s : all) {
-      if (open(s) && from && s->agent_id_ == *from) return *s;
+      if (!s->ending() && from && s->agent_id_ == *from) return *s;
     }
   }
   return *this;  // the first session's rules decide (a foreign command, a violation)
@@ -203,7 +199,7 @@ void KernelSession::start() {
 void KernelSession::on_frame(std::vector<std::uint8_t>& body) {
   // After a violation or Shutdown nothing more is read: frames already buffered must not report (and so
   // count) a second violation for the same connection.
-  if (state_ == State::kClosing || state_ == State::kClosed) return;
+  if (ending()) return;
   auto decoded = decode_body(body, options_.decode);
   if (!decoded) {
     if (decoded.status() == DecodeStatus::kUnknownMessage && !options_.reject_unknown_messages) {
@@ -218,7 +214,7 @@ void KernelSession::on_frame(std::vector<std::uint8_t>& body) {
 }
 
 void KernelSession::on_message(Message message) {
-  if (state_ == State::kClosing || state_ == State::kClosed) return;
+  if (ending()) return;
   if (auto* c = std::get_if<AKConnect>(&message)) {
     if (state_ != State::kAwaitingConnect) {
       const std::string req = std::to_string(c->request_id);
@@ -320,26 +316,23 @@ void KernelSession::send_sense(KASense sense) {
 }
 
 void KernelSession::send(const Message& message) {
-  if (state_ == State::kClosing || state_ == State::kClosed) return;
+  if (ending()) return;
   socket_->send_frame(encode_frame(message));
 }
 
 void KernelSession::send_frame(Bytes frame) {
-  if (state_ == State::kClosing || state_ == State::kClosed) return;
+  if (ending()) return;
   socket_->send_frame(std::move(frame));
 }
 
 void KernelSession::shutdown() {
-  if (state_ == State::kClosing || state_ == State::kClosed) return;
+  if (ending()) return;
   socket_->send_frame(encode_frame(Shutdown{}));
   state_ = State::kClosing;
   log_->info("{}: Shutdown sent", label_);
   // The socket closes with its last agent's Shutdown.
-  const auto done = [](const KernelSession* k) {
-    return k->state_ == State::kClosing || k->state_ == State::kClosed;
-  };
-  bool all = group_->first == nullptr || done(group_->first);
-  for (const auto& sib : group_->siblings) all = all && done(sib.get());
+  bool all = group_->first == nullptr || group_->first->ending();
+  for (const auto& sib : group_->siblings) all = all && sib->ending();
   if (all) socket_->close_after_writes();
 }
 

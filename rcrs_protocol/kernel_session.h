@@ -153,6 +153,8 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
   /// The sessions of one socket: the first reads it and routes each message to the session it names.
   struct Group;
   KernelSession& route(const Message& message);
+  /// Shut down or closed (kClosing, kClosed).
+  bool ending() const { return state_ == State::kClosing || state_ == State::kClosed; }
   std::shared_ptr<KernelSession> open_sibling();
   void on_frame(std::vector<std::uint8_t>& body);
   void on_message(Message message);

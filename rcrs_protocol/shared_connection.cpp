@@ -43,11 +43,7 @@ class SharedConnection::Link : public KernelLink, public std::enable_shared_from
   bool is_open() const override { return open && !closed; }
   void run_in_context(std::function<void()> work) override { owner_->tcp_->run_in_context(std::move(work)); }
 
-  const std::string& label() const { return label_; }
-
   LinkHandlers handlers;
-  std::int32_t request_id = 0;   // of the AKConnect sent (0: none yet)
-  std::int32_t agent_id = 0;     // of the KAConnectOK routed here (0: not connected)
   std::int32_t acted_time = -1;  // the step of the last action command sent
   bool started = false;
   bool open = false;
@@ -159,7 +155,6 @@ void SharedConnection::on_message(Message message) {
     const auto it = by_request_.find(ok->request_id);
     if (it == by_request_.end()) return unroutable("request id", ok->request_id);
     Link* link = it->second;
-    link->agent_id = ok->agent_id;
     by_agent_[ok->agent_id] = link;
     deliver(*link, std::move(message));
     return;
@@ -239,10 +234,7 @@ bool SharedConnection::all_acted(std::int32_t time) const {
 void SharedConnection::send_from(Link& link, const Message& message) {
   const bool handshake =
       std::holds_alternative<AKConnect>(message) || std::holds_alternative<AKAcknowledge>(message);
-  if (const auto* c = std::get_if<AKConnect>(&message)) {
-    link.request_id = c->request_id;
-    by_request_[c->request_id] = &link;
-  }
+  if (const auto* c = std::get_if<AKConnect>(&message)) by_request_[c->request_id] = &link;
   if (handshake || options_.batch_wait.count() <= 0) {
     release(false);  // what was held goes first: the order of the stream stays that of the sends
     tcp_->send(message);

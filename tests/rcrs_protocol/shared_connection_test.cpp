@@ -117,6 +117,17 @@ void run_until(boost::asio::io_context& io, Done done, std::chrono::milliseconds
   }
 }
 
+/// Two agents (requests 1 and 2: agents 101 and 102) on one shared connection.
+struct TwoAgents {
+  TwoAgents(boost::asio::io_context& io, SharedConnection::Options options)
+      : shared(SharedConnection::create(io, std::move(options))),
+        a(shared->add_link("a"), 1),
+        b(shared->add_link("b"), 2) {}
+  std::shared_ptr<SharedConnection> shared;
+  FakeAgent a;
+  FakeAgent b;
+};
+
 SharedConnection::Options options_for(const FakeKernel& k) {
   SharedConnection::Options o;
   o.connection.port = k.listener->port();
@@ -178,9 +189,8 @@ TEST(SharedConnection, ACommandWaitsForTheOtherAgentsAtMostTheBatchWait) {
   FakeKernel kernel(io);
   auto options = options_for(kernel);
   options.batch_wait = 40ms;
-  auto shared = SharedConnection::create(io, options);
-  FakeAgent a(shared->add_link("a"), 1);
-  FakeAgent b(shared->add_link("b"), 2);
+  TwoAgents two(io, options);
+  auto& [shared, a, b] = two;
   std::chrono::steady_clock::time_point sent{};
   std::chrono::steady_clock::time_point arrived{};
   kernel.on_acknowledged = [&] {
@@ -204,9 +214,8 @@ TEST(SharedConnection, ACommandWaitsForTheOtherAgentsAtMostTheBatchWait) {
 TEST(SharedConnection, AMessageForNoAgentIsDroppedAndAnUndecodableFrameSkipped) {
   boost::asio::io_context io;
   FakeKernel kernel(io);
-  auto shared = SharedConnection::create(io, options_for(kernel));
-  FakeAgent a(shared->add_link("a"), 1);
-  FakeAgent b(shared->add_link("b"), 2);
+  TwoAgents two(io, options_for(kernel));
+  auto& [shared, a, b] = two;
   kernel.on_acknowledged = [&] {
     if (kernel.acknowledged.size() < 2) return;
     KernelSession* s = kernel.session_of(101);
@@ -234,9 +243,8 @@ TEST(SharedConnection, AMessageForNoAgentIsDroppedAndAnUndecodableFrameSkipped) 
 TEST(SharedConnection, AKernelThatGoesAwayEndsEveryAgentAndALaterLinkHearsWhy) {
   boost::asio::io_context io;
   FakeKernel kernel(io);
-  auto shared = SharedConnection::create(io, options_for(kernel));
-  FakeAgent a(shared->add_link("a"), 1);
-  FakeAgent b(shared->add_link("b"), 2);
+  TwoAgents two(io, options_for(kernel));
+  auto& [shared, a, b] = two;
   kernel.on_acknowledged = [&] {
     if (kernel.acknowledged.size() == 2) kernel.sessions.front()->close();
   };
@@ -272,9 +280,8 @@ TEST(KernelSession, WithoutSeveralAgentsASecondAKConnectOnTheSocketIsAViolation)
   });
   SharedConnection::Options o;
   o.connection.port = listener->port();
-  auto shared = SharedConnection::create(io, o);
-  FakeAgent a(shared->add_link("a"), 1);
-  FakeAgent b(shared->add_link("b"), 2);
+  TwoAgents two(io, o);
+  auto& [shared, a, b] = two;
   a.link->start();
   b.link->start();
   run_until(io, [&] { return a.closes + b.closes == 2; });
