@@ -196,10 +196,19 @@ void KernelSession::start() {
   arm_handshake_deadline();
 }
 
+bool KernelSession::socket_ending() const {
+  if (group_->first != nullptr && !group_->first->ending()) return false;
+  for (const auto& sib : group_->siblings) {
+    if (!sib->ending()) return false;
+  }
+  return true;
+}
+
 void KernelSession::on_frame(std::vector<std::uint8_t>& body) {
-  // After a violation or Shutdown nothing more is read: frames already buffered must not report (and so
-  // count) a second violation for the same connection.
-  if (ending()) return;
+  // After a violation or the last agent's Shutdown nothing more is read: frames already buffered must not
+  // report (and so count) a second violation for the same connection. With several agents on the socket the
+  // first one's Shutdown leaves the others' frames to read.
+  if (socket_ending()) return;
   auto decoded = decode_body(body, options_.decode);
   if (!decoded) {
     if (decoded.status() == DecodeStatus::kUnknownMessage && !options_.reject_unknown_messages) {
@@ -330,10 +339,7 @@ void KernelSession::shutdown() {
   socket_->send_frame(encode_frame(Shutdown{}));
   state_ = State::kClosing;
   log_->info("{}: Shutdown sent", label_);
-  // The socket closes with its last agent's Shutdown.
-  bool all = group_->first == nullptr || group_->first->ending();
-  for (const auto& sib : group_->siblings) all = all && sib->ending();
-  if (all) socket_->close_after_writes();
+  if (socket_ending()) socket_->close_after_writes();  // the socket closes with its last agent's Shutdown
 }
 
 void KernelSession::close() {

@@ -155,6 +155,8 @@ class KernelSession : public std::enable_shared_from_this<KernelSession> {
   KernelSession& route(const Message& message);
   /// Shut down or closed (kClosing, kClosed).
   bool ending() const { return state_ == State::kClosing || state_ == State::kClosed; }
+  /// Every session of the socket is ending: nothing more is read or written for any agent on it.
+  bool socket_ending() const;
   std::shared_ptr<KernelSession> open_sibling();
   void on_frame(std::vector<std::uint8_t>& body);
   void on_message(Message message);

@@ -10,6 +10,7 @@
 #include <set>
 #include <vector>
 
+#include "rcrs_protocol/connection.h"
 #include "rcrs_protocol/kernel_session.h"
 #include "rcrs_protocol/urn.h"
 
@@ -290,6 +291,53 @@ TEST(KernelSession, WithoutSeveralAgentsASecondAKConnectOnTheSocketIsAViolation)
   EXPECT_NE(errors[0].find("one agent per connection"), std::string::npos) << errors[0];
   EXPECT_EQ(a.closes, 1) << "the kernel dropped the connection: both agents end";
   EXPECT_EQ(b.closes, 1);
+}
+
+TEST(KernelSession, AfterTheFirstAgentsShutdownTheSocketStillCarriesTheOthers) {
+  // One raw connection speaks for agents 101 and 102 (no SharedConnection, which ends every agent on a
+  // Shutdown): once the first agent's session is shut down, the second's commands must still be read, and the
+  // socket closes with the second's Shutdown.
+  boost::asio::io_context io;
+  FakeKernel kernel(io);
+  Connection::Options o;
+  o.port = kernel.listener->port();
+  o.close_on_shutdown = false;
+  auto tcp = Connection::create(io, o);
+  int shutdowns = 0;
+  bool closed = false;
+  LinkHandlers h;
+  h.on_open = [&] {
+    for (int r : {1, 2}) {
+      tcp->send(AKConnect{.request_id = r,
+                          .version = 2,
+                          .name = "test",
+                          .requested_entity_types = {urn::entity::kFireBrigade}});
+    }
+  };
+  h.on_message = [&](Message m) {
+    if (const auto* ok = std::get_if<KAConnectOK>(&m)) {
+      tcp->send(AKAcknowledge{.request_id = ok->request_id, .agent_id = ok->agent_id});
+    } else if (std::holds_alternative<Shutdown>(m)) {
+      if (++shutdowns == 1) tcp->send(AKRest{.agent_id = 102, .time = 3});  // the second agent goes on
+    }
+  };
+  h.on_close = [&] { closed = true; };
+  tcp->set_handlers(std::move(h));
+  kernel.on_acknowledged = [&] {
+    if (kernel.acknowledged.size() == 2) kernel.session_of(101)->shutdown();
+  };
+  kernel.on_command = [&](KernelSession& s, const Message&) {
+    if (s.agent_id() == 102) s.shutdown();
+  };
+  tcp->start();
+  run_until(io, [&] { return closed; });
+  ASSERT_EQ(kernel.sessions.size(), 2u);
+  EXPECT_EQ(kernel.listener->accepted(), 1u);
+  ASSERT_EQ(kernel.commands[102].size(), 1u) << "the second agent's command after the first's Shutdown";
+  EXPECT_TRUE(std::holds_alternative<AKRest>(kernel.commands[102][0]));
+  EXPECT_EQ(shutdowns, 2);
+  EXPECT_TRUE(closed) << "the socket closed with the second agent's Shutdown";
+  EXPECT_EQ(kernel.closed, 2);
 }
 
 }  // namespace
