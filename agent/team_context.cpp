@@ -109,32 +109,40 @@ void CycleBudget::begin_locked(int t, Clock::time_point now, double cpu_ms) {
     }
   }
   if (running_.empty()) {
-    busy_since_ = now;
+    busy_since_ =
+        std::max(now, busy_until_);  // a begin read before another thread's end is not counted twice
     busy_cycle_ = t;
   }
   running_.push_back(Running{me, now, cpu_ms});
 }
 
+// The two clocks are read so that a handling's CPU interval lies inside its wall interval: the wall clock
+// first at the beginning and last at the end, both before waiting for the lock. Read the other way round, a
+// handling's CPU time came out up to 0.1 ms above its wall time on a virtual machine's clocks, and a cycle's
+// CPU median above its wall median.
 void CycleBudget::begin(int t) {
-  const double cpu = thread_cpu_ms();  // this thread's own clock: read before waiting for the lock
+  const Clock::time_point now = Clock::now();
+  const double cpu = thread_cpu_ms();
   const std::lock_guard lock(mutex_);
-  begin_locked(t, Clock::now(), cpu);
+  begin_locked(t, now, cpu);
 }
 
 double CycleBudget::end() {
   const double cpu = thread_cpu_ms();
+  const Clock::time_point now = Clock::now();
   const std::lock_guard lock(mutex_);
   const std::thread::id me = std::this_thread::get_id();
   const auto it = std::find_if(running_.begin(), running_.end(), [&](const Running& r) { return r.thread == me; });
   if (it == running_.end()) return 0;
-  const Clock::time_point now = Clock::now();
   const double ms = std::chrono::duration<double, std::milli>(now - it->since).count();
   charged_ms_ += ms;
   times_[cycle_].handling_ms += ms;
   times_[cycle_].cpu_ms += std::max(0.0, cpu - it->cpu_since_ms);
   running_.erase(it);
   if (running_.empty()) {
-    times_[busy_cycle_].busy_ms += std::chrono::duration<double, std::milli>(now - busy_since_).count();
+    times_[busy_cycle_].busy_ms +=
+        std::max(0.0, std::chrono::duration<double, std::milli>(now - busy_since_).count());
+    busy_until_ = std::max(now, busy_until_);
   }
   return ms;
 }

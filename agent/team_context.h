@@ -136,6 +136,7 @@ class CycleBudget {
   double charged_ms_ = 0;          // finished handlings of cycle_
   std::vector<Running> running_;   // the handlings in progress, one per thread at most
   Clock::time_point busy_since_;   // when running_ last became non-empty
+  Clock::time_point busy_until_;   // when running_ last became empty
   int busy_cycle_ = -1;            // the cycle of the handling that opened the busy spell
   std::map<int, CycleTimes> times_;
 };

@@ -5,12 +5,12 @@
 #include <gtest/gtest.h>
 #include <time.h>
 
+#include <boost/asio/io_context.hpp>
 #include <chrono>
 #include <latch>
+#include <map>
 #include <thread>
 #include <utility>
-
-#include <boost/asio/io_context.hpp>
 
 #include "agent/fire_brigade_agent.h"
 #include "agent/fire_station_agent.h"
@@ -1164,6 +1164,30 @@ TEST(CycleBudget, CountsAHandlingsOwnCpuTimeApartFromItsWallTime) {
   b.begin(10);
   b.end();
   EXPECT_LT(b.times().at(10).cpu_ms, 5.0);
+}
+
+TEST(CycleBudget, AHandlingsCpuTimeIsNeverAboveItsWallTime) {
+  // Many short handlings on one thread, as the agents of a shared connection handle a step: in every cycle the
+  // CPU time summed stays at or below the wall time (the summary's CPU median is compared with its wall median).
+  // With the two clocks read in the wrong order a few microseconds of CPU fall outside the wall interval.
+  CycleBudget b;
+  b.configure(1000, 1);
+  volatile std::uint64_t spin = 0;
+  for (int cycle = 1; cycle <= 400; ++cycle) {
+    for (int agent = 0; agent < 9; ++agent) {
+      b.begin(cycle);
+      for (int k = 0; k < (cycle * 7 + agent * 13) % 40 * 50; ++k) spin = spin + 1;
+      b.end();
+    }
+  }
+  const std::map<int, CycleTimes> times = b.times();
+  ASSERT_EQ(times.size(), 400U);
+  int above = 0;
+  for (const auto& [t, c] : times) {
+    above += c.cpu_ms > c.busy_ms || c.cpu_ms > c.handling_ms;
+    EXPECT_GT(c.busy_ms, 0) << "cycle " << t;
+  }
+  EXPECT_EQ(above, 0) << "cycles whose CPU time is above their wall time";
 }
 
 TEST(CycleBudget, ChargesTheHandlingsOfSeveralThreadsSummedAndTheirWallTimeOnce) {

@@ -166,7 +166,7 @@ def cmd_game(arena, a) -> int:
         # puts the process's agents on one.
         failures.append(f"the kernel ran {ours.kernel_threads} threads for our team against "
                         f"{dummy.kernel_threads} for the Java dummy team: our agents do not share a connection")
-    if ours.think_cpu_median_ms is None or not 0 < ours.think_cpu_median_ms <= (ours.think_median_ms or 0) + 0.05:
+    if ours.think_cpu_median_ms is None or not 0 < ours.think_cpu_median_ms <= (ours.think_median_ms or 0):
         failures.append(f"the arena read no CPU time per cycle from the team's log, or it is above the wall "
                         f"time (one thread): on CPU {ours.think_cpu_median_ms}, wall {ours.think_median_ms}")
     if ours.think_median_ms is None or not ours.think_median_ms <= ours.think_p99_ms <= ours.think_max_ms:
