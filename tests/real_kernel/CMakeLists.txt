@@ -34,4 +34,7 @@ set_tests_properties(arena_port_claims PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 
 # The arena's mini-against-real table (no server needed).
 add_test(NAME arena_mini_against_real COMMAND ${RCRS_PYTHON3} ${_rk} mini-real)
 set_tests_properties(arena_mini_against_real PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 60)
+# The arena's --comms: the kernel's config copied with another radio (needs the server's config, not Java).
+add_test(NAME arena_comms_config COMMAND ${RCRS_PYTHON3} ${_rk} comms-config)
+set_tests_properties(arena_comms_config PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 60 SKIP_RETURN_CODE 77)
 add_custom_target(real_kernel_deps DEPENDS rcrs-fire-agent rcrs-mapgen)

@@ -76,6 +76,7 @@ class Args:
         self.steps = steps
         self.port = port
         self.kernel_args: list[str] = []
+        self.kernel_config = None  # the stock config (arena --comms makes another)
         self.ignore_until = None
         self.agent_bin = agent_bin
 
@@ -373,6 +374,45 @@ def cmd_mini_real(arena, a) -> int:
     return 1 if failures else 0
 
 
+def cmd_comms_config(arena, a) -> int:
+    """scripts/arena --comms: a copy of the kernel's config whose comms.cfg includes the chosen radio; an unknown
+    name or a file that is no radio configuration is refused with a message that names the problem."""
+    if not (arena.SERVER / "config" / "comms").is_dir():
+        print(f"SKIPPED: no kernel config at {arena.SERVER / 'config'}", flush=True)
+        return 77
+    failures = []
+    work = Path(tempfile.mkdtemp(prefix="arena-comms-"))
+    try:
+        dest = arena.kernel_config_with_comms("comms-04-many", work / "cfg")
+        included = (dest / "comms.cfg").read_text()
+        if "!include comms/arena-comms.cfg" not in included or "#!include" in included.replace("# scripts", ""):
+            failures.append(f"comms.cfg does not include the chosen file alone: {included!r}")
+        want = (arena.SERVER / "config" / "comms" / "comms-04-many.cfg").read_text()
+        if (dest / "comms" / "arena-comms.cfg").read_text() != want:
+            failures.append("the included file is not comms-04-many.cfg")
+        if not (dest / "kernel.cfg").is_file() or not (dest / "resq-fire.cfg").is_file():
+            failures.append("the rest of the kernel's config was not copied")
+        own = work / "two-radios.cfg"
+        own.write_text("comms.channels.count: 1\ncomms.channels.0.type: radio\ncomms.channels.0.bandwidth: 64\n")
+        dest = arena.kernel_config_with_comms(str(own), work / "cfg")  # again over the first copy
+        if (dest / "comms" / "arena-comms.cfg").read_text() != own.read_text():
+            failures.append("a comms file given by path is not the one included")
+        for bad, expect in [("comms-99-nothing", "comms-05-medium"), (str(work / "cfg" / "kernel.cfg"), "no radio")]:
+            try:
+                arena.kernel_config_with_comms(bad, work / "cfg2")
+                failures.append(f"--comms {bad} was accepted")
+            except ValueError as e:
+                if expect not in str(e):
+                    failures.append(f"--comms {bad}: the message does not say {expect!r}: {e}")
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    for f in failures:
+        print("FAIL:", f, flush=True)
+    if not failures:
+        print("arena --comms: the chosen radio included in a copy of the kernel's config; bad names refused")
+    return 1 if failures else 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -392,8 +432,11 @@ def main() -> int:
     pt = sub.add_parser("ports")
     pt.add_argument("--port", type=int, default=31800)
     sub.add_parser("mini-real")
+    sub.add_parser("comms-config")
     a = ap.parse_args()
     arena = load_arena()
+    if a.cmd == "comms-config":
+        return cmd_comms_config(arena, a)
     if a.cmd == "ports":
         return cmd_ports(arena, a)
     if a.cmd == "mini-real":
