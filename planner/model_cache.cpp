@@ -15,7 +15,7 @@ using key::word;
 std::size_t bytes_of(const LocalModel& m) {
   std::size_t b = sizeof(LocalModel);
   b += m.node.size() * (2 * sizeof(int) + sizeof(double) + sizeof(std::size_t));  // node, hops, reward, row
-  b += m.adj.edge_count() * (sizeof(LocalAdjacency::Edge) + sizeof(int));
+  b += m.adj.edge_count() * sizeof(LocalAdjacency::Edge);
   b += m.tasks.size() * sizeof(int);
   return b;
 }

@@ -201,7 +201,7 @@ LocalModel compact(const LocalModel& m, const std::vector<std::uint8_t>& keep) {
   std::size_t kept_edges = 0;
   for (int i = 0; i < m.size(); ++i) {
     if (new_index[static_cast<std::size_t>(i)] < 0) continue;
-    for (const int w : m.adj.targets(static_cast<std::size_t>(i))) {
+    for (const auto& [w, len] : m.adj[static_cast<std::size_t>(i)]) {
       if (new_index[static_cast<std::size_t>(w)] >= 0) ++kept_edges;
     }
   }
@@ -411,7 +411,7 @@ StaticTaskValues solve_static_tasks(const LocalModel& model, double gamma,
     move_values_into(model, out, k, gamma, presence_factor, w);
     for (Eigen::Index s = 0; s < n; ++s) {
       double best = w[s];  // stay
-      for (const int a : model.adj.targets(static_cast<std::size_t>(s))) {
+      for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {
         best = std::max(best, w[a]);
       }
       out.v(s, k) = best;
@@ -435,9 +435,9 @@ Eigen::MatrixXd boltzmann_occupancy(const LocalModel& model, const StaticTaskVal
       if (mass <= 0) {
         continue;
       }
-      const std::span<const int> adj = model.adj.targets(static_cast<std::size_t>(s));
+      const auto& adj = model.adj[static_cast<std::size_t>(s)];
       q.assign(1, w[s]);
-      for (const int a : adj) {
+      for (const auto& [a, len] : adj) {
         q.push_back(w[a]);
       }
       const double qmax = *std::max_element(q.begin(), q.end());
@@ -450,7 +450,7 @@ Eigen::MatrixXd boltzmann_occupancy(const LocalModel& model, const StaticTaskVal
       }
       occ(s, t + 1) += mass * q[0] / z;
       for (std::size_t j = 0; j < adj.size(); ++j) {
-        occ(adj[j], t + 1) += mass * q[j + 1] / z;
+        occ(adj[j].first, t + 1) += mass * q[j + 1] / z;
       }
     }
   }
@@ -471,45 +471,28 @@ void PresenceField::reset(int node_count, int max_time) {
 void PresenceField::add(const LocalModel& model, const Eigen::MatrixXd& occupancy) {
   const auto width = static_cast<std::size_t>(max_time_) + 1;
   const auto last = static_cast<int>(occupancy.cols()) - 1;
-  const auto n = static_cast<std::size_t>(model.size());
-  if (last < 0 || n == 0) return;
-  // The matrix is stored column by column: the states the agent reaches at all (a positive entry in their
-  // row) are found in one pass down the columns, then their rows are added column by column, so that the
-  // matrix is read in the order it is stored (each entry's sum is the same as row by row: one addition per
-  // agent, in the agents' order).
-  thread_local std::vector<int> reached;  // local states with some presence, ascending
-  thread_local std::vector<std::uint8_t> mark;
-  thread_local std::vector<std::size_t> offset;  // their rows' offsets in data_
-  thread_local std::vector<std::uint8_t> fresh;  // 1: the row is new (set, not added to)
-  mark.assign(n, 0);
-  for (int t = 0; t <= last; ++t) {
-    const double* col = occupancy.col(t).data();
-    for (std::size_t s = 0; s < n; ++s) mark[s] |= static_cast<std::uint8_t>(col[s] > 0);
-  }
-  reached.clear();
-  offset.clear();
-  fresh.clear();
-  for (std::size_t s = 0; s < n; ++s) {
-    if (mark[s] == 0) continue;
-    int& slot = slot_of_[static_cast<std::size_t>(model.node[s])];
-    // A new row holds this agent's occupancy as it is (0 + x is x: occupancies are never -0), so rows are
-    // never cleared; the buffer keeps its size from one reset to the next.
-    fresh.push_back(static_cast<std::uint8_t>(slot < 0));
-    if (slot < 0) {
-      slot = static_cast<int>(touched_.size());
-      touched_.push_back(model.node[s]);
+  for (int s = 0; s < model.size(); ++s) {
+    if (occupancy.row(s).maxCoeff() <= 0) {
+      continue;
     }
-    reached.push_back(static_cast<int>(s));
-    offset.push_back(static_cast<std::size_t>(slot) * width);
-  }
-  if (data_.size() < touched_.size() * width) data_.resize(touched_.size() * width);
-  double* data = data_.data();
-  for (int t = 0; t <= max_time_; ++t) {
-    const double* col = occupancy.col(std::min(t, last)).data();
-    for (std::size_t i = 0; i < reached.size(); ++i) {
-      double& cell = data[offset[i] + static_cast<std::size_t>(t)];
-      const double x = col[static_cast<std::size_t>(reached[i])];
-      cell = fresh[i] != 0 ? x : cell + x;
+    const int node = model.node[static_cast<std::size_t>(s)];
+    int& slot = slot_of_[static_cast<std::size_t>(node)];
+    if (slot < 0) {
+      // A new row holds this agent's occupancy as it is (0 + x is x: occupancies are never -0), so rows are
+      // never cleared; the buffer keeps its size from one reset to the next.
+      slot = static_cast<int>(touched_.size());
+      touched_.push_back(node);
+      const std::size_t end = touched_.size() * width;
+      if (data_.size() < end) data_.resize(end);
+      double* row = data_.data() + static_cast<std::size_t>(slot) * width;
+      for (int t = 0; t <= max_time_; ++t) {
+        row[t] = occupancy(s, std::min(t, last));
+      }
+      continue;
+    }
+    double* row = data_.data() + static_cast<std::size_t>(slot) * width;
+    for (int t = 0; t <= max_time_; ++t) {
+      row[t] += occupancy(s, std::min(t, last));
     }
   }
 }
@@ -582,7 +565,7 @@ std::vector<int> priority_order(const LocalModel& model, const Eigen::VectorXd& 
   stack.clear();
   const auto open = [&](int s) {
     const std::size_t begin = children.size();
-    for (const int a : model.adj.targets(static_cast<std::size_t>(s))) {
+    for (const auto& [a, len] : model.adj[static_cast<std::size_t>(s)]) {
       children.push_back(a);
     }
     std::sort(children.begin() + static_cast<std::ptrdiff_t>(begin), children.end(),
@@ -621,7 +604,7 @@ std::vector<int> hop_distances(const LocalModel& model) {
   hops[static_cast<std::size_t>(model.start)] = 0;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const int u = queue[head];
-    for (const int w : model.adj.targets(static_cast<std::size_t>(u))) {
+    for (const auto& [w, len] : model.adj[static_cast<std::size_t>(u)]) {
       if (hops[static_cast<std::size_t>(w)] == -1) {
         hops[static_cast<std::size_t>(w)] = hops[static_cast<std::size_t>(u)] + 1;
         queue.push_back(w);

@@ -83,11 +83,6 @@ class LocalAdjacency {
   std::span<const Edge> operator[](std::size_t i) const {
     return {edges_.data() + start_[i], edges_.data() + start_[i + 1]};
   }
-  /// Neighbours of local state `i` without their lengths (the same order as operator[]): the value sweeps
-  /// read only these, a quarter of the bytes.
-  std::span<const int> targets(std::size_t i) const {
-    return {targets_.data() + start_[i], targets_.data() + start_[i + 1]};
-  }
   /// Number of states.
   std::size_t size() const { return start_.size() - 1; }
   /// Edges of all states.
@@ -107,21 +102,18 @@ class LocalAdjacency {
   /// Adds `w` to the open state's list.
   void add(int w, double length_mm) {
     edges_.emplace_back(w, length_mm);
-    targets_.push_back(w);
     ++start_.back();
   }
   /// Reserves room for `states` states and `edges` edges.
   void reserve(std::size_t states, std::size_t edges) {
     start_.reserve(states + 1);
     edges_.reserve(edges);
-    targets_.reserve(edges);
   }
   bool operator==(const LocalAdjacency&) const = default;
 
  private:
   std::vector<std::size_t> start_{0};
   std::vector<Edge> edges_;
-  std::vector<int> targets_;  // edges_[i].first, apart
 };
 
 /// A small single-agent model in local indices 0..size()-1.
