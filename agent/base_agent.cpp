@@ -303,6 +303,9 @@ void BaseAgent::set_up(KAConnectOK& ok) {
   reporter_ = RadioReporter(&setup_.map->codec, radio);
   if (radio.channel == 0) {
     log_->warn("{}: no radio channel in the kernel config: no reports, no assignments", prefix());
+  } else if (!context_->radio_logged.exchange(true)) {
+    log_->info("{}: the team speaks on radio channel {} of the kernel's {} ({} bytes a cycle)", prefix(),
+               radio.channel, kernel_config_.get_int("comms.channels.count", 0), radio.bandwidth);
   }
   log_->debug("{}: {} entities ({} shared with the process's other agents), {} brigades, radio channel {} ({} "
               "bytes)",

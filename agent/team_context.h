@@ -3,6 +3,7 @@
 /// radio codec per map (built once, not once per agent), the cycle's planning budget and the think-time
 /// statistics of the team. All of it is safe to use from the agents of several threads.
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -15,12 +16,12 @@
 #include "agent/agent_config.h"
 #include "agent/area_router.h"
 #include "agent/decision_log.h"
-#include "rcrs_map/planning_graph.h"
 #include "agent/radio_codec.h"
 #include "agent/world_model.h"
 #include "planner/model_cache.h"
 #include "planner/plan_memo.h"
 #include "planner/planner.h"
+#include "rcrs_map/planning_graph.h"
 #include "rcrs_protocol/entity.h"
 
 namespace rcrs::agent {
@@ -149,6 +150,8 @@ struct TeamContext {
   SharedEntities initial_world;              ///< The KAConnectOK entities, shared when equal.
   CycleBudget budget;                        ///< The planning budget of each cycle.
   int planning_agents = 1;                   ///< Agents of this process that run the planner each cycle.
+  /// Set by the first agent that reads the kernel's radio, which logs it once for the process.
+  std::atomic<bool> radio_logged{false};
 };
 
 }  // namespace rcrs::agent

@@ -11,14 +11,16 @@ set(_env "RCRS_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "RCRS_BUILD=${PROJECT_BINARY_DI
 # name | arguments: two scenarios x two settings. Seeds 204 and 205 are paper-recipe scenarios the game can be
 # won in (on some seeds, 202 say, every team ends at the all-burnt floor of 0.021 and "above do-nothing" says
 # nothing); scenario 204 in fire plays 300 steps, scenario 205 in fire
-# plays decentralised (centre is the default elsewhere); the split game plays 205 in one process and in four.
+# plays decentralised (centre is the default elsewhere); the split game plays 205 in one process and in four;
+# one game plays on another of the kernel's radios (comms-04-many: ten radio channels of 256 bytes).
 set(_games
   "fire_s204_centre_300|game --seed 204 --setting fire --steps 300 --port 31000"
   "fire_s205_decentralised|game --seed 205 --setting fire --mode decentralised --port 31100"
   "stock_s204_centre|game --seed 204 --setting stock --port 31200"
   "stock_s205_centre|game --seed 205 --setting stock --port 31300"
   "kernel_killed|kill --seed 206 --port 31400"
-  "split_s205_four_processes|split --seed 205 --processes 3,3,2,S --port 31600")
+  "split_s205_four_processes|split --seed 205 --processes 3,3,2,S --port 31600"
+  "fire_s204_centre_many_channels|game --seed 204 --setting fire --comms comms-04-many --port 31700")
 foreach(g IN LISTS _games)
   string(REPLACE "|" ";" parts "${g}")
   list(GET parts 0 name)

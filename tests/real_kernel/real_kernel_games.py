@@ -146,6 +146,8 @@ def cmd_game(arena, a) -> int:
     work, scn, args = prepare(arena, a, a.setting, a.steps)
     failures = []
     dummy_args = Args(100, a.port, args.agent_bin)
+    if a.comms:  # both teams on that radio
+        args.kernel_config = dummy_args.kernel_config = str(arena.kernel_config_with_comms(a.comms, work / "kernel-config"))
     dummy = arena.play_real(scn.name, scn, a.setting, arena.Team("dummy", "dummy"), dummy_args, work / "dummy")
     flags = ["--mode", a.mode]
     ours = arena.play_real(scn.name, scn, a.setting, arena.Team("ours", "ours", flags), args, work / "ours")
@@ -153,7 +155,8 @@ def cmd_game(arena, a) -> int:
         if not g.ok:
             failures.append(f"{g.team} game failed: {g.why} (logs in {g.log})")
     ours_100 = dict(ours.curve).get(100, ours.score)
-    print(f"scenario {scn.name} ({a.setting}, {a.mode}, {a.steps} steps): ours {ours_100} at step 100 "
+    print(f"scenario {scn.name} ({a.setting}, {a.mode}, {a.steps} steps, radio {a.comms or 'the stock config'}): "
+          f"ours {ours_100} at step 100 "
           f"(final {ours.score}), do-nothing {dummy.score}; rejected {arena.reasons_text(ours.rejected)}; "
           f"team CPU {ours.team_cpu_s} s, peak {ours.team_rss_mb} MB, think per cycle median "
           f"{ours.think_median_ms} ms, p99 {ours.think_p99_ms} ms, max {ours.think_max_ms} ms", flush=True)
@@ -167,6 +170,18 @@ def cmd_game(arena, a) -> int:
         # puts the process's agents on one.
         failures.append(f"the kernel ran {ours.kernel_threads} threads for our team against "
                         f"{dummy.kernel_threads} for the Java dummy team: our agents do not share a connection")
+    if a.comms:
+        # The team read the chosen radio: the channel it speaks on, the kernel's count and that channel's size.
+        cfg = dict(re.findall(r"^\s*([\w.]+)\s*:\s*(\S+)", (Path(args.kernel_config) / "comms" / "arena-comms.cfg")
+                              .read_text(), re.M))
+        said = re.search(r"radio channel (\d+) of the kernel's (\d+) \((\d+) bytes",
+                         (work / "ours" / "agent.log").read_text(errors="replace"))
+        if not said:
+            failures.append("the team's log does not name the radio channel it speaks on")
+        elif (said.group(2) != cfg.get("comms.channels.count") or
+              said.group(3) != cfg.get(f"comms.channels.{said.group(1)}.bandwidth")):
+            failures.append(f"the team speaks on channel {said.group(1)} of {said.group(2)} ({said.group(3)} bytes), "
+                            f"not as {a.comms} has it")
     if ours.think_cpu_median_ms is None or not 0 < ours.think_cpu_median_ms <= (ours.think_median_ms or 0):
         failures.append(f"the arena read no CPU time per cycle from the team's log, or it is above the wall "
                         f"time (one thread): on CPU {ours.think_cpu_median_ms}, wall {ours.think_median_ms}")
@@ -422,6 +437,7 @@ def main() -> int:
     g.add_argument("--mode", default="centre", choices=["centre", "decentralised"])
     g.add_argument("--steps", type=int, default=100)
     g.add_argument("--port", type=int, default=31000)
+    g.add_argument("--comms", help="the kernel's radio (arena --comms); default the stock config's")
     sp = sub.add_parser("split")
     sp.add_argument("--seed", type=int, required=True)
     sp.add_argument("--processes", default="3,3,2,S")
