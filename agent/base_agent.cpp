@@ -70,6 +70,7 @@ RadioSetup read_radio_setup(const Config& config, int wanted) {
   r.max_platoon = bounded(config.get_int("comms.channels.max.platoon", 1), 0, kMaxChannels);
   r.max_centre = bounded(config.get_int("comms.channels.max.centre", 2), 0, kMaxChannels);
   const int count = bounded(config.get_int("comms.channels.count", 0), 0, kMaxChannels);
+  r.channels = count;
   auto is_radio = [&](int ch) {
     return ch >= 1 && ch < count &&
            config.get_string("comms.channels." + std::to_string(ch) + ".type") == "radio";
@@ -305,7 +306,7 @@ void BaseAgent::set_up(KAConnectOK& ok) {
     log_->warn("{}: no radio channel in the kernel config: no reports, no assignments", prefix());
   } else if (!context_->radio_logged.exchange(true)) {
     log_->info("{}: the team speaks on radio channel {} of the kernel's {} ({} bytes a cycle)", prefix(),
-               radio.channel, kernel_config_.get_int("comms.channels.count", 0), radio.bandwidth);
+               radio.channel, radio.channels, radio.bandwidth);
   }
   log_->debug("{}: {} entities ({} shared with the process's other agents), {} brigades, radio channel {} ({} "
               "bytes)",

@@ -24,6 +24,7 @@ struct RadioSetup {
   int bandwidth = 0;    ///< Bytes per step on that channel for the whole team.
   int max_platoon = 1;  ///< comms.channels.max.platoon.
   int max_centre = 2;   ///< comms.channels.max.centre.
+  int channels = 0;     ///< comms.channels.count: the kernel's channels, voice and radio.
 };
 
 /// A radio report as a world-model update: ages become absolute cycles (the report's time minus the age).

@@ -5,12 +5,13 @@
 #include <gtest/gtest.h>
 #include <time.h>
 
-#include <boost/asio/io_context.hpp>
 #include <chrono>
 #include <latch>
 #include <map>
 #include <thread>
 #include <utility>
+
+#include <boost/asio/io_context.hpp>
 
 #include "agent/fire_brigade_agent.h"
 #include "agent/fire_station_agent.h"

@@ -400,7 +400,8 @@ def cmd_comms_config(arena, a) -> int:
     try:
         dest = arena.kernel_config_with_comms("comms-04-many", work / "cfg")
         included = (dest / "comms.cfg").read_text()
-        if "!include comms/arena-comms.cfg" not in included or "#!include" in included.replace("# scripts", ""):
+        directives = [line.strip() for line in included.splitlines() if line.strip() and not line.lstrip().startswith("#")]
+        if directives != ["!include comms/arena-comms.cfg"]:
             failures.append(f"comms.cfg does not include the chosen file alone: {included!r}")
         want = (arena.SERVER / "config" / "comms" / "comms-04-many.cfg").read_text()
         if (dest / "comms" / "arena-comms.cfg").read_text() != want:
