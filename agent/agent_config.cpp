@@ -152,6 +152,10 @@ const std::vector<ConfigKey>& config_keys() {
           "target gone, its tank, a new fire while it has none) between its turns is met by the station's "
           "fresh assignment when that gives it a fire it knows burning, instead of an own plan out of "
           "turn"),
+      boolean("centre.follow-known", "true",
+              "with centre.own-plan-first: a brigade whose own plan leaves it without a fire follows the "
+              "station's assignment to a fire it knows burning; false: only to a fire it does not know "
+              "burning (its own, fresher plan weighed the ones it knows)"),
       boolean("centre.own-plan-stagger", "false",
               "with centre.own-plan-interval's clock: each brigade's turn shifted by its place in the team, "
               "so that every cycle holds a share of the own plans (false: all brigades on the same cycles, "
@@ -173,6 +177,10 @@ const std::vector<ConfigKey>& config_keys() {
           "radio.station-share", T::kDouble, "0.4", 0.05, 0.95,
           "centre mode: the most of the channel bandwidth the stations keep for their assignments (each "
           "keeps only what its assignments to every brigade can take; the brigades' reports get the rest)"),
+      number("radio.station-relay", T::kDouble, "0", 0, 0.5,
+             "centre mode: the share of the channel the stations relay the fires the team reported in (the "
+             "newest of each, whoever saw it), taken only when every brigade keeps room for a report of 8 "
+             "fires beside it and the assignments; 0: no relay"),
       number("world.report-max-age", T::kInt, "40", 1, 10000,
              "fire information older than this (cycles) is dropped"),
       number("world.confidence-half-life", T::kDouble, "12", 0.5, 10000,
@@ -337,6 +345,7 @@ AgentSettings ConfigTable::settings() const {
   s.assignment_timeout = get_int("centre.assignment-timeout");
   s.radio_channel = get_int("radio.channel");
   s.station_bandwidth_share = get_double("radio.station-share");
+  s.station_relay_share = get_double("radio.station-relay");
   s.turn_fires = get_int("radio.turn-fires");
   s.speak_first = get_bool("radio.speak-first");
   s.report_max_age = get_int("world.report-max-age");
@@ -346,6 +355,7 @@ AgentSettings ConfigTable::settings() const {
   s.refill_full = get_double("water.refill-full");
   s.own_plan_first = get_bool("centre.own-plan-first");
   s.station_between_turns = get_bool("centre.station-between-turns");
+  s.follow_known = get_bool("centre.follow-known");
   s.centre_plan_interval = get_int("centre.own-plan-interval");
   s.centre_plan_stagger = get_bool("centre.own-plan-stagger");
   s.keep_plan = get_bool("team.keep-plan");

@@ -54,6 +54,7 @@ struct AgentSettings {
   int assignment_timeout = 5;            ///< centre.assignment-timeout: cycles before a brigade falls back.
   int radio_channel = 0;                 ///< radio.channel: 0 = first radio channel in the kernel config.
   double station_bandwidth_share = 0.4;  ///< radio.station-share: bandwidth reserved for the station.
+  double station_relay_share = 0;        ///< radio.station-relay: the stations' relay of the team's fires.
   int turn_fires = 1;                    ///< radio.turn-fires: fires a report must have room for.
   bool speak_first = true;               ///< radio.speak-first: Speak/Subscribe written before the action.
   int report_max_age = 40;               ///< world.report-max-age: older fire information is dropped.
@@ -65,6 +66,7 @@ struct AgentSettings {
   int centre_plan_interval = 0;          ///< centre.own-plan-interval: own plans' clock (0: by team size).
   bool centre_plan_stagger = false;      ///< centre.own-plan-stagger: the brigades' turns shifted by id.
   bool station_between_turns = true;     ///< centre.station-between-turns: the station between turns.
+  bool follow_known = true;  ///< centre.follow-known: follow the station to a fire the own plan left out.
   bool keep_plan = true;                 ///< team.keep-plan: keep the last own plan while nothing that matters changed.
   bool plan_memo = true;                 ///< team.plan-memo: equal team states of a process are planned once.
   bool common_knowledge = false;         ///< team.common-knowledge: plan from what the team knows alike.

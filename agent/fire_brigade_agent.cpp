@@ -71,6 +71,7 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
     sel.keep.interval = centre_plan_interval(s.centre_plan_interval, sel.keep.interval, team);
     if (s.centre_plan_stagger) sel.keep.phase = static_cast<int>(place_in_team()) % sel.keep.interval;
     sel.station_between_turns = s.station_between_turns;
+    sel.follow_known = s.follow_known;
   }
   sel.keep.max_sum = rules().max_sum;
   sel.keep.refill_below = s.refill_low * rules().tank_max;
@@ -148,8 +149,13 @@ std::vector<Message> FireBrigadeAgent::communicate() {
   // In centre mode the stations keep what their assignments need (at most their share); the brigades split
   // the rest, in turns when it is too narrow for all of them every cycle.
   const std::vector<EntityId>& team = world().brigades();
-  const std::size_t bytes = reporter().brigades_bytes(context().settings.station_bandwidth_share,
-                                                      centre_ ? world().stations().size() : 0, team.size());
+  const AgentSettings& s = context().settings;
+  const std::size_t stations = centre_ ? world().stations().size() : 0;
+  const std::size_t relay =
+      stations * reporter().relay_bytes(s.station_relay_share, s.station_bandwidth_share, stations,
+                                        team.size(), world().now());
+  const std::size_t bytes =
+      reporter().brigades_bytes(s.station_bandwidth_share, stations, team.size()) - relay;
   const auto turns = RadioReporter::turns(
       bytes, team.size(), map().codec.report_floor(world().now(), context().settings.turn_fires));
   if (!turns.speaks(place_in_team(), world().now())) return {};

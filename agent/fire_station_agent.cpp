@@ -30,6 +30,21 @@ std::vector<Message> FireStationAgent::communicate() {
                                                        world().stations().size(), world().brigades().size());
   auto out = say(reporter().speak(a, budget));
   assignments_sent_ += out.empty() ? 0 : 1;
+  // The relay: the team's newest fires, for brigades that missed a teammate's report.
+  const AgentSettings& s = context().settings;
+  const std::size_t relay =
+      reporter().relay_bytes(s.station_relay_share, s.station_bandwidth_share, world().stations().size(),
+                             world().brigades().size(), world().now());
+  if (relay > 0) {
+    const ReportMessage r = relay_of(world());
+    if (!r.fires.empty()) {
+      if (auto speak = reporter().speak(r, relay)) {
+        record().radio_bytes += static_cast<int>(speak->message.size());
+        out.push_back(std::move(*speak));
+        ++relays_sent_;
+      }
+    }
+  }
   return out;
 }
 

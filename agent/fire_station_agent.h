@@ -1,7 +1,8 @@
 #pragma once
 /// @file The fire station (centre mode, architecture.md): with the brigades' radio reports already in its
 /// world model (the base folds them in), it runs the planner for all brigades every cycle and speaks the
-/// assignments; its own action is Rest. In decentralised mode it only rests and does not listen.
+/// assignments, and with `radio.station-relay` the team's newest fires for brigades that missed a report; its
+/// own action is Rest. In decentralised mode it only rests and does not listen.
 
 #include <memory>
 #include <optional>
@@ -17,6 +18,8 @@ class FireStationAgent : public RoleAgent<kStationRole> {
 
   /// Assignment messages spoken so far.
   int assignments_sent() const { return assignments_sent_; }
+  /// Relays of the team's fires spoken so far (radio.station-relay).
+  int relays_sent() const { return relays_sent_; }
   /// Radio reports merged so far.
   int reports_heard() const { return hearing().reports_heard(); }
 
@@ -28,6 +31,7 @@ class FireStationAgent : public RoleAgent<kStationRole> {
  private:
   std::optional<TeamPlan> plan_;  // this cycle's plan for the team, when the station planned
   int assignments_sent_ = 0;
+  int relays_sent_ = 0;
 };
 
 }  // namespace rcrs::agent

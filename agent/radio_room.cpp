@@ -22,7 +22,10 @@ TeammateReport to_teammate_report(const ReportMessage& report) {
   return out;
 }
 
-std::vector<FireReportEntry> report_entries(const WorldModel& world) {
+namespace {
+
+// report_entries and relay_entries: `own` keeps only the agent's own observations nobody has bettered.
+std::vector<FireReportEntry> entries_of(const WorldModel& world, bool own) {
   struct Item {
     FireReportEntry e;
     int area;
@@ -35,12 +38,13 @@ std::vector<FireReportEntry> report_entries(const WorldModel& world) {
   for (std::size_t i = 0; i < buildings.size(); ++i) {
     const EntityId b = buildings[i];
     const BuildingKnowledge& k = known[i];
-    if (k.self_seen_at < 0 || k.self_seen_at != k.observed_at) continue;  // someone knows newer
-    const int age = now - k.self_seen_at;
+    const int seen = own ? k.self_seen_at : k.observed_at;
+    if (seen < 0 || (own && k.self_seen_at != k.observed_at)) continue;  // someone knows newer
+    const int age = now - seen;
     if (age > RadioCodec::kMaxAge) continue;
     if (k.burning()) {
       const Entity* e = world.entity(b);
-      const int temp = k.temperature_at == k.self_seen_at ? k.temperature : -1;
+      const int temp = k.temperature_at == seen ? k.temperature : -1;
       items.push_back({{b, k.fieryness, age, temp}, e ? e->total_area().value_or(0) : 0, true});
     } else if (k.changed_at >= 0 && now - k.changed_at <= 3 && k.fieryness != 0) {
       items.push_back({{b, k.fieryness, age, -1}, 0, false});
@@ -55,6 +59,24 @@ std::vector<FireReportEntry> report_entries(const WorldModel& world) {
   out.reserve(items.size());
   for (const auto& i : items) out.push_back(i.e);
   return out;
+}
+
+}  // namespace
+
+std::vector<FireReportEntry> report_entries(const WorldModel& world) {
+  return entries_of(world, true);
+}
+
+std::vector<FireReportEntry> relay_entries(const WorldModel& world) {
+  return entries_of(world, false);
+}
+
+ReportMessage relay_of(const WorldModel& world) {
+  ReportMessage r;
+  r.time = world.now();
+  r.position = world.self();  // a station is a building, an area of the map
+  r.fires = relay_entries(world);
+  return r;
 }
 
 ReportMessage report_of(const WorldModel& world) {
@@ -104,12 +126,17 @@ void RadioHearing::hear(const KASense& sense, WorldModel& world) {
       if (const auto* r = std::get_if<ReportMessage>(&*msg)) world.apply_own_report(to_teammate_report(*r), sense.time);
       continue;
     }
+    const Entity* sender = world.entity(h.agent_id);
+    const bool station = sender != nullptr && sender->urn() == urn::entity::kFireStation;
     if (const auto* r = std::get_if<ReportMessage>(&*msg)) {
-      world.apply_teammate(h.agent_id, to_teammate_report(*r), sense.time);
+      if (station) {
+        world.apply_relay(to_teammate_report(*r), sense.time);  // a station's relay: sightings only
+      } else {
+        world.apply_teammate(h.agent_id, to_teammate_report(*r), sense.time);
+      }
       ++reports_heard_;
     } else if (const auto* a = std::get_if<AssignmentMessage>(&*msg)) {
-      const Entity* sender = world.entity(h.agent_id);
-      if (sender == nullptr || sender->urn() != urn::entity::kFireStation) continue;  // only stations assign
+      if (!station) continue;  // only stations assign
       if (a->time > sense.time) continue;
       if (!assignment_ || a->time > assignment_->time) assignment_ = *a;
     }
@@ -130,6 +157,19 @@ std::size_t RadioReporter::brigades_bytes(double share, std::size_t stations, st
   const std::size_t total = static_cast<std::size_t>(std::max(0, radio_.bandwidth));
   const std::size_t kept = std::min(total, stations * station_budget(share, stations, brigades));
   return total - kept;
+}
+
+std::size_t RadioReporter::relay_bytes(double relay_share, double share, std::size_t stations,
+                                       std::size_t brigades, int time) const {
+  if (relay_share <= 0 || stations == 0 || codec_ == nullptr) return 0;
+  const std::size_t total = static_cast<std::size_t>(std::max(0, radio_.bandwidth));
+  const std::size_t kept = stations * station_budget(share, stations, brigades);
+  const std::size_t relay = budget(relay_share, stations);
+  if (kept + stations * relay > total) return 0;
+  const std::size_t rest = total - kept - stations * relay;
+  const std::size_t room = codec_->report_floor(time, kRelayRoomFires);
+  if (brigades > 0 && rest / brigades < room) return 0;  // the brigades' own reports come first
+  return relay;
 }
 
 RadioReporter::Turns RadioReporter::turns(std::size_t bytes, std::size_t speakers, std::size_t least) {

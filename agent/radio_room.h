@@ -35,6 +35,14 @@ TeammateReport to_teammate_report(const ReportMessage& report);
 /// buildings it saw stop burning in the last 3 cycles.
 std::vector<FireReportEntry> report_entries(const WorldModel& world);
 
+/// What a station relays (centre mode, `radio.station-relay`): the newest the team knows of every building,
+/// whoever saw it, at most RadioCodec::kMaxAge cycles old, in report_entries()'s order. A brigade that missed
+/// a teammate's report (the kernel's radio loses some) hears it from the station.
+std::vector<FireReportEntry> relay_entries(const WorldModel& world);
+
+/// The station's relay of cycle `world.now()`: relay_entries() from the station's own area, no water.
+ReportMessage relay_of(const WorldModel& world);
+
 /// This brigade's report of cycle `world.now()`: own position, water, whether it is immobile, and
 /// report_entries().
 ReportMessage report_of(const WorldModel& world);
@@ -87,6 +95,14 @@ class RadioReporter {
   /// The bytes the `brigades` brigades share per cycle when `stations` stations speak beside them (0: the
   /// whole channel is the brigades').
   std::size_t brigades_bytes(double share, std::size_t stations, std::size_t brigades) const;
+  /// The bytes one of `stations` stations relays the team's fires in per cycle (centre mode): `relay_share`
+  /// of the channel split among them, taken only when the brigades keep, beside it and the assignments
+  /// (station `share`), room for reports of kRelayRoomFires fires each at cycle `time`; else 0. Every agent
+  /// computes the same, so the brigades leave it free (brigades_bytes minus stations times this).
+  std::size_t relay_bytes(double relay_share, double share, std::size_t stations, std::size_t brigades,
+                          int time) const;
+  /// The fires a brigade's report keeps room for before a station relays.
+  static constexpr int kRelayRoomFires = 8;
 
   /// Speakers taking turns on a channel too narrow for all of them every cycle.
   struct Turns {

@@ -193,7 +193,9 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
       planned = c.target != 0;
     }
   }
-  if (!planned && fresh) planned = follow(world, *heard, c);
+  if (!planned && fresh && !(own_done && !settings_.follow_known && assigns_burning(world, *heard))) {
+    planned = follow(world, *heard, c);
+  }
   bool reused_late = false;
   if (!planned && !own_done && budget.exhausted(t) && keeping) {
     // Spent, but the last own plan still fits: keep it (it costs no planning).

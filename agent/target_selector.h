@@ -35,6 +35,10 @@ struct SelectorSettings {
   /// concerns the brigade itself between its turns is met by the station's fresh assignment when that gives
   /// it a fire it knows burning, instead of an own plan out of turn.
   bool station_between_turns = true;
+  /// centre.follow-known: with own_plan_first, a brigade whose own plan leaves it without a fire follows the
+  /// station's assignment to a fire it knows burning (true), or only to a fire it does not know burning
+  /// (false: its own, fresher plan weighed the fires it knows and left it without one).
+  bool follow_known = true;
 };
 
 /// One cycle's choice, with what the decision log shows of it.

@@ -343,6 +343,17 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
   }
 }
 
+void WorldModel::apply_relay(const TeammateReport& report, int now) {
+  if (report.time > now || report.time < 0) return;  // from the future: not trusted
+  for (const BuildingSighting& f : report.sightings) {
+    const BuildingKnowledge* k = known(f.building);
+    if (k == nullptr || f.seen_at > report.time) continue;
+    note_heard(f.building, f.fieryness, f.seen_at, f.temperature);
+    if (f.seen_at <= k->observed_at) continue;
+    observe(f.building, f.fieryness, f.seen_at, false, f.temperature);
+  }
+}
+
 void WorldModel::note_heard(EntityId b, int fieryness, int time, int temperature) {
   BuildingKnowledge* found = known(b);
   if (found == nullptr || time < 0 || time <= found->heard_at) return;

@@ -139,6 +139,9 @@ class WorldModel {
   /// Merges what fire brigade `sender` told at cycle `now`; a report from the future, from a non-brigade or
   /// from this agent itself is ignored, and so is information older than the model's.
   void apply_teammate(EntityId sender, const TeammateReport& report, int now);
+  /// Merges the sightings a fire station relayed at cycle `now` (what the team told it; its position and
+  /// water mean nothing); from the future or older than the model's: ignored.
+  void apply_relay(const TeammateReport& report, int now);
   /// This agent's own report came back on the radio (the kernel delivers a subscriber its own message): what
   /// the others heard of its position and of the buildings it reported, for the common view
   /// (common_fires()); its own knowledge stays as it is.

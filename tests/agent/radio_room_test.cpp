@@ -183,6 +183,77 @@ TEST(RadioReporter, StationsKeepWhatTheirAssignmentsNeedAndTheBrigadesGetTheRest
   EXPECT_LE(2 * reporter.station_budget(0.4, 2, 3) + reporter.brigades_bytes(0.4, 2, 3), 1000u);
 }
 
+TEST(RadioReporter, AStationRelaysOnlyWhereEveryBrigadeKeepsRoomForItsOwnReport) {
+  const Radio r;  // three brigades
+  const RadioReporter wide(&r.codec, RadioSetup{1, 1024, 1, 2});
+  const std::size_t kept = wide.station_budget(0.4, 1, 3);
+  const std::size_t relay = wide.relay_bytes(0.25, 0.4, 1, 3, 10);
+  EXPECT_EQ(relay, 256u);
+  // What every agent says fits the channel together, and each brigade keeps room for 8 fires.
+  const std::size_t brigades = wide.brigades_bytes(0.4, 1, 3) - relay;
+  EXPECT_EQ(kept + relay + brigades, 1024u);
+  EXPECT_GE(brigades / 3, r.codec.report_floor(10, RadioReporter::kRelayRoomFires));
+  EXPECT_EQ(wide.relay_bytes(0, 0.4, 1, 3, 10), 0u);       // off
+  EXPECT_EQ(wide.relay_bytes(0.25, 0.4, 0, 3, 10), 0u);    // no station
+  EXPECT_EQ(wide.relay_bytes(0.25, 0.4, 2, 3, 10), 128u);  // two stations share it
+  // A channel where the brigades' own reports would lose their room: no relay. (Sakae's 48 brigades on
+  // 1,024 bytes, the 256 bytes of comms-04-many's channels.)
+  EXPECT_EQ(wide.relay_bytes(0.25, 0.4, 1, 48, 10), 0u);
+  const RadioReporter narrow(&r.codec, RadioSetup{1, 256, 1, 2});
+  EXPECT_EQ(narrow.relay_bytes(0.25, 0.4, 1, 3, 10), 64u);
+  EXPECT_EQ(narrow.relay_bytes(0.25, 0.4, 1, 8, 10), 0u);
+  EXPECT_EQ(RadioReporter().relay_bytes(0.25, 0.4, 1, 3, 10), 0u);  // no codec, no radio
+}
+
+TEST(RadioRoom, AStationRelaysWhatTheTeamToldItAndABrigadeTakesOnlyItsSightings) {
+  const Radio r;
+  WorldModel station(400, chain_world(3));
+  station.apply_sense(6, ChangeSet{});
+  station.apply_teammate(301, to_teammate_report(ReportMessage{5, 1, 9000, {{104, 2, 1, 300}}}), 6);
+  station.apply_teammate(302, to_teammate_report(ReportMessage{6, 2, 8000, {{105, 1, 0}, {103, 5, 0}}}), 6);
+  // A brigade's report carries only its own sightings; the relay carries everything the team said.
+  EXPECT_TRUE(report_entries(station).empty());
+  const std::vector<FireReportEntry> relayed = relay_entries(station);
+  ASSERT_EQ(relayed.size(), 2u);        // 103 went out, but it never burnt in the station's picture
+  EXPECT_EQ(relayed[0].building, 105);  // the newest first
+  EXPECT_EQ(relayed[0].age, 0);
+  EXPECT_EQ(relayed[1].building, 104);
+  EXPECT_EQ(relayed[1].age, 2);  // seen at 4, as the brigade said
+  EXPECT_EQ(relayed[1].temperature, 300);
+  const ReportMessage relay = relay_of(station);
+  EXPECT_EQ(relay.position, 400);
+  const Bytes said = r.codec.encode(relay, 200);
+  ASSERT_FALSE(said.empty()) << "the station's own area encodes";
+
+  // Brigade 303 missed both reports: the relay tells it 104 and 105, dated as seen, and nothing of the
+  // station's position or water enters its picture of the team.
+  WorldModel w(303, chain_world(3));
+  RadioHearing hearing(&r.codec, 1);
+  KASense s{303, 7, {}, {}};
+  s.hearing = {AKSpeak{400, 0, 1, said}};
+  hearing.hear(s, w);
+  ASSERT_NE(w.building(104), nullptr);
+  EXPECT_EQ(w.building(104)->fieryness, 2);
+  EXPECT_EQ(w.building(104)->observed_at, 4);
+  EXPECT_EQ(w.building(105)->observed_at, 6);
+  EXPECT_TRUE(w.building(105)->burning());
+  EXPECT_FALSE(hearing.assignment().has_value());
+  EXPECT_EQ(w.brigade(400), nullptr);
+  // A relay never replaces what the brigade knows newer.
+  WorldModel fresher(303, chain_world(3));
+  ChangeSet seen;
+  seen.changes = {see_building(105, 8)};
+  fresher.apply_sense(7, seen);
+  hearing.hear(s, fresher);
+  EXPECT_EQ(fresher.building(105)->fieryness, 8);
+  EXPECT_EQ(fresher.building(105)->observed_at, 7);
+  // A relay that claims to come from the future is ignored.
+  WorldModel early(303, chain_world(3));
+  s.time = 5;
+  hearing.hear(s, early);
+  EXPECT_EQ(early.building(104)->observed_at, -1);
+}
+
 TEST(RadioReporter, SpeakersTakeTurnsOnlyWhenTheChannelIsTooNarrowForAllOfThemEachCycle) {
   using Turns = RadioReporter::Turns;
   const Turns wide = RadioReporter::turns(1000, 8, 12);  // 125 bytes each: everyone, every cycle

@@ -32,19 +32,25 @@ TeamPlannerSettings greedy() {
   return s;
 }
 
+SelectorSettings with_follow_known(SelectorSettings s, bool follow_known) {
+  s.follow_known = follow_known;
+  return s;
+}
+
 /// Brigade 301 of the two-brigade chain world, selecting with the greedy planner.
 struct Selection {
-  explicit Selection(bool centre)
-      : world(301, chain_world(2)),
+  explicit Selection(bool centre, bool follow_known = true, std::vector<Entity> entities = chain_world(2))
+      : world(301, std::move(entities)),
         graph(std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(world.table()))),
         planner(graph, greedy(), FireRules{}),
-        selector(&planner, SelectorSettings{centre, true, 3, {}}) {
+        selector(&planner, with_follow_known(SelectorSettings{centre, true, 3, {}}, follow_known)) {
     budget.configure(1e6, 1);
   }
-  TargetChoice at(int t, std::vector<EntityChange> seen, const std::optional<AssignmentMessage>& heard = {}) {
+  TargetChoice at(int t, std::vector<EntityChange> seen, const std::optional<AssignmentMessage>& heard = {},
+                  int water = 15000) {
     ChangeSet cs;
     cs.changes = std::move(seen);
-    cs.changes.push_back(see_self(301, 1, 0, 0, 15000));
+    cs.changes.push_back(see_self(301, 1, 0, 0, water));
     world.apply_sense(t, cs);
     budget.begin(t);
     TargetChoice c = selector.select(world, heard, budget);
@@ -104,6 +110,27 @@ TEST(TargetSelector, AFreshAssignmentServesABrigadeItsOwnPlanLeavesIdle) {
   EXPECT_EQ(stale.mode, "fallback");
   EXPECT_EQ(s.selector.fallback_cycles(), 1);
   EXPECT_EQ(s.selector.assigned_cycles(), 2);
+}
+
+TEST(TargetSelector, WithoutFollowKnownTheOwnPlanLeavingAKnownFireOutIsNotOverruled) {
+  // No refuge and 500 litres left: the own plan leaves the known fire at 106 (600 m2) out, as beyond what
+  // the team's water can save, while the station (older reports) assigns 301 to it.
+  const AssignmentMessage to_known{3, {{301, 106}, {302, 106}}};
+  Selection follows(true, true, chain_world(2, false, true, 500));
+  const TargetChoice a = follows.at(4, {see_building(106, 1)}, to_known, 500);
+  EXPECT_EQ(a.mode, "assigned");
+  EXPECT_EQ(a.target, 106);
+  Selection own(true, /*follow_known=*/false, chain_world(2, false, true, 500));
+  const TargetChoice b = own.at(4, {see_building(106, 1)}, to_known, 500);
+  EXPECT_EQ(b.target, 0) << "its own plan weighed fire 106 and left 301 without it";
+  EXPECT_NE(b.mode, "assigned");
+  EXPECT_EQ(own.selector.assigned_cycles(), 0);
+  // A fire the brigade does not know burning is the station's news: it is followed.
+  Selection unaware(true, /*follow_known=*/false);
+  const TargetChoice c = unaware.at(4, {}, AssignmentMessage{3, {{301, 105}, {302, 0}}});
+  EXPECT_EQ(c.mode, "assigned");
+  EXPECT_EQ(c.target, 105);
+  EXPECT_EQ(unaware.selector.assigned_cycles(), 1);
 }
 
 TEST(TargetSelector, ASpentBudgetKeepsTheLastTargetWhileItBurns) {
