@@ -41,7 +41,6 @@ std::vector<Message> FireStationAgent::communicate() {
       if (auto speak = reporter().speak(r, relay)) {
         record().radio_bytes += static_cast<int>(speak->message.size());
         out.push_back(std::move(*speak));
-        ++relays_sent_;
       }
     }
   }

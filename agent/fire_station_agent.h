@@ -18,8 +18,6 @@ class FireStationAgent : public RoleAgent<kStationRole> {
 
   /// Assignment messages spoken so far.
   int assignments_sent() const { return assignments_sent_; }
-  /// Relays of the team's fires spoken so far (radio.station-relay).
-  int relays_sent() const { return relays_sent_; }
   /// Radio reports merged so far.
   int reports_heard() const { return hearing().reports_heard(); }
 
@@ -31,7 +29,6 @@ class FireStationAgent : public RoleAgent<kStationRole> {
  private:
   std::optional<TeamPlan> plan_;  // this cycle's plan for the team, when the station planned
   int assignments_sent_ = 0;
-  int relays_sent_ = 0;
 };
 
 }  // namespace rcrs::agent

@@ -1,9 +1,10 @@
 #pragma once
 /// @file The radio room: everything between the team's radio messages (radio_codec.h) and the world model,
 /// so that the world model knows no radio format. Hearing decodes what a sense heard on the team's channel,
-/// folds brigades' reports into the world model (as neutral TeammateReports) and keeps the newest assignment
-/// a fire station spoke; the reporter builds what an agent speaks: a brigade's report of its own fresh
-/// observations, the station's assignments, each within its share of the channel's bandwidth.
+/// folds brigades' reports (and a station's relay, as sightings only) into the world model (as neutral
+/// TeammateReports) and keeps the newest assignment a fire station spoke; the reporter builds what an agent
+/// speaks: a brigade's report of its own fresh observations, the station's assignments and relay, each within
+/// its share of the channel's bandwidth.
 
 #include <cstddef>
 #include <optional>

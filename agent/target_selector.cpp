@@ -193,8 +193,10 @@ TargetChoice TargetSelector::select(const WorldModel& world, const std::optional
       planned = c.target != 0;
     }
   }
-  if (!planned && fresh && !(own_done && !settings_.follow_known && assigns_burning(world, *heard))) {
-    planned = follow(world, *heard, c);
+  if (!planned && fresh) {
+    // Without follow_known, a fire the brigade knows burning was weighed by its own plan: not followed.
+    const bool weighed = own_done && !settings_.follow_known && assigns_burning(world, *heard);
+    if (!weighed) planned = follow(world, *heard, c);
   }
   bool reused_late = false;
   if (!planned && !own_done && budget.exhausted(t) && keeping) {

@@ -334,20 +334,18 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
     mark_covered_at(report.position, report.time);
   }
   if (known(report.sprayed.building) != nullptr) sprays_.note(sender, report.time, report.sprayed);
-  for (const BuildingSighting& f : report.sightings) {
-    const BuildingKnowledge* k = known(f.building);
-    if (k == nullptr) continue;
-    note_heard(f.building, f.fieryness, f.seen_at, f.temperature);
-    if (f.seen_at <= k->observed_at) continue;
-    observe(f.building, f.fieryness, f.seen_at, false, f.temperature);
-  }
+  merge_sightings(report);
 }
 
 void WorldModel::apply_relay(const TeammateReport& report, int now) {
   if (report.time > now || report.time < 0) return;  // from the future: not trusted
+  merge_sightings(report);
+}
+
+void WorldModel::merge_sightings(const TeammateReport& report) {
   for (const BuildingSighting& f : report.sightings) {
     const BuildingKnowledge* k = known(f.building);
-    if (k == nullptr || f.seen_at > report.time) continue;
+    if (k == nullptr || f.seen_at > report.time) continue;  // a sighting after the report's own time: garbled
     note_heard(f.building, f.fieryness, f.seen_at, f.temperature);
     if (f.seen_at <= k->observed_at) continue;
     observe(f.building, f.fieryness, f.seen_at, false, f.temperature);

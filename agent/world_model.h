@@ -240,6 +240,9 @@ class WorldModel {
   void observe(EntityId b, int fieryness, int time, bool own, int temperature = -1);
   /// Folds a heard observation into the building's common view (newer than the heard one only).
   void note_heard(EntityId b, int fieryness, int time, int temperature);
+  /// A teammate's or a station's sightings into the model: each is heard, and observed when newer than the
+  /// model's.
+  void merge_sightings(const TeammateReport& report);
   /// Folds a heard report's position into a brigade's common view (newer or as new only).
   static void hear_position(BrigadeKnowledge& k, const TeammateReport& report);
   /// Building `b` as a fire from this agent's own knowledge `k`, if it is one (burning, recent, confident).
