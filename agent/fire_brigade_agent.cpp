@@ -60,7 +60,8 @@ void FireBrigadeAgent::handle_start(const KAConnectOK& /*ok*/) {
     centre_ = false;
   }
   SelectorSettings sel{centre_, s.own_plan_first, s.assignment_timeout, {}};
-  sel.keep.enabled = s.keep_plan;
+  // A planner that carries an allocation over (dsa_distributed) runs one round every cycle: no kept plans.
+  sel.keep.enabled = s.keep_plan && !planner().reads_commitments();
   sel.keep.max_age = s.keep_plan_max_age;
   sel.keep.slack_mm = s.keep_plan_slack_mm;
   sel.keep.interval = plan_interval(s.keep_plan_interval, world().brigades().size());
@@ -96,6 +97,7 @@ std::size_t FireBrigadeAgent::place_in_team() const {
 FireAction FireBrigadeAgent::pursue(TargetChoice c) {
   if (!c.warning.empty()) log().warn("{}: planner: invalid input: {}", prefix(), c.warning);
   const std::vector<EntityId> planned = c.planned_fires();
+  if (planner().reads_commitments()) world().note_own_target(c.target);  // what its report says
   note_choice(record(), c);
   EntityId goal = 0;
   if (c.target == 0) {
@@ -159,7 +161,7 @@ std::vector<Message> FireBrigadeAgent::communicate() {
   const auto turns = RadioReporter::turns(
       bytes, team.size(), map().codec.report_floor(world().now(), context().settings.turn_fires));
   if (!turns.speaks(place_in_team(), world().now())) return {};
-  return say(reporter().speak(report_of(world()), turns.bytes));
+  return say(reporter().speak(report_of(world(), planner().reads_commitments()), turns.bytes));
 }
 
 }  // namespace rcrs::agent

@@ -101,11 +101,17 @@ Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const 
   put_varint(out, static_cast<std::uint32_t>(pos));
   put_varint(out, static_cast<std::uint32_t>(std::max(0, msg.water) / 100));
   const int sprayed = msg.sprayed != 0 && msg.sprayed_water >= 100 ? buildings_.index_of(msg.sprayed) : -1;
+  // The said target as index + 1 (0: none); -1: not said, or not a building of the map (then not said).
+  int target = !msg.says_target ? -1 : msg.target == 0 ? 0 : buildings_.index_of(msg.target) + 1;
+  if (target == 0 && msg.target != 0) target = -1;  // index_of gave -1
   out.push_back(static_cast<std::uint8_t>((msg.immobile ? 1 : 0) | (sprayed >= 0 ? 2 : 0) |
-                                          (msg.out_of_play ? 4 : 0)));  // flags
+                                          (msg.out_of_play ? 4 : 0) | (target >= 0 ? 8 : 0)));  // flags
   if (sprayed >= 0) {  // version 3: this cycle's spray
     put_varint(out, static_cast<std::uint32_t>(sprayed));
     put_varint(out, static_cast<std::uint32_t>(msg.sprayed_water / 100));
+  }
+  if (target >= 0) {  // flag 8 (decoders before it drop the whole message): the fire it works on + 1, 0 none
+    put_varint(out, static_cast<std::uint32_t>(target));
   }
   // Count first: decide how many entries fit (count varint is ≤ 2 bytes for any sane list).
   struct Entry {
@@ -208,7 +214,7 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
     std::uint32_t pos = 0, water = 0, n = 0;
     std::uint8_t flags = 0;
     if (!r.varint(pos) || !areas_ || pos >= areas_->size() || !r.varint(water) || water > 10000000 ||
-        !r.byte(flags) || flags > 7) {
+        !r.byte(flags) || flags > 15) {
       return std::nullopt;
     }
     m.immobile = (flags & 1) != 0;
@@ -218,6 +224,12 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
       if (!r.varint(sb) || sb >= buildings_.size() || !r.varint(sw) || sw == 0 || sw > 100000) return std::nullopt;
       m.sprayed = buildings_.id_of(sb);
       m.sprayed_water = static_cast<int>(sw) * 100;
+    }
+    if ((flags & 8) != 0) {
+      std::uint32_t tb = 0;
+      if (!r.varint(tb) || tb > buildings_.size()) return std::nullopt;
+      m.says_target = true;
+      m.target = tb == 0 ? 0 : buildings_.id_of(tb - 1);
     }
     if (!r.varint(n)) return std::nullopt;
     if (n > buildings_.size()) return std::nullopt;

@@ -42,6 +42,10 @@ struct ReportMessage {
   /// The sender is trapped inside a blockade with no fire in its range: plan without it until it says
   /// otherwise.
   bool out_of_play = false;
+  /// The sender says which fire it works on, for the team's allocation (only teams whose planner carries an
+  /// allocation over from step to step, `dsa_distributed`, say it): `target`, 0 for none.
+  bool says_target = false;
+  EntityId target = 0;  ///< With says_target: the building it works on, 0 none.
   bool operator==(const ReportMessage&) const = default;
 };
 

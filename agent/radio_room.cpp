@@ -15,6 +15,8 @@ TeammateReport to_teammate_report(const ReportMessage& report) {
   out.immobile = report.immobile;
   out.out_of_play = report.out_of_play;
   out.sprayed = Spray{report.sprayed, report.sprayed_water};
+  out.says_target = report.says_target;
+  out.target = report.target;
   out.sightings.reserve(report.fires.size());
   for (const FireReportEntry& f : report.fires) {
     out.sightings.push_back({f.building, f.fieryness, report.time - f.age, f.temperature});
@@ -79,7 +81,7 @@ ReportMessage relay_of(const WorldModel& world) {
   return r;
 }
 
-ReportMessage report_of(const WorldModel& world) {
+ReportMessage report_of(const WorldModel& world, bool say_target) {
   const Entity* me = world.entity(world.self());
   ReportMessage r;
   r.time = world.now();
@@ -91,6 +93,10 @@ ReportMessage report_of(const WorldModel& world) {
   if (const auto s = world.sprays().of(world.self(), world.now())) {
     r.sprayed = s->building;
     r.sprayed_water = s->water;
+  }
+  if (say_target) {
+    r.says_target = true;
+    r.target = world.said_target(world.self(), 0);
   }
   return r;
 }

@@ -45,8 +45,8 @@ std::vector<FireReportEntry> relay_entries(const WorldModel& world);
 ReportMessage relay_of(const WorldModel& world);
 
 /// This brigade's report of cycle `world.now()`: own position, water, whether it is immobile, and
-/// report_entries().
-ReportMessage report_of(const WorldModel& world);
+/// report_entries(); with `say_target`, also the fire it noted it works on this cycle (note_own_target).
+ReportMessage report_of(const WorldModel& world, bool say_target = false);
 
 /// The station's assignments of cycle `time` from a team plan: one entry per brigade the plan covers (in the
 /// order of `brigades`), those with a target first so that a tight bandwidth keeps the useful part.

@@ -468,6 +468,13 @@ planner::State TeamPlanner::build_state(const WorldModel& world, const std::vect
   order.clear();
   left_for_water = 0;
   const TeamWater water = place_brigades(world, brigades, s, order);
+  if (planner_->reads_commitments()) {
+    s.agent_commitment.assign(order.size(), -1);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const EntityId said = world.said_target(order[i], kSaidTargetMaxAge);
+      if (said != 0) s.agent_commitment[i] = graph_->index_of(said);
+    }
+  }
   if (hopeless != nullptr) *hopeless = 0;
   if (presumed_out != nullptr) *presumed_out = 0;
   const bool finite = world.water_sources().empty();

@@ -136,6 +136,12 @@ class TeamPlanner {
   const planner::ParameterSet& planner_params() const { return planner_->params(); }
   /// Shares a memo of whole plans with the other agents of the process (planner::PlanMemo).
   void share_plans(std::shared_ptr<planner::PlanMemo> memo) { planner_->set_plan_memo(std::move(memo)); }
+  /// True when the planner carries an allocation over from step to step (`dsa_distributed`): its state holds
+  /// the fire every brigade last said it works on (WorldModel::said_target, at most kSaidTargetMaxAge cycles
+  /// old), so each brigade says its own in its reports and plans every cycle.
+  bool reads_commitments() const { return planner_->reads_commitments(); }
+  /// How old a said target may be and still count as the brigade's commitment.
+  static constexpr int kSaidTargetMaxAge = 3;
 
   /// Plans for `brigades` (those with a known position) by `deadline`; never throws.
   TeamPlan plan(const WorldModel& world, const std::vector<EntityId>& brigades,

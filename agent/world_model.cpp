@@ -334,7 +334,23 @@ void WorldModel::apply_teammate(EntityId sender, const TeammateReport& report, i
     mark_covered_at(report.position, report.time);
   }
   if (known(report.sprayed.building) != nullptr) sprays_.note(sender, report.time, report.sprayed);
+  if (report.says_target && report.time > bk.said_at) {
+    bk.said_target = report.target;
+    bk.said_at = report.time;
+  }
   merge_sightings(report);
+}
+
+void WorldModel::note_own_target(EntityId building) {
+  auto& bk = brigade_known_[self_];
+  bk.said_target = building;
+  bk.said_at = now_;
+}
+
+EntityId WorldModel::said_target(EntityId brigade, int max_age) const {
+  const auto it = brigade_known_.find(brigade);
+  if (it == brigade_known_.end() || it->second.said_at < 0 || now_ - it->second.said_at > max_age) return 0;
+  return building(it->second.said_target) != nullptr ? it->second.said_target : 0;
 }
 
 void WorldModel::apply_relay(const TeammateReport& report, int now) {

@@ -53,6 +53,10 @@ struct BrigadeKnowledge {
   /// True when it is trapped inside a blockade with no fire in its range (its own finding, or its report's):
   /// it can do nothing for the team, so the team plans without it.
   bool out_of_play = false;
+  /// The fire it last said it works on (its report's `target`; for the agent itself, what it noted with
+  /// note_own_target) and the cycle it said so (−1: never).
+  EntityId said_target = 0;
+  int said_at = -1;
   /// True when the brigade can act (not buried, not dead).
   bool can_act() const { return buriedness <= 0 && hp > 0; }
   /// True when the team plans for it: it can act and is not out of play.
@@ -87,6 +91,8 @@ struct TeammateReport {
   std::vector<BuildingSighting> sightings;  ///< Buildings it saw.
   Spray sprayed;                            ///< What it sprayed at `time` (building 0: nothing).
   bool out_of_play = false;                 ///< Trapped with no fire in range: plan without it.
+  bool says_target = false;                 ///< It says which fire it works on:
+  EntityId target = 0;                      ///< ... this one (0: none).
 };
 
 /// Settings of the knowledge bookkeeping.
@@ -225,6 +231,11 @@ class WorldModel {
   const SprayLog& sprays() const { return sprays_; }
   /// Notes this agent's own spray of the current cycle.
   void note_own_spray(Spray spray) { sprays_.note(self_, now_, spray); }
+  /// Notes the fire this agent works on this cycle (0: none), as its report will say it.
+  void note_own_target(EntityId building);
+  /// The fire `brigade` last said it works on, if it said so at most `max_age` cycles ago and the fire is a
+  /// building of the map (0 otherwise).
+  EntityId said_target(EntityId brigade, int max_age) const;
 
  private:
   /// Notes `buildings` as seen (covered) at `time`.

@@ -301,7 +301,7 @@ Plan DcopPlanner::solve(const State& state, const Deadline& deadline) {
   if (model.agent_count() == 0) {
     return plan;
   }
-  const DcopResult r = allocate(model, deadline);
+  const DcopResult r = allocate(model, state, deadline);
   for (int a = 0; a < model.agent_count(); ++a) {
     const DcopCandidate& c = model.domain[static_cast<std::size_t>(a)]
                                          [static_cast<std::size_t>(r.slots[static_cast<std::size_t>(a)])];
@@ -317,7 +317,8 @@ Plan DcopPlanner::solve(const State& state, const Deadline& deadline) {
   return plan;
 }
 
-DcopResult DcopGreedyPlanner::allocate(const DcopModel& model, const Deadline& /*deadline*/) {
+DcopResult DcopGreedyPlanner::allocate(const DcopModel& model, const State& /*state*/,
+                                       const Deadline& /*deadline*/) {
   return dcop_greedy_assignment(model);
 }
 

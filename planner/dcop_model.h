@@ -146,8 +146,8 @@ class DcopPlanner : public Planner {
  protected:
   /// Builds the model, calls allocate() and turns its assignment into targets and moves.
   Plan solve(const State& state, const Deadline& deadline) final;
-  /// Solves the model within the deadline (anytime: the best assignment so far).
-  virtual DcopResult allocate(const DcopModel& model, const Deadline& deadline) = 0;
+  /// Solves the model built from `state` within the deadline (anytime: the best assignment so far).
+  virtual DcopResult allocate(const DcopModel& model, const State& state, const Deadline& deadline) = 0;
 
  private:
   DcopModelBuilder builder_;
@@ -161,7 +161,7 @@ class DcopGreedyPlanner final : public DcopPlanner {
       : DcopPlanner("dcop_greedy", std::move(world)) {}
 
  protected:
-  DcopResult allocate(const DcopModel& model, const Deadline& deadline) override;
+  DcopResult allocate(const DcopModel& model, const State& state, const Deadline& deadline) override;
 };
 
 }  // namespace rcrs::planner

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "planner/key_words.h"
+
 namespace rcrs::planner {
 
 bool dsa_wants_move(DsaVariant variant, double gain, bool in_conflict) {
@@ -35,6 +37,49 @@ std::vector<int> dsa_round(const DcopModel& model, const DsaOptions& o, std::mt1
     const int fire = model.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(from)].fire;
     const bool conflict = model.fire_term(fire, n[static_cast<std::size_t>(fire)]) < 0;
     const double draw = coin(rng);  // drawn for every agent: the sequence does not depend on the values
+    if (alt >= 0 && dsa_wants_move(o.variant, gain, conflict) && draw < o.activation) {
+      next[static_cast<std::size_t>(a)] = alt;
+    }
+  }
+  return next;
+}
+
+std::vector<int> committed_slots(const DcopModel& model, const State& state,
+                                 const std::vector<int>& fallback) {
+  std::vector<int> x = fallback;
+  if (state.agent_commitment.empty()) return x;
+  for (int a = 0; a < model.agent_count(); ++a) {
+    const auto i = static_cast<std::size_t>(model.agent[static_cast<std::size_t>(a)]);
+    const int committed = i < state.agent_commitment.size() ? state.agent_commitment[i] : -1;
+    if (committed < 0) continue;
+    const auto& domain = model.domain[static_cast<std::size_t>(a)];
+    for (std::size_t slot = 0; slot < domain.size(); ++slot) {
+      if (model.fire_vertex[static_cast<std::size_t>(domain[slot].fire)] == committed) {
+        x[static_cast<std::size_t>(a)] = static_cast<int>(slot);
+        break;
+      }
+    }
+  }
+  return x;
+}
+
+std::vector<int> distributed_dsa_round(const DcopModel& model, const DsaOptions& o, const State& state,
+                                       const std::vector<int>& x) {
+  const std::vector<int> n = model.counts(x);
+  std::vector<int> next = x;
+  const auto fires = static_cast<std::uint64_t>(model.fire_count());
+  for (int a = 0; a < model.agent_count(); ++a) {
+    const int i = model.agent[static_cast<std::size_t>(a)];
+    const std::uint64_t words[] = {
+        o.seed, static_cast<std::uint64_t>(i),
+        static_cast<std::uint64_t>(state.agent_vertex[static_cast<std::size_t>(i)]),
+        static_cast<std::uint64_t>(state.steps_left), fires};
+    std::mt19937_64 rng(key::hash(words));
+    const double draw = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    const int from = x[static_cast<std::size_t>(a)];
+    const auto [alt, gain] = model.best_alternative(a, from, n);
+    const int fire = model.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(from)].fire;
+    const bool conflict = model.fire_term(fire, n[static_cast<std::size_t>(fire)]) < 0;
     if (alt >= 0 && dsa_wants_move(o.variant, gain, conflict) && draw < o.activation) {
       next[static_cast<std::size_t>(a)] = alt;
     }
@@ -81,12 +126,33 @@ DsaPlanner::DsaPlanner(std::shared_ptr<const World> world) : DcopPlanner("dsa", 
   declare_bound<DsaOptions>(params(), kDsaParameters);
 }
 
-DcopResult DsaPlanner::allocate(const DcopModel& model, const Deadline& deadline) {
+DcopResult DsaPlanner::allocate(const DcopModel& model, const State& /*state*/, const Deadline& deadline) {
   DsaOptions o;
   o.variant = static_cast<DsaVariant>(params().get_int("variant"));
   read_bound<DsaOptions>(params(), kDsaParameters, o);
   o.seed = common().seed;
   return dsa_solve(model, o, deadline, dcop_greedy_assignment(model).slots);
+}
+
+DistributedDsaPlanner::DistributedDsaPlanner(std::shared_ptr<const World> world)
+    : DcopPlanner("dsa_distributed", std::move(world)) {
+  params().declare_int("variant", 1, 0, 2, "DSA move rule: 0 = A, 1 = B, 2 = C (Zhang et al. 2005; ours: B)");
+  params().declare_double("activation", 0.5, 0.0, 1.0,
+                          "probability that a brigade allowed to move does, once per step (ours: 0.5)");
+}
+
+DcopResult DistributedDsaPlanner::allocate(const DcopModel& model, const State& state,
+                                           const Deadline& /*deadline*/) {
+  DsaOptions o;
+  o.variant = static_cast<DsaVariant>(params().get_int("variant"));
+  o.activation = params().get_double("activation");
+  o.seed = common().seed;
+  const std::vector<int> start = committed_slots(model, state, dcop_greedy_assignment(model).slots);
+  DcopResult r;
+  r.slots = distributed_dsa_round(model, o, state, start);
+  r.value = model.evaluate(r.slots);
+  r.iterations = 1;
+  return r;
 }
 
 }  // namespace rcrs::planner

@@ -9,6 +9,10 @@
 ///  - C: whenever it does not lower G (moves between equal values too).
 /// Starts from the dcop_greedy assignment; keeps the best assignment seen (anytime). `iterations` rounds, or
 /// with `run_to_deadline` until the deadline (at most 100 x iterations when there is none).
+///
+/// `dsa_distributed` is DSA as the brigades would run it over the radio: one round per step, each brigade
+/// deciding its own value from the values its teammates last said (State::agent_commitment), carried over
+/// from step to step. Every brigade computes the same round on what it knows and keeps its own entry.
 
 #include <cstdint>
 #include <random>
@@ -38,6 +42,17 @@ bool dsa_wants_move(DsaVariant variant, double gain, bool in_conflict);
 std::vector<int> dsa_round(const DcopModel& model, const DsaOptions& options, std::mt19937_64& rng,
                            const std::vector<int>& x);
 
+/// The slots to start a distributed round from: an agent's committed fire where it is in its domain, else its
+/// slot in `fallback` (slot per model agent).
+std::vector<int> committed_slots(const DcopModel& model, const State& state,
+                                 const std::vector<int>& fallback);
+
+/// One distributed DSA round from x: agent a moves as dsa_round would, its coin drawn from (seed, a's state
+/// index, a's vertex, steps_left, fires), so that it is the same whichever teammate computes it and differs
+/// from step to step as the agent moves and the clock runs.
+std::vector<int> distributed_dsa_round(const DcopModel& model, const DsaOptions& options, const State& state,
+                                       const std::vector<int>& x);
+
 /// Runs DSA from `start` (slot per model agent); returns the best assignment seen.
 DcopResult dsa_solve(const DcopModel& model, const DsaOptions& options, const Deadline& deadline,
                      std::vector<int> start);
@@ -49,7 +64,20 @@ class DsaPlanner final : public DcopPlanner {
   explicit DsaPlanner(std::shared_ptr<const World> world);
 
  protected:
-  DcopResult allocate(const DcopModel& model, const Deadline& deadline) override;
+  DcopResult allocate(const DcopModel& model, const State& state, const Deadline& deadline) override;
+};
+
+/// "dsa_distributed": one DSA round per step from the values the agents last said (agent_commitment); an
+/// agent that said none starts from its dcop_greedy value. Not anytime: the round's assignment is the plan.
+class DistributedDsaPlanner final : public DcopPlanner {
+ public:
+  /// Declares the DCOP parameters and variant, activation.
+  explicit DistributedDsaPlanner(std::shared_ptr<const World> world);
+  /// The round starts from the agents' commitments.
+  bool reads_commitments() const override { return true; }
+
+ protected:
+  DcopResult allocate(const DcopModel& model, const State& state, const Deadline& deadline) override;
 };
 
 }  // namespace rcrs::planner

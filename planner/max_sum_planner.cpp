@@ -114,7 +114,8 @@ MaxSumFamilyPlanner::MaxSumFamilyPlanner(std::string name, std::shared_ptr<const
   declare_bound<MaxSumOptions>(params(), kMaxSumParameters);
 }
 
-DcopResult MaxSumFamilyPlanner::allocate(const DcopModel& model, const Deadline& deadline) {
+DcopResult MaxSumFamilyPlanner::allocate(const DcopModel& model, const State& /*state*/,
+                                         const Deadline& deadline) {
   MaxSumOptions o;
   read_bound<MaxSumOptions>(params(), kMaxSumParameters, o);
   o.seed = common().seed;

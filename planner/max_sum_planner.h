@@ -39,7 +39,7 @@ class MaxSumFamilyPlanner : public DcopPlanner {
   MaxSumFamilyPlanner(std::string name, std::shared_ptr<const World> world, Solver solver);
 
  protected:
-  DcopResult allocate(const DcopModel& model, const Deadline& deadline) final;
+  DcopResult allocate(const DcopModel& model, const State& state, const Deadline& deadline) final;
 
  private:
   Solver solver_;

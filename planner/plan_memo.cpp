@@ -64,6 +64,7 @@ PlanKey::PlanKey(const Planner& planner, const State& state) {
   add_sparse<double>(words_, state.water_need, 0.0);
   add_sparse<double>(words_, state.fire_weight, 1.0);
   add_sparse<double>(words_, state.fire_value, 0.0);
+  add_sparse<int>(words_, state.agent_commitment, -1);
   words_.push_back(word(state.steps_left));
   hash_ = key::hash(words_);
 }

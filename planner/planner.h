@@ -148,6 +148,9 @@ class Planner {
   /// True when the plan is a function of the world, the parameters and the state alone (no randomness
   /// carried between calls, no history), so that a plan memo may serve it. Off unless a planner says so.
   virtual bool pure() const { return false; }
+  /// True when the plan reads State::agent_commitment (the fire each agent last said it works on), so that
+  /// the caller should fill it in and plan again when it changes. Off unless a planner says so.
+  virtual bool reads_commitments() const { return false; }
 
  protected:
   /// Planner-specific work; `state` is valid. Must fill one AgentPlan per agent (next_vertex -1 = "fallback").

@@ -38,6 +38,9 @@ const PlannerRegistry& PlannerRegistry::builtin() {
     r.add("dcop_greedy", "DCOP allocation, RMASBench's greedy baseline (Kleiner et al. 2013)",
           factory<DcopGreedyPlanner>());
     r.add("dsa", "DCOP allocation by DSA A/B/C (Fitzpatrick & Meertens 2003)", factory<DsaPlanner>());
+    r.add("dsa_distributed",
+          "DSA as brigades run it over the radio: one round a step from the values they said",
+          factory<DistributedDsaPlanner>());
     r.add("max_sum", "DCOP allocation by Max-Sum (Farinelli et al. 2008)", factory<MaxSumPlanner>());
     r.add("binary_max_sum", "DCOP allocation by binary Max-Sum, cardinality factors (Pujol-Gonzalez 2015)",
           factory<BinaryMaxSumPlanner>());

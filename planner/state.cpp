@@ -65,6 +65,16 @@ std::string State::validate(const World& world) const {
     return "agent_water has " + std::to_string(agent_water.size()) + " entries for " +
            std::to_string(agent_vertex.size()) + " agents";
   }
+  if (!agent_commitment.empty() && agent_commitment.size() != agent_vertex.size()) {
+    return "agent_commitment has " + std::to_string(agent_commitment.size()) + " entries for " +
+           std::to_string(agent_vertex.size()) + " agents";
+  }
+  for (std::size_t i = 0; i < agent_commitment.size(); ++i) {
+    if (agent_commitment[i] != -1 && !world.valid(agent_commitment[i])) {
+      return "agent " + std::to_string(i) + " is committed to invalid vertex " +
+             std::to_string(agent_commitment[i]);
+    }
+  }
   const auto non_negative = [](double x) { return x >= 0 && std::isfinite(x); };
   const auto share = [](double x) { return x >= 0 && x <= 1; };
   for (const std::string& problem :

@@ -9,8 +9,10 @@
 /// 1): it scales v's reward in the planners, never the dynamics. `fire_value[v]` > 0 is the area (m²) putting v
 /// out now saves (what the fire itself has left to lose and what it threatens; empty, or 0 at v: v's own area):
 /// the planners' reward for v is weight × value, and the dynamics never see it. `agent_water[i]` is agent i's tank (empty:
-/// unknown; carried for execution, planners do not use it). `steps_left` > 0 tells finite-horizon planners
-/// (Optimal) how many steps the episode still has. `cycle` only labels log lines.
+/// unknown; carried for execution, planners do not use it). `agent_commitment[i]` is the fire vertex agent i
+/// last said it works on (−1: it said none, or nothing was heard; empty: not known for anyone): only planners
+/// that carry an allocation over from step to step read it (`dsa_distributed`). `steps_left` > 0 tells
+/// finite-horizon planners (Optimal) how many steps the episode still has. `cycle` only labels log lines.
 
 #include <cstdint>
 #include <span>
@@ -29,6 +31,7 @@ struct State {
   std::vector<double> water_need;     ///< Optional per vertex: water still needed to put it out.
   std::vector<double> fire_weight;    ///< Optional per vertex: confidence in [0,1] that it burns.
   std::vector<double> fire_value;     ///< Optional per vertex: area (m²) saved by putting it out now.
+  std::vector<int> agent_commitment;  ///< Optional per agent: the fire vertex it last said it works on, −1.
   int steps_left = 0;                 ///< Steps left in the episode, 0 = unknown.
   int cycle = 0;                      ///< Cycle / step number, for log lines only.
 

@@ -417,6 +417,38 @@ TEST(TeamPlanner, FiniteWaterGoesWhereItSavesTheMostArea) {
   EXPECT_NE(p.target_of(301), 0);
 }
 
+// A planner that carries an allocation over (dsa_distributed) gets every brigade's last said fire in its
+// state: the own one noted last cycle, a team mate's heard; one said too long ago, or never, is -1. Other
+// planners get none, and the brigades of such a team say nothing.
+TEST(TeamPlanner, SaidTargetsBecomeTheStatesCommitmentsForADistributedPlanner) {
+  auto entities = chain_world(3);
+  WorldModel w(301, entities);
+  ChangeSet cs;
+  cs.changes = {see_building(103, 1), see_building(105, 1)};
+  w.apply_sense(3, cs);
+  w.note_own_target(105);
+  w.apply_teammate(302, TeammateReport{3, 2, 15000, false, {}, {}, false, true, 103}, 3);
+  w.apply_teammate(303, TeammateReport{0, 3, 15000, false, {}, {}, false, true, 105}, 3);
+  w.apply_sense(4, ChangeSet{});
+  auto graph = std::make_shared<const map::PlanningGraph>(map::PlanningGraph::build(w.table()));
+  TeamPlannerSettings s;
+  s.planner = "dsa_distributed";
+  TeamPlanner tp(graph, s, FireRules{});
+  EXPECT_TRUE(tp.reads_commitments());
+  std::vector<EntityId> order;
+  int left = 0;
+  planner::State st = tp.build_state(w, {301, 302, 303}, order, left);
+  ASSERT_EQ(order, (std::vector<EntityId>{301, 302, 303}));
+  EXPECT_EQ(st.agent_commitment, (std::vector<int>{graph->index_of(105), graph->index_of(103), -1}));
+  w.apply_sense(8, ChangeSet{});
+  st = tp.build_state(w, {301, 302, 303}, order, left);
+  EXPECT_EQ(st.agent_commitment, (std::vector<int>{-1, -1, -1}));  // all said more than 3 cycles ago
+  s.planner = "dsa";
+  TeamPlanner plain(graph, s, FireRules{});
+  EXPECT_FALSE(plain.reads_commitments());
+  EXPECT_TRUE(plain.build_state(w, {301, 302, 303}, order, left).agent_commitment.empty());
+}
+
 TEST(TeamPlanner, CommonKnowledgeGivesBrigadesThatDifferOnlyInTheirOwnFreshSightsOneState) {
   // Cycle 3: brigade 301 (road 1) sees 103 burning at 300 degrees and reports it with its position; 302
   // (road 2) reports its position. Cycle 4: both reports are heard (each its own back too); 301 has moved to

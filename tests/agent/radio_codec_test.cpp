@@ -164,5 +164,44 @@ TEST(RadioCodec, ReportsCarryTheSendersSprayOfTheCycle) {
   }
 }
 
+// The fire a brigade works on travels only when it says it (dsa_distributed): as index + 1 behind flag 8, 0
+// for "none". A report that does not say it is byte for byte what it was before the flag. A target that is
+// not a building of the map is not said; a target index past the map's buildings is garbage.
+TEST(RadioCodec, ReportsSayTheFireTheSenderWorksOnOnlyWhenAsked) {
+  const RadioCodec codec(table_of(testing::chain_world(3)));
+  ReportMessage quiet{7, 2, 9000, {{103, 1, 0, 240}}, false, 105, 3000};
+  const Bytes plain = codec.encode(quiet, 100);
+  ASSERT_FALSE(plain.empty());
+  EXPECT_EQ(plain[5] & 8, 0);  // header, fingerprint, time, area, water: then the flags
+  const auto q = codec.decode(plain);
+  ASSERT_TRUE(q.has_value());
+  EXPECT_FALSE(std::get<ReportMessage>(*q).says_target);
+  for (const EntityId target : {EntityId{104}, EntityId{0}}) {
+    ReportMessage r = quiet;
+    r.says_target = true;
+    r.target = target;
+    const Bytes b = codec.encode(r, 100);
+    EXPECT_EQ(b.size(), plain.size() + 1) << target;
+    EXPECT_NE(b[5] & 8, 0) << target;
+    const auto got = codec.decode(b);
+    ASSERT_TRUE(got.has_value()) << target;
+    EXPECT_EQ(std::get<ReportMessage>(*got), r) << target;
+  }
+  ReportMessage foreign = quiet;
+  foreign.says_target = true;
+  foreign.target = 3;  // a road
+  EXPECT_EQ(codec.encode(foreign, 100), plain);
+  // Index 8 (+1) past the map's eight buildings (101-106, the refuge, the station): the decoder refuses it.
+  ReportMessage r = quiet;
+  r.says_target = true;
+  r.target = 106;
+  Bytes bad = codec.encode(r, 100);
+  const std::size_t at = bad.size() - 1 - 1 - 3 - 1;  // before crc, the entry (3 bytes) and the count
+  ASSERT_EQ(bad[at], 6);                              // 106 is the sixth building: index 5, said as 6
+  bad[at] = 9;
+  bad.back() = crc8(std::span<const std::uint8_t>(bad).first(bad.size() - 1));
+  EXPECT_FALSE(codec.decode(bad).has_value());
+}
+
 }  // namespace
 }  // namespace rcrs::agent

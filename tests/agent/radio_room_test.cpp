@@ -89,6 +89,51 @@ TEST(RadioRoom, ReportEntriesPutFreshFiresFirst) {
   for (const auto& x : report_entries(w)) EXPECT_NE(x.building, 102);
 }
 
+// dsa_distributed: a brigade says the fire it works on in its report; a team mate keeps the newest it heard
+// for three cycles as the brigade's commitment; "none" is said too and clears it; an older report heard late
+// changes nothing.
+TEST(RadioRoom, ABrigadeSaysItsTargetAndATeamMateKeepsItAsItsCommitment) {
+  WorldModel speaker(301, chain_world(3));
+  speaker.apply_sense(6, ChangeSet{});
+  speaker.note_own_target(105);
+  EXPECT_FALSE(report_of(speaker).says_target);
+  const ReportMessage said = report_of(speaker, true);
+  EXPECT_TRUE(said.says_target);
+  EXPECT_EQ(said.target, 105);
+  EXPECT_EQ(speaker.said_target(301, 0), 105);
+  speaker.apply_sense(7, ChangeSet{});
+  EXPECT_EQ(report_of(speaker, true).target, 0);  // nothing noted this cycle: it says none
+  EXPECT_EQ(speaker.said_target(301, 1), 105);    // but its own last word stands for its next plan
+
+  WorldModel listener(302, chain_world(3));
+  listener.apply_sense(7, ChangeSet{});
+  EXPECT_EQ(listener.said_target(301, 3), 0);
+  listener.apply_teammate(301, to_teammate_report(said), 7);
+  EXPECT_EQ(listener.said_target(301, 3), 105);
+  EXPECT_EQ(listener.said_target(301, 0), 0);  // said at 6
+  ReportMessage older = said;
+  older.time = 5;
+  older.target = 103;
+  listener.apply_teammate(301, to_teammate_report(older), 7);
+  EXPECT_EQ(listener.said_target(301, 3), 105);
+  listener.apply_sense(10, ChangeSet{});
+  EXPECT_EQ(listener.said_target(301, 3), 0);  // four cycles old
+  ReportMessage none = said;
+  none.time = 9;
+  none.target = 0;
+  listener.apply_teammate(301, to_teammate_report(none), 10);
+  EXPECT_EQ(listener.said_target(301, 3), 0);
+  ReportMessage quiet = said;  // a report that does not say: the last word stands
+  quiet.time = 10;
+  quiet.says_target = false;
+  quiet.target = 0;
+  ReportMessage again = said;
+  again.time = 10;
+  listener.apply_teammate(301, to_teammate_report(again), 10);
+  listener.apply_teammate(301, to_teammate_report(quiet), 10);
+  EXPECT_EQ(listener.said_target(301, 3), 105);
+}
+
 TEST(RadioRoom, ReportOfCarriesOwnStateAndEntries) {
   WorldModel w(301, chain_world(2));
   ChangeSet cs;

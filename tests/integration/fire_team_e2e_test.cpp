@@ -380,6 +380,22 @@ TEST_F(FireTeamE2E, BinaryMaxSumPlannerBeatsDoingNothing) {
                   "assigned");
 }
 
+// DSA run as the brigades would run it over the radio: each plans every cycle (no kept plans) one round
+// from the fires its team mates said they work on, and says its own.
+TEST_F(FireTeamE2E, DistributedDsaPlannerBeatsDoingNothing) {
+  const RunResult r =
+      run_team("dsa_distributed", {"--mode", "decentralised", "--planner", "dsa_distributed"});
+  expect_good_run(r, "decentralised");
+  int planned = 0, kept = 0;
+  for (const auto& d : r.decisions) {
+    if (d["role"] != "brigade" || d["mode"] != "decentralised") continue;
+    ++planned;
+    if (d.value("status", std::string()) == "reused") ++kept;
+  }
+  EXPECT_GT(planned, 0);
+  EXPECT_EQ(kept, 0);
+}
+
 TEST_F(FireTeamE2E, ConnectsUntilTheKernelHasNoMoreAgents) {
   // -1 / -1: brigades and stations connect one after the other until "No more agents": a normal end (rc 0).
   const RunResult r = run_team("chain", {"--mode", "centre"}, "", "-1", "-1");

@@ -3,6 +3,7 @@
 // force, determinism and deadlines.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -319,6 +320,74 @@ TEST(BinaryMaxSum, CardinalityMessagesEqualBruteForce) {
       EXPECT_NEAR(naive[i], expected[i], 1e-12) << "variable " << i << " of " << n;
     }
   }
+}
+
+// dsa_distributed starts its one round from what the agents said. Swapped commitments (the agent at road 0
+// on the far fire 11, the one at road 9 on 10) are a local optimum for single moves: leaving one's fire
+// over-assigns the other. So the round keeps them, where dsa, which never reads commitments, sends each to
+// the fire near it. Without commitments, or with a fire outside an agent's domain, the greedy start stands.
+TEST(DistributedDsa, TheRoundStartsFromTheCommitments) {
+  auto w = corridor(1, 8, 50, 50);
+  State s = State::make(*w, {0, 9}, std::vector<int>{10, 11});
+  s.agent_commitment = {11, 10};
+  auto distributed = make_planner("dsa_distributed", w, {{"activation", "1"}});
+  const Plan kept = distributed->plan(s);
+  ASSERT_EQ(kept.status, PlannerStatus::kApproximate) << kept.message;
+  EXPECT_EQ(kept.agents[0].targets, (std::vector<int>{11}));
+  EXPECT_EQ(kept.agents[1].targets, (std::vector<int>{10}));
+  EXPECT_EQ(kept.next_vertices(), (std::vector<int>{1, 8}));  // each steps towards its own commitment
+  EXPECT_EQ(kept.model_size.sweeps, 1);
+  const Plan dsa = make_planner("dsa", w)->plan(s);
+  EXPECT_EQ(dsa.agents[0].targets, (std::vector<int>{10}));
+  EXPECT_EQ(dsa.agents[1].targets, (std::vector<int>{11}));
+  for (const std::vector<int>& none :
+       {std::vector<int>{}, std::vector<int>{-1, -1}, std::vector<int>{3, 5}}) {
+    s.agent_commitment = none;
+    const Plan p = distributed->plan(s);
+    EXPECT_EQ(p.agents[0].targets, (std::vector<int>{10}));
+    EXPECT_EQ(p.agents[1].targets, (std::vector<int>{11}));
+  }
+}
+
+// Both agents said 10, a one-brigade fire: each gains by leaving it, and in one synchronous round on the same
+// information both leave (activation 1), the thrashing DSA's activation damps; with activation 0 nobody
+// moves. At 0.5 each agent's coin differs from step to step (steps_left), so over 200 steps each leaves in
+// some and stays in others, and a state planned twice gives the same plan.
+TEST(DistributedDsa, OneRoundAStepWithCoinsThatChangeWithTheStep) {
+  auto w = corridor(1, 8, 50, 50);
+  State s = State::make(*w, {0, 9}, std::vector<int>{10, 11});
+  s.agent_commitment = {10, 10};
+  const Plan all = make_planner("dsa_distributed", w, {{"activation", "1"}})->plan(s);
+  EXPECT_EQ(all.agents[0].targets, (std::vector<int>{11}));
+  EXPECT_EQ(all.agents[1].targets, (std::vector<int>{11}));
+  const Plan none = make_planner("dsa_distributed", w, {{"activation", "0"}})->plan(s);
+  EXPECT_EQ(none.agents[0].targets, (std::vector<int>{10}));
+  EXPECT_EQ(none.agents[1].targets, (std::vector<int>{10}));
+  auto half = make_planner("dsa_distributed", w);
+  std::array<int, 2> left{};
+  for (int step = 1; step <= 200; ++step) {
+    s.steps_left = step;
+    const Plan p = half->plan(s);
+    EXPECT_EQ(half->plan(s).next_vertices(), p.next_vertices());
+    for (std::size_t a = 0; a < 2; ++a) left[a] += p.agents[a].targets.front() == 11 ? 1 : 0;
+  }
+  for (std::size_t a = 0; a < 2; ++a) {
+    EXPECT_GT(left[a], 60) << "agent " << a;
+    EXPECT_LT(left[a], 140) << "agent " << a;
+  }
+}
+
+TEST(DistributedDsa, ACommitmentListThatDoesNotFitTheStateIsInvalidInput) {
+  auto w = corridor(1, 8, 50, 50);
+  State s = State::make(*w, {0, 9}, std::vector<int>{10, 11});
+  s.agent_commitment = {10};
+  const Plan p = make_planner("dsa_distributed", w)->plan(s);
+  EXPECT_EQ(p.status, PlannerStatus::kInvalidInput);
+  EXPECT_NE(p.message.find("agent_commitment has 1 entries for 2 agents"), std::string::npos) << p.message;
+  s.agent_commitment = {10, 99};
+  const Plan q = make_planner("dsa_distributed", w)->plan(s);
+  EXPECT_EQ(q.status, PlannerStatus::kInvalidInput);
+  EXPECT_NE(q.message.find("agent 1 is committed to invalid vertex 99"), std::string::npos) << q.message;
 }
 
 class DcopPlanners : public ::testing::TestWithParam<std::string> {};

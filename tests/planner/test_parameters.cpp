@@ -62,8 +62,9 @@ TEST(ParameterSet, ErrorsNameTheParameter) {
 
 TEST(Registry, KnowsTheBuiltinPlannersAndTheirParameters) {
   const auto& r = PlannerRegistry::builtin();
-  EXPECT_EQ(r.names(), (std::vector<std::string>{"random", "greedy", "sa", "spatap", "spatap_ext", "optimal",
-                                                 "dcop_greedy", "dsa", "max_sum", "binary_max_sum"}));
+  EXPECT_EQ(r.names(),
+            (std::vector<std::string>{"random", "greedy", "sa", "spatap", "spatap_ext", "optimal",
+                                      "dcop_greedy", "dsa", "dsa_distributed", "max_sum", "binary_max_sum"}));
   auto w = testing::drawn_world({testing::road(0, 0), testing::building(10, 0, 100)}, {{0, 1}});
   for (const std::string& name : r.names()) {
     auto p = r.create(name, w);

@@ -87,6 +87,11 @@ TEST(PlanMemo, EveryFieldAPlannerReadsIsInTheKey) {
   s = base;
   s.steps_left = 79;
   changed.emplace_back("steps left", s);
+  s = base;
+  s.agent_commitment.assign(s.agent_vertex.size(), -1);
+  changed.emplace_back("commitments given, none made", s);
+  s.agent_commitment[1] = fire;
+  changed.emplace_back("an agent's commitment", s);
   for (const auto& [what, st] : changed) {
     EXPECT_FALSE(PlanKey(*p, st) == k) << what;
   }
