@@ -51,7 +51,15 @@ EpisodeResult Simulator::run(planner::Planner& planner, const planner::State& in
     if (plan.status == planner::PlannerStatus::kTimeout) ++result.timeouts;
     if (plan.status == planner::PlannerStatus::kInvalidInput) ++result.invalid_input;
 
+    std::vector<int> said;  // what each agent works on, as a lossless radio would tell the next step
+    if (planner.reads_commitments()) {
+      said.assign(next.size(), -1);
+      for (std::size_t i = 0; i < said.size() && i < plan.agents.size(); ++i) {
+        if (!plan.agents[i].targets.empty()) said[i] = plan.agents[i].targets.front();
+      }
+    }
     state = dynamics_.sample(state, next, fire_rng);
+    state.agent_commitment = std::move(said);
     const double reward = dynamics_.reward(state);
     result.total_reward += reward;
     result.plan_ms_total += plan_ms;

@@ -196,6 +196,7 @@ std::vector<PlannerSpec> table1_planners(const planner::FireModel& fire, int hor
       {"spatap_ext", "spatap_ext", {{"k", std::to_string(k)}, {"multi_agent_targets", "false"}}},
       {"dcop_greedy", "dcop_greedy", {{"multi_agent_targets", "false"}}},
       {"dsa", "dsa", {{"multi_agent_targets", "false"}}},
+      {"dsa_distributed", "dsa_distributed", {{"multi_agent_targets", "false"}}},
       {"max_sum", "max_sum", {{"multi_agent_targets", "false"}}},
       {"binary_max_sum", "binary_max_sum", {{"multi_agent_targets", "false"}}},
       {"optimal", "optimal", {{"d", d.str()}, {"p", p.str()}, {"horizon", h}}},
@@ -274,6 +275,7 @@ std::string format_table1(const std::vector<PlannerSummary>& summary) {
     if (label == "optimal") return "Optimal";
     if (label == "dcop_greedy") return "DCOP-Greedy";
     if (label == "dsa") return "DSA";
+    if (label == "dsa_distributed") return "DSA-radio";
     if (label == "max_sum") return "Max-Sum";
     if (label == "binary_max_sum") return "BinaryMaxSum";
     return label;

@@ -140,7 +140,8 @@ std::vector<PlannerSummary> summarize(const BatchResult& batch, const std::strin
 
 /// The paper's Table 1 planners (labels = registry names: random, sa, greedy, spatap, spatap_ext, optimal),
 /// with the paper's settings (k, horizon, d, p; one agent per target for Greedy and SPATAP-Ext), and the DCOP
-/// allocators of RMASBench (dcop_greedy, dsa, max_sum, binary_max_sum; one agent per target too).
+/// allocators of RMASBench (dcop_greedy, dsa, max_sum, binary_max_sum; one agent per target too), and DSA
+/// as brigades run it over the radio (dsa_distributed: one round a step from the last step's targets).
 std::vector<PlannerSpec> table1_planners(const planner::FireModel& fire, int horizon, int k = 3);
 /// The SPATAP-Ext ablation: full, then each approximation switched off in turn, then all off.
 std::vector<PlannerSpec> ablation_planners(int k = 3, int fixed_horizon = 20);

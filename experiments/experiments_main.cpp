@@ -56,7 +56,9 @@ int main(int argc, char** argv) {
   table1->add_option("--samples", t1.samples, "samples per scenario")->capture_default_str();
   table1->add_option("--horizon", t1.horizon, "steps per episode")->capture_default_str();
   table1->add_option("--k", t1.k, "SPATAP-Ext's k")->capture_default_str();
-  table1->add_option("--planners", t1.planners, "subset: random sa greedy spatap spatap_ext dcop_greedy dsa max_sum binary_max_sum optimal");
+  table1->add_option("--planners", t1.planners,
+                     "subset: random sa greedy spatap spatap_ext dcop_greedy dsa dsa_distributed max_sum "
+                     "binary_max_sum optimal");
 
   sim::ScalabilityOptions sc;
   auto* scal =

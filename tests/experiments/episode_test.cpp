@@ -133,6 +133,25 @@ TEST(Simulator, PlannerSeesStepsLeftCountingDown) {
   EXPECT_EQ(planner.seen_steps_left, (std::vector<int>{4, 3, 2, 1}));
 }
 
+// A planner that carries its allocation over (dsa_distributed) is shown, from the second step on, the first
+// target each agent's last plan gave it, as a radio without loss would tell it; others are shown none.
+TEST(Simulator, APlannerThatReadsCommitmentsSeesTheLastPlansTargets) {
+  auto world = fork_world();
+  const Simulator sim(world, no_spread());
+  const auto initial = planner::State::make(*world, {0, 1}, std::vector<int>{2});
+  EpisodeConfig config;
+  config.horizon = 3;
+  ScriptedPlanner reading(world, {});
+  reading.reading_commitments = true;
+  reading.targets = {2, -1};
+  sim.run(reading, initial, config);
+  EXPECT_EQ(reading.seen_commitments, (std::vector<std::vector<int>>{{}, {2, -1}, {2, -1}}));
+  ScriptedPlanner plain(world, {});
+  plain.targets = {2, -1};
+  sim.run(plain, initial, config);
+  EXPECT_EQ(plain.seen_commitments, (std::vector<std::vector<int>>(3)));
+}
+
 TEST(Simulator, GreedyPutsOutTheOnlyFireAtOnce) {
   // Known answer: the agent on the road goes straight to B and puts it out in step 0: reward 1 every step.
   auto world = fork_world();

@@ -62,16 +62,23 @@ class ScriptedPlanner final : public planner::Planner {
  public:
   ScriptedPlanner(std::shared_ptr<const planner::World> world, std::vector<std::vector<int>> moves)
       : Planner("scripted", std::move(world)), moves_(std::move(moves)) {}
-  std::vector<int> seen_steps_left;  ///< steps_left of every call.
+  std::vector<int> seen_steps_left;                ///< steps_left of every call.
+  std::vector<std::vector<int>> seen_commitments;  ///< agent_commitment of every call.
+  bool reading_commitments = false;                ///< What reads_commitments() says.
+  /// Targets every plan gives (empty: none).
+  std::vector<int> targets;
+  bool reads_commitments() const override { return reading_commitments; }
 
  protected:
   planner::Plan solve(const planner::State& state, const planner::Deadline&) override {
     seen_steps_left.push_back(state.steps_left);
+    seen_commitments.push_back(state.agent_commitment);
     planner::Plan plan;
     plan.agents.resize(static_cast<std::size_t>(state.agent_count()));
     const std::size_t t = call_++;
     for (std::size_t i = 0; i < plan.agents.size(); ++i) {
       plan.agents[i].next_vertex = t < moves_.size() ? moves_[t][i] : state.agent_vertex[i];
+      if (i < targets.size() && targets[i] >= 0) plan.agents[i].targets = {targets[i]};
     }
     plan.model_size.states = 7;
     return plan;
