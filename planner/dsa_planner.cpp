@@ -26,20 +26,28 @@ bool dsa_wants_move(DsaVariant variant, double gain, bool in_conflict) {
   return false;
 }
 
+namespace {
+
+/// Agent a's slot after a round from x (counts n) when its coin shows `draw`.
+int dsa_next(const DcopModel& model, const DsaOptions& o, int a, const std::vector<int>& x,
+             const std::vector<int>& n, double draw) {
+  const int from = x[static_cast<std::size_t>(a)];
+  const auto [alt, gain] = model.best_alternative(a, from, n);
+  const int fire = model.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(from)].fire;
+  const bool conflict = model.fire_term(fire, n[static_cast<std::size_t>(fire)]) < 0;
+  return alt >= 0 && dsa_wants_move(o.variant, gain, conflict) && draw < o.activation ? alt : from;
+}
+
+}  // namespace
+
 std::vector<int> dsa_round(const DcopModel& model, const DsaOptions& o, std::mt19937_64& rng,
                            const std::vector<int>& x) {
   std::uniform_real_distribution<double> coin(0.0, 1.0);
   const std::vector<int> n = model.counts(x);
   std::vector<int> next = x;
   for (int a = 0; a < model.agent_count(); ++a) {
-    const int from = x[static_cast<std::size_t>(a)];
-    const auto [alt, gain] = model.best_alternative(a, from, n);
-    const int fire = model.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(from)].fire;
-    const bool conflict = model.fire_term(fire, n[static_cast<std::size_t>(fire)]) < 0;
     const double draw = coin(rng);  // drawn for every agent: the sequence does not depend on the values
-    if (alt >= 0 && dsa_wants_move(o.variant, gain, conflict) && draw < o.activation) {
-      next[static_cast<std::size_t>(a)] = alt;
-    }
+    next[static_cast<std::size_t>(a)] = dsa_next(model, o, a, x, n, draw);
   }
   return next;
 }
@@ -76,13 +84,7 @@ std::vector<int> distributed_dsa_round(const DcopModel& model, const DsaOptions&
         static_cast<std::uint64_t>(state.steps_left), fires};
     std::mt19937_64 rng(key::hash(words));
     const double draw = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-    const int from = x[static_cast<std::size_t>(a)];
-    const auto [alt, gain] = model.best_alternative(a, from, n);
-    const int fire = model.domain[static_cast<std::size_t>(a)][static_cast<std::size_t>(from)].fire;
-    const bool conflict = model.fire_term(fire, n[static_cast<std::size_t>(fire)]) < 0;
-    if (alt >= 0 && dsa_wants_move(o.variant, gain, conflict) && draw < o.activation) {
-      next[static_cast<std::size_t>(a)] = alt;
-    }
+    next[static_cast<std::size_t>(a)] = dsa_next(model, o, a, x, n, draw);
   }
   return next;
 }

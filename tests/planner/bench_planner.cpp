@@ -189,10 +189,13 @@ BENCHMARK_CAPTURE(City2kFewFires, spatap_ext_team_cap, std::string("spatap_ext")
 BENCHMARK_CAPTURE(City10kZeroBudget, spatap_ext, std::string("spatap_ext"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, dcop_greedy, std::string("dcop_greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, dsa, std::string("dsa"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City600, dsa_distributed, std::string("dsa_distributed"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, max_sum, std::string("max_sum"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City600, binary_max_sum, std::string("binary_max_sum"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kDeadline100, dcop_greedy, std::string("dcop_greedy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kDeadline100, dsa, std::string("dsa"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(City10kDeadline100, dsa_distributed, std::string("dsa_distributed"))
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kDeadline100, max_sum, std::string("max_sum"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(City10kDeadline100, binary_max_sum, std::string("binary_max_sum"))
     ->Unit(benchmark::kMillisecond);
