@@ -91,6 +91,17 @@ RadioCodec::RadioCodec(const EntityTable& world, std::shared_ptr<const map::IdIn
   fingerprint_ = static_cast<std::uint8_t>(h ^ (h >> 8) ^ (h >> 16) ^ (h >> 24));
 }
 
+std::optional<std::uint32_t> RadioCodec::building_code(EntityId building) const {
+  if (building == 0) return 0;
+  const int i = buildings_.index_of(building);
+  if (i < 0) return std::nullopt;
+  return static_cast<std::uint32_t>(i) + 1;
+}
+
+EntityId RadioCodec::building_of_code(std::uint32_t code) const {
+  return code == 0 ? 0 : buildings_.id_of(code - 1);
+}
+
 Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const {
   const int pos = areas_ ? areas_->index_of(msg.position) : -1;
   if (pos < 0 || msg.time < 0) return {};
@@ -101,18 +112,15 @@ Bytes RadioCodec::encode(const ReportMessage& msg, std::size_t max_bytes) const 
   put_varint(out, static_cast<std::uint32_t>(pos));
   put_varint(out, static_cast<std::uint32_t>(std::max(0, msg.water) / 100));
   const int sprayed = msg.sprayed != 0 && msg.sprayed_water >= 100 ? buildings_.index_of(msg.sprayed) : -1;
-  // The said target as index + 1 (0: none); -1: not said, or not a building of the map (then not said).
-  int target = !msg.says_target ? -1 : msg.target == 0 ? 0 : buildings_.index_of(msg.target) + 1;
-  if (target == 0 && msg.target != 0) target = -1;  // index_of gave -1
+  // The said target (not said when it is not a building of the map).
+  const std::optional<std::uint32_t> target = msg.says_target ? building_code(msg.target) : std::nullopt;
   out.push_back(static_cast<std::uint8_t>((msg.immobile ? 1 : 0) | (sprayed >= 0 ? 2 : 0) |
-                                          (msg.out_of_play ? 4 : 0) | (target >= 0 ? 8 : 0)));  // flags
+                                          (msg.out_of_play ? 4 : 0) | (target ? 8 : 0)));  // flags
   if (sprayed >= 0) {  // version 3: this cycle's spray
     put_varint(out, static_cast<std::uint32_t>(sprayed));
     put_varint(out, static_cast<std::uint32_t>(msg.sprayed_water / 100));
   }
-  if (target >= 0) {  // flag 8 (decoders before it drop the whole message): the fire it works on + 1, 0 none
-    put_varint(out, static_cast<std::uint32_t>(target));
-  }
+  if (target) put_varint(out, *target);  // flag 8 (decoders before it drop the whole message)
   // Count first: decide how many entries fit (count varint is ≤ 2 bytes for any sane list).
   struct Entry {
     std::uint32_t index;
@@ -156,12 +164,9 @@ Bytes RadioCodec::encode(const AssignmentMessage& msg, std::size_t max_bytes) co
     const int bi = brigades_.index_of(a.brigade);
     if (bi < 0) continue;
     const auto b = static_cast<std::uint32_t>(bi);
-    std::uint32_t target = 0;
-    if (a.target != 0) {
-      const int t = buildings_.index_of(a.target);
-      if (t < 0) continue;
-      target = static_cast<std::uint32_t>(t) + 1;
-    }
+    const std::optional<std::uint32_t> code = building_code(a.target);
+    if (!code) continue;
+    const std::uint32_t target = *code;
     const std::size_t need = varint_size(b) + varint_size(target);
     if (size + need + varint_size(static_cast<std::uint32_t>(entries.size() + 1)) > max_bytes) break;
     entries.emplace_back(b, target);
@@ -229,7 +234,7 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
       std::uint32_t tb = 0;
       if (!r.varint(tb) || tb > buildings_.size()) return std::nullopt;
       m.says_target = true;
-      m.target = tb == 0 ? 0 : buildings_.id_of(tb - 1);
+      m.target = building_of_code(tb);
     }
     if (!r.varint(n)) return std::nullopt;
     if (n > buildings_.size()) return std::nullopt;
@@ -256,7 +261,7 @@ std::optional<RadioMessage> RadioCodec::decode(std::span<const std::uint8_t> byt
     for (std::uint32_t i = 0; i < n; ++i) {
       std::uint32_t b = 0, t = 0;
       if (!r.varint(b) || b >= brigades_.size() || !r.varint(t) || t > buildings_.size()) return std::nullopt;
-      m.assignments.push_back({brigades_.id_of(b), t == 0 ? 0 : buildings_.id_of(t - 1)});
+      m.assignments.push_back({brigades_.id_of(b), building_of_code(t)});
     }
     if (!r.done()) return std::nullopt;
     return RadioMessage{std::move(m)};

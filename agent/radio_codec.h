@@ -101,6 +101,10 @@ class RadioCodec {
   std::uint8_t fingerprint() const { return fingerprint_; }
 
  private:
+  /// An optional building on the wire: its index + 1, 0 for none; nullopt when it is not a building of the map.
+  std::optional<std::uint32_t> building_code(EntityId building) const;
+  /// The building of a code building_code gave (the caller checks code <= the building count).
+  EntityId building_of_code(std::uint32_t code) const;
   std::shared_ptr<const map::IdIndex> areas_;  // shared with the planning graph and the router
   map::IdIndex buildings_;
   map::IdIndex brigades_;

@@ -112,43 +112,54 @@ DcopResult dsa_solve(const DcopModel& model, const DsaOptions& o, const Deadline
 
 namespace {
 
-/// DSA's parameters besides `variant` (an enum, declared and read on its own).
-constexpr BoundParameter<DsaOptions> kDsaParameters[] = {
+/// The parameters of one DSA round besides `variant` (an enum, declared and read on its own): `dsa` and
+/// `dsa_distributed` share them.
+constexpr BoundParameter<DsaOptions> kRoundParameters[] = {
     {"activation", &DsaOptions::activation, 0.5,
      "probability that a brigade allowed to move does (ours: 0.5)", 0.0, 1.0},
+};
+
+/// `dsa`'s parameters for how many rounds a plan runs.
+constexpr BoundParameter<DsaOptions> kRunParameters[] = {
     {"iterations", &DsaOptions::iterations, 50, "rounds per plan (ours: 50)", 0, 1000000},
     {"run_to_deadline", &DsaOptions::run_to_deadline, false,
      "iterate until the deadline (at most 100 x iterations)"},
 };
 
+void declare_round(ParameterSet& params) {
+  params.declare_int("variant", 1, 0, 2, "DSA move rule: 0 = A, 1 = B, 2 = C (Zhang et al. 2005; ours: B)");
+  declare_bound<DsaOptions>(params, kRoundParameters);
+}
+
+DsaOptions read_round(const ParameterSet& params, std::uint64_t seed) {
+  DsaOptions o;
+  o.variant = static_cast<DsaVariant>(params.get_int("variant"));
+  read_bound<DsaOptions>(params, kRoundParameters, o);
+  o.seed = seed;
+  return o;
+}
+
 }  // namespace
 
 DsaPlanner::DsaPlanner(std::shared_ptr<const World> world) : DcopPlanner("dsa", std::move(world)) {
-  params().declare_int("variant", 1, 0, 2, "DSA move rule: 0 = A, 1 = B, 2 = C (Zhang et al. 2005; ours: B)");
-  declare_bound<DsaOptions>(params(), kDsaParameters);
+  declare_round(params());
+  declare_bound<DsaOptions>(params(), kRunParameters);
 }
 
 DcopResult DsaPlanner::allocate(const DcopModel& model, const State& /*state*/, const Deadline& deadline) {
-  DsaOptions o;
-  o.variant = static_cast<DsaVariant>(params().get_int("variant"));
-  read_bound<DsaOptions>(params(), kDsaParameters, o);
-  o.seed = common().seed;
+  DsaOptions o = read_round(params(), common().seed);
+  read_bound<DsaOptions>(params(), kRunParameters, o);
   return dsa_solve(model, o, deadline, dcop_greedy_assignment(model).slots);
 }
 
 DistributedDsaPlanner::DistributedDsaPlanner(std::shared_ptr<const World> world)
     : DcopPlanner("dsa_distributed", std::move(world)) {
-  params().declare_int("variant", 1, 0, 2, "DSA move rule: 0 = A, 1 = B, 2 = C (Zhang et al. 2005; ours: B)");
-  params().declare_double("activation", 0.5, 0.0, 1.0,
-                          "probability that a brigade allowed to move does, once per step (ours: 0.5)");
+  declare_round(params());
 }
 
 DcopResult DistributedDsaPlanner::allocate(const DcopModel& model, const State& state,
                                            const Deadline& /*deadline*/) {
-  DsaOptions o;
-  o.variant = static_cast<DsaVariant>(params().get_int("variant"));
-  o.activation = params().get_double("activation");
-  o.seed = common().seed;
+  const DsaOptions o = read_round(params(), common().seed);
   const std::vector<int> start = committed_slots(model, state, dcop_greedy_assignment(model).slots);
   DcopResult r;
   r.slots = distributed_dsa_round(model, o, state, start);
